@@ -1,0 +1,12 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace pushtamp::app {
+
+// each subcommand lives in its own cmd_*.cpp and adds itself to the app here
+void RegisterSceneCommand(CLI::App& app);
+void RegisterKinematicsCommands(CLI::App& app);
+void RegisterDemoCommand(CLI::App& app);
+
+}  // namespace pushtamp::app

@@ -1,0 +1,11 @@
+add_library(pushtamp_common
+  assets.cpp
+  error.cpp
+  json_reader.cpp
+  rotation.cpp
+)
+target_include_directories(pushtamp_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushtamp_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(pushtamp_common PRIVATE
+  PUSHTAMP_ASSET_DIR="${PUSHTAMP_ASSET_DIR}"
+  PUSHTAMP_SHADER_DIR="${PUSHTAMP_SHADER_DIR}")

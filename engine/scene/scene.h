@@ -1,0 +1,84 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace pushtamp::scene {
+
+// version written to and required from scene json files
+inline constexpr int kSchemaVersion = 1;
+
+// a rigid box: a wall, a block (cube) or the plate; its pose is the box centre in world.
+// the pose is kept as position + unit quaternion so json round trips are exact.
+struct Box {
+  std::string name;
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  double mass_kg = 0.0;  // 0 = static
+  double friction = 1.0;
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+
+  Eigen::Isometry3d X_WB() const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = q_WB.toRotationMatrix();
+    X.translation() = p_WB;
+    return X;
+  }
+  void set_X_WB(const Eigen::Isometry3d& X) {
+    p_WB = X.translation();
+    q_WB = Eigen::Quaterniond(X.rotation()).normalized();
+  }
+};
+
+// the bin's nominal geometry; the walls themselves are boxes that can move
+struct BinSpec {
+  Eigen::Vector2d center_xy_m{0.50, 0.00};
+  Eigen::Vector2d inner_size_m{0.26, 0.38};
+  double wall_thickness_m = 0.05;
+  double wall_height_m = 0.05;
+  double wall_mass_kg = 5.0;
+  double wall_friction = 0.5;
+};
+
+struct RobotStart {
+  std::array<double, 7> q_rad{0.0, 0.0, 0.0, -0.5, 0.0, 0.5, 0.0};
+  double finger_m = 0.02;  // each finger's opening from the centre
+};
+
+// how a scene was made, kept for reproducibility
+struct Provenance {
+  std::string generator;  // "uniform", "interlock", or "" for hand-made
+  unsigned long long seed = 0;
+};
+
+struct Scene {
+  BinSpec bin;
+  std::vector<Box> walls;   // wall_x_min, wall_x_max, wall_y_min, wall_y_max
+  std::vector<Box> blocks;  // block_0 ... block_{n-1}
+  Box plate;
+  RobotStart robot;
+  Provenance provenance;
+
+  const Box* FindBlock(const std::string& name) const;
+  Box* FindBlock(const std::string& name);
+};
+
+// the four walls at their nominal poses for a bin spec
+std::vector<Box> MakeWalls(const BinSpec& bin);
+
+// a default plate: 0.20 x 0.50 x 0.002 centred at (0.00, 0.50)
+Box MakeDefaultPlate();
+
+// true if the box's footprint lies inside the bin's inner rectangle (tolerance in metres)
+bool FootprintInsideBin(const Box& box, const BinSpec& bin, double tolerance_m);
+// true if the box's footprint lies on the plate
+bool FootprintOnPlate(const Box& box, const Box& plate, double tolerance_m);
+
+// the four footprint corners (x, y) of a box in world
+std::array<Eigen::Vector2d, 4> FootprintCorners(const Box& box);
+
+}  // namespace pushtamp::scene

@@ -1,0 +1,200 @@
+#include "engine/scene/scene_generators.h"
+
+#include <cmath>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+#include "engine/common/rotation.h"
+#include "engine/scene/scene_json.h"
+
+namespace pushtamp::scene {
+
+using nlohmann::json;
+
+namespace {
+
+// platform-independent uniform doubles from a seeded mt19937_64
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  double Uniform(double lo, double hi) {
+    const double u = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+    return lo + (hi - lo) * u;
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+Box MakeBlock(const GeneratorConfig& c, int index, const Eigen::Vector2d& xy, double yaw_rad) {
+  Box b;
+  b.name = "block_" + std::to_string(index);
+  b.size_m = Eigen::Vector3d::Constant(c.block_edge_m);
+  b.mass_kg = c.block_mass_kg;
+  b.friction = c.block_friction;
+  b.set_X_WB(PoseFromXyzYaw({xy.x(), xy.y(), c.block_edge_m / 2.0}, yaw_rad));
+  return b;
+}
+
+bool InsideRegion(const Box& b, const Eigen::Vector2d& centre, const Eigen::Vector2d& size) {
+  for (const Eigen::Vector2d& p : FootprintCorners(b)) {
+    if (std::abs(p.x() - centre.x()) > size.x() / 2 || std::abs(p.y() - centre.y()) > size.y() / 2) return false;
+  }
+  return true;
+}
+
+bool Clear(const Box& candidate, const std::vector<Box>& placed, size_t first, double gap_m) {
+  for (size_t i = first; i < placed.size(); ++i) {
+    if (FootprintsOverlap(candidate, placed[i], gap_m)) return false;
+  }
+  return true;
+}
+
+// add blocks at random until `total`; false if one cannot be placed
+bool PlaceRandomBlocks(Scene& s, int total, double gap_first_m, size_t gap_first_count, double gap_m,
+                       const GeneratorConfig& c, Rng& rng) {
+  constexpr int kTriesPerBlock = 500;
+  const Eigen::Vector2d centre = c.bin.center_xy_m;
+  const Eigen::Vector2d half = c.centre_region_m / 2.0;
+  while (static_cast<int>(s.blocks.size()) < total) {
+    bool placed = false;
+    for (int t = 0; t < kTriesPerBlock && !placed; ++t) {
+      const Eigen::Vector2d xy(rng.Uniform(centre.x() - half.x(), centre.x() + half.x()),
+                               rng.Uniform(centre.y() - half.y(), centre.y() + half.y()));
+      const Box b = MakeBlock(c, static_cast<int>(s.blocks.size()), xy, rng.Uniform(-M_PI / 4, M_PI / 4));
+      if (!InsideRegion(b, centre, c.centre_region_m)) continue;
+      // blocks of the first group (the lattice) keep the wider gap
+      if (!Clear(b, s.blocks, 0, 0.0)) continue;
+      std::vector<Box> first(s.blocks.begin(), s.blocks.begin() + std::min(gap_first_count, s.blocks.size()));
+      if (!Clear(b, first, 0, gap_first_m)) continue;
+      if (!Clear(b, s.blocks, gap_first_count, gap_m)) continue;
+      s.blocks.push_back(b);
+      placed = true;
+    }
+    if (!placed) return false;
+  }
+  return true;
+}
+
+void CheckCount(int num_blocks, int minimum, const std::string& generator) {
+  if (num_blocks < minimum || num_blocks > 16) {
+    throw Error(generator + " generator: --blocks must be in [" + std::to_string(minimum) + ", 16], got " +
+                std::to_string(num_blocks));
+  }
+}
+
+}  // namespace
+
+bool FootprintsOverlap(const Box& a, const Box& b, double gap_m) {
+  // separating axis test over both rectangles' edge normals, half extents grown by gap/2
+  const Eigen::Matrix2d Ra = a.q_WB.toRotationMatrix().topLeftCorner<2, 2>();
+  const Eigen::Matrix2d Rb = b.q_WB.toRotationMatrix().topLeftCorner<2, 2>();
+  const Eigen::Vector2d ha = a.size_m.head<2>() / 2.0 + Eigen::Vector2d::Constant(gap_m / 2.0);
+  const Eigen::Vector2d hb = b.size_m.head<2>() / 2.0 + Eigen::Vector2d::Constant(gap_m / 2.0);
+  const Eigen::Vector2d d = b.p_WB.head<2>() - a.p_WB.head<2>();
+  const Eigen::Vector2d axes[4] = {Ra.col(0), Ra.col(1), Rb.col(0), Rb.col(1)};
+  for (const Eigen::Vector2d& n : axes) {
+    const double ra = ha.x() * std::abs(n.dot(Ra.col(0))) + ha.y() * std::abs(n.dot(Ra.col(1)));
+    const double rb = hb.x() * std::abs(n.dot(Rb.col(0))) + hb.y() * std::abs(n.dot(Rb.col(1)));
+    if (std::abs(n.dot(d)) >= ra + rb) return false;
+  }
+  return true;
+}
+
+GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const json j = ParseJsonFile(source);
+  const JsonReader root(j, "", source);
+  if (root.Integer("schema_version") != kSchemaVersion) {
+    throw FieldError(source, "schema_version", "unknown version");
+  }
+  GeneratorConfig c;
+  const JsonReader bin = root.Object("bin");
+  c.bin.center_xy_m = bin.Numbers("center_xy_m", 2);
+  c.bin.inner_size_m = bin.Numbers("inner_size_m", 2);
+  c.bin.wall_thickness_m = bin.Positive("wall_thickness_m");
+  c.bin.wall_height_m = bin.Positive("wall_height_m");
+  c.bin.wall_mass_kg = bin.Positive("wall_mass_kg");
+  c.bin.wall_friction = bin.NonNegative("wall_friction");
+  const JsonReader block = root.Object("block");
+  c.block_edge_m = block.Positive("edge_m");
+  c.block_mass_kg = block.Positive("mass_kg");
+  c.block_friction = block.NonNegative("friction");
+  const JsonReader plate = root.Object("plate");
+  c.plate = MakeDefaultPlate();
+  const Eigen::VectorXd plate_xy = plate.Numbers("center_xy_m", 2);
+  c.plate.size_m = plate.Numbers("size_m", 3);
+  c.plate.p_WB = Eigen::Vector3d(plate_xy[0], plate_xy[1], c.plate.size_m.z() / 2.0);
+  c.plate.friction = plate.NonNegative("friction");
+  const JsonReader robot = root.Object("robot");
+  const Eigen::VectorXd q = robot.Numbers("q_start_rad", 7);
+  for (int i = 0; i < 7; ++i) c.robot.q_rad[i] = q[i];
+  c.robot.finger_m = robot.NonNegative("finger_m");
+  c.centre_region_m = root.Numbers("centre_region_m", 2);
+  c.uniform_min_gap_m = root.Object("uniform").NonNegative("min_gap_m");
+  const JsonReader lock = root.Object("interlock");
+  c.interlock_pitch_m = lock.Positive("pitch_m");
+  c.interlock_centre_jitter_m = lock.NonNegative("centre_jitter_m");
+  c.interlock_others_min_gap_m = lock.NonNegative("others_min_gap_m");
+  c.max_attempts = static_cast<int>(root.Integer("max_attempts"));
+  if (c.max_attempts < 1) throw FieldError(source, "max_attempts", "must be >= 1");
+  if (c.interlock_pitch_m < c.block_edge_m) {
+    throw FieldError(source, "interlock.pitch_m", "must be at least the block edge");
+  }
+  return c;
+}
+
+GeneratorConfig DefaultGeneratorConfig() { return LoadGeneratorConfig(AssetPath("config/scene_defaults.json")); }
+
+Scene EmptyScene(const GeneratorConfig& c) {
+  Scene s;
+  s.bin = c.bin;
+  s.walls = MakeWalls(c.bin);
+  s.plate = c.plate;
+  s.robot = c.robot;
+  return s;
+}
+
+Scene GenerateUniform(int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
+  CheckCount(num_blocks, 0, "uniform");
+  Rng rng(seed);
+  for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
+    Scene s = EmptyScene(c);
+    s.provenance = {"uniform", seed};
+    if (PlaceRandomBlocks(s, num_blocks, c.uniform_min_gap_m, 0, c.uniform_min_gap_m, c, rng)) return s;
+  }
+  throw Error("uniform generator: could not place " + std::to_string(num_blocks) + " blocks in the centre region after " +
+              std::to_string(c.max_attempts) + " attempts (seed " + std::to_string(seed) + ")");
+}
+
+Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
+  CheckCount(num_blocks, 4, "interlock");
+  Rng rng(seed);
+  for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
+    Scene s = EmptyScene(c);
+    s.provenance = {"interlock", seed};
+    // the 2 x 2 lattice, rotated together, centred within the jitter of the bin centre
+    const double yaw = rng.Uniform(-M_PI / 4, M_PI / 4);
+    const double j = c.interlock_centre_jitter_m;
+    const Eigen::Vector2d centre = c.bin.center_xy_m + Eigen::Vector2d(rng.Uniform(-j, j), rng.Uniform(-j, j));
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+    const double h = c.interlock_pitch_m / 2.0;
+    const Eigen::Vector2d offsets[4] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+    for (int i = 0; i < 4; ++i) s.blocks.push_back(MakeBlock(c, i, centre + R * offsets[i], yaw));
+    if (PlaceRandomBlocks(s, num_blocks, c.interlock_others_min_gap_m, 4, c.uniform_min_gap_m, c, rng)) return s;
+  }
+  throw Error("interlock generator: could not place " + std::to_string(num_blocks) + " blocks after " +
+              std::to_string(c.max_attempts) + " attempts (seed " + std::to_string(seed) + ")");
+}
+
+Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
+  if (generator == "uniform") return GenerateUniform(num_blocks, seed, c);
+  if (generator == "interlock") return GenerateInterlock(num_blocks, seed, c);
+  throw Error("unknown scene generator '" + generator + "' (expected uniform or interlock)");
+}
+
+}  // namespace pushtamp::scene

@@ -1,0 +1,166 @@
+#include "engine/scene/scene_json.h"
+
+#include <cmath>
+#include <set>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+
+namespace pushtamp::scene {
+
+using nlohmann::json;
+
+namespace {
+
+json PoseToJson(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  return {{"p_m", {p.x(), p.y(), p.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+json BoxToJson(const Box& b) {
+  return {{"name", b.name},
+          {"size_m", {b.size_m.x(), b.size_m.y(), b.size_m.z()}},
+          {"mass_kg", b.mass_kg},
+          {"friction", b.friction},
+          {"pose", PoseToJson(b.p_WB, b.q_WB)}};
+}
+
+void ReadPose(const JsonReader& r, Box& b) {
+  const Eigen::VectorXd p = r.Numbers("p_m", 3);
+  const Eigen::VectorXd q = r.Numbers("q_wxyz", 4);
+  const double norm = q.norm();
+  if (std::abs(norm - 1.0) > 1e-6) {
+    throw FieldError(r.source(), r.Child("q_wxyz"), "quaternion must have unit norm, has " + std::to_string(norm));
+  }
+  // keep the stored quaternion bits as they are so a round trip is exact
+  b.p_WB = p;
+  b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+Box ReadBox(const JsonReader& r) {
+  Box b;
+  b.name = r.String("name");
+  const Eigen::VectorXd size = r.Numbers("size_m", 3);
+  if ((size.array() <= 0.0).any()) throw FieldError(r.source(), r.Child("size_m"), "every size must be > 0");
+  b.size_m = size;
+  b.mass_kg = r.NonNegative("mass_kg");
+  b.friction = r.NonNegative("friction");
+  ReadPose(r.Object("pose"), b);
+  return b;
+}
+
+std::vector<Box> ReadBoxes(const JsonReader& root, const std::string& key) {
+  const json& array = root.Array(key);
+  std::vector<Box> boxes;
+  for (size_t i = 0; i < array.size(); ++i) {
+    boxes.push_back(ReadBox(JsonReader(array[i], key + "[" + std::to_string(i) + "]", root.source())));
+  }
+  return boxes;
+}
+
+}  // namespace
+
+json ToJson(const Scene& scene) {
+  json walls = json::array(), blocks = json::array();
+  for (const Box& w : scene.walls) walls.push_back(BoxToJson(w));
+  for (const Box& b : scene.blocks) blocks.push_back(BoxToJson(b));
+  const BinSpec& bin = scene.bin;
+  return {
+      {"schema_version", kSchemaVersion},
+      {"bin",
+       {{"center_xy_m", {bin.center_xy_m.x(), bin.center_xy_m.y()}},
+        {"inner_size_m", {bin.inner_size_m.x(), bin.inner_size_m.y()}},
+        {"wall_thickness_m", bin.wall_thickness_m},
+        {"wall_height_m", bin.wall_height_m},
+        {"wall_mass_kg", bin.wall_mass_kg},
+        {"wall_friction", bin.wall_friction}}},
+      {"walls", walls},
+      {"blocks", blocks},
+      {"plate", BoxToJson(scene.plate)},
+      {"robot", {{"q_start_rad", scene.robot.q_rad}, {"finger_m", scene.robot.finger_m}}},
+      {"provenance", {{"generator", scene.provenance.generator}, {"seed", scene.provenance.seed}}},
+  };
+}
+
+Scene FromJson(const json& j, const std::string& source) {
+  JsonReader root(j, "", source);
+  const json& version = root.Get("schema_version");
+  if (!version.is_number_integer()) throw FieldError(source, "schema_version", "expected an integer");
+  if (version.get<int>() != kSchemaVersion) {
+    throw FieldError(source, "schema_version",
+                     "unknown version " + version.dump() + " (this build reads " + std::to_string(kSchemaVersion) + ")");
+  }
+
+  Scene s;
+  const JsonReader bin = root.Object("bin");
+  s.bin.center_xy_m = bin.Numbers("center_xy_m", 2);
+  s.bin.inner_size_m = bin.Numbers("inner_size_m", 2);
+  if ((s.bin.inner_size_m.array() <= 0.0).any()) throw FieldError(source, "bin.inner_size_m", "must be > 0");
+  s.bin.wall_thickness_m = bin.Positive("wall_thickness_m");
+  s.bin.wall_height_m = bin.Positive("wall_height_m");
+  s.bin.wall_mass_kg = bin.Positive("wall_mass_kg");
+  s.bin.wall_friction = bin.NonNegative("wall_friction");
+
+  s.walls = ReadBoxes(root, "walls");
+  s.blocks = ReadBoxes(root, "blocks");
+  s.plate = ReadBox(root.Object("plate"));
+
+  const JsonReader robot = root.Object("robot");
+  const Eigen::VectorXd q = robot.Numbers("q_start_rad", 7);
+  for (int i = 0; i < 7; ++i) s.robot.q_rad[i] = q[i];
+  s.robot.finger_m = robot.NonNegative("finger_m");
+
+  if (root.Has("provenance")) {
+    const JsonReader prov = root.Object("provenance");
+    s.provenance.generator = prov.String("generator");
+    const json& seed = prov.Get("seed");
+    if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0)) {
+      throw FieldError(source, "provenance.seed", "expected a non-negative integer");
+    }
+    s.provenance.seed = seed.get<unsigned long long>();
+  }
+  Validate(s, source);
+  return s;
+}
+
+void Validate(const Scene& s, const std::string& source) {
+  if (s.walls.size() != 4) {
+    throw FieldError(source, "walls", "expected 4 walls, got " + std::to_string(s.walls.size()));
+  }
+  std::set<std::string> names;
+  auto unique = [&](const Box& b, const std::string& field) {
+    if (b.name.empty()) throw FieldError(source, field + ".name", "must not be empty");
+    if (!names.insert(b.name).second) throw FieldError(source, field + ".name", "duplicate name '" + b.name + "'");
+  };
+  for (size_t i = 0; i < s.walls.size(); ++i) unique(s.walls[i], "walls[" + std::to_string(i) + "]");
+  unique(s.plate, "plate");
+  // a block lies in the bin (a pushed block may touch a wall: 5 mm slack) or on the plate
+  constexpr double kSlack_m = 0.005;
+  for (size_t i = 0; i < s.blocks.size(); ++i) {
+    const std::string field = "blocks[" + std::to_string(i) + "]";
+    const Box& b = s.blocks[i];
+    unique(b, field);
+    if (!(b.mass_kg > 0.0)) throw FieldError(source, field + ".mass_kg", "a block must have mass > 0");
+    const double z = b.p_WB.z();
+    if (z < 0.0 || z > s.bin.wall_height_m + 2.0 * b.size_m.maxCoeff()) {
+      throw FieldError(source, field + ".pose.p_m", "height " + std::to_string(z) + " m is not on the bin floor or plate");
+    }
+    if (!FootprintInsideBin(b, s.bin, kSlack_m) && !FootprintOnPlate(b, s.plate, kSlack_m)) {
+      const Eigen::Vector3d& p = b.p_WB;
+      throw FieldError(source, field + ".pose.p_m",
+                       "block '" + b.name + "' at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                           ") is outside the bin and not on the plate");
+    }
+  }
+}
+
+Scene LoadScene(const std::filesystem::path& path) {
+  return FromJson(ParseJsonFile(path.string()), path.string());
+}
+
+void SaveScene(const Scene& scene, const std::filesystem::path& path) {
+  Validate(scene, path.string());
+  WriteTextFileAtomic(path, ToJson(scene).dump(2) + "\n");
+}
+
+}  // namespace pushtamp::scene

@@ -1,0 +1,5 @@
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+add_library(pushtamp_sim
+  world.cpp
+)
+target_link_libraries(pushtamp_sim PUBLIC pushtamp_scene pushtamp_robot PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,294 @@
+#include "engine/sim/world.h"
+
+#include <algorithm>
+#include <map>
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "engine/common/error.h"
+
+namespace pushtamp::sim {
+
+namespace {
+
+enum class Role { kFloor, kWall, kBlock, kPlate, kRobot };
+
+btTransform ToBullet(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
+                     btVector3(X.translation().x(), X.translation().y(), X.translation().z()));
+}
+
+Eigen::Isometry3d FromBullet(const btTransform& T) {
+  const btQuaternion q = T.getRotation();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z());
+  return X;
+}
+
+Eigen::Vector3d FromBullet(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+struct World::Impl {
+  struct Body {
+    std::string name;
+    Role role = Role::kBlock;
+    int link = -1;  // robot link index for kRobot
+    std::vector<std::unique_ptr<btCollisionShape>> shapes;  // shapes[0] is the body's own shape
+    std::unique_ptr<btDefaultMotionState> motion;
+    std::unique_ptr<btRigidBody> body;
+  };
+
+  WorldOptions options;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  std::unique_ptr<btDiscreteDynamicsWorld> world;
+  std::vector<std::unique_ptr<Body>> bodies;
+  const robot::KinematicTree* robot = nullptr;
+  Eigen::VectorXd q;
+  double time_s = 0.0;
+  int robot_base_body = -1;
+
+  Body& Add(std::string name, Role role, std::unique_ptr<btCollisionShape> shape, double mass_kg, double friction,
+            const Eigen::Isometry3d& X_WB) {
+    auto b = std::make_unique<Body>();
+    b->name = std::move(name);
+    b->role = role;
+    btVector3 inertia(0, 0, 0);
+    if (mass_kg > 0) shape->calculateLocalInertia(mass_kg, inertia);
+    b->motion = std::make_unique<btDefaultMotionState>(ToBullet(X_WB));
+    btRigidBody::btRigidBodyConstructionInfo info(mass_kg, b->motion.get(), shape.get(), inertia);
+    info.m_friction = friction;
+    info.m_restitution = 0.0;
+    b->body = std::make_unique<btRigidBody>(info);
+    b->body->setUserIndex(static_cast<int>(bodies.size()));
+    b->shapes.push_back(std::move(shape));
+    world->addRigidBody(b->body.get());
+    bodies.push_back(std::move(b));
+    return *bodies.back();
+  }
+
+  std::unique_ptr<btCollisionShape> BoxShape(const Eigen::Vector3d& size_m) const {
+    auto shape = std::make_unique<btBoxShape>(btVector3(size_m.x() / 2, size_m.y() / 2, size_m.z() / 2));
+    shape->setMargin(options.collision_margin_m);
+    return shape;
+  }
+
+  void AddBox(const scene::Box& box, Role role) {
+    Add(box.name, role, BoxShape(box.size_m), box.mass_kg, box.friction, box.X_WB());
+  }
+
+  void AddRobotLink(int link_index) {
+    const robot::Link& link = robot->links()[link_index];
+    if (link.collisions.empty()) return;
+    auto compound = std::make_unique<btCompoundShape>();
+    std::vector<std::unique_ptr<btCollisionShape>> children;
+    for (const robot::Shape& s : link.collisions) {
+      std::unique_ptr<btCollisionShape> child;
+      switch (s.kind) {
+        case robot::Shape::Kind::kBox: child = BoxShape(s.box_size_m); break;
+        case robot::Shape::Kind::kCylinder:
+          child = std::make_unique<btCylinderShapeZ>(btVector3(s.radius_m, s.radius_m, s.length_m / 2));
+          break;
+        case robot::Shape::Kind::kSphere: child = std::make_unique<btSphereShape>(s.radius_m); break;
+        case robot::Shape::Kind::kMesh:
+          throw Error("sim: link '" + link.name + "' has a mesh collision shape; use primitives");
+      }
+      child->setMargin(options.collision_margin_m);
+      compound->addChildShape(ToBullet(s.X_LS), child.get());
+      children.push_back(std::move(child));
+    }
+    Body& b = Add(link.name, Role::kRobot, std::move(compound), 0.0, 0.5, Eigen::Isometry3d::Identity());
+    for (auto& c : children) b.shapes.push_back(std::move(c));
+    b.link = link_index;
+    b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+    b.body->setActivationState(DISABLE_DEACTIVATION);
+    if (link.parent_joint < 0) robot_base_body = b.body->getUserIndex();
+  }
+
+  const Body& BodyOf(const btCollisionObject* o) const { return *bodies[o->getUserIndex()]; }
+
+  std::vector<Contact> ToContacts(const std::map<std::pair<int, int>, Contact>& best) const {
+    std::vector<Contact> out;
+    for (const auto& [key, c] : best) out.push_back(c);
+    std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) { return a.distance_m < b.distance_m; });
+    return out;
+  }
+
+  static void Keep(std::map<std::pair<int, int>, Contact>& best, int ia, int ib, const Body& a, const Body& b,
+                   const btManifoldPoint& p) {
+    const std::pair<int, int> key = ia < ib ? std::make_pair(ia, ib) : std::make_pair(ib, ia);
+    auto it = best.find(key);
+    if (it == best.end() || p.getDistance() < it->second.distance_m) {
+      best[key] = Contact{a.name, b.name, p.getDistance(), FromBullet(p.getPositionWorldOnB())};
+    }
+  }
+};
+
+World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const WorldOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.options = options;
+  w.world = std::make_unique<btDiscreteDynamicsWorld>(&w.dispatcher, &w.broadphase, &w.solver, &w.config);
+  w.world->setGravity(btVector3(0, 0, -options.gravity_mps2));
+  w.world->getSolverInfo().m_numIterations = options.solver_iterations;
+
+  w.Add("floor", Role::kFloor, std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, 1.0,
+        Eigen::Isometry3d::Identity());
+  for (const scene::Box& wall : scene.walls) w.AddBox(wall, Role::kWall);
+  for (const scene::Box& block : scene.blocks) w.AddBox(block, Role::kBlock);
+  w.AddBox(scene.plate, Role::kPlate);
+  if (robot) {
+    w.robot = robot;
+    for (int i = 0; i < static_cast<int>(robot->links().size()); ++i) w.AddRobotLink(i);
+    w.q = Eigen::VectorXd::Zero(robot->num_positions());
+    SetRobotPositions(w.q);
+  }
+}
+
+World::~World() {
+  for (auto& b : impl_->bodies) impl_->world->removeRigidBody(b->body.get());
+}
+
+void World::SetRobotPositions(const Eigen::VectorXd& q) {
+  Impl& w = *impl_;
+  if (!w.robot) throw Error("sim: this world has no robot");
+  const std::vector<Eigen::Isometry3d> X_WL = w.robot->LinkPoses(q);
+  w.q = q;
+  for (auto& b : w.bodies) {
+    if (b->role != Role::kRobot) continue;
+    const btTransform T = ToBullet(X_WL[b->link]);
+    b->motion->setWorldTransform(T);
+    b->body->setWorldTransform(T);
+    w.world->updateSingleAabb(b->body.get());
+  }
+}
+
+const Eigen::VectorXd& World::robot_positions() const { return impl_->q; }
+
+void World::Step(int steps) {
+  Impl& w = *impl_;
+  for (int i = 0; i < steps; ++i) {
+    w.world->stepSimulation(static_cast<btScalar>(w.options.time_step_s), 1, static_cast<btScalar>(w.options.time_step_s));
+    w.time_s += w.options.time_step_s;
+  }
+}
+
+double World::time_s() const { return impl_->time_s; }
+const WorldOptions& World::options() const { return impl_->options; }
+
+SettleResult World::Settle(double max_time_s, double speed_tolerance_mps) {
+  Impl& w = *impl_;
+  SettleResult r;
+  constexpr int kQuietStepsNeeded = 12;
+  int quiet = 0;
+  while (r.simulated_s < max_time_s) {
+    Step(1);
+    r.simulated_s += w.options.time_step_s;
+    double fastest = 0.0;
+    for (const auto& b : w.bodies) {
+      if (b->role != Role::kBlock && b->role != Role::kWall) continue;
+      // a point on the body's edge moves at most |v| + |omega| * half-diagonal
+      btVector3 aabb_min, aabb_max;
+      b->shapes[0]->getAabb(btTransform::getIdentity(), aabb_min, aabb_max);
+      const double radius = 0.5 * (aabb_max - aabb_min).length();
+      fastest = std::max<double>(fastest, b->body->getLinearVelocity().length() +
+                                             b->body->getAngularVelocity().length() * radius);
+    }
+    r.max_speed_mps = fastest;
+    quiet = fastest < speed_tolerance_mps ? quiet + 1 : 0;
+    if (quiet >= kQuietStepsNeeded) {
+      r.settled = true;
+      break;
+    }
+  }
+  return r;
+}
+
+void World::ReadBack(scene::Scene& scene) const {
+  auto read = [&](scene::Box& box) { box.set_X_WB(BodyPose(box.name)); };
+  for (scene::Box& b : scene.blocks) read(b);
+  for (scene::Box& wall : scene.walls) read(wall);
+}
+
+Eigen::Isometry3d World::BodyPose(const std::string& name) const {
+  for (const auto& b : impl_->bodies) {
+    if (b->name == name) return FromBullet(b->body->getWorldTransform());
+  }
+  throw Error("sim: no body named '" + name + "'");
+}
+
+std::vector<Contact> World::RobotContacts(double max_distance_m) {
+  Impl& w = *impl_;
+  if (!w.robot) return {};
+  struct Callback : btCollisionWorld::ContactResultCallback {
+    Impl* w = nullptr;
+    double max_distance = 0.0;
+    std::map<std::pair<int, int>, Contact> best;
+    btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
+                             const btCollisionObjectWrapper* b, int, int) override {
+      const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
+      const Impl::Body& A = *w->bodies[ia];
+      const Impl::Body& B = *w->bodies[ib];
+      if (p.getDistance() >= max_distance) return 0;
+      if (A.role == Role::kRobot && B.role == Role::kRobot) return 0;
+      // the base stands on the floor
+      const bool base_on_floor = (ia == w->robot_base_body && B.role == Role::kFloor) ||
+                                 (ib == w->robot_base_body && A.role == Role::kFloor);
+      if (base_on_floor) return 0;
+      Impl::Keep(best, ia, ib, A, B, p);
+      return 0;
+    }
+  } callback;
+  callback.w = &w;
+  callback.max_distance = max_distance_m;
+  for (auto& b : w.bodies) {
+    if (b->role == Role::kRobot) w.world->contactTest(b->body.get(), callback);
+  }
+  return w.ToContacts(callback.best);
+}
+
+std::vector<Contact> World::RobotContactsAt(const Eigen::VectorXd& q) {
+  SetRobotPositions(q);
+  return RobotContacts();
+}
+
+std::vector<Contact> World::Contacts(double max_distance_m) {
+  Impl& w = *impl_;
+  w.world->performDiscreteCollisionDetection();
+  std::map<std::pair<int, int>, Contact> best;
+  btDispatcher* dispatcher = w.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int ia = manifold->getBody0()->getUserIndex(), ib = manifold->getBody1()->getUserIndex();
+    const Impl::Body& A = *w.bodies[ia];
+    const Impl::Body& B = *w.bodies[ib];
+    if (A.role == Role::kRobot || B.role == Role::kRobot) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& p = manifold->getContactPoint(c);
+      if (p.getDistance() < max_distance_m) Impl::Keep(best, ia, ib, A, B, p);
+    }
+  }
+  return w.ToContacts(best);
+}
+
+std::optional<RayHit> World::RayCast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
+  const btVector3 from(from_W.x(), from_W.y(), from_W.z()), to(to_W.x(), to_W.y(), to_W.z());
+  btCollisionWorld::ClosestRayResultCallback callback(from, to);
+  impl_->world->rayTest(from, to, callback);
+  if (!callback.hasHit()) return std::nullopt;
+  return RayHit{impl_->BodyOf(callback.m_collisionObject).name, FromBullet(callback.m_hitPointWorld)};
+}
+
+std::vector<std::string> World::body_names() const {
+  std::vector<std::string> names;
+  for (const auto& b : impl_->bodies) names.push_back(b->name);
+  return names;
+}
+
+}  // namespace pushtamp::sim

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "engine/robot/kinematic_tree.h"
+#include "engine/scene/scene.h"
+
+namespace pushtamp::sim {
+
+struct WorldOptions {
+  double time_step_s = 1.0 / 240.0;  // fixed rate
+  int solver_iterations = 50;
+  double collision_margin_m = 0.001;  // bullet's default 4 cm would round 5 cm cubes
+  double gravity_mps2 = 9.81;
+};
+
+// a contact or near-contact between two named bodies; distance < 0 means interpenetration
+struct Contact {
+  std::string body_a, body_b;
+  double distance_m = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+};
+
+struct SettleResult {
+  double simulated_s = 0.0;
+  double max_speed_mps = 0.0;  // largest block or wall speed when it stopped
+  bool settled = false;        // every speed fell below the tolerance
+};
+
+struct RayHit {
+  std::string body;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+};
+
+// a bullet world built from a scene: floor plane, four movable walls, cubes, a static plate,
+// and (optionally) the robot's links as kinematic bodies that follow a joint configuration.
+// body names: "floor", the scene's wall/block/plate names, and the robot's link names.
+class World {
+ public:
+  World(const scene::Scene& scene, const robot::KinematicTree* robot, const WorldOptions& options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // move the robot's kinematic links to configuration q (the tree's full position vector)
+  void SetRobotPositions(const Eigen::VectorXd& q);
+  const Eigen::VectorXd& robot_positions() const;
+
+  void Step(int steps = 1);
+  double time_s() const;
+  const WorldOptions& options() const;
+
+  // step until every block and wall moves slower than the tolerance, or max_time_s passes
+  SettleResult Settle(double max_time_s = 2.0, double speed_tolerance_mps = 1e-3);
+
+  // write the simulated block and wall poses back into the scene
+  void ReadBack(scene::Scene& scene) const;
+  Eigen::Isometry3d BodyPose(const std::string& name) const;  // throws for an unknown name
+
+  // robot links against every non-robot body (self-collision is not checked here); the floor
+  // under the robot's base link is ignored
+  std::vector<Contact> RobotContacts(double max_distance_m = 0.0);
+  std::vector<Contact> RobotContactsAt(const Eigen::VectorXd& q);
+
+  // every pair of non-robot bodies closer than max_distance_m (penetration when negative)
+  std::vector<Contact> Contacts(double max_distance_m = 0.0);
+
+  // the first body a ray meets between two points, if any
+  std::optional<RayHit> RayCast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
+
+  std::vector<std::string> body_names() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pushtamp::sim
