@@ -1,0 +1,217 @@
+#include "engine/rl/trainer.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/common/error.h"
+
+namespace pushtamp::rl {
+
+const char* StatusName(Status s) {
+  switch (s) {
+    case Status::IN_PROGRESS: return "IN_PROGRESS";
+    case Status::SOLVED: return "SOLVED";
+    case Status::FAILED: return "FAILED";
+    case Status::TIMEOUT: return "TIMEOUT";
+  }
+  return "?";
+}
+
+Trainer::Trainer(TrainConfig config) : config_(std::move(config)) {}
+
+Trainer::~Trainer() = default;
+
+void Trainer::initialize() {
+  SetTorchThreads(config_.torch_threads);
+  const PpoConfig& p = config_.ppo;
+  envs_ = std::make_unique<VecEnv>(MakeEnvFactory(config_.env_name, config_.env_params, config_.source), p.num_envs,
+                                   config_.env_threads);
+  envs_->seed(config_.seed);
+  policy_ = std::make_unique<Policy>(config_.policy, envs_->obs_spec(), envs_->action_spec(), config_.seed);
+  updater_ = std::make_unique<PpoUpdater>(*policy_, p);
+  buffer_ = RolloutBuffer(p.num_steps, p.num_envs, envs_->obs_spec().size(), envs_->action_spec().dims(),
+                          envs_->has_action_mask() ? envs_->action_spec().mask_size() : 0);
+  rng_.seed(config_.seed ^ 0x5DEECE66DULL);
+  actions_.assign(static_cast<size_t>(p.num_envs * envs_->action_spec().dims()), 0);
+  window_.clear();
+  history_.clear();
+  update_ = 0;
+  global_step_ = 0;
+  solved_step_ = -1;
+  start_ = std::chrono::steady_clock::now();
+  initialized_ = true;
+}
+
+void Trainer::add_episodes(const std::vector<EpisodeInfo>& episodes) {
+  for (const EpisodeInfo& e : episodes) {
+    window_.push_back(e);
+    if (static_cast<int>(window_.size()) > config_.solve.window) window_.pop_front();
+  }
+  finished_this_update_ += static_cast<int>(episodes.size());
+}
+
+void Trainer::collect_rollout() {
+  const int n = envs_->num_envs();
+  const int64_t obs_size = envs_->obs_spec().size();
+  const int dims = envs_->action_spec().dims();
+  const int mask_size = buffer_.mask_size;
+  const float gamma = static_cast<float>(config_.ppo.gamma);
+  std::vector<float> final_values(1);
+  for (int t = 0; t < buffer_.num_steps; ++t) {
+    const size_t row = static_cast<size_t>(t) * static_cast<size_t>(n);
+    std::copy(envs_->obs(), envs_->obs() + n * obs_size, buffer_.obs.begin() + static_cast<int64_t>(row) * obs_size);
+    const uint8_t* masks = nullptr;
+    if (mask_size > 0) {
+      std::copy(envs_->masks(), envs_->masks() + n * mask_size, buffer_.masks.begin() + row * mask_size);
+      masks = envs_->masks();
+    }
+    policy_->act(envs_->obs(), masks, n, rng_, false, actions_.data(), buffer_.logprobs.data() + row,
+                 buffer_.values.data() + row);
+    for (size_t i = 0; i < actions_.size(); ++i) buffer_.actions[row * dims + i] = actions_[i];
+    envs_->step(actions_.data());
+    global_step_ += n;
+    for (int e = 0; e < n; ++e) {
+      float reward = envs_->rewards()[e];
+      // a time-limit cut is not a terminal state: bootstrap from the value of where it stopped
+      if (envs_->truncated()[e]) {
+        policy_->values(envs_->final_obs(e), 1, final_values.data());
+        reward += gamma * final_values[0];
+      }
+      buffer_.rewards[row + e] = reward;
+      buffer_.dones[row + e] = (envs_->terminated()[e] || envs_->truncated()[e]) ? 1 : 0;
+    }
+    add_episodes(envs_->take_finished());
+  }
+  std::vector<float> last_values(static_cast<size_t>(n));
+  policy_->values(envs_->obs(), n, last_values.data());
+  ComputeGae(buffer_, last_values.data(), gamma, static_cast<float>(config_.ppo.gae_lambda));
+}
+
+Status Trainer::step() {
+  if (!initialized_) throw Error("rl trainer: step() before initialize()");
+  const int64_t num_updates = config_.num_updates();
+  if (update_ >= num_updates) return solved() ? Status::SOLVED : Status::TIMEOUT;
+  const auto t0 = std::chrono::steady_clock::now();
+  finished_this_update_ = 0;
+  collect_rollout();
+  UpdateMetrics m;
+  m.ppo = updater_->update(buffer_, update_, num_updates, rng_);
+  ++update_;
+  const auto t1 = std::chrono::steady_clock::now();
+
+  m.update = update_;
+  m.global_step = global_step_;
+  m.episodes = finished_this_update_;
+  m.window_episodes = static_cast<int>(window_.size());
+  for (const EpisodeInfo& e : window_) {
+    m.mean_return += e.episode_return;
+    m.mean_length += e.length;
+    m.success_rate += e.success ? 1.0 : 0.0;
+  }
+  if (!window_.empty()) {
+    m.mean_return /= static_cast<double>(window_.size());
+    m.mean_length /= static_cast<double>(window_.size());
+    m.success_rate /= static_cast<double>(window_.size());
+  }
+  m.steps_per_s = static_cast<double>(buffer_.size()) / std::chrono::duration<double>(t1 - t0).count();
+  m.wall_s = std::chrono::duration<double>(t1 - start_).count();
+  history_.push_back(m);
+
+  // solved: the window is full and its metric reaches the threshold
+  const SolveConfig& s = config_.solve;
+  const double metric = s.metric == "success" ? m.success_rate : m.mean_return;
+  if (solved_step_ < 0 && m.window_episodes >= s.window && metric >= s.threshold) solved_step_ = global_step_;
+  if (solved() && s.stop_when_solved) return Status::SOLVED;
+  if (update_ >= num_updates) return solved() ? Status::SOLVED : Status::TIMEOUT;
+  return Status::IN_PROGRESS;
+}
+
+Status Trainer::train(const std::function<void(const UpdateMetrics&)>& on_update) {
+  if (!initialized_) initialize();
+  for (;;) {
+    const Status s = step();
+    if (on_update && !history_.empty() && history_.back().update == update_) on_update(history_.back());
+    if (s != Status::IN_PROGRESS) return s;
+  }
+}
+
+std::string Trainer::fingerprint() const {
+  nlohmann::json j;
+  j["env"] = config_.env_name;
+  j["env_params"] = config_.env_params;
+  j["num_envs"] = config_.ppo.num_envs;
+  j["num_steps"] = config_.ppo.num_steps;
+  j["policy"] = nlohmann::json::parse(policy_->describe());
+  return j.dump();
+}
+
+void Trainer::save_checkpoint(const std::filesystem::path& path) const {
+  if (!initialized_) throw Error("rl trainer: save_checkpoint() before initialize()");
+  nlohmann::json s;
+  std::ostringstream rng;
+  rng << rng_;
+  s["rng"] = rng.str();
+  s["update"] = update_;
+  s["global_step"] = global_step_;
+  s["solved_step"] = solved_step_;
+  s["envs"] = envs_->save_state();
+  for (const EpisodeInfo& e : window_) s["window"].push_back({e.episode_return, e.length, e.success});
+  if (!s.contains("window")) s["window"] = nlohmann::json::array();
+  updater_->save_checkpoint(path, fingerprint(), s.dump());
+}
+
+void Trainer::load_checkpoint(const std::filesystem::path& path) {
+  if (!initialized_) initialize();
+  const std::string state = updater_->load_checkpoint(path, fingerprint());
+  try {
+    const nlohmann::json s = nlohmann::json::parse(state);
+    std::istringstream rng(s.at("rng").get<std::string>());
+    rng >> rng_;
+    if (!rng) throw Error("bad generator state");
+    update_ = s.at("update").get<int64_t>();
+    global_step_ = s.at("global_step").get<int64_t>();
+    solved_step_ = s.at("solved_step").get<int64_t>();
+    envs_->load_state(s.at("envs").get<std::string>());
+    window_.clear();
+    for (const auto& e : s.at("window")) window_.push_back({e.at(0).get<float>(), e.at(1).get<int>(), e.at(2).get<bool>()});
+  } catch (const nlohmann::json::exception& e) {
+    throw FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what());
+  } catch (const Error& e) {
+    throw FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what());
+  }
+  history_.clear();
+}
+
+EvalResult Trainer::evaluate(int episodes, bool greedy, uint64_t seed) const {
+  if (!initialized_) throw Error("rl trainer: evaluate() before initialize()");
+  const int n = std::min(config_.ppo.num_envs, std::max(episodes, 1));
+  VecEnv envs(MakeEnvFactory(config_.env_name, config_.env_params, config_.source), n, config_.env_threads);
+  envs.seed(seed);
+  std::mt19937_64 rng(seed);
+  std::vector<int> actions(static_cast<size_t>(n * envs.action_spec().dims()));
+  EvalResult r;
+  // every environment runs the same number of episodes, so short episodes are not favoured
+  const int quota = (episodes + n - 1) / n;
+  std::vector<int> done(static_cast<size_t>(n), 0);
+  while (r.episodes < quota * n) {
+    policy_->act(envs.obs(), envs.has_action_mask() ? envs.masks() : nullptr, n, rng, greedy, actions.data(), nullptr,
+                 nullptr);
+    envs.step(actions.data());
+    for (const EpisodeInfo& e : envs.take_finished()) {
+      if (done[static_cast<size_t>(e.env)] >= quota) continue;
+      ++done[static_cast<size_t>(e.env)];
+      ++r.episodes;
+      r.mean_return += e.episode_return;
+      r.mean_length += e.length;
+      r.success_rate += e.success ? 1.0 : 0.0;
+    }
+  }
+  r.mean_return /= r.episodes;
+  r.mean_length /= r.episodes;
+  r.success_rate /= r.episodes;
+  return r;
+}
+
+}  // namespace pushtamp::rl
