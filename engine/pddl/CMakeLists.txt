@@ -1,0 +1,10 @@
+add_library(pushtamp_pddl
+  parser.cpp
+  grounding.cpp
+  state_space.cpp
+  heuristic.cpp
+  search.cpp
+  plan.cpp
+  planner.cpp
+)
+target_link_libraries(pushtamp_pddl PUBLIC pushtamp_common)

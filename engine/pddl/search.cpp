@@ -1,0 +1,470 @@
+#include "engine/pddl/search.h"
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <queue>
+
+#include "engine/common/error.h"
+
+namespace pushtamp::pddl {
+
+const char* ToString(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::IN_PROGRESS: return "IN_PROGRESS";
+    case SearchStatus::SOLVED: return "SOLVED";
+    case SearchStatus::FAILED: return "FAILED";
+    case SearchStatus::TIMEOUT: return "TIMEOUT";
+  }
+  return "?";
+}
+
+SearchOptions SearchOptionsByName(const std::string& name) {
+  SearchOptions o;
+  if (name == "lazy-ff") return o;
+  if (name == "lazy-add") {
+    o.heuristic = HeuristicKind::kAdd;
+    return o;
+  }
+  if (name == "eager-ff" || name == "eager-add") {
+    o.algorithm = SearchAlgorithm::kEagerGreedy;
+    o.heuristic = name == "eager-ff" ? HeuristicKind::kFF : HeuristicKind::kAdd;
+    return o;
+  }
+  if (name == "wastar") {
+    o.algorithm = SearchAlgorithm::kWeightedAStar;
+    o.preferred_operators = false;
+    return o;
+  }
+  if (name == "astar") {
+    o.algorithm = SearchAlgorithm::kAStar;
+    o.heuristic = HeuristicKind::kMax;
+    o.preferred_operators = false;
+    return o;
+  }
+  throw Error("unknown search '" + name + "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar or astar)");
+}
+
+// ---------- state registry ----------
+size_t StateRegistry::Hash(const uint64_t* bits) const {
+  uint64_t h = 0x9e3779b97f4a7c15ull;
+  for (int w = 0; w < words_; ++w) {
+    uint64_t x = bits[w] + 0x9e3779b97f4a7c15ull * (w + 1);
+    x ^= x >> 33;
+    x *= 0xff51afd7ed558ccdull;
+    x ^= x >> 33;
+    h = (h ^ x) * 0xc4ceb9fe1a85ec53ull;
+  }
+  return static_cast<size_t>(h ^ (h >> 29));
+}
+
+void StateRegistry::Grow() {
+  size_t cap = table_.empty() ? 1024 : table_.size() * 2;
+  table_.assign(cap, -1);
+  for (size_t id = 0; id < count_; ++id) {
+    size_t i = Hash(Get(static_cast<int>(id))) & (cap - 1);
+    while (table_[i] >= 0) i = (i + 1) & (cap - 1);
+    table_[i] = static_cast<int>(id);
+  }
+}
+
+int StateRegistry::Insert(const uint64_t* bits, bool* fresh) {
+  if ((count_ + 1) * 2 > table_.size()) Grow();
+  size_t mask = table_.size() - 1;
+  size_t i = Hash(bits) & mask;
+  while (table_[i] >= 0) {
+    if (std::memcmp(Get(table_[i]), bits, sizeof(uint64_t) * words_) == 0) {
+      if (fresh) *fresh = false;
+      return table_[i];
+    }
+    i = (i + 1) & mask;
+  }
+  int id = static_cast<int>(count_++);
+  data_.insert(data_.end(), bits, bits + words_);
+  table_[i] = id;
+  if (fresh) *fresh = true;
+  return id;
+}
+
+// ---------- engine base ----------
+SearchEngine::SearchEngine(const Task& task, const SearchOptions& options)
+    : task_(task),
+      options_(options),
+      space_(task),
+      heuristic_(task, options.heuristic),
+      registry_(space_.words()),
+      scratch_(space_.words()) {}
+
+SearchStatus SearchEngine::initialize() {
+  start_ = std::chrono::steady_clock::now();
+  initialized_ = true;
+  status_ = DoInitialize();
+  stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return status_;
+}
+
+SearchStatus SearchEngine::step() {
+  if (!initialized_) return initialize();
+  if (status_ != SearchStatus::IN_PROGRESS) return status_;
+  if (TimeUp() || (options_.max_expansions && stats_.expanded >= options_.max_expansions)) {
+    status_ = SearchStatus::TIMEOUT;
+  } else {
+    status_ = DoStep();
+  }
+  stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return status_;
+}
+
+SearchStatus SearchEngine::search() {
+  if (!initialized_) initialize();
+  while (status_ == SearchStatus::IN_PROGRESS) step();
+  return status_;
+}
+
+bool SearchEngine::TimeUp() const {
+  if (options_.time_limit_s <= 0) return false;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit_s;
+}
+
+int SearchEngine::plan_cost() const {
+  int c = 0;
+  for (int o : plan_) c += task_.operators[o].cost;
+  return c;
+}
+
+std::vector<int> SearchEngine::current_state_facts() const {
+  if (current_ < 0) return {};
+  return space_.TrueFacts(registry_.Get(current_));
+}
+
+int SearchEngine::Register(const uint64_t* bits, bool* fresh) {
+  int id = registry_.Insert(bits, fresh);
+  if (static_cast<size_t>(id) >= nodes_.size()) nodes_.resize(id + 1);
+  return id;
+}
+
+int SearchEngine::Evaluate(int state) {
+  ++stats_.evaluated;
+  int h = heuristic_.Evaluate(registry_.Get(state));
+  nodes_[state].h = h;
+  relaxed_plan_ = heuristic_.relaxed_plan();
+  preferred_ops_ = heuristic_.preferred();
+  if (h == RelaxedHeuristic::kDeadEnd) ++stats_.dead_ends;
+  return h;
+}
+
+void SearchEngine::NoteProgress(int h) {
+  progress_ = false;
+  if (h < 0) return;
+  if (stats_.best_h < 0 || h < stats_.best_h) {
+    stats_.best_h = h;
+    progress_ = true;
+  }
+}
+
+void SearchEngine::ExtractPlan(int goal_state) {
+  plan_.clear();
+  for (int s = goal_state; nodes_[s].parent >= 0; s = nodes_[s].parent) plan_.push_back(nodes_[s].op);
+  std::reverse(plan_.begin(), plan_.end());
+}
+
+namespace {
+
+// fifo buckets by integer key; the alternation open list of greedy search is two of these
+template <typename E>
+class BucketQueue {
+ public:
+  void Push(int key, const E& e) {
+    if (static_cast<size_t>(key) >= buckets_.size()) buckets_.resize(key + 1);
+    buckets_[key].push_back(e);
+    min_ = std::min(min_, static_cast<size_t>(key));
+    ++size_;
+  }
+  E Pop() {
+    while (buckets_[min_].empty()) ++min_;
+    E e = buckets_[min_].front();
+    buckets_[min_].pop_front();
+    --size_;
+    return e;
+  }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  template <typename F>
+  void Visit(size_t max, F&& f) const {
+    size_t n = 0;
+    for (size_t k = min_; k < buckets_.size() && n < max; ++k)
+      for (const auto& e : buckets_[k]) {
+        if (n++ >= max) return;
+        f(static_cast<int>(k), e);
+      }
+  }
+
+ private:
+  std::vector<std::deque<E>> buckets_;
+  size_t min_ = SIZE_MAX;
+  size_t size_ = 0;
+};
+
+struct GreedyEntry {
+  int state;
+  int op;
+};
+
+// two queues, all successors and preferred ones, picked by lowest use count; progress boosts the second
+class Alternation {
+ public:
+  void Push(int key, GreedyEntry e, bool preferred) {
+    queues_[0].Push(key, e);
+    if (preferred) queues_[1].Push(key, e);
+  }
+  bool empty() const { return queues_[0].empty() && queues_[1].empty(); }
+  size_t size() const { return queues_[0].size() + queues_[1].size(); }
+  GreedyEntry Pop() {
+    int q = 0;
+    if (queues_[0].empty() || (!queues_[1].empty() && priority_[1] < priority_[0])) q = 1;
+    ++priority_[q];
+    return queues_[q].Pop();
+  }
+  void Boost(int amount) { priority_[1] -= amount; }
+  std::vector<OpenEntry> Contents(size_t max, bool lazy) const {
+    std::vector<OpenEntry> out;
+    for (int q = 0; q < 2; ++q) {
+      queues_[q].Visit(max, [&](int key, const GreedyEntry& e) {
+        if (out.size() >= max) return;
+        OpenEntry oe;
+        oe.state = e.state;
+        oe.op = lazy ? e.op : -1;
+        oe.h = key;
+        oe.key = key;
+        oe.preferred = q == 1;
+        out.push_back(oe);
+      });
+    }
+    return out;
+  }
+
+ private:
+  BucketQueue<GreedyEntry> queues_[2];
+  long priority_[2] = {0, 0};
+};
+
+class LazyGreedySearch : public SearchEngine {
+ public:
+  using SearchEngine::SearchEngine;
+  size_t open_list_size() const override { return open_.size(); }
+  std::vector<OpenEntry> open_list_contents(size_t max) const override {
+    auto out = open_.Contents(max, true);
+    for (auto& e : out) e.g = nodes_[e.state].g;
+    return out;
+  }
+
+ protected:
+  SearchStatus DoInitialize() override {
+    PackedState s0 = space_.InitialState();
+    int id = Register(s0.data(), nullptr);
+    current_ = id;
+    if (space_.IsGoal(s0.data())) {
+      ExtractPlan(id);
+      return SearchStatus::SOLVED;
+    }
+    int h = Evaluate(id);
+    current_h_ = h;
+    stats_.initial_h = h;
+    if (h == RelaxedHeuristic::kDeadEnd) return SearchStatus::FAILED;
+    Expand(id, h);
+    return open_.empty() ? SearchStatus::FAILED : SearchStatus::IN_PROGRESS;
+  }
+
+  SearchStatus DoStep() override {
+    while (!open_.empty()) {
+      GreedyEntry e = open_.Pop();
+      space_.Apply(registry_.Get(e.state), e.op, scratch_.data());
+      ++stats_.generated;
+      bool fresh = false;
+      int id = Register(scratch_.data(), &fresh);
+      Node& n = node(id);
+      if (n.closed) continue;  // reached before; try the next entry
+      n.parent = e.state;
+      n.op = e.op;
+      n.g = node(e.state).g + task_.operators[e.op].cost;
+      current_ = id;
+      if (space_.IsGoal(scratch_.data())) {
+        ExtractPlan(id);
+        return SearchStatus::SOLVED;
+      }
+      int h = Evaluate(id);
+      current_h_ = h;
+      if (h == RelaxedHeuristic::kDeadEnd) {
+        node(id).closed = true;
+        return SearchStatus::IN_PROGRESS;
+      }
+      Expand(id, h);
+      return SearchStatus::IN_PROGRESS;
+    }
+    return SearchStatus::FAILED;
+  }
+
+ private:
+  void Expand(int id, int h) {
+    node(id).closed = true;
+    ++stats_.expanded;
+    NoteProgress(h);
+    if (progress_ && options_.preferred_operators) open_.Boost(options_.boost);
+    space_.ApplicableOperators(registry_.Get(id), applicable_);
+    MarkPreferred();
+    for (int o : applicable_) open_.Push(h, {id, o}, options_.preferred_operators && is_preferred_[o] == stamp_);
+  }
+
+  void MarkPreferred() {
+    if (is_preferred_.size() != task_.operators.size()) is_preferred_.assign(task_.operators.size(), 0);
+    ++stamp_;
+    for (int o : preferred_ops_) is_preferred_[o] = stamp_;
+  }
+
+  Alternation open_;
+  std::vector<uint32_t> is_preferred_;
+  uint32_t stamp_ = 0;
+};
+
+class EagerSearch : public SearchEngine {
+ public:
+  EagerSearch(const Task& task, const SearchOptions& options) : SearchEngine(task, options) {
+    greedy_ = options.algorithm == SearchAlgorithm::kEagerGreedy;
+    weight_ = options.algorithm == SearchAlgorithm::kAStar ? 1.0 : options.weight;
+  }
+  size_t open_list_size() const override { return greedy_ ? greedy_open_.size() : heap_.size(); }
+  std::vector<OpenEntry> open_list_contents(size_t max) const override {
+    if (greedy_) {
+      auto out = greedy_open_.Contents(max, false);
+      for (auto& e : out) e.g = nodes_[e.state].g;
+      return out;
+    }
+    std::vector<OpenEntry> out;
+    auto copy = heap_;
+    while (!copy.empty() && out.size() < max) {
+      const HeapEntry& he = copy.top();
+      out.push_back({he.state, -1, he.g, he.h, he.f, false});
+      copy.pop();
+    }
+    return out;
+  }
+
+ protected:
+  SearchStatus DoInitialize() override {
+    PackedState s0 = space_.InitialState();
+    int id = Register(s0.data(), nullptr);
+    current_ = id;
+    int h = Evaluate(id);
+    current_h_ = h;
+    stats_.initial_h = h;
+    if (h == RelaxedHeuristic::kDeadEnd) return SearchStatus::FAILED;
+    Push(id, 0, h, false);
+    return SearchStatus::IN_PROGRESS;
+  }
+
+  SearchStatus DoStep() override {
+    int id = -1;
+    while (id < 0) {
+      if (greedy_) {
+        if (greedy_open_.empty()) return SearchStatus::FAILED;
+        int s = greedy_open_.Pop().state;
+        if (!node(s).closed) id = s;
+      } else {
+        if (heap_.empty()) return SearchStatus::FAILED;
+        HeapEntry he = heap_.top();
+        heap_.pop();
+        if (he.g > node(he.state).g || node(he.state).closed) continue;  // stale
+        id = he.state;
+      }
+    }
+    current_ = id;
+    current_h_ = node(id).h;
+    if (space_.IsGoal(registry_.Get(id))) {
+      ExtractPlan(id);
+      return SearchStatus::SOLVED;
+    }
+    node(id).closed = true;
+    ++stats_.expanded;
+    NoteProgress(node(id).h);
+    bool use_pref = greedy_ && options_.preferred_operators;
+    if (use_pref) {
+      if (progress_) greedy_open_.Boost(options_.boost);
+      Evaluate(id);  // again, for its preferred operators
+      if (is_preferred_.size() != task_.operators.size()) is_preferred_.assign(task_.operators.size(), 0);
+      ++stamp_;
+      for (int o : preferred_ops_) is_preferred_[o] = stamp_;
+    }
+    space_.ApplicableOperators(registry_.Get(id), applicable_);
+    std::vector<int> ops = applicable_;
+    const int g = node(id).g;
+    for (int o : ops) {
+      space_.Apply(registry_.Get(id), o, scratch_.data());
+      ++stats_.generated;
+      bool fresh = false;
+      int s = Register(scratch_.data(), &fresh);
+      int ng = g + task_.operators[o].cost;
+      if (!fresh) {
+        Node& n = node(s);
+        if (greedy_ || n.h == RelaxedHeuristic::kDeadEnd || ng >= n.g) continue;
+        if (n.closed) {
+          n.closed = false;
+          ++stats_.reopened;
+        }
+        n.parent = id;
+        n.op = o;
+        n.g = ng;
+        Push(s, ng, n.h, false);
+        continue;
+      }
+      Node& n = node(s);
+      n.parent = id;
+      n.op = o;
+      n.g = ng;
+      int h = Evaluate(s);
+      if (h == RelaxedHeuristic::kDeadEnd) {
+        node(s).closed = true;
+        continue;
+      }
+      Push(s, ng, h, use_pref && is_preferred_[o] == stamp_);
+    }
+    return SearchStatus::IN_PROGRESS;
+  }
+
+ private:
+  struct HeapEntry {
+    double f;
+    int h;
+    size_t seq;
+    int state;
+    int g;
+    bool operator<(const HeapEntry& o) const {  // std::priority_queue is a max-heap
+      if (f != o.f) return f > o.f;
+      if (h != o.h) return h > o.h;
+      return seq > o.seq;
+    }
+  };
+  void Push(int s, int g, int h, bool preferred) {
+    if (greedy_) {
+      greedy_open_.Push(h, {s, -1}, preferred);
+    } else {
+      heap_.push({g + weight_ * h, h, seq_++, s, g});
+    }
+  }
+
+  bool greedy_ = true;
+  double weight_ = 1;
+  Alternation greedy_open_;
+  std::priority_queue<HeapEntry> heap_;
+  size_t seq_ = 0;
+  std::vector<uint32_t> is_preferred_;
+  uint32_t stamp_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options) {
+  if (options.algorithm == SearchAlgorithm::kLazyGreedy) return std::make_unique<LazyGreedySearch>(task, options);
+  return std::make_unique<EagerSearch>(task, options);
+}
+
+}  // namespace pushtamp::pddl

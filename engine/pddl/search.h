@@ -1,0 +1,152 @@
+#pragma once
+
+// heuristic search over a grounded task, as stepping objects (fast downward style):
+// initialize() then step() until it returns SOLVED, FAILED or TIMEOUT; search() only loops step().
+// between steps a ui can read the open list, the state expanded last and its relaxed plan.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/pddl/heuristic.h"
+#include "engine/pddl/state_space.h"
+#include "engine/pddl/task.h"
+
+namespace pushtamp::pddl {
+
+enum class SearchStatus { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
+const char* ToString(SearchStatus s);
+
+enum class SearchAlgorithm {
+  kLazyGreedy,     // lazy gbfs: successors queued with the parent's h, evaluated when popped
+  kEagerGreedy,    // eager gbfs: successors evaluated when generated
+  kWeightedAStar,  // eager, f = g + w * h, reopens closed states
+  kAStar,          // eager, f = g + h, reopens closed states
+};
+
+struct SearchOptions {
+  SearchAlgorithm algorithm = SearchAlgorithm::kLazyGreedy;
+  HeuristicKind heuristic = HeuristicKind::kFF;
+  bool preferred_operators = true;  // greedy searches only
+  int boost = 1000;                 // preferred-queue boost on progress (lazy and eager greedy)
+  double weight = 5;                // weighted a*
+  double time_limit_s = 0;          // 0: none
+  size_t max_expansions = 0;        // 0: none
+};
+
+// "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max)
+SearchOptions SearchOptionsByName(const std::string& name);
+
+struct SearchStatistics {
+  size_t expanded = 0;
+  size_t generated = 0;
+  size_t evaluated = 0;
+  size_t reopened = 0;
+  size_t dead_ends = 0;
+  int initial_h = -1;
+  int best_h = -1;
+  double seconds = 0;
+};
+
+// interned packed states with per-state search bookkeeping
+class StateRegistry {
+ public:
+  explicit StateRegistry(int words) : words_(words) {}
+  // id of the state, inserting it if new; `fresh` tells which
+  int Insert(const uint64_t* bits, bool* fresh);
+  const uint64_t* Get(int id) const { return data_.data() + static_cast<size_t>(id) * words_; }
+  size_t size() const { return count_; }
+
+ private:
+  size_t Hash(const uint64_t* bits) const;
+  void Grow();
+  int words_;
+  size_t count_ = 0;
+  std::vector<uint64_t> data_;
+  std::vector<int> table_;
+};
+
+struct OpenEntry {
+  int state = -1;     // the state (eager) or the parent state (lazy)
+  int op = -1;        // lazy: the operator still to apply to the parent; -1 otherwise
+  int g = 0;
+  int h = 0;
+  double key = 0;     // the priority the entry sits under
+  bool preferred = false;
+};
+
+class SearchEngine {
+ public:
+  SearchEngine(const Task& task, const SearchOptions& options);
+  virtual ~SearchEngine() = default;
+  SearchEngine(const SearchEngine&) = delete;
+  SearchEngine& operator=(const SearchEngine&) = delete;
+
+  SearchStatus initialize();
+  SearchStatus step();
+  SearchStatus search();  // initialize() if needed, then step() until not IN_PROGRESS
+
+  SearchStatus status() const { return status_; }
+  const SearchStatistics& statistics() const { return stats_; }
+  // operator ids of the plan found (SOLVED only) and its cost
+  const std::vector<int>& plan() const { return plan_; }
+  int plan_cost() const;
+
+  // introspection between steps
+  virtual size_t open_list_size() const = 0;
+  // up to max entries, best first per queue (for lazy/greedy: the main queue, then the preferred one)
+  virtual std::vector<OpenEntry> open_list_contents(size_t max) const = 0;
+  // the state expanded (or evaluated, for lazy search) last; -1 before initialize()
+  int current_state_id() const { return current_; }
+  std::vector<int> current_state_facts() const;
+  int current_h() const { return current_h_; }
+  // operators of the relaxed plan of the state evaluated last, and its preferred operators
+  const std::vector<int>& current_relaxed_plan() const { return relaxed_plan_; }
+  const std::vector<int>& current_preferred() const { return preferred_ops_; }
+  const StateSpace& state_space() const { return space_; }
+  const StateRegistry& registry() const { return registry_; }
+  const Task& task() const { return task_; }
+
+ protected:
+  virtual SearchStatus DoInitialize() = 0;
+  virtual SearchStatus DoStep() = 0;
+
+  struct Node {
+    int parent = -1;
+    int op = -1;
+    int g = 0;
+    int h = -2;  // -2: not evaluated; RelaxedHeuristic::kDeadEnd: dead end
+    bool closed = false;
+  };
+  // evaluate h of a registered state and remember its relaxed plan and preferred operators
+  int Evaluate(int state);
+  int Register(const uint64_t* bits, bool* fresh);
+  Node& node(int id) { return nodes_[id]; }
+  void ExtractPlan(int goal_state);
+  bool TimeUp() const;
+  void NoteProgress(int h);
+
+  const Task& task_;
+  SearchOptions options_;
+  StateSpace space_;
+  RelaxedHeuristic heuristic_;
+  StateRegistry registry_;
+  std::vector<Node> nodes_;
+  SearchStatistics stats_;
+  SearchStatus status_ = SearchStatus::IN_PROGRESS;
+  bool initialized_ = false;
+  std::vector<int> plan_;
+  int current_ = -1;
+  int current_h_ = -1;
+  std::vector<int> relaxed_plan_, preferred_ops_;
+  std::vector<int> applicable_;
+  PackedState scratch_;
+  bool progress_ = false;  // set by NoteProgress when best_h improved
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options);
+
+}  // namespace pushtamp::pddl

@@ -1,0 +1,57 @@
+#pragma once
+
+// packed states, successor generation, operator application and stratified axiom evaluation.
+#include <cstdint>
+#include <vector>
+
+#include "engine/pddl/task.h"
+
+namespace pushtamp::pddl {
+
+using PackedState = std::vector<uint64_t>;
+
+class StateSpace {
+ public:
+  explicit StateSpace(const Task& task);
+
+  const Task& task() const { return task_; }
+  int words() const { return words_; }
+
+  // the initial state with derived facts evaluated
+  PackedState InitialState() const;
+  // a state from true basic facts (derived facts are computed)
+  PackedState MakeState(const std::vector<int>& true_basic_facts) const;
+
+  static bool Holds(const uint64_t* s, int fact) { return (s[fact >> 6] >> (fact & 63)) & 1u; }
+  bool IsApplicable(const uint64_t* s, int op) const;
+  bool IsGoal(const uint64_t* s) const;
+  // out = result of op in s, axioms re-evaluated; out may not alias s
+  void Apply(const uint64_t* s, int op, uint64_t* out) const;
+  void EvaluateAxioms(uint64_t* s) const;
+  void ApplicableOperators(const uint64_t* s, std::vector<int>& out) const;
+  std::vector<int> TrueFacts(const uint64_t* s) const;
+
+ private:
+  static void Set(uint64_t* s, int f) { s[f >> 6] |= uint64_t{1} << (f & 63); }
+  static void Clear(uint64_t* s, int f) { s[f >> 6] &= ~(uint64_t{1} << (f & 63)); }
+
+  const Task& task_;
+  int words_ = 0;
+  std::vector<uint64_t> basic_mask_;  // bits of non-derived facts
+  // successor generation: operators indexed by one positive precondition
+  std::vector<std::vector<int>> ops_by_fact_;
+  std::vector<int> ops_without_pre_;
+  // axioms: per layer, the rules; per rule, the same-layer positive conditions counted at run time
+  struct AxiomRule {
+    int head;
+    int pending;  // same-layer positive conditions
+    std::vector<int> fixed_pos, fixed_neg;
+  };
+  std::vector<std::vector<AxiomRule>> layers_;
+  std::vector<std::vector<std::pair<int, int>>> triggers_;  // derived fact -> (layer, rule)
+  mutable std::vector<int> counters_;
+  mutable std::vector<int> queue_;
+  std::vector<int> layer_offset_;
+};
+
+}  // namespace pushtamp::pddl
