@@ -5,6 +5,7 @@
 
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include "engine/common/error.h"
 
@@ -280,6 +281,8 @@ std::vector<Contact> World::Contacts(double max_distance_m) {
 std::optional<RayHit> World::RayCast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const {
   const btVector3 from(from_W.x(), from_W.y(), from_W.z()), to(to_W.x(), to_W.y(), to_W.z());
   btCollisionWorld::ClosestRayResultCallback callback(from, to);
+  // the gjk cast is exact on boxes; the default subsimplex cast can stop millimetres short
+  callback.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
   impl_->world->rayTest(from, to, callback);
   if (!callback.hasHit()) return std::nullopt;
   return RayHit{impl_->BodyOf(callback.m_collisionObject).name, FromBullet(callback.m_hitPointWorld)};

@@ -1,0 +1,31 @@
+# pushtamp_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [LABELS l])
+# one gtest executable per engine/ui module; ctest sees every TEST as its own case
+function(pushtamp_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  # while a module is being written its test files may not exist yet: skip it locally, fail in ci
+  foreach(src IN LISTS T_SOURCES)
+    if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
+      if(DEFINED ENV{CI})
+        message(FATAL_ERROR "${name}: missing test source ${src}")
+      endif()
+      message(WARNING "${name}: skipped, missing test source ${src}")
+      return()
+    endif()
+  endforeach()
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PUSHTAMP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    PUSHTAMP_SHARED_DIR="${PUSHTAMP_SHARED_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(scene)
+add_subdirectory(robot)
+add_subdirectory(sim)
+add_subdirectory(render)
+add_subdirectory(perception)
+add_subdirectory(app)
+add_subdirectory(rl)
+add_subdirectory(pddl)

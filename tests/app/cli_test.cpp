@@ -1,0 +1,92 @@
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = 0;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun Cli(const std::string& args) {
+  CliRun r;
+  const std::string command = std::string(PUSHTAMP_CLI) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
+  r.code = WEXITSTATUS(pclose(pipe));
+  return r;
+}
+
+fs::path Temp(const std::string& name) { return fs::temp_directory_path() / ("pushtamp_cli_" + name); }
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const CliRun r = Cli("--help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* sub : {"scene", "fk", "ik", "demo"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  EXPECT_NE(Cli("").code, 0);
+}
+
+TEST(Cli, GenerateThenShowAsJson) {
+  const fs::path p = Temp("s.json");
+  const CliRun gen = Cli("scene --generate interlock --blocks 5 --seed 3 --out " + p.string());
+  ASSERT_EQ(gen.code, 0) << gen.out;
+  ASSERT_TRUE(fs::exists(p));
+  const CliRun show = Cli("scene --show " + p.string() + " --json");
+  ASSERT_EQ(show.code, 0) << show.out;
+  const nlohmann::json j = nlohmann::json::parse(show.out);
+  EXPECT_EQ(j["blocks"].size(), 5u);
+  EXPECT_EQ(j["provenance"]["generator"], "interlock");
+  EXPECT_EQ(j["provenance"]["seed"], 3);
+  fs::remove(p);
+}
+
+TEST(Cli, MalformedSceneExitsNonZeroNamingTheField) {
+  const fs::path p = Temp("bad.json");
+  ASSERT_EQ(Cli("scene --generate uniform --blocks 4 --seed 1 --out " + p.string()).code, 0);
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(p));
+  j["blocks"][3]["friction"] = "sticky";
+  std::ofstream(p) << j.dump(2);
+  const CliRun r = Cli("scene --show " + p.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("blocks[3].friction"), std::string::npos) << r.out;
+  EXPECT_EQ(Cli("scene --show /nonexistent.json").code, 1);
+  fs::remove(p);
+}
+
+TEST(Cli, FkReportsTheReadyFlange) {
+  const CliRun r = Cli("fk --q 0,-0.785398163,0,-2.35619449,0,1.570796327,0.785398163 --link panda_link8 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["pose"]["p_m"][0].get<double>(), 0.3069, 1e-4);
+  EXPECT_NEAR(j["pose"]["p_m"][2].get<double>(), 0.5903, 1e-4);
+  EXPECT_NE(Cli("fk --q 1,2,3").code, 0);
+}
+
+TEST(Cli, IkSolvesAndFailsWithExitCodes) {
+  const CliRun ok = Cli("ik --pose 0.5,0.05,0.1,3.14159265,0,0.3 --json");
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_LT(j["position_error_m"].get<double>(), 1e-3);
+  EXPECT_EQ(Cli("ik --pose 2.5,0,0.1,3.14159265,0,0 --json").code, 1);
+}
+
+TEST(Cli, DemoRunsOnTheDefaultScene) {
+  const CliRun r = Cli("demo --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["settle"]["settled"].get<bool>());
+  EXPECT_EQ(j["initial_penetrations_over_1mm"], 0);
+  EXPECT_LT(j["max_block_move_m"].get<double>(), 1e-3);
+}
+
+}  // namespace

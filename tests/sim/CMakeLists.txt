@@ -1,0 +1,1 @@
+pushtamp_add_test(test_sim SOURCES world_test.cpp LIBS pushtamp_sim)
