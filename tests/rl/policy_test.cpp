@@ -1,0 +1,134 @@
+#include "engine/rl/policy.h"
+
+#include <cmath>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "engine/common/error.h"
+
+namespace pushtamp::rl {
+namespace {
+
+PolicyConfig Mlp() {
+  PolicyConfig c;
+  c.type = "mlp";
+  c.mlp_hidden = {16, 16};
+  return c;
+}
+
+TEST(Policy, HeadsAreDistributionsAndLogprobsMatchThem) {
+  Policy p(Mlp(), {{4}}, {{3, 2}}, 1);
+  const float obs[8] = {0.1F, -0.2F, 0.3F, 0.0F, 1.0F, 2.0F, -1.0F, 0.5F};
+  std::mt19937_64 rng(3);
+  int actions[4];
+  float logp[2], values[2];
+  p.act(obs, nullptr, 2, rng, false, actions, logp, values);
+  for (int i = 0; i < 2; ++i) {
+    const std::vector<float> probs = p.probabilities(obs + 4 * i, nullptr);
+    ASSERT_EQ(probs.size(), 5U);
+    EXPECT_NEAR(probs[0] + probs[1] + probs[2], 1.0F, 1e-5);
+    EXPECT_NEAR(probs[3] + probs[4], 1.0F, 1e-5);
+    ASSERT_GE(actions[2 * i], 0);
+    ASSERT_LT(actions[2 * i], 3);
+    ASSERT_GE(actions[2 * i + 1], 0);
+    ASSERT_LT(actions[2 * i + 1], 2);
+    EXPECT_NEAR(logp[i], std::log(probs[actions[2 * i]]) + std::log(probs[3 + actions[2 * i + 1]]), 1e-5);
+    EXPECT_TRUE(std::isfinite(values[i]));
+    float v = 0;
+    p.values(obs + 4 * i, 1, &v);
+    EXPECT_EQ(v, values[i]);
+  }
+}
+
+TEST(Policy, OrthogonalInitStartsNearUniform) {
+  // policy heads are initialised with gain 0.01, so the first distributions are almost uniform
+  Policy p(Mlp(), {{4}}, {{4}}, 2);
+  const float obs[4] = {1.0F, -1.0F, 0.5F, 2.0F};
+  for (float q : p.probabilities(obs, nullptr)) EXPECT_NEAR(q, 0.25F, 0.01F);
+}
+
+TEST(Policy, MaskedChoicesAreNeverSampled) {
+  Policy p(Mlp(), {{4}}, {{5}}, 3);
+  const float obs[4] = {0, 0, 0, 0};
+  const uint8_t mask[5] = {0, 1, 0, 1, 0};
+  const std::vector<float> probs = p.probabilities(obs, mask);
+  EXPECT_EQ(probs[0], 0.0F);
+  EXPECT_EQ(probs[2], 0.0F);
+  EXPECT_NEAR(probs[1] + probs[3], 1.0F, 1e-6);
+  std::mt19937_64 rng(0);
+  int counts[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i < 2000; ++i) {
+    int a = -1;
+    float lp = 0;
+    p.act(obs, mask, 1, rng, false, &a, &lp, nullptr);
+    ++counts[a];
+  }
+  EXPECT_EQ(counts[0] + counts[2] + counts[4], 0);
+  EXPECT_GT(counts[1], 800);
+  EXPECT_GT(counts[3], 800);
+}
+
+TEST(Policy, GreedyTakesTheMostLikelyChoice) {
+  Policy p(Mlp(), {{4}}, {{6, 3}}, 4);
+  const float obs[4] = {3.0F, -2.0F, 1.0F, 0.5F};
+  const std::vector<float> probs = p.probabilities(obs, nullptr);
+  std::mt19937_64 rng(0);
+  int a[2];
+  p.act(obs, nullptr, 1, rng, true, a, nullptr, nullptr);
+  EXPECT_EQ(a[0], std::max_element(probs.begin(), probs.begin() + 6) - probs.begin());
+  EXPECT_EQ(a[1], std::max_element(probs.begin() + 6, probs.end()) - (probs.begin() + 6));
+}
+
+TEST(Policy, SeedDecidesTheWeights) {
+  Policy a(Mlp(), {{4}}, {{2}}, 7), b(Mlp(), {{4}}, {{2}}, 7), c(Mlp(), {{4}}, {{2}}, 8);
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());
+  EXPECT_NE(a.flat_parameters(), c.flat_parameters());
+}
+
+TEST(Policy, MlpActorAndCriticAreSeparateUnlessShared) {
+  PolicyConfig c = Mlp();
+  Policy separate(c, {{4}}, {{2}}, 1);
+  c.shared_trunk = true;
+  Policy shared(c, {{4}}, {{2}}, 1);
+  const int64_t trunk = (4 * 16 + 16) + (16 * 16 + 16);
+  const int64_t heads = (16 * 2 + 2) + (16 + 1);
+  EXPECT_EQ(shared.num_parameters(), trunk + heads);
+  EXPECT_EQ(separate.num_parameters(), 2 * trunk + heads);
+}
+
+TEST(Policy, CnnTakesThePushersImageAndActionShape) {
+  // the future pusher: a 1 x 100 x 100 binary image, MultiDiscrete(21, 31, 21, 31)
+  PolicyConfig c;
+  c.type = "cnn";
+  c.activation = "relu";  // convs default to 32x8s4, 64x4s2, 64x3s1 and a 512 linear layer
+  Policy p(c, {{1, 100, 100}}, {{21, 31, 21, 31}}, 1);
+  // 100 -> 24 -> 11 -> 9 pixels
+  const int64_t convs = (32 * 1 * 64 + 32) + (64 * 32 * 16 + 64) + (64 * 64 * 9 + 64);
+  const int64_t linear = 64 * 9 * 9 * 512 + 512;
+  const int64_t heads = 512 * 104 + 104 + 512 + 1;
+  EXPECT_EQ(p.num_parameters(), convs + linear + heads);
+  std::vector<float> obs(2 * 100 * 100, 0.0F);
+  for (size_t i = 0; i < obs.size(); i += 7) obs[i] = 1.0F;
+  std::mt19937_64 rng(1);
+  int a[8];
+  float lp[2], v[2];
+  p.act(obs.data(), nullptr, 2, rng, false, a, lp, v);
+  const int n[4] = {21, 31, 21, 31};
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_GE(a[i], 0);
+    EXPECT_LT(a[i], n[i % 4]);
+  }
+  // near-uniform start: log-prob close to -log(21*31*21*31)
+  EXPECT_NEAR(lp[0], -std::log(21.0 * 31 * 21 * 31), 0.1);
+}
+
+TEST(Policy, CnnRejectsImagesTheConvolutionsCannotTake) {
+  PolicyConfig c;
+  c.type = "cnn";
+  EXPECT_THROW(Policy(c, {{1, 12, 12}}, {{4}}, 1), Error);  // 8x8 stride 4, then 4x4 stride 2: nothing left
+  EXPECT_THROW(Policy(c, {{16}}, {{4}}, 1), Error);         // not an image
+}
+
+}  // namespace
+}  // namespace pushtamp::rl

@@ -1,0 +1,273 @@
+#include "engine/rl/ppo.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/rl/trainer.h"
+
+namespace pushtamp::rl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pushtamp_rl_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TrainConfig Small(const std::string& env) {
+  TrainConfig c = LoadTrainConfig(AssetPath("config/rl/" + env + "_ppo.json").string());
+  c.ppo.num_envs = 4;
+  c.ppo.num_steps = 16;
+  c.ppo.num_minibatches = 2;
+  c.ppo.update_epochs = 2;
+  c.ppo.total_steps = 64 * 10;
+  c.torch_threads = 1;
+  return c;
+}
+
+// a one-state bandit: action 0 has positive advantage, action 1 negative
+RolloutBuffer Bandit() {
+  RolloutBuffer b(8, 8, 4, 1, 0);
+  for (int i = 0; i < b.size(); ++i) {
+    b.actions[i] = i % 2;
+    b.advantages[i] = i % 2 == 0 ? 1.0F : -1.0F;
+    b.logprobs[i] = std::log(0.5F);
+    b.values[i] = 0.0F;
+    b.returns[i] = b.advantages[i];
+  }
+  return b;
+}
+
+TEST(Ppo, UpdateFavoursTheAdvantagedAction) {
+  PolicyConfig pc;
+  pc.mlp_hidden = {8};
+  Policy policy(pc, {{4}}, {{2}}, 1);
+  PpoConfig c;
+  c.num_envs = 8;
+  c.num_steps = 8;
+  c.num_minibatches = 2;
+  c.update_epochs = 4;
+  c.learning_rate = 0.01;
+  c.ent_coef = 0.0;
+  PpoUpdater updater(policy, c);
+  const float obs[4] = {0, 0, 0, 0};
+  const float before = policy.probabilities(obs, nullptr)[0];
+  RolloutBuffer b = Bandit();
+  b.logprobs.assign(b.size(), std::log(before));  // action 0 ...
+  for (int i = 1; i < b.size(); i += 2) b.logprobs[i] = std::log(1.0F - before);  // ... and 1 under pi_old
+  std::mt19937_64 rng(0);
+  const UpdateStats s = updater.update(b, 0, 10, rng);
+  const float after = policy.probabilities(obs, nullptr)[0];
+  EXPECT_GT(after, before + 0.05F);
+  EXPECT_GE(s.approx_kl, 0.0);
+  EXPECT_GE(s.clip_fraction, 0.0);
+  EXPECT_LE(s.clip_fraction, 1.0);
+  EXPECT_EQ(s.epochs, 4);
+  EXPECT_DOUBLE_EQ(s.learning_rate, 0.01);
+  // the clipped surrogate stops pushing once the ratio leaves 1 +- clip: ratio of action 0 ends near 1.2
+  EXPECT_LT(after / before, 1.2F + 0.15F);
+}
+
+TEST(Ppo, LearningRateAndClipAnnealLinearly) {
+  Policy policy(PolicyConfig{}, {{4}}, {{2}}, 1);
+  PpoConfig c;
+  c.num_envs = 8;
+  c.num_steps = 8;
+  c.learning_rate = 1e-3;
+  c.anneal_clip = true;
+  PpoUpdater updater(policy, c);
+  std::mt19937_64 rng(0);
+  const RolloutBuffer b = Bandit();
+  EXPECT_NEAR(updater.update(b, 0, 4, rng).learning_rate, 1e-3, 1e-12);
+  const UpdateStats half = updater.update(b, 2, 4, rng);
+  EXPECT_NEAR(half.learning_rate, 5e-4, 1e-12);
+  EXPECT_NEAR(half.clip_coef, 0.1, 1e-12);
+}
+
+TEST(Ppo, TargetKlStopsTheEpochsEarly) {
+  Policy policy(PolicyConfig{}, {{4}}, {{2}}, 1);
+  PpoConfig c;
+  c.num_envs = 8;
+  c.num_steps = 8;
+  c.learning_rate = 0.05;
+  c.update_epochs = 50;
+  c.target_kl = 1e-4;
+  PpoUpdater updater(policy, c);
+  std::mt19937_64 rng(0);
+  const UpdateStats s = updater.update(Bandit(), 0, 1, rng);
+  EXPECT_LT(s.epochs, 50);
+}
+
+void ExpectResumeIsExact(const std::string& env) {
+  const fs::path dir = TempDir("resume_" + env);
+  const TrainConfig config = Small(env);
+  Trainer straight(config);
+  straight.initialize();
+  straight.step();
+  straight.step();
+  straight.save_checkpoint(dir / "ckpt.pt");
+  EXPECT_FALSE(fs::exists(dir / "ckpt.pt.tmp"));
+  straight.step();
+  const UpdateMetrics expected = straight.history().back();
+
+  Trainer resumed(config);
+  resumed.initialize();
+  const std::vector<float> fresh = resumed.policy().flat_parameters();
+  resumed.load_checkpoint(dir / "ckpt.pt");
+  EXPECT_NE(resumed.policy().flat_parameters(), fresh);
+  EXPECT_EQ(resumed.updates_done(), 2);
+  EXPECT_EQ(resumed.global_step(), 2 * config.batch_size());
+  resumed.step();
+  const UpdateMetrics got = resumed.history().back();
+  // bit-for-bit: same weights, same losses, same episodes
+  EXPECT_EQ(resumed.policy().flat_parameters(), straight.policy().flat_parameters());
+  EXPECT_EQ(got.update, 3);
+  EXPECT_EQ(got.global_step, expected.global_step);
+  EXPECT_EQ(got.ppo.policy_loss, expected.ppo.policy_loss);
+  EXPECT_EQ(got.ppo.value_loss, expected.ppo.value_loss);
+  EXPECT_EQ(got.ppo.approx_kl, expected.ppo.approx_kl);
+  EXPECT_EQ(got.mean_return, expected.mean_return);
+  EXPECT_EQ(got.window_episodes, expected.window_episodes);
+  // and the update after that, too (the optimiser's moments were restored)
+  straight.step();
+  resumed.step();
+  EXPECT_EQ(resumed.policy().flat_parameters(), straight.policy().flat_parameters());
+}
+
+TEST(Checkpoint, ResumeReproducesTheNextUpdateExactlyMlp) { ExpectResumeIsExact("cartpole"); }
+TEST(Checkpoint, ResumeReproducesTheNextUpdateExactlyCnn) { ExpectResumeIsExact("gridpush"); }
+
+TEST(Checkpoint, CorruptFilesGiveAClearError) {
+  const fs::path dir = TempDir("corrupt");
+  Trainer t(Small("cartpole"));
+  t.initialize();
+  t.step();
+  t.save_checkpoint(dir / "good.pt");
+  {
+    std::ofstream(dir / "garbage.pt") << "this is not a checkpoint";
+  }
+  {
+    std::ifstream in(dir / "good.pt", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir / "truncated.pt", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  for (const char* name : {"garbage.pt", "truncated.pt", "missing.pt"}) {
+    Trainer u(Small("cartpole"));
+    u.initialize();
+    try {
+      u.load_checkpoint(dir / name);
+      ADD_FAILURE() << name << " loaded";
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(name), std::string::npos) << msg;
+      EXPECT_TRUE(msg.find("not a readable checkpoint") != std::string::npos ||
+                  msg.find("not found") != std::string::npos)
+          << msg;
+    }
+  }
+  // a torch archive that is not a checkpoint (exported weights)
+  t.export_policy(dir / "weights.pt");
+  Trainer w(Small("cartpole"));
+  w.initialize();
+  EXPECT_THROW(w.load_checkpoint(dir / "weights.pt"), Error);
+}
+
+TEST(Checkpoint, MismatchedRunGivesAClearError) {
+  const fs::path dir = TempDir("mismatch");
+  Trainer t(Small("cartpole"));
+  t.initialize();
+  t.step();
+  t.save_checkpoint(dir / "cartpole.pt");
+  Trainer other_env(Small("gridpush"));
+  other_env.initialize();
+  try {
+    other_env.load_checkpoint(dir / "cartpole.pt");
+    ADD_FAILURE() << "loaded a cartpole checkpoint into gridpush";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not match this run"), std::string::npos) << e.what();
+  }
+  TrainConfig wider = Small("cartpole");
+  wider.policy.mlp_hidden = {32, 32};
+  Trainer other_net(wider);
+  other_net.initialize();
+  EXPECT_THROW(other_net.load_checkpoint(dir / "cartpole.pt"), Error);
+  // and the failed loads left the trainer usable
+  EXPECT_EQ(other_net.step(), Status::IN_PROGRESS);
+}
+
+TEST(Export, WeightsLoadThroughTheTorchScriptLoaderByName) {
+  const fs::path dir = TempDir("export");
+  Trainer t(Small("gridpush"));
+  t.initialize();
+  t.step();
+  t.export_policy(dir / "policy.pt");
+  std::string architecture;
+  const std::vector<NamedTensor> tensors = LoadExportedWeights(dir / "policy.pt", &architecture);
+  EXPECT_EQ(architecture, t.policy().describe());
+  std::vector<std::string> names;
+  std::vector<float> flat;
+  for (const NamedTensor& n : tensors) {
+    names.push_back(n.name);
+    flat.insert(flat.end(), n.values.begin(), n.values.end());
+  }
+  const std::vector<std::string> expected = {
+      "trunk.0.weight", "trunk.0.bias", "trunk.2.weight", "trunk.2.bias", "trunk.4.weight", "trunk.4.bias",
+      "trunk.7.weight", "trunk.7.bias", "pi.0.weight",    "pi.0.bias",    "pi.1.weight",    "pi.1.bias",
+      "pi.2.weight",    "pi.2.bias",    "pi.3.weight",    "pi.3.bias",    "v.weight",       "v.bias"};
+  EXPECT_EQ(names, expected);
+  EXPECT_EQ(flat, t.policy().flat_parameters());
+  EXPECT_EQ(tensors[0].shape, (std::vector<int64_t>{16, 2, 3, 3}));
+
+  // a policy built from another seed takes the weights over exactly
+  Policy copy(t.config().policy, t.policy().obs_spec(), t.policy().action_spec(), 999);
+  ImportPolicyWeights(copy, dir / "policy.pt");
+  EXPECT_EQ(copy.flat_parameters(), t.policy().flat_parameters());
+  Policy wrong(PolicyConfig{}, {{4}}, {{2}}, 1);
+  EXPECT_THROW(ImportPolicyWeights(wrong, dir / "policy.pt"), Error);
+}
+
+// python check of docs/rl.md: rebuilds the network from the documented architecture, loads
+// the export with torch.jit.load, and compares probabilities. skipped where python3 lacks torch.
+TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
+  std::string python;
+  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
+    if (std::system((std::string(candidate) + " -c 'import torch' > /dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  }
+  if (python.empty()) GTEST_SKIP() << "no python3 with torch (debian: python3-torch)";
+  const fs::path dir = TempDir("python");
+  for (const std::string env : {"gridpush", "cartpole"}) {
+    Trainer t(Small(env));
+    t.initialize();
+    t.step();
+    t.export_policy(dir / (env + ".pt"));
+    // a fixed observation: alternate ones and zeros
+    const int64_t n = t.policy().obs_spec().size();
+    std::vector<float> obs(static_cast<size_t>(n));
+    for (int64_t i = 0; i < n; ++i) obs[i] = (i % 3 == 0) ? 1.0F : 0.0F;
+    const std::vector<float> probs = t.policy().probabilities(obs.data(), nullptr);
+    float value = 0;
+    t.policy().values(obs.data(), 1, &value);
+    std::ofstream expect(dir / (env + ".txt"));
+    expect.precision(9);
+    for (float p : probs) expect << p << ' ';
+    expect << '\n' << value << '\n';
+    expect.close();
+    const std::string cmd = python + " " + std::string(PUSHTAMP_TEST_DATA_DIR) + "/rebuild_policy.py " +
+                            (dir / (env + ".pt")).string() + " " + (dir / (env + ".txt")).string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+}
+
+}  // namespace
+}  // namespace pushtamp::rl
