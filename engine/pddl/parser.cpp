@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <unordered_map>
 
@@ -280,7 +281,7 @@ class Reader {
 
   // typed list of variables (?x ?y - t) or objects (a b - t) in items [from, list.items.size())
   std::vector<TypedName> TypedList(const SExpr& list, size_t from, bool variables, const Domain* domain,
-                                   bool declare_types = false) const {
+                                   bool declare_types = false, std::vector<const SExpr*>* where = nullptr) const {
     std::vector<TypedName> out;
     size_t pending = 0;
     for (size_t i = from; i < list.items.size(); ++i) {
@@ -299,6 +300,7 @@ class Reader {
       if (!variables && (w[0] == '?' || w[0] == ':')) Expected(e, what);
       if (variables && w.size() == 1) Fail(e, "expected a variable name after '?'");
       out.push_back({w, {"object"}});
+      if (where) where->push_back(&e);
       ++pending;
     }
     return out;
@@ -546,12 +548,71 @@ void ParseRequirements(const Reader& r, const SExpr& section, std::vector<std::s
 
 std::vector<TypedName> ParseParameters(const Reader& r, const SExpr& e, const Domain& d) {
   const SExpr& l = r.List(e, "a parameter list '(?x - type ...)'");
-  auto params = r.TypedList(l, 0, true, &d);
+  std::vector<const SExpr*> where;
+  auto params = r.TypedList(l, 0, true, &d, false, &where);
   std::set<std::string> seen;
   for (size_t i = 0; i < params.size(); ++i) {
-    if (!seen.insert(params[i].name).second) r.Fail(l.items[i], "duplicate parameter '" + params[i].name + "'");
+    if (!seen.insert(params[i].name).second) r.Fail(*where[i], "duplicate parameter '" + params[i].name + "'");
   }
   return params;
+}
+
+// dependencies of a derived head on derived predicates in its body; strict ones (under negation or
+// a universal quantifier) need a lower stratum
+struct Dependency {
+  std::string from, to;
+  bool strict;
+  SourceLocation at;
+};
+
+void CollectDependencies(const Domain& d, const Condition& c, bool negative, bool universal, const std::string& head,
+                         std::vector<Dependency>& out) {
+  switch (c.kind) {
+    case Condition::Kind::kAtom:
+      for (const auto& dp : d.derived)
+        if (dp.predicate == c.atom.predicate) {
+          out.push_back({c.atom.predicate, head, negative || universal, c.where});
+          break;
+        }
+      return;
+    case Condition::Kind::kNot:
+      CollectDependencies(d, c.children[0], !negative, universal, head, out);
+      return;
+    case Condition::Kind::kImply:
+      CollectDependencies(d, c.children[0], !negative, universal, head, out);
+      CollectDependencies(d, c.children[1], negative, universal, head, out);
+      return;
+    case Condition::Kind::kExists:
+    case Condition::Kind::kForall: {
+      bool is_universal = (c.kind == Condition::Kind::kForall) != negative;
+      CollectDependencies(d, c.children[0], negative, universal || is_universal, head, out);
+      return;
+    }
+    default:
+      for (const auto& ch : c.children) CollectDependencies(d, ch, negative, universal, head, out);
+  }
+}
+
+void CheckStratified(const Reader& r, const Domain& d) {
+  std::vector<Dependency> deps;
+  for (const auto& dp : d.derived) CollectDependencies(d, dp.body, false, false, dp.predicate, deps);
+  std::map<std::string, int> layer;
+  for (const auto& dp : d.derived) layer[dp.predicate] = 0;
+  int limit = static_cast<int>(layer.size());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& dep : deps) {
+      int need = layer[dep.from] + (dep.strict ? 1 : 0);
+      if (layer[dep.to] >= need) continue;
+      layer[dep.to] = need;
+      changed = true;
+      if (need > limit) {
+        r.Fail(dep.at.line, dep.at.column,
+               "derived predicate '" + dep.to + "' depends on itself through a negation or forall here: the derived "
+               "predicates are not stratified");
+      }
+    }
+  }
 }
 
 Domain ReadDomain(const SExpr& root, const std::string& file) {
@@ -598,11 +659,12 @@ Domain ReadDomain(const SExpr& root, const std::string& file) {
           if (!d.HasType(p)) implicit.push_back(p);
       for (const auto& p : implicit) d.types[p] = {"object"};
     } else if (k == ":constants") {
-      d.constants = r.TypedList(s, 1, false, &d);
+      std::vector<const SExpr*> where;
+      d.constants = r.TypedList(s, 1, false, &d, false, &where);
       std::set<std::string> names;
       for (size_t j = 0; j < d.constants.size(); ++j) {
         if (!names.insert(d.constants[j].name).second) {
-          r.Fail(s, "duplicate constant '" + d.constants[j].name + "'");
+          r.Fail(*where[j], "duplicate constant '" + d.constants[j].name + "'");
         }
       }
     } else if (k == ":predicates" || k == ":functions") {
@@ -693,6 +755,7 @@ Domain ReadDomain(const SExpr& root, const std::string& file) {
     if (eff) a.effect = br.ParseEffect(*eff, scope);
     d.actions.push_back(std::move(a));
   }
+  CheckStratified(r, d);
   return d;
 }
 
@@ -731,13 +794,14 @@ Problem ReadProblem(const SExpr& root, const Domain& d, const std::string& file)
       std::vector<std::string> reqs;
       ParseRequirements(r, s, reqs);
     } else if (k == ":objects") {
-      auto objs = r.TypedList(s, 1, false, &d);
+      std::vector<const SExpr*> where;
+      auto objs = r.TypedList(s, 1, false, &d, false, &where);
       for (size_t j = 0; j < objs.size(); ++j) {
         bool dup = false;
         for (const auto& o : objects) dup = dup || o.first == objs[j].name;
         bool is_constant = false;
         for (const auto& c : d.constants) is_constant = is_constant || c.name == objs[j].name;
-        if (dup && !is_constant) r.Fail(s, "duplicate object '" + objs[j].name + "'");
+        if (dup && !is_constant) r.Fail(*where[j], "duplicate object '" + objs[j].name + "'");
         if (dup) continue;  // re-declared domain constant
         objects.push_back({objs[j].name, objs[j].types});
         p.objects.push_back(objs[j]);

@@ -1,1 +1,104 @@
+// plan output and validation: ipc text, and the validator names the first failing step and fact.
 #include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/common/assets.h"
+#include "engine/pddl/parser.h"
+#include "engine/pddl/plan.h"
+#include "engine/pddl/planner.h"
+
+namespace pushtamp::pddl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Bench(const std::string& domain, const std::string& file) {
+  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
+}
+std::vector<std::string> PlanFile(const std::string& name) {
+  return ParsePlanText(ReadTextFile(fs::path(PUSHTAMP_TEST_DATA_DIR) / "plans" / name));
+}
+
+class PddlPlan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
+    Problem p = ParseProblemFile(Bench("gripper", "prob01.pddl"), d);
+    task_ = BuildTask(d, p);
+  }
+  Task task_;
+};
+
+TEST_F(PddlPlan, ParsesIpcTextLeniently) {
+  auto steps = PlanFile("gripper-prob01-valid.plan");
+  ASSERT_EQ(steps.size(), 11u);
+  EXPECT_EQ(steps[0], "(pick ball1 rooma left)");
+  EXPECT_EQ(steps[9], "(drop ball3 roomb left)");
+}
+
+TEST_F(PddlPlan, ValidPlanValidates) {
+  ValidationResult v = ValidatePlan(task_, PlanFile("gripper-prob01-valid.plan"));
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.failed_step, -1);
+  EXPECT_EQ(v.cost, 11);
+}
+
+TEST_F(PddlPlan, NamesTheFirstFailingStepAndPrecondition) {
+  ValidationResult v = ValidatePlan(task_, PlanFile("gripper-prob01-wrong-step.plan"));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.failed_step, 2);
+  EXPECT_EQ(v.message, "step 3 (pick ball2 rooma right): not applicable: precondition (at-robby rooma) is false");
+}
+
+TEST_F(PddlPlan, NamesAnUnknownAction) {
+  ValidationResult v = ValidatePlan(task_, PlanFile("gripper-prob01-unknown-action.plan"));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.failed_step, 1);
+  EXPECT_NE(v.message.find("step 2 (teleport ball1 roomb): no such operator"), std::string::npos) << v.message;
+}
+
+TEST_F(PddlPlan, NamesTheUnmetGoal) {
+  ValidationResult v = ValidatePlan(task_, PlanFile("gripper-prob01-short.plan"));
+  EXPECT_FALSE(v.valid);
+  EXPECT_EQ(v.failed_step, 3);
+  // ball1 is delivered; the message names one of the three balls still missing
+  EXPECT_EQ(v.message.rfind("after the last step the goal (at ball", 0), 0u) << v.message;
+  EXPECT_EQ(v.message.find("ball1"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find(" roomb) is false"), std::string::npos) << v.message;
+}
+
+TEST_F(PddlPlan, FormatsIpcPlans) {
+  std::vector<int> plan;
+  for (const auto& s : PlanFile("gripper-prob01-short.plan")) plan.push_back(task_.FindOperators(s).at(0));
+  EXPECT_EQ(FormatPlan(task_, plan),
+            "(pick ball1 rooma left)\n(move rooma roomb)\n(drop ball1 roomb left)\n; cost = 3 (unit cost)\n");
+}
+
+TEST(PddlPlanCosts, ActionCostsCountInPlanAndValidation) {
+  fs::path dir = fs::path(PUSHTAMP_TEST_DATA_DIR) / "malformed";
+  Task t;
+  PlanResult r = SolveFiles(dir / "base-domain.pddl", dir / "base-problem.pddl", SearchOptionsByName("astar"), &t);
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(t.unit_cost);
+  ASSERT_EQ(r.steps.size(), 1u);
+  EXPECT_EQ(r.steps[0], "(pick h a b)");
+  EXPECT_EQ(r.cost, 1);
+  EXPECT_EQ(FormatPlan(t, r.operators), "(pick h a b)\n; cost = 1 (general cost)\n");
+}
+
+TEST(PddlPlanCosts, AStarFindsTheCheapestNotTheShortestRoute) {
+  Task t;
+  PlanResult r = SolveFiles(AssetPath("pddl/test/roads-domain.pddl"), AssetPath("pddl/test/roads-problem.pddl"),
+                            SearchOptionsByName("astar"), &t);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.steps, (std::vector<std::string>{"(drive a b)", "(drive b c)", "(drive c d)"}));
+  EXPECT_EQ(r.cost, 7);
+  EXPECT_EQ(t.operators[t.FindOperators("(drive a d)").at(0)].cost, 10);
+  ValidationResult v = ValidatePlan(t, r.operators);
+  EXPECT_TRUE(v.valid);
+  EXPECT_EQ(v.cost, 7);
+}
+
+}  // namespace
+}  // namespace pushtamp::pddl

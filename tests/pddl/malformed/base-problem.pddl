@@ -1,0 +1,6 @@
+(define (problem base-1)
+  (:domain base)
+  (:objects a b - block h - hand)
+  (:init (on a b) (on b table) (clear a) (free h))
+  (:goal (holding h a))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,3 @@
+(define (domain broken)
+  (:requirements :strips :teleportation)
+  (:predicates (clear ?x)))

@@ -1,0 +1,3 @@
+(define (domain broken)
+  (:requirements :strips :durative-actions)
+  (:predicates (clear ?x)))

@@ -1,0 +1,3 @@
+(define (domain broken)
+  (:predicates (clear ?x))
+  (:axioms (clear ?x)))

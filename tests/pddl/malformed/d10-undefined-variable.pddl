@@ -1,0 +1,6 @@
+(define (domain broken)
+  (:predicates (on ?x ?y))
+  (:action touch
+    :parameters (?x)
+    :precondition (on ?x ?y)
+    :effect (not (on ?x ?x))))

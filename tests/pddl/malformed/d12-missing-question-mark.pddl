@@ -1,0 +1,5 @@
+(define (domain broken)
+  (:predicates (clear ?x))
+  (:action touch
+    :parameters (x)
+    :effect (not (clear ?x))))

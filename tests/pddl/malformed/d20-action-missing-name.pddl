@@ -1,0 +1,3 @@
+(define (domain broken)
+  (:predicates (clear ?x))
+  (:action :parameters (?x) :effect (not (clear ?x))))

@@ -1,0 +1,5 @@
+(define (domain broken)
+  (:requirements :derived-predicates :negative-preconditions)
+  (:predicates (clear ?x) (odd ?x))
+  (:derived (odd ?x) (and (clear ?x) (not (odd ?x))))
+  (:action touch :parameters (?x) :precondition (odd ?x) :effect (not (clear ?x))))

@@ -1,0 +1,5 @@
+(define (problem broken-1)
+  (:domain base)
+  (:objects a b - block h - hand)
+  (:init (on a zz) (free h))
+  (:goal (holding h a)))

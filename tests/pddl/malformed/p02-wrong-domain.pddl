@@ -1,0 +1,5 @@
+(define (problem broken-2)
+  (:domain blocksworld)
+  (:objects a - block)
+  (:init)
+  (:goal (clear a)))

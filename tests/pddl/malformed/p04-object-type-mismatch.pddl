@@ -1,0 +1,5 @@
+(define (problem broken-4)
+  (:domain base)
+  (:objects a - block h - hand)
+  (:init (free a))
+  (:goal (holding h a)))

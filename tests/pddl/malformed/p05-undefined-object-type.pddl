@@ -1,0 +1,5 @@
+(define (problem broken-5)
+  (:domain base)
+  (:objects a - blok h - hand)
+  (:init (free h))
+  (:goal (holding h a)))

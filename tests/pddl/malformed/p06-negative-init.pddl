@@ -1,0 +1,5 @@
+(define (problem broken-6)
+  (:domain base)
+  (:objects a - block h - hand)
+  (:init (free h) (not (clear a)))
+  (:goal (holding h a)))

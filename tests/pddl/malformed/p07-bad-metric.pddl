@@ -1,0 +1,6 @@
+(define (problem broken-7)
+  (:domain base)
+  (:objects a - block h - hand)
+  (:init (free h))
+  (:goal (holding h a))
+  (:metric maximize (total-cost)))

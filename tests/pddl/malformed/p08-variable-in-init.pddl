@@ -1,0 +1,5 @@
+(define (problem broken-8)
+  (:domain base)
+  (:objects a - block h - hand)
+  (:init (free h) (clear ?x))
+  (:goal (holding h a)))

@@ -1,0 +1,2 @@
+(define (domain base)
+  (:predicates (clear ?x)))

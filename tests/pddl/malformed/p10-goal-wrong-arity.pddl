@@ -1,0 +1,5 @@
+(define (problem broken-10)
+  (:domain base)
+  (:objects a - block h - hand)
+  (:init (free h))
+  (:goal (and (holding h a) (clear a h))))

@@ -1,0 +1,5 @@
+(define (problem broken-11)
+  (:domain base)
+  (:objects a b a - block h - hand)
+  (:init (free h))
+  (:goal (holding h a)))
