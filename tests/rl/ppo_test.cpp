@@ -225,6 +225,7 @@ TEST(Export, WeightsLoadThroughTheTorchScriptLoaderByName) {
   EXPECT_EQ(names, expected);
   EXPECT_EQ(flat, t.policy().flat_parameters());
   EXPECT_EQ(tensors[0].shape, (std::vector<int64_t>{16, 2, 3, 3}));
+  EXPECT_EQ(tensors[2].shape, (std::vector<int64_t>{32, 16, 1, 1}));
 
   // a policy built from another seed takes the weights over exactly
   Policy copy(t.config().policy, t.policy().obs_spec(), t.policy().action_spec(), 999);
@@ -246,6 +247,7 @@ TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
   }
   if (python.empty()) GTEST_SKIP() << "no python3 with torch (debian: python3-torch)";
   const fs::path dir = TempDir("python");
+  std::string cmd = python + " " + std::string(PUSHTAMP_TEST_DATA_DIR) + "/rebuild_policy.py";
   for (const std::string env : {"gridpush", "cartpole"}) {
     Trainer t(Small(env));
     t.initialize();
@@ -263,10 +265,9 @@ TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
     for (float p : probs) expect << p << ' ';
     expect << '\n' << value << '\n';
     expect.close();
-    const std::string cmd = python + " " + std::string(PUSHTAMP_TEST_DATA_DIR) + "/rebuild_policy.py " +
-                            (dir / (env + ".pt")).string() + " " + (dir / (env + ".txt")).string();
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    cmd += " " + (dir / (env + ".pt")).string() + " " + (dir / (env + ".txt")).string();
   }
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
 }
 
 }  // namespace

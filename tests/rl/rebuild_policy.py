@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Rebuild a pushtamp policy in PyTorch from an exported policy.pt (docs/rl.md) and check it.
 
-usage: rebuild_policy.py POLICY.pt EXPECTED.txt
+usage: rebuild_policy.py POLICY.pt EXPECTED.txt [POLICY.pt EXPECTED.txt ...]
 EXPECTED.txt: line 1 the per-head probabilities (concatenated), line 2 the value, both for the
 observation x[i] = 1 if i % 3 == 0 else 0 (flat, in C, H, W order). exits 1 on a mismatch.
 """
@@ -59,9 +59,9 @@ def load(path):
     return net.eval()
 
 
-def main():
-    net = load(sys.argv[1])
-    with open(sys.argv[2]) as f:
+def check(policy_path, expected_path):
+    net = load(policy_path)
+    with open(expected_path) as f:
         expected_probs = [float(v) for v in f.readline().split()]
         expected_value = float(f.readline())
     n = 1
@@ -73,8 +73,15 @@ def main():
     probs = torch.cat([torch.softmax(l, dim=1) for l in logits], dim=1)[0].tolist()
     err = max(abs(a - b) for a, b in zip(probs, expected_probs))
     verr = abs(value.item() - expected_value)
-    print(f"{sys.argv[1]}: {len(probs)} probabilities, max error {err:.2e}, value error {verr:.2e}")
-    ok = len(probs) == len(expected_probs) and err < 1e-5 and verr < 1e-4 * max(1.0, abs(expected_value))
+    print(f"{policy_path}: {len(probs)} probabilities, max error {err:.2e}, value error {verr:.2e}")
+    return len(probs) == len(expected_probs) and err < 1e-5 and verr < 1e-4 * max(1.0, abs(expected_value))
+
+
+def main():
+    args = sys.argv[1:]
+    ok = len(args) >= 2 and len(args) % 2 == 0
+    for i in range(0, len(args) - 1, 2):
+        ok = check(args[i], args[i + 1]) and ok
     sys.exit(0 if ok else 1)
 
 
