@@ -124,12 +124,16 @@ TEST(PddlSearch, ExpansionLimitStopsWithTimeout) {
   EXPECT_EQ(r.search.expanded, 3u);
 }
 
-TEST(PddlSearch, UnsolvableTaskFails) {
-  // miconic f10-2 is unsolvable: p4 must never travel alone, every attendant conflicts with it
-  PlanResult r = SolveFiles(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", "f10-2.pddl"),
-                            SearchOptionsByName("lazy-ff"));
-  EXPECT_EQ(r.status, SearchStatus::FAILED);
-  EXPECT_GT(r.search.dead_ends, 0u);
+TEST(PddlSearch, UnsolvableTasksFail) {
+  // these miconic tasks are unsolvable (conflicting passengers; checked by an independent brute-force
+  // search over the lifted semantics): f24-1 has 53 reachable states, f21-3 is a relaxed dead end at once
+  for (const char* problem : {"f24-1.pddl", "f21-3.pddl"}) {
+    PlanResult r = SolveFiles(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", problem),
+                              SearchOptionsByName("lazy-ff"));
+    EXPECT_EQ(r.status, SearchStatus::FAILED) << problem;
+    EXPECT_GT(r.search.dead_ends, 0u) << problem;
+    EXPECT_LE(r.search.expanded, 53u) << problem;
+  }
 }
 
 TEST(PddlSearch, UnknownSearchNameThrows) { EXPECT_THROW(SearchOptionsByName("bfs"), Error); }

@@ -1,0 +1,151 @@
+// pddl planner benchmarks: the sweep over ../shared/pddl-benchmarks (coverage, time, plan length per
+// domain) and the per-call cost a tamp solver pays for small generated problems.
+//
+//   bench_pddl --benchmark_filter='sweep_first12'      first 12 instances of every domain
+//   bench_pddl --benchmark_filter='sweep_all'          every instance
+// environment: PUSHTAMP_PDDL_SEARCH (default lazy-ff), PUSHTAMP_PDDL_TIME_LIMIT (seconds, default 30).
+// one line per instance goes to stderr.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/common/assets.h"
+#include "engine/pddl/parser.h"
+#include "engine/pddl/plan.h"
+#include "engine/pddl/planner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pushtamp::pddl;
+
+fs::path BenchDir() { return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks"; }
+
+// "p2" before "p10"
+bool NaturalLess(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      size_t i2 = i, j2 = j;
+      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
+      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
+      long x = std::stol(a.substr(i, i2 - i)), y = std::stol(b.substr(j, j2 - j));
+      if (x != y) return x < y;
+      i = i2;
+      j = j2;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
+std::vector<fs::path> Problems(const std::string& domain) {
+  std::vector<fs::path> out;
+  for (const auto& f : fs::directory_iterator(BenchDir() / domain)) {
+    std::string name = f.path().filename().string();
+    if (f.path().extension() == ".pddl" && name.find("domain") == std::string::npos) out.push_back(f.path());
+  }
+  std::sort(out.begin(), out.end(), [](const fs::path& a, const fs::path& b) {
+    return NaturalLess(a.filename().string(), b.filename().string());
+  });
+  return out;
+}
+
+SearchOptions Options() {
+  const char* s = std::getenv("PUSHTAMP_PDDL_SEARCH");
+  SearchOptions o = SearchOptionsByName(s ? s : "lazy-ff");
+  const char* t = std::getenv("PUSHTAMP_PDDL_TIME_LIMIT");
+  o.time_limit_s = t ? std::atof(t) : 30.0;
+  return o;
+}
+
+void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
+  auto problems = Problems(domain);
+  if (limit && problems.size() > limit) problems.resize(limit);
+  SearchOptions options = Options();
+  for (auto _ : state) {
+    int solved = 0, unsolvable = 0, timeouts = 0, invalid = 0;
+    double total_s = 0, solved_s = 0, max_s = 0;
+    long length = 0;
+    for (const auto& p : problems) {
+      Task task;
+      PlanResult r = SolveFiles(BenchDir() / domain / "domain.pddl", p, options, &task);
+      bool valid = r.solved() && ValidatePlan(task, r.operators).valid;
+      if (r.solved()) {
+        ++solved;
+        solved_s += r.total_seconds;
+        length += static_cast<long>(r.steps.size());
+        invalid += valid ? 0 : 1;
+      }
+      unsolvable += r.status == SearchStatus::FAILED ? 1 : 0;
+      timeouts += r.status == SearchStatus::TIMEOUT ? 1 : 0;
+      total_s += r.total_seconds;
+      max_s = std::max(max_s, r.total_seconds);
+      std::fprintf(stderr, "%-16s %-36s %-8s len %4zu  %8.3f s  expanded %9zu  facts %5d ops %6d axioms %5d%s\n",
+                   domain.c_str(), p.filename().string().c_str(), ToString(r.status), r.steps.size(),
+                   r.total_seconds, r.search.expanded, r.num_facts, r.num_operators, r.num_axioms,
+                   r.solved() && !valid ? "  INVALID PLAN" : "");
+    }
+    state.counters["instances"] = static_cast<double>(problems.size());
+    state.counters["solved"] = solved;
+    state.counters["unsolvable"] = unsolvable;
+    state.counters["timeouts"] = timeouts;
+    state.counters["invalid"] = invalid;
+    state.counters["total_s"] = total_s;
+    state.counters["solved_s"] = solved_s;
+    state.counters["max_s"] = max_s;
+    state.counters["plan_len"] = static_cast<double>(length);
+  }
+}
+
+const char* kDomains[] = {"blocks", "depot", "gripper", "logistics00", "miconic-fulladl", "psr-middle"};
+
+// the tamp use: the domain is parsed once, each call grounds and solves a small generated problem
+void BM_TampSmallProblem(benchmark::State& state) {
+  Domain d = ParseDomainFile(pushtamp::AssetPath("pddl/test/tamp-domain.pddl"));
+  Problem p = ParseProblemFile(pushtamp::AssetPath("pddl/test/tamp-two.pddl"), d);
+  size_t steps = 0;
+  for (auto _ : state) {
+    PlanResult r = Solve(d, p);
+    steps = r.steps.size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["plan_len"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_TampSmallProblem)->Unit(benchmark::kMicrosecond);
+
+// grounding alone on a mid-size task with axioms and conditional effects
+void BM_GroundMiconic(benchmark::State& state) {
+  Domain d = ParseDomainFile(BenchDir() / "miconic-fulladl" / "domain.pddl");
+  Problem p = ParseProblemFile(BenchDir() / "miconic-fulladl" / "f20-0.pddl", d);
+  for (auto _ : state) benchmark::DoNotOptimize(BuildTask(d, p));
+}
+BENCHMARK(BM_GroundMiconic)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const char* domain : kDomains) {
+    std::string name = domain;
+    benchmark::RegisterBenchmark(("sweep_first12/" + name).c_str(),
+                                 [name](benchmark::State& s) { Sweep(s, name, 12); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+    benchmark::RegisterBenchmark(("sweep_all/" + name).c_str(), [name](benchmark::State& s) { Sweep(s, name, 0); })
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
