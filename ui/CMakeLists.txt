@@ -1,0 +1,32 @@
+# the workstation: dear imgui panels over the engine (debian's libimgui-dev, whose static
+# library already holds the glfw and opengl3 backends), glfw windows and headless egl.
+# depends on engine modules' public headers only.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+
+add_library(pushtamp_ui
+  studio_config.cpp
+  log.cpp
+  keys.cpp
+  orbit_camera.cpp
+  gl_texture.cpp
+  push_backend.cpp
+  plan_backend.cpp
+  studio.cpp
+  headless.cpp
+  script.cpp
+  windowed.cpp
+)
+target_link_libraries(pushtamp_ui
+  PUBLIC pushtamp_perception pushtamp_render pushtamp_robot pushtamp_scene pushtamp_common
+         PkgConfig::IMGUI nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::GLFW3 OpenGL::OpenGL ${CMAKE_DL_LIBS})
+
+# the push panel executes pushes once engine/push exists; until then it says it cannot
+option(PUSHTAMP_UI_WITH_PUSH "studio: execute pushes through engine/push when it is built" ON)
+if(PUSHTAMP_UI_WITH_PUSH AND TARGET pushtamp_push)
+  target_sources(pushtamp_ui PRIVATE push_backend_engine.cpp)
+  target_link_libraries(pushtamp_ui PUBLIC pushtamp_push)
+  target_compile_definitions(pushtamp_ui PRIVATE PUSHTAMP_UI_HAVE_PUSH=1)
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+
+#include "ui/studio_config.h"
+
+namespace pushtamp::ui {
+
+struct WindowedOptions {
+  std::string scene_path;       // "" = the default scene
+  int max_frames = 0;           // stop after this many frames; 0 = until the window closes
+  std::string screenshot_path;  // if set, the last frame's window contents as a png
+  bool vsync = true;
+};
+
+struct WindowedResult {
+  int frames = 0;
+  double mean_frame_ms = 0.0;
+  std::string gl_renderer;
+};
+
+// a glfw window (opengl 3.3 core) with imgui's glfw and opengl3 backends, running the Studio.
+// throws pushtamp::Error when glfw cannot open a window (no display) or the scene is bad
+WindowedResult RunWindowed(const StudioConfig& config, const WindowedOptions& options);
+
+}  // namespace pushtamp::ui
