@@ -40,11 +40,11 @@ void VecEnvSteps(benchmark::State& state, const TrainConfig& c) {
 void BM_CartPoleVecEnvSteps(benchmark::State& state) {
   VecEnvSteps(state, LoadTrainConfig(pushtamp::AssetPath("config/rl/cartpole_ppo.json").string()));
 }
-BENCHMARK(BM_CartPoleVecEnvSteps)->Arg(1)->Arg(2);
+BENCHMARK(BM_CartPoleVecEnvSteps)->Arg(1)->Arg(2)->UseRealTime();
 
 // gridpush drawn at 2 x 100 x 100 (the env of pusher_cnn_ppo.json)
 void BM_GridPush100VecEnvSteps(benchmark::State& state) { VecEnvSteps(state, PusherConfig()); }
-BENCHMARK(BM_GridPush100VecEnvSteps)->Arg(1)->Arg(2);
+BENCHMARK(BM_GridPush100VecEnvSteps)->Arg(1)->Arg(2)->UseRealTime();
 
 // one batched forward pass of the fig.-5 cnn for 8 observations (what a rollout step costs)
 void BM_PusherCnnAct8(benchmark::State& state) {
@@ -58,7 +58,7 @@ void BM_PusherCnnAct8(benchmark::State& state) {
   for (auto _ : state) policy.act(obs.data(), nullptr, 8, rng, false, actions.data(), logp.data(), values.data());
   state.SetItemsProcessed(state.iterations() * 8);
 }
-BENCHMARK(BM_PusherCnnAct8)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PusherCnnAct8)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // one ppo update (4 epochs x 4 minibatches of 128) on a 512-sample rollout of 100 x 100 images
 void BM_PusherCnnPpoUpdate(benchmark::State& state) {
@@ -80,7 +80,7 @@ void BM_PusherCnnPpoUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());  // items/s = ppo updates/s
   state.counters["samples"] = b.size();
 }
-BENCHMARK(BM_PusherCnnPpoUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_PusherCnnPpoUpdate)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
 
 // a whole trainer step at 100 x 100: rollout of 8 envs x 64 steps, gae, ppo update
 void BM_PusherCnnTrainerStep(benchmark::State& state) {
@@ -92,7 +92,7 @@ void BM_PusherCnnTrainerStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * c.batch_size());  // items/s = environment steps/s
   state.counters["updates_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PusherCnnTrainerStep)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_PusherCnnTrainerStep)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include "engine/common/assets.h"
@@ -39,7 +40,7 @@ nlohmann::json RunSelftest(const SelftestOptions& o) {
 
   std::optional<MetricsCsv> csv;
   if (!o.out_dir.empty()) csv.emplace(o.out_dir / "metrics.csv", resumed);
-  ProgressBar bar(*o.progress_out, config.ppo.total_steps, o.progress && o.progress_out);
+  ProgressBar bar(o.progress_out ? *o.progress_out : std::cerr, config.ppo.total_steps, o.progress && o.progress_out);
   const bool success_metric = config.solve.metric == "success";
   std::vector<double> xs, ys;
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 #include "engine/rl/trainer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -119,6 +120,8 @@ Status Trainer::step() {
   m.wall_s = std::chrono::duration<double>(t1 - start_).count();
   history_.push_back(m);
 
+  // a diverged update (nan or inf loss) ends the run
+  if (!std::isfinite(m.ppo.policy_loss) || !std::isfinite(m.ppo.value_loss)) return Status::FAILED;
   // solved: the window is full and its metric reaches the threshold
   const SolveConfig& s = config_.solve;
   const double metric = s.metric == "success" ? m.success_rate : m.mean_return;
