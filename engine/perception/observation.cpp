@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "engine/common/error.h"
 
@@ -70,15 +71,24 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
   if (!(options.step_m > 0.0) || !(options.tolerance_m > 0.0)) throw Error("top view: step and tolerance must be positive");
   if (grid.rows <= 0 || grid.cols <= 0) throw Error("top view: grid needs rows and cols");
 
-  // the search never goes above the highest surface the camera saw
+  // the search never goes above the highest surface the camera saw. z_W of a pixel is
+  // d * (a_u + b_v + k) + t_z for a perspective camera and a_u + b_v + k d + t_z for an
+  // orthographic one, so per-column and per-row terms make this cheap
   double seen_top = -std::numeric_limits<double>::infinity();
   {
-    const cv::Mat height = HeightAboveFloor(depth_m, camera, options.floor_z_m);
-    for (int v = 0; v < height.rows; ++v) {
-      const float* h = height.ptr<float>(v);
+    const Eigen::Vector3d r2 = camera.X_WC.linear().row(2).transpose();
+    const double tz = camera.X_WC.translation().z() - options.floor_z_m;
+    const bool persp = camera.projection == render::Camera::Projection::kPerspective;
+    std::vector<double> a(depth_m.cols);
+    for (int u = 0; u < depth_m.cols; ++u) a[u] = r2.x() * (u - camera.cx) / camera.fx;
+    for (int v = 0; v < depth_m.rows; ++v) {
+      const double b = r2.y() * (v - camera.cy) / camera.fy;
+      const float* d = depth_m.ptr<float>(v);
       const std::uint8_t* m = pixel_mask.empty() ? nullptr : pixel_mask.ptr<std::uint8_t>(v);
-      for (int u = 0; u < height.cols; ++u) {
-        if (std::isfinite(h[u]) && (!m || m[u])) seen_top = std::max(seen_top, static_cast<double>(h[u]));
+      for (int u = 0; u < depth_m.cols; ++u) {
+        if (!(d[u] > 0.0f) || (m && !m[u])) continue;
+        const double h = persp ? d[u] * (a[u] + b + r2.z()) + tz : a[u] + b + r2.z() * d[u] + tz;
+        seen_top = std::max(seen_top, h);
       }
     }
   }
@@ -94,41 +104,44 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
   const bool perspective = camera.projection == render::Camera::Projection::kPerspective;
   // between two samples the expected depth moves by at most one step; allow the tolerance on top
   const double jump_limit = 2.0 * options.step_m + options.tolerance_m;
-  for (int r = 0; r < grid.rows; ++r) {
-    for (int c = 0; c < grid.cols; ++c) {
-      const Eigen::Vector2d xy = grid.CellCentre(r, c);
-      const Eigen::Vector3d base_C = R * Eigen::Vector3d(xy.x(), xy.y(), options.floor_z_m) + t;
-      const Eigen::Vector3d up_C = R.col(2);
-      // f = seen depth - expected depth along the line: positive above a surface (the camera
-      // sees past the point), negative inside or behind it. a surface top is where f turns
-      // from >= 0 to < 0 smoothly; a jump means an occluding edge, not a surface at this cell.
-      bool have_previous = false;
-      double previous_f = 0.0;
-      for (int k = 0; k < steps; ++k) {
-        const double h = top - k * options.step_m;
-        const Eigen::Vector3d p_C = base_C + h * up_C;
-        have_previous = have_previous && p_C.z() > 0.0;
-        if (p_C.z() <= 0.0) continue;
-        const double u = perspective ? camera.fx * p_C.x() / p_C.z() + camera.cx : camera.fx * p_C.x() + camera.cx;
-        const double v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
-        const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
-        const bool usable = ui >= 0 && vi >= 0 && ui < depth_m.cols && vi < depth_m.rows &&
-                            (pixel_mask.empty() || pixel_mask.at<std::uint8_t>(vi, ui)) &&
-                            depth_m.at<float>(vi, ui) > 0.0f;
-        if (!usable) {
-          have_previous = false;
-          continue;
+  // rows are independent: spread them over opencv's worker threads
+  cv::parallel_for_(cv::Range(0, grid.rows), [&](const cv::Range& rows) {
+    for (int r = rows.start; r < rows.end; ++r) {
+      for (int c = 0; c < grid.cols; ++c) {
+        const Eigen::Vector2d xy = grid.CellCentre(r, c);
+        const Eigen::Vector3d base_C = R * Eigen::Vector3d(xy.x(), xy.y(), options.floor_z_m) + t;
+        const Eigen::Vector3d up_C = R.col(2);
+        // f = seen depth - expected depth along the line: positive above a surface (the camera
+        // sees past the point), negative inside or behind it. a surface top is where f turns
+        // from >= 0 to < 0 smoothly; a jump means an occluding edge, not a surface at this cell.
+        bool have_previous = false;
+        double previous_f = 0.0;
+        for (int k = 0; k < steps; ++k) {
+          const double h = top - k * options.step_m;
+          const Eigen::Vector3d p_C = base_C + h * up_C;
+          have_previous = have_previous && p_C.z() > 0.0;
+          if (p_C.z() <= 0.0) continue;
+          const double u = perspective ? camera.fx * p_C.x() / p_C.z() + camera.cx : camera.fx * p_C.x() + camera.cx;
+          const double v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
+          const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
+          const bool usable = ui >= 0 && vi >= 0 && ui < depth_m.cols && vi < depth_m.rows &&
+                              (pixel_mask.empty() || pixel_mask.at<std::uint8_t>(vi, ui)) &&
+                              depth_m.at<float>(vi, ui) > 0.0f;
+          if (!usable) {
+            have_previous = false;
+            continue;
+          }
+          const double f = depth_m.at<float>(vi, ui) - p_C.z();
+          if (have_previous && previous_f >= 0.0 && f < 0.0 && previous_f - f <= jump_limit) {
+            out.at<std::uint8_t>(r, c) = 1;
+            break;
+          }
+          have_previous = true;
+          previous_f = f;
         }
-        const double f = depth_m.at<float>(vi, ui) - p_C.z();
-        if (have_previous && previous_f >= 0.0 && f < 0.0 && previous_f - f <= jump_limit) {
-          out.at<std::uint8_t>(r, c) = 1;
-          break;
-        }
-        have_previous = true;
-        previous_f = f;
       }
     }
-  }
+  });
   return out;
 }
 

@@ -37,7 +37,7 @@ struct TopViewOptions {
   double floor_z_m = 0.0;
   double min_height_m = 0.01;   // a cell is 1 where a surface at least this high stands over it
   double max_height_m = 0.30;   // search no higher
-  double step_m = 0.001;        // the vertical search step
+  double step_m = 0.002;        // the vertical search step
   double tolerance_m = 0.0015;  // depth noise allowed where the search crosses a surface
 };
 

@@ -116,7 +116,7 @@ Opened OpenDevice(int device_index, bool hardware_only, std::string* why) {
   }
   for (int i : order) {
     EGLDisplay display = get_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-    if (display != EGL_NO_DISPLAY) return {display, "device " + std::to_string(i)};
+    if (display != EGL_NO_DISPLAY) return {display, std::to_string(i)};
   }
   *why = "eglGetPlatformDisplayEXT(device) failed: " + EglErrorName(eglGetError());
   return {};
@@ -251,6 +251,10 @@ void EglContext::MakeCurrent() {
                       static_cast<EGLContext>(context_))) {
     throw NoGlContextError("eglMakeCurrent failed: " + EglErrorName(eglGetError()));
   }
+}
+
+void EglContext::ReleaseCurrent() {
+  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
 }  // namespace pushtamp::render

@@ -44,6 +44,8 @@ class EglContext {
   EglContext& operator=(const EglContext&) = delete;
 
   void MakeCurrent();
+  // leave no egl context current on this thread (before making a glx/glfw context current)
+  void ReleaseCurrent();
   // e.g. "egl surfaceless (Mesa Project): 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (...)"
   const std::string& description() const { return description_; }
   // "surfaceless" or "device"

@@ -69,3 +69,44 @@ TEST_F(EglContextDeathTest, RendererWithoutACurrentContextThrows) {
 
 }  // namespace
 }  // namespace pushtamp::render
+
+namespace pushtamp::render {
+namespace {
+
+// the egl device path (a gpu in production; mesa also offers a software device here) draws
+// the same pixels as the surfaceless path
+TEST(EglContext, DevicePlatformDrawsLikeSurfaceless) {
+  Frame frames[2];
+  for (int k = 0; k < 2; ++k) {
+    std::unique_ptr<EglContext> own;
+    if (k == 1) {
+      EglOptions options;
+      options.platform = EglPlatform::kDevice;
+      try {
+        own = EglContext::Create(options);
+      } catch (const NoGlContextError& e) {
+        testing::SharedContext();
+        GTEST_SKIP() << "no egl device here: " << e.what();
+      }
+      EXPECT_EQ(own->platform(), "device");
+    } else {
+      testing::SharedContext();
+    }
+    Renderer renderer;
+    DrawItem cube;
+    cube.mesh = renderer.unit_box();
+    cube.X_WM = Eigen::Translation3d(0.5, 0.0, 0.025) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+    cube.scale_M = Eigen::Vector3f::Constant(0.05f);
+    cube.body_id = 4;
+    const Camera camera = Camera::Perspective(48, 32, 1.1, 0.1, 1.0, LookAt({0.5, 0, 0.5}, {0.5, 0, 0}, {1, 0, 0}));
+    std::unique_ptr<OffscreenTarget> target;
+    frames[k] = RenderFrame(renderer, &target, {cube}, camera, {1, 1, 1});
+  }
+  testing::SharedContext();
+  EXPECT_EQ(frames[0].body_id, frames[1].body_id);
+  ASSERT_EQ(frames[0].depth_m.size(), frames[1].depth_m.size());
+  for (size_t i = 0; i < frames[0].depth_m.size(); ++i) EXPECT_NEAR(frames[0].depth_m[i], frames[1].depth_m[i], 1e-6);
+}
+
+}  // namespace
+}  // namespace pushtamp::render
