@@ -699,8 +699,13 @@ void Studio::DrawPushPanel() {
   // the grid over the object image, sized to the panel; click start then end
   const perception::GridSpec& g = observation_.object_grid;
   const double ex = g.max_xy_m.x() - g.min_xy_m.x(), ey = g.max_xy_m.y() - g.min_xy_m.y();
+  // room below the grid for the cells, buttons, three flags and the before / after images
   const float avail = ImGui::GetContentRegionAvail().x;
-  const float w = std::floor(std::min(avail, 0.42f * ImGui::GetContentRegionAvail().y * static_cast<float>(ey / ex)));
+  const float thumb_w = std::floor((avail - 3 * ImGui::GetStyle().ItemSpacing.x) / 4);
+  const float line = ImGui::GetTextLineHeightWithSpacing(), frame = ImGui::GetFrameHeightWithSpacing();
+  const float below = 7 * line + 2 * frame + 0.8f * thumb_w;
+  const float max_h = std::max(ImGui::GetContentRegionAvail().y - below, 60.0f);
+  const float w = std::floor(std::min(avail, max_h * static_cast<float>(ey / ex)));
   const float h = std::floor(w * static_cast<float>(ex / ey));
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   ImGui::InvisibleButton("##grid", ImVec2(std::max(w, 1.0f), std::max(h, 1.0f)));
@@ -752,17 +757,23 @@ void Studio::DrawPushPanel() {
     flag("Valid_i", o.valid_i);
     flag("Valid_e", o.valid_e);
     flag("Valid_c", o.valid_c);
-    const float tw = std::floor((ImGui::GetContentRegionAvail().x - 3 * ImGui::GetStyle().ItemSpacing.x) / 4);
+    // in world proportions: the object image spans the bin interior, the bin image its outside
+    auto aspect = [](const perception::GridSpec& grid) {
+      return static_cast<float>((grid.max_xy_m.x() - grid.min_xy_m.x()) / (grid.max_xy_m.y() - grid.min_xy_m.y()));
+    };
+    const float aspects[4] = {aspect(observation_.object_grid), aspect(observation_.object_grid),
+                              aspect(observation_.bin_grid), aspect(observation_.bin_grid)};
     const Texture* t[4] = {&before_objects_, &after_objects_, &before_bin_, &after_bin_};
     const char* labels[4] = {"obj before", "obj after", "bin before", "bin after"};
     for (int k = 0; k < 4; ++k) {
       if (k) ImGui::SameLine();
       ImGui::BeginGroup();
       ImGui::TextUnformatted(labels[k]);
+      const ImVec2 size(thumb_w, std::floor(thumb_w * aspects[k]));
       if (!t[k]->empty()) {
-        ImGui::Image(t[k]->imgui_id(), ImVec2(tw, tw * t[k]->height_px() / std::max(t[k]->width_px(), 1)));
+        ImGui::Image(t[k]->imgui_id(), size);
       } else {
-        ImGui::Dummy(ImVec2(tw, tw));
+        ImGui::Dummy(size);
       }
       ImGui::EndGroup();
     }

@@ -1,0 +1,117 @@
+// runs the built pushtamp-studio as a user or ci would (skipped when it was not built)
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ShellRun {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+ShellRun RunShell(const std::string& command) {
+  ShellRun run;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
+  run.status = pclose(pipe);
+  return run;
+}
+
+std::string Studio() {
+#ifdef PUSHTAMP_STUDIO_PATH
+  if (fs::exists(PUSHTAMP_STUDIO_PATH)) return PUSHTAMP_STUDIO_PATH;
+#endif
+  return "";
+}
+
+#define REQUIRE_STUDIO()                                            \
+  const std::string studio = Studio();                              \
+  if (studio.empty()) GTEST_SKIP() << "pushtamp-studio not built"
+
+const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
+
+nlohmann::json LastJsonLine(const std::string& output) {
+  const size_t start = output.rfind("\n{");
+  return nlohmann::json::parse(start == std::string::npos ? output : output.substr(start + 1));
+}
+
+TEST(StudioCli, HeadlessWithoutScriptWritesOneScreenshotOfTheDefaultScene) {
+  REQUIRE_STUDIO();
+  const fs::path shot = fs::temp_directory_path() / "pushtamp_studio_cli_default.png";
+  fs::remove(shot);
+  const ShellRun r = RunShell(studio + " --headless --json --screenshot " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = LastJsonLine(r.output);
+  EXPECT_EQ(j["screenshots"].size(), 1u);
+  const cv::Mat img = cv::imread(shot.string());
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 1280);
+  EXPECT_EQ(img.rows, 720);
+}
+
+TEST(StudioCli, MissingSceneFileIsAClearErrorNotACrash) {
+  REQUIRE_STUDIO();
+  const ShellRun r = RunShell(studio + " --headless --scene /nonexistent/missing_scene.json");
+  EXPECT_TRUE(WIFEXITED(r.status)) << r.output;
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/missing_scene.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pushtamp-studio: error:"), std::string::npos) << r.output;
+}
+
+TEST(StudioCli, ScriptNamingAnUnknownWidgetIsAClearError) {
+  REQUIRE_STUDIO();
+  const fs::path script = fs::temp_directory_path() / "pushtamp_studio_cli_bad.json";
+  std::ofstream(script) << R"({"steps": [{"do": "load_scene", "path": ")" << kScene
+                        << R"("}, {"do": "click", "widget": "scene.lode"}]})";
+  const ShellRun r = RunShell(studio + " --headless --script " + script.string());
+  EXPECT_TRUE(WIFEXITED(r.status)) << r.output;
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
+  EXPECT_NE(r.output.find("steps[1]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown widget 'scene.lode'"), std::string::npos) << r.output;
+}
+
+TEST(StudioCli, ScriptWithUnknownActionFailsBeforeAnyGl) {
+  REQUIRE_STUDIO();
+  const fs::path script = fs::temp_directory_path() / "pushtamp_studio_cli_action.json";
+  std::ofstream(script) << R"({"steps": [{"do": "explode"}]})";
+  const ShellRun r = RunShell(studio + " --headless --script " + script.string());
+  EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
+  EXPECT_NE(r.output.find("steps[0].do"), std::string::npos) << r.output;
+}
+
+// ci: the windowed app under a virtual x server renders at least 30 frames
+TEST(StudioCli, WindowUnderXvfbRendersThirtyFrames) {
+  REQUIRE_STUDIO();
+  if (RunShell("command -v xvfb-run").status != 0) GTEST_SKIP() << "xvfb-run not installed (scripts/setup installs it)";
+  const fs::path shot = fs::temp_directory_path() / "pushtamp_studio_cli_window.png";
+  fs::remove(shot);
+  const ShellRun r = RunShell("xvfb-run -a -s '-screen 0 1280x720x24' " + studio +
+                              " --frames 30 --no-vsync --json --screenshot " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = LastJsonLine(r.output);
+  EXPECT_GE(j["frames"].get<int>(), 30) << r.output;
+  const cv::Mat img = cv::imread(shot.string());
+  ASSERT_FALSE(img.empty());
+  // not a blank window: the panels put many distinct colours on screen
+  cv::Mat grey;
+  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  EXPECT_GT(hi - lo, 100);
+}
+
+}  // namespace

@@ -1,0 +1,231 @@
+// the studio's ui run headless (egl + imgui's opengl3 backend) with scripted mouse and keys.
+// the golden crop of the push panel is rewritten with PUSHTAMP_UPDATE_GOLDENS=1.
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "engine/common/error.h"
+#include "engine/perception/images.h"
+#include "engine/scene/scene_json.h"
+#include "ui/headless.h"
+#include "ui/script.h"
+#include "ui/studio.h"
+
+namespace pushtamp::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
+const fs::path kGolden = fs::path(PUSHTAMP_TEST_DATA_DIR) / "golden" / "push_grid.png";
+
+// one driver and studio for the whole binary: llvmpipe start-up and mesh loading are slow
+struct Shared {
+  std::unique_ptr<HeadlessDriver> driver;
+  std::unique_ptr<Studio> studio;
+};
+
+Shared& Get() {
+  static Shared s = [] {
+    Shared x;
+    const StudioConfig config = DefaultStudioConfig();
+    x.driver = std::make_unique<HeadlessDriver>(config.width_px, config.height_px);
+    x.studio = std::make_unique<Studio>(config);
+    return x;
+  }();
+  return s;
+}
+
+ScriptResult Play(const std::string& json) {
+  Shared& s = Get();
+  return RunScript(ParseScript(nlohmann::json::parse(json), "test.json"), *s.driver, *s.studio);
+}
+
+std::string PlayError(const std::string& json) {
+  try {
+    Play(json);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool Near(const cv::Vec3b& p, const Eigen::Vector4f& rgba, int tol) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(p[k] - static_cast<int>(std::lround(rgba[k] * 255))) > tol) return false;
+  }
+  return true;
+}
+
+// pixels of the colour within a rectangle of the screenshot
+int CountColour(const cv::Mat& rgb, const WidgetRect& r, const Eigen::Vector4f& rgba, int tol) {
+  int n = 0;
+  for (int y = static_cast<int>(r.y0); y < static_cast<int>(r.y1); ++y) {
+    for (int x = static_cast<int>(r.x0); x < static_cast<int>(r.x1); ++x) {
+      if (Near(rgb.at<cv::Vec3b>(y, x), rgba, tol)) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(HeadlessStudio, DefaultSceneShowsEveryPanel) {
+  Shared& s = Get();
+  Play(R"({"steps": [{"do": "generate", "generator": "interlock", "blocks": 5, "seed": 0}, {"do": "frames", "count": 2}]})");
+  for (const char* w : {"scene.load", "scene.save", "scene.generate", "scene.reset", "viewport.image",
+                        "observation.objects", "observation.bin", "push.grid", "push.execute", "plan.solve",
+                        "log.clear"}) {
+    EXPECT_NE(s.studio->widgets().Find(w), nullptr) << w;
+  }
+  const cv::Mat shot = s.driver->Screenshot();
+  ASSERT_EQ(shot.cols, 1280);
+  ASSERT_EQ(shot.rows, 720);
+  // the 3d view shows red blocks; the object image shows white object pixels
+  const WidgetRect view = *s.studio->widgets().Find("viewport.image");
+  EXPECT_GT(CountColour(shot, view, s.studio->config().Colour("block"), 90), 200);
+  const WidgetRect objects = *s.studio->widgets().Find("observation.objects");
+  EXPECT_GT(CountColour(shot, objects, {1, 1, 1, 1}, 10), 300);
+  EXPECT_EQ(s.studio->observation().objects.rows, 100);
+  EXPECT_GT(cv::countNonZero(s.studio->observation().objects), 500);
+}
+
+TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
+  Shared& s = Get();
+  const fs::path shot_path = fs::temp_directory_path() / "pushtamp_ui_push.png";
+  // a push along +y into the interlocked 2 x 2 block at the bin centre
+  Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
+           {"do": "click_cell", "cell": [10, 3]}, {"do": "click_cell", "cell": [10, 12]},
+           {"do": "screenshot", "path": ")" + shot_path.string() + R"("}]})");
+  ASSERT_TRUE(s.studio->push_cells().has_value());
+  EXPECT_EQ(s.studio->push_cells()->sx, 10);
+  EXPECT_EQ(s.studio->push_cells()->sy, 3);
+  EXPECT_EQ(s.studio->push_cells()->ey, 12);
+  ASSERT_TRUE(fs::exists(shot_path));
+  const cv::Mat shot = perception::LoadRgbPng(shot_path);
+
+  // the arrow: its colour along the line between the two cell centres in the push panel
+  const Eigen::Vector2f a = *s.studio->PushCellOnScreen(10, 3), b = *s.studio->PushCellOnScreen(10, 12);
+  const Eigen::Vector4f arrow = s.studio->config().Colour("arrow");
+  int on_arrow = 0;
+  for (int k = 2; k <= 8; ++k) {
+    const Eigen::Vector2f p = a + (b - a) * (k / 10.0f);
+    on_arrow += Near(shot.at<cv::Vec3b>(static_cast<int>(p.y()), static_cast<int>(p.x())), arrow, 40);
+  }
+  EXPECT_GE(on_arrow, 6) << "arrow from (" << a.transpose() << ") to (" << b.transpose() << ")";
+  // start and end cells are filled with their colours
+  const WidgetRect grid = *s.studio->widgets().Find("push.grid");
+  EXPECT_GT(CountColour(shot, grid, s.studio->config().Colour("arrow"), 40), 60);
+
+  // golden: the push panel's grid image, within a tolerance
+  const cv::Rect crop(static_cast<int>(grid.x0), static_cast<int>(grid.y0), static_cast<int>(grid.x1 - grid.x0),
+                      static_cast<int>(grid.y1 - grid.y0));
+  const cv::Mat region = shot(crop).clone();
+  const char* update = std::getenv("PUSHTAMP_UPDATE_GOLDENS");
+  if (update && std::string(update) == "1") {
+    fs::create_directories(kGolden.parent_path());
+    perception::SaveRgbPng(kGolden, region);
+  }
+  ASSERT_TRUE(fs::exists(kGolden)) << "no golden; run with PUSHTAMP_UPDATE_GOLDENS=1";
+  const cv::Mat golden = perception::LoadRgbPng(kGolden);
+  ASSERT_EQ(golden.size(), region.size());
+  cv::Mat diff;
+  cv::absdiff(golden, region, diff);
+  diff = diff.reshape(1);
+  const double mean = cv::mean(diff)[0];
+  const int large = cv::countNonZero(diff > 60);
+  EXPECT_LT(mean, 3.0);
+  EXPECT_LT(large, static_cast<int>(0.02 * diff.total()));
+
+  if (!s.studio->push_backend().available()) {
+    // the button is disabled and the script says why
+    const std::string e = PlayError(R"({"steps": [{"do": "execute_push"}]})");
+    EXPECT_NE(e.find("push.execute' is disabled"), std::string::npos) << e;
+    GTEST_SKIP() << s.studio->push_backend().status();
+  }
+  const scene::Scene before = s.studio->scene();
+  Play(R"({"steps": [{"do": "execute_push"}, {"do": "frames", "count": 2}]})");
+  ASSERT_EQ(s.studio->num_pushes(), 1);
+  ASSERT_TRUE(s.studio->last_push().has_value());
+  const PushOutcome& o = *s.studio->last_push();
+  EXPECT_FALSE(o.objects_before.empty());
+  EXPECT_FALSE(o.objects_after.empty());
+  EXPECT_FALSE(o.valid_i.reason.empty());
+  EXPECT_EQ(o.valid, o.valid_i.ok && o.valid_e.ok && o.valid_c.ok);
+  // the flags are drawn in the push panel in the valid / invalid colours
+  const cv::Mat after = s.driver->Screenshot();
+  const WidgetRect panel{grid.x0, grid.y1, 1279, 719};
+  EXPECT_GT(CountColour(after, panel, s.studio->config().Colour("valid"), 30) +
+                CountColour(after, panel, s.studio->config().Colour("invalid"), 30),
+            20);
+  // undo puts every block back
+  Play(R"({"steps": [{"do": "undo_push"}]})");
+  EXPECT_EQ(s.studio->num_pushes(), 0);
+  for (size_t i = 0; i < before.blocks.size(); ++i) {
+    EXPECT_TRUE(s.studio->scene().blocks[i].p_WB.isApprox(before.blocks[i].p_WB, 1e-12));
+  }
+}
+
+TEST(HeadlessStudio, ClickingABlockInThe3dViewSelectsIt) {
+  Shared& s = Get();
+  Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("}, {"do": "frames", "count": 1}]})");
+  const WidgetRect view = *s.studio->widgets().Find("viewport.image");
+  const render::Camera cam =
+      s.studio->view_camera().ToCamera(static_cast<int>(view.x1 - view.x0), static_cast<int>(view.y1 - view.y0));
+  const scene::Box& target = s.studio->scene().blocks.back();
+  const Eigen::Vector3d top = target.p_WB + Eigen::Vector3d(0, 0, 0.5 * target.size_m.z());
+  const Eigen::Vector2d uv = cam.Project(cam.X_WC.inverse() * top);
+  const double fx = (uv.x() + 0.5) / (view.x1 - view.x0), fy = (uv.y() + 0.5) / (view.y1 - view.y0);
+  Play(R"({"steps": [{"do": "click", "widget": "viewport.image", "at": [)" + std::to_string(fx) + ", " +
+       std::to_string(fy) + "]}]}");
+  EXPECT_EQ(s.studio->selected(), target.name);
+  // a drag orbits instead of selecting
+  const double yaw = s.studio->view_camera().yaw_rad;
+  Play(R"({"steps": [{"do": "drag", "widget": "viewport.image", "from": [0.5, 0.5], "to": [0.7, 0.5]}]})");
+  EXPECT_NE(s.studio->view_camera().yaw_rad, yaw);
+  EXPECT_EQ(s.studio->selected(), target.name);
+}
+
+TEST(HeadlessStudio, KeyboardResetsAndSaves) {
+  Shared& s = Get();
+  const fs::path saved = fs::temp_directory_path() / "pushtamp_ui_saved.json";
+  fs::remove(saved);
+  Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
+           {"do": "click_cell", "cell": [1, 1]}, {"do": "click_cell", "cell": [2, 2]}]})");
+  ASSERT_TRUE(s.studio->push_cells().has_value());
+  Play(R"({"steps": [{"do": "key", "key": "r"}]})");
+  EXPECT_FALSE(s.studio->push_cells().has_value());
+  s.studio->set_scene_path(saved.string());
+  Play(R"({"steps": [{"do": "key", "key": "ctrl+s"}]})");
+  ASSERT_TRUE(fs::exists(saved));
+  EXPECT_EQ(scene::LoadScene(saved).blocks.size(), s.studio->scene().blocks.size());
+  // space and arrows with no plan: a warning in the log, nothing else
+  const int errors = s.studio->log().num_errors();
+  Play(R"({"steps": [{"do": "key", "key": "space"}, {"do": "key", "key": "right"}]})");
+  EXPECT_FALSE(s.studio->playing());
+  EXPECT_EQ(s.studio->log().num_errors(), errors);
+}
+
+TEST(HeadlessStudio, BadScriptsFailClearlyAndLeaveTheStudioWorking) {
+  Shared& s = Get();
+  const std::string unknown = PlayError(R"({"steps": [{"do": "click", "widget": "push.exec"}]})");
+  EXPECT_NE(unknown.find("test.json: steps[0]"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("unknown widget 'push.exec'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("push.execute"), std::string::npos) << unknown;  // the known ones are listed
+  const std::string missing = PlayError(R"({"steps": [{"do": "load_scene", "path": "/nonexistent/scene.json"}]})");
+  EXPECT_NE(missing.find("/nonexistent/scene.json"), std::string::npos) << missing;
+  const std::string cell = PlayError(R"({"steps": [{"do": "click_cell", "cell": [21, 0]}]})");
+  EXPECT_NE(cell.find("outside the 21 x 31 push grid"), std::string::npos) << cell;
+  if (!s.studio->plan_backend().available()) {
+    const std::string plan = PlayError(R"({"steps": [{"do": "step_plan"}]})");
+    EXPECT_NE(plan.find("not available"), std::string::npos) << plan;
+  }
+  // still alive and drawing
+  Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("}, {"do": "frames", "count": 1}]})");
+  EXPECT_EQ(s.studio->scene_path(), kScene);
+}
+
+}  // namespace
+}  // namespace pushtamp::ui
