@@ -166,7 +166,21 @@ void World::SetRobotPositions(const Eigen::VectorXd& q) {
     const btTransform T = ToBullet(X_WL[b->link]);
     b->motion->setWorldTransform(T);
     b->body->setWorldTransform(T);
+    b->body->setInterpolationWorldTransform(T);
+    b->body->setLinearVelocity(btVector3(0, 0, 0));
+    b->body->setAngularVelocity(btVector3(0, 0, 0));
     w.world->updateSingleAabb(b->body.get());
+  }
+}
+
+void World::MoveRobotTo(const Eigen::VectorXd& q) {
+  Impl& w = *impl_;
+  if (!w.robot) throw Error("sim: this world has no robot");
+  const std::vector<Eigen::Isometry3d> X_WL = w.robot->LinkPoses(q);
+  w.q = q;
+  // only the motion state: bullet derives the link velocity from the last step's transform
+  for (auto& b : w.bodies) {
+    if (b->role == Role::kRobot) b->motion->setWorldTransform(ToBullet(X_WL[b->link]));
   }
 }
 
@@ -225,33 +239,103 @@ Eigen::Isometry3d World::BodyPose(const std::string& name) const {
 }
 
 std::vector<Contact> World::RobotContacts(double max_distance_m) {
-  Impl& w = *impl_;
-  if (!w.robot) return {};
-  struct Callback : btCollisionWorld::ContactResultCallback {
-    Impl* w = nullptr;
-    double max_distance = 0.0;
-    std::map<std::pair<int, int>, Contact> best;
-    btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
-                             const btCollisionObjectWrapper* b, int, int) override {
-      const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
-      const Impl::Body& A = *w->bodies[ia];
-      const Impl::Body& B = *w->bodies[ib];
-      if (p.getDistance() >= max_distance) return 0;
-      if (A.role == Role::kRobot && B.role == Role::kRobot) return 0;
-      // the base stands on the floor
-      const bool base_on_floor = (ia == w->robot_base_body && B.role == Role::kFloor) ||
-                                 (ib == w->robot_base_body && A.role == Role::kFloor);
-      if (base_on_floor) return 0;
-      Impl::Keep(best, ia, ib, A, B, p);
-      return 0;
+  if (!impl_->robot) return {};
+  return RobotContacts(MakeCollisionFilter({}, {}, {}, max_distance_m));
+}
+
+CollisionFilter World::MakeCollisionFilter(const std::vector<std::string>& ignore_bodies,
+                                           const std::vector<std::string>& skip_links,
+                                           const std::vector<std::pair<std::string, std::string>>& self_pairs,
+                                           double max_distance_m) const {
+  const Impl& w = *impl_;
+  auto index = [&](const std::string& name, bool robot_only) {
+    for (size_t i = 0; i < w.bodies.size(); ++i) {
+      if (w.bodies[i]->name == name && (!robot_only || w.bodies[i]->role == Role::kRobot)) return static_cast<int>(i);
     }
-  } callback;
-  callback.w = &w;
-  callback.max_distance = max_distance_m;
-  for (auto& b : w.bodies) {
-    if (b->role == Role::kRobot) w.world->contactTest(b->body.get(), callback);
+    throw Error("sim: no " + std::string(robot_only ? "robot link with collision geometry" : "body") + " named '" +
+                name + "'");
+  };
+  CollisionFilter f;
+  f.ignored_body.assign(w.bodies.size(), 0);
+  f.skipped_link.assign(w.bodies.size(), 0);
+  f.max_distance_m = max_distance_m;
+  for (const std::string& n : ignore_bodies) f.ignored_body[index(n, false)] = 1;
+  for (const std::string& n : skip_links) f.skipped_link[index(n, true)] = 1;
+  for (const auto& [a, b] : self_pairs) f.self_pairs.emplace_back(index(a, true), index(b, true));
+  return f;
+}
+
+namespace {
+
+// collects the contacts that pass a filter, the deepest per body pair
+struct FilteredCallback : btCollisionWorld::ContactResultCallback {
+  const World::Impl* w = nullptr;
+  const CollisionFilter* filter = nullptr;
+  bool self_pair = false;
+  std::map<std::pair<int, int>, Contact> best;
+  btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
+                           const btCollisionObjectWrapper* b, int, int) override;
+};
+
+}  // namespace
+
+btScalar FilteredCallback::addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
+                                           const btCollisionObjectWrapper* b, int, int) {
+  if (p.getDistance() >= filter->max_distance_m) return 0;
+  const int ia = a->getCollisionObject()->getUserIndex(), ib = b->getCollisionObject()->getUserIndex();
+  const World::Impl::Body& A = *w->bodies[ia];
+  const World::Impl::Body& B = *w->bodies[ib];
+  if (!self_pair) {
+    if (filter->ignored_body[ia] || filter->ignored_body[ib]) return 0;
+    if (A.role == Role::kRobot && B.role == Role::kRobot) return 0;
+    // the base stands on the floor
+    const int base = w->robot_base_body;
+    if ((ia == base && B.role == Role::kFloor) || (ib == base && A.role == Role::kFloor)) return 0;
   }
-  return w.ToContacts(callback.best);
+  World::Impl::Keep(best, ia, ib, A, B, p);
+  return 0;
+}
+
+namespace {
+
+// world contacts of every checked link, then the self pairs whose boxes overlap; stop_at_first
+// ends the query at the first contact found
+std::map<std::pair<int, int>, Contact> QueryRobot(World::Impl& w, const CollisionFilter& filter, bool stop_at_first) {
+  FilteredCallback callback;
+  callback.w = &w;
+  callback.filter = &filter;
+  for (auto& b : w.bodies) {
+    const int i = b->body->getUserIndex();
+    if (b->role != Role::kRobot || filter.skipped_link[i]) continue;
+    w.world->contactTest(b->body.get(), callback);
+    if (stop_at_first && !callback.best.empty()) return callback.best;
+  }
+  callback.self_pair = true;
+  for (const auto& [ia, ib] : filter.self_pairs) {
+    btVector3 amin, amax, bmin, bmax;
+    w.bodies[ia]->body->getAabb(amin, amax);
+    w.bodies[ib]->body->getAabb(bmin, bmax);
+    if (!TestAabbAgainstAabb2(amin, amax, bmin, bmax)) continue;
+    w.world->contactPairTest(w.bodies[ia]->body.get(), w.bodies[ib]->body.get(), callback);
+    if (stop_at_first && !callback.best.empty()) return callback.best;
+  }
+  return callback.best;
+}
+
+}  // namespace
+
+std::vector<Contact> World::RobotContacts(const CollisionFilter& filter) {
+  return impl_->ToContacts(QueryRobot(*impl_, filter, false));
+}
+
+bool World::RobotInCollision(const CollisionFilter& filter) { return !QueryRobot(*impl_, filter, true).empty(); }
+
+std::vector<std::string> World::robot_link_bodies() const {
+  std::vector<std::string> names;
+  for (const auto& b : impl_->bodies) {
+    if (b->role == Role::kRobot) names.push_back(b->name);
+  }
+  return names;
 }
 
 std::vector<Contact> World::RobotContactsAt(const Eigen::VectorXd& q) {

@@ -37,6 +37,14 @@ struct RayHit {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
 };
 
+// which robot contacts count in a collision query; made once by World::MakeCollisionFilter
+struct CollisionFilter {
+  std::vector<char> ignored_body;              // per body: contacts with it never count
+  std::vector<char> skipped_link;              // per body: this robot link is not checked against the world
+  std::vector<std::pair<int, int>> self_pairs; // robot body pairs checked against each other
+  double max_distance_m = 0.0;                 // a contact counts when closer than this
+};
+
 // a bullet world built from a scene: floor plane, four movable walls, cubes, a static plate,
 // and (optionally) the robot's links as kinematic bodies that follow a joint configuration.
 // body names: "floor", the scene's wall/block/plate names, and the robot's link names.
@@ -47,8 +55,12 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // move the robot's kinematic links to configuration q (the tree's full position vector)
+  // place the robot's kinematic links at configuration q (the tree's full position vector) at
+  // once, with zero velocity: for queries and for moves that do not touch anything
   void SetRobotPositions(const Eigen::VectorXd& q);
+  // move the links to q over the next Step(): bullet gives them the velocity of that motion, so
+  // they push what they meet
+  void MoveRobotTo(const Eigen::VectorXd& q);
   const Eigen::VectorXd& robot_positions() const;
 
   void Step(int steps = 1);
@@ -67,6 +79,18 @@ class World {
   std::vector<Contact> RobotContacts(double max_distance_m = 0.0);
   std::vector<Contact> RobotContactsAt(const Eigen::VectorXd& q);
 
+  // a filter from body names: bodies to ignore, robot links not to check against the world, and
+  // robot link pairs to check against each other; throws for an unknown name
+  CollisionFilter MakeCollisionFilter(const std::vector<std::string>& ignore_bodies,
+                                      const std::vector<std::string>& skip_links,
+                                      const std::vector<std::pair<std::string, std::string>>& self_pairs,
+                                      double max_distance_m = 0.0) const;
+  // robot contacts that pass the filter, world and self; the Collision form stops at the first
+  std::vector<Contact> RobotContacts(const CollisionFilter& filter);
+  bool RobotInCollision(const CollisionFilter& filter);
+  // names of the robot links that have collision geometry
+  std::vector<std::string> robot_link_bodies() const;
+
   // every pair of non-robot bodies closer than max_distance_m (penetration when negative)
   std::vector<Contact> Contacts(double max_distance_m = 0.0);
 
@@ -75,8 +99,10 @@ class World {
 
   std::vector<std::string> body_names() const;
 
- private:
+  // bullet's state, opaque outside world.cpp
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

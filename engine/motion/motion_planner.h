@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/motion/motion_config.h"
+#include "engine/motion/robot_collision_checker.h"
+
+namespace pushtamp::motion {
+
+struct PlanResult {
+  bool solved = false;
+  std::vector<Eigen::VectorXd> path;  // full configurations, start and goal included
+  std::string status;                 // "direct", "planned" or why it failed
+  double planning_time_s = 0.0;
+  long long collision_checks = 0;
+};
+
+// joint-space motion planning for the arm with ompl. the arm's positions are planned, the
+// others (fingers) held at the start's values. a straight joint-space segment that is valid is
+// returned as it is; otherwise the configured ompl planner runs with a seeded sampler, so the
+// same inputs and seed give the same path. paths are simplified (shortcuts, seeded).
+class MotionPlanner {
+ public:
+  MotionPlanner(RobotCollisionChecker& checker, const MotionConfig& config);
+  ~MotionPlanner();
+
+  PlanResult Plan(const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to);
+  // the same under a collision filter other than the checker's full one
+  PlanResult Plan(const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, const sim::CollisionFilter& filter);
+
+  const MotionConfig& config() const { return config_; }
+
+ private:
+  RobotCollisionChecker& checker_;
+  MotionConfig config_;
+};
+
+}  // namespace pushtamp::motion

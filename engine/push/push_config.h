@@ -1,0 +1,43 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace pushtamp::push {
+
+// the grid of push cells over the bin: cell (i, j) has its centre at origin + (i, j) * cell_m
+struct PushGrid {
+  Eigen::Vector2d origin_xy_m{0.40, -0.15};
+  double cell_m = 0.01;
+  int cells_x = 21, cells_y = 31;
+
+  Eigen::Vector2d CellCentre(int i, int j) const { return origin_xy_m + cell_m * Eigen::Vector2d(i, j); }
+};
+
+// the pusher's action: start cell (sx, sy) and end cell (ex, ey)
+struct PushAction {
+  int sx = 0, sy = 0, ex = 0, ey = 0;
+  bool operator==(const PushAction&) const = default;
+};
+
+// throws pushtamp::Error naming the index that lies outside the grid
+void CheckAction(const PushGrid& grid, const PushAction& action);
+
+struct PushConfig {
+  PushGrid grid;
+  double push_height_m = 0.025;     // tool centre height along the push line (block mid-height)
+  double safe_height_m = 0.15;      // approach and retreat height, above walls and cubes
+  double push_speed_mps = 0.10;     // tool speed along the push line
+  double approach_speed_mps = 0.25; // tool speed going down and up
+  double finger_m = 0.0;            // fingers closed
+  double settle_s = 1.0;            // most time the blocks get to come to rest after the push
+  int ik_attempts = 30;
+  bool reset_scene_after_wall_hit = true;
+};
+
+PushConfig LoadPushConfig(const std::filesystem::path& path);
+PushConfig DefaultPushConfig();  // assets/config/push.json
+
+}  // namespace pushtamp::push

@@ -1,0 +1,189 @@
+#include "engine/push/push_executor.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "engine/common/rotation.h"
+#include "engine/motion/cartesian_path.h"
+#include "engine/motion/motion_planner.h"
+#include "engine/motion/robot_collision_checker.h"
+#include "engine/perception/images.h"
+#include "engine/robot/inverse_kinematics.h"
+#include "engine/sim/world.h"
+
+namespace pushtamp::push {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string Names(const std::vector<sim::Contact>& contacts) {
+  std::string out;
+  for (size_t i = 0; i < contacts.size() && i < 3; ++i) {
+    out += (i ? ", " : "") + contacts[i].body_a + " / " + contacts[i].body_b;
+  }
+  return out.empty() ? "?" : out;
+}
+
+// the three straight tool moves of a push, planned; empty reason on success
+struct PushPlan {
+  std::vector<Eigen::VectorXd> transit;
+  motion::JointTrajectory trajectory;
+  std::string failure;
+};
+
+}  // namespace
+
+PushExecutor::PushExecutor(const robot::RobotModel& model, perception::Observer& observer, const PushConfig& config,
+                           const motion::MotionConfig& motion)
+    : model_(model), observer_(observer), config_(config), motion_(motion) {}
+
+PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& action, const Eigen::VectorXd& q_robot,
+                                 const perception::Observation* before) {
+  CheckAction(config_.grid, action);
+  PushResult result;
+  result.action = action;
+  result.epsilon = observer_.config().epsilon;
+  result.scene_after = scene;
+  result.q_after = q_robot;
+  const Eigen::Vector2d s = config_.grid.CellCentre(action.sx, action.sy);
+  const Eigen::Vector2d e = config_.grid.CellCentre(action.ex, action.ey);
+  result.p_start_W = {s.x(), s.y(), config_.push_height_m};
+  result.p_end_W = {e.x(), e.y(), config_.push_height_m};
+
+  // observe before
+  auto t_observe = Clock::now();
+  const perception::Observation observed_before = before ? perception::Observation{} : observer_.Observe(scene);
+  const perception::Observation& obs_before = before ? *before : observed_before;
+  result.objects_before = obs_before.objects.clone();
+  result.bin_before = obs_before.bin.clone();
+  result.observe_s = Seconds(t_observe);
+
+  // plan: transit to above the start, down, along the line, up
+  const auto t_plan = Clock::now();
+  sim::World world(scene, &model_.tree);
+  Eigen::VectorXd q_start = q_robot;
+  if (model_.finger >= 0) q_start[model_.finger] = config_.finger_m;
+  motion::RobotCollisionChecker checker(model_, world, motion_, q_start);
+  motion::MotionPlanner planner(checker, motion_);
+  const robot::InverseKinematics ik(model_.tree, model_.base_link, model_.tool_link);
+  // the hand and fingers push: along the line and on the way up they may touch blocks and walls
+  const std::vector<std::string> pushing_links = {"panda_hand", "panda_leftfinger", "panda_rightfinger"};
+  const sim::CollisionFilter pushing = checker.MakeFilter({}, pushing_links);
+
+  const Eigen::Vector2d d = e - s;
+  const double yaw0 = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : 0.0;
+  PushPlan plan;
+  plan.failure = "no plan tried";
+  // the closed gripper is symmetric under a half turn: try both hand yaws
+  for (double yaw : {yaw0, yaw0 + M_PI}) {
+    PushPlan attempt;
+    const Eigen::Isometry3d X_above_start = TopDownPose({s.x(), s.y(), config_.safe_height_m}, yaw);
+    const Eigen::Isometry3d X_start = TopDownPose(result.p_start_W, yaw);
+    const Eigen::Isometry3d X_end = TopDownPose(result.p_end_W, yaw);
+    const Eigen::Isometry3d X_above_end = TopDownPose({e.x(), e.y(), config_.safe_height_m}, yaw);
+    robot::IkOptions options;
+    options.seed = motion_.seed;
+    options.max_attempts = config_.ik_attempts;
+    const robot::IkResult above = ik.Solve(X_above_start, q_start, options);
+    if (!above.success) {
+      attempt.failure = "no ik solution above the start cell";
+    } else if (!checker.Valid(above.q)) {
+      attempt.failure = "the pose above the start cell collides (" + Names(checker.Contacts(above.q)) + ")";
+    } else {
+      const motion::PlanResult transit = planner.Plan(q_start, above.q);
+      if (!transit.solved) {
+        attempt.failure = "transit: " + transit.status;
+      } else {
+        const auto down = motion::PlanCartesianLine(model_, ik, above.q, X_start, motion_.cartesian_step_m,
+                                                    motion_.max_joint_jump_rad, &checker);
+        if (!down.success) {
+          attempt.failure = "approach: " + down.failure;
+          if (down.failed_q.size()) attempt.failure += " (" + Names(checker.Contacts(down.failed_q)) + ")";
+        } else {
+          const auto line = motion::PlanCartesianLine(model_, ik, down.q.back(), X_end, motion_.cartesian_step_m,
+                                                      motion_.max_joint_jump_rad, &checker, &pushing);
+          if (!line.success) {
+            attempt.failure = "push line: " + line.failure;
+          } else {
+            const auto up = motion::PlanCartesianLine(model_, ik, line.q.back(), X_above_end, motion_.cartesian_step_m,
+                                                      motion_.max_joint_jump_rad, &checker, &pushing);
+            if (!up.success) {
+              attempt.failure = "retreat: " + up.failure;
+            } else {
+              const Eigen::VectorXd v_max = model_.tree.MaxVelocities();
+              const double step = motion_.cartesian_step_m;
+              attempt.transit = transit.path;
+              attempt.trajectory = motion::TimeParameterize(down.q, v_max, motion_.velocity_scale,
+                                                            step / config_.approach_speed_mps);
+              attempt.trajectory.Append(
+                  motion::TimeParameterize(line.q, v_max, motion_.velocity_scale, step / config_.push_speed_mps));
+              attempt.trajectory.Append(
+                  motion::TimeParameterize(up.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps));
+            }
+          }
+        }
+      }
+    }
+    plan = std::move(attempt);
+    if (plan.failure.empty()) break;
+  }
+  result.plan_s = Seconds(t_plan);
+
+  if (!plan.failure.empty()) {
+    result.valid_i = false;
+    result.reason_i = plan.failure;
+    result.valid_e = false;
+    result.reason_e = "not executed: no motion plan";
+    result.valid_c = true;
+    result.objects_after = result.objects_before.clone();
+    result.bin_after = result.bin_before.clone();
+    return result;
+  }
+  result.valid_i = true;
+  result.transit = plan.transit;
+  result.trajectory = plan.trajectory;
+
+  // execute in dynamics: the transit touches nothing, so the robot is placed above the push;
+  // then every physics step moves it along the trajectory and it pushes what it meets
+  const auto t_sim = Clock::now();
+  world.SetRobotPositions(plan.trajectory.q.front());
+  const double dt = world.options().time_step_s;
+  const int steps = static_cast<int>(std::ceil(plan.trajectory.duration_s() / dt));
+  for (int k = 1; k <= steps; ++k) {
+    world.MoveRobotTo(plan.trajectory.At(k * dt));
+    world.Step(1);
+  }
+  world.Settle(config_.settle_s);
+  result.simulated_s = world.time_s();
+  world.ReadBack(result.scene_after);
+  result.q_after = plan.trajectory.q.back();
+  result.simulate_s = Seconds(t_sim);
+
+  // observe after and judge
+  t_observe = Clock::now();
+  const perception::Observation after = observer_.Observe(result.scene_after);
+  result.objects_after = after.objects.clone();
+  result.bin_after = after.bin.clone();
+  result.observe_s += Seconds(t_observe);
+  result.objects_l2 = perception::ImageDifferenceL2(result.objects_before, result.objects_after);
+  result.bin_l2 = perception::ImageDifferenceL2(result.bin_before, result.bin_after);
+  result.valid_e = result.objects_l2 > result.epsilon;
+  if (!result.valid_e) {
+    result.reason_e = "the object image did not change (L2 " + std::to_string(result.objects_l2) + " <= epsilon " +
+                      std::to_string(result.epsilon) + ")";
+  }
+  result.valid_c = result.bin_l2 <= result.epsilon;
+  if (!result.valid_c) {
+    result.reason_c = "the bin image changed (L2 " + std::to_string(result.bin_l2) + " > epsilon " +
+                      std::to_string(result.epsilon) + "): a wall was hit";
+    if (config_.reset_scene_after_wall_hit) {
+      result.scene_after = scene;
+      result.scene_reset = true;
+    }
+  }
+  return result;
+}
+
+}  // namespace pushtamp::push

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "engine/motion/motion_config.h"
+#include "engine/motion/trajectory.h"
+#include "engine/perception/observer.h"
+#include "engine/push/push_config.h"
+#include "engine/robot/robot_model.h"
+#include "engine/scene/scene.h"
+
+namespace pushtamp::push {
+
+// everything one push did and why it counts as valid or not (paper eqs. 4-7)
+struct PushResult {
+  PushAction action;
+  Eigen::Vector3d p_start_W = Eigen::Vector3d::Zero(), p_end_W = Eigen::Vector3d::Zero();
+
+  bool valid_i = false;  // a motion plan exists: transit, approach, push line and retreat
+  bool valid_e = false;  // the object image changed: ||o - o'||_2 > epsilon
+  bool valid_c = false;  // the bin image did not change: ||o_bin - o'_bin||_2 <= epsilon
+  bool valid() const { return valid_i && valid_e && valid_c; }
+  std::string reason_i, reason_e, reason_c;  // why a flag is false (empty when true)
+
+  double objects_l2 = 0.0, bin_l2 = 0.0, epsilon = 0.0;
+  cv::Mat objects_before, objects_after, bin_before, bin_after;  // CV_8U 0 / 1
+
+  std::vector<Eigen::VectorXd> transit;  // joint path from the start configuration to above the push
+  motion::JointTrajectory trajectory;    // approach, push line and retreat, as executed in bullet
+  double simulated_s = 0.0;
+
+  scene::Scene scene_after;    // the scene the next push starts from
+  Eigen::VectorXd q_after;     // the robot's configuration after the push
+  bool scene_reset = false;    // a wall was hit and the scene was put back as it was
+
+  double plan_s = 0.0, simulate_s = 0.0, observe_s = 0.0;  // wall-clock time of each phase
+};
+
+// executes push actions: plans the motion, runs it in bullet dynamics so blocks and walls move,
+// lets the blocks settle, observes before and after, and judges the push.
+// the observer needs a current gl context (render::EglContext) for as long as it is used.
+class PushExecutor {
+ public:
+  PushExecutor(const robot::RobotModel& model, perception::Observer& observer, const PushConfig& config,
+               const motion::MotionConfig& motion);
+
+  // q_robot: the robot's full configuration before the push; throws pushtamp::Error for an
+  // action outside the grid. `before` may pass the observation of `scene` if it is known.
+  PushResult Execute(const scene::Scene& scene, const PushAction& action, const Eigen::VectorXd& q_robot,
+                     const perception::Observation* before = nullptr);
+
+  const PushConfig& config() const { return config_; }
+  const robot::RobotModel& model() const { return model_; }
+
+ private:
+  const robot::RobotModel& model_;
+  perception::Observer& observer_;
+  PushConfig config_;
+  motion::MotionConfig motion_;
+};
+
+}  // namespace pushtamp::push

@@ -1,0 +1,1 @@
+pushtamp_add_test(test_push SOURCES push_executor_test.cpp push_config_test.cpp LIBS pushtamp_push)

@@ -1,0 +1,36 @@
+#include "engine/push/push_config.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/common/error.h"
+
+namespace pushtamp::push {
+namespace {
+
+TEST(PushConfig, DefaultGridIsThePapers) {
+  const PushConfig c = DefaultPushConfig();
+  EXPECT_EQ(c.grid.cells_x, 21);
+  EXPECT_EQ(c.grid.cells_y, 31);
+  EXPECT_TRUE(c.grid.CellCentre(0, 0).isApprox(Eigen::Vector2d(0.40, -0.15)));
+  EXPECT_TRUE(c.grid.CellCentre(20, 30).isApprox(Eigen::Vector2d(0.60, 0.15)));
+  EXPECT_NO_THROW(CheckAction(c.grid, {20, 30, 0, 0}));
+  EXPECT_THROW(CheckAction(c.grid, {0, 31, 0, 0}), Error);
+}
+
+TEST(PushConfig, BadFieldIsNamed) {
+  const auto path = std::filesystem::temp_directory_path() / "pushtamp_push_bad.json";
+  std::ofstream(path) << R"({"grid": {"origin_xy_m": [0.4, -0.15], "cell_m": 0.01, "cells": [21.5, 31]}})";
+  try {
+    LoadPushConfig(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("grid.cells"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace pushtamp::push
