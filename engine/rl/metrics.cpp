@@ -63,7 +63,7 @@ std::string TickLabel(double v) {
   const double a = std::abs(v);
   if (a >= 1e6) {
     s << std::setprecision(3) << v / 1e6 << "M";
-  } else if (a >= 1e4) {
+  } else if (a >= 1e3 && std::fmod(a, 100.0) == 0.0) {
     s << std::setprecision(4) << v / 1e3 << "k";
   } else {
     s << std::setprecision(4) << v;
