@@ -38,6 +38,59 @@ void RelaxedHeuristic::Build() {
   std::vector<std::vector<int>> rules_of(num_facts_);
   for (size_t a = 0; a < task_.axioms.size(); ++a) rules_of[task_.axioms[a].head].push_back(static_cast<int>(a));
 
+  // derived facts on a cycle of positive dependencies (tarjan's scc, iterative)
+  std::vector<char> cyclic(num_facts_, 0);
+  {
+    std::vector<std::vector<int>> succ(num_facts_);
+    for (const auto& ax : task_.axioms)
+      for (int f : ax.body_pos)
+        if (task_.facts[f].derived) {
+          succ[ax.head].push_back(f);
+          if (f == ax.head) cyclic[f] = 1;
+        }
+    std::vector<int> index(num_facts_, -1), low(num_facts_, 0), stack;
+    std::vector<char> on_stack(num_facts_, 0);
+    std::vector<std::pair<int, size_t>> call;
+    int counter = 0;
+    for (int root = 0; root < num_facts_; ++root) {
+      if (index[root] >= 0 || succ[root].empty()) continue;
+      call.push_back({root, 0});
+      index[root] = low[root] = counter++;
+      stack.push_back(root);
+      on_stack[root] = 1;
+      while (!call.empty()) {
+        auto& [v, i] = call.back();
+        if (i < succ[v].size()) {
+          int w = succ[v][i++];
+          if (index[w] < 0) {
+            index[w] = low[w] = counter++;
+            stack.push_back(w);
+            on_stack[w] = 1;
+            call.push_back({w, 0});
+          } else if (on_stack[w]) {
+            low[v] = std::min(low[v], index[w]);
+          }
+          continue;
+        }
+        int done = v;
+        call.pop_back();
+        if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
+        if (low[done] == index[done]) {
+          std::vector<int> comp;
+          int w;
+          do {
+            w = stack.back();
+            stack.pop_back();
+            on_stack[w] = 0;
+            comp.push_back(w);
+          } while (w != done);
+          if (comp.size() > 1)
+            for (int c : comp) cyclic[c] = 1;
+        }
+      }
+    }
+  }
+
   // which derived facts are needed false: closure over negated rule bodies
   std::vector<char> need_neg(num_facts_, 0);
   std::vector<int> work;
@@ -74,11 +127,9 @@ void RelaxedHeuristic::Build() {
       product *= static_cast<double>(n);
     }
     if (always) continue;  // d is always true: "not d" is never reachable by rules
-    // recursive facts and large products: "not d" counts as free
-    bool self = false;
-    for (int a : rules_of[d])
-      for (int f : task_.axioms[a].body_pos) self = self || f == d;
-    if (self || product > kMaxNegatedRules) {
+    // recursive facts and large products: "not d" counts as free. negating a cycle is unsound
+    // (least-fixpoint falsity has no well-founded relaxed derivation), hence the scc test
+    if (cyclic[d] || product > kMaxNegatedRules) {
       approximate[d] = 1;
       continue;
     }
@@ -186,6 +237,10 @@ void RelaxedHeuristic::Build() {
   std::sort(goal_.begin(), goal_.end());
   goal_.erase(std::unique(goal_.begin(), goal_.end()), goal_.end());
 
+  is_goal_.assign(props, 0);
+  for (int g : goal_) is_goal_[g] = 1;
+  for (size_t r = 0; r < num_pre_.size(); ++r)
+    if (num_pre_[r] == 0) no_pre_.push_back(static_cast<int>(r));
   cost_.assign(props, kInf);
   supporter_.assign(props, -1);
   counter_.assign(rops.size(), 0);
@@ -196,15 +251,19 @@ void RelaxedHeuristic::Build() {
 }
 
 void RelaxedHeuristic::Explore(const uint64_t* s) {
-  const int props = static_cast<int>(cost_.size());
   std::fill(cost_.begin(), cost_.end(), kInf);
   std::copy(num_pre_.begin(), num_pre_.end(), counter_.begin());
   std::fill(acc_.begin(), acc_.end(), 0);
   const bool add = kind_ != HeuristicKind::kMax;
+  int* cost = cost_.data();
+  int* supporter = supporter_.data();
   // a bucket queue for unit costs, a binary heap otherwise
   for (auto& b : buckets_) b.clear();
   heap_.clear();
-  auto push = [&](int c, int p) {
+  auto reach = [&](int p, int c, int sup) __attribute__((always_inline)) {
+    if (c >= cost[p]) return;
+    cost[p] = c;
+    supporter[p] = sup;
     if (unit_) {
       if (static_cast<size_t>(c) >= buckets_.size()) buckets_.resize(c + 1);
       buckets_[c].push_back(p);
@@ -213,34 +272,36 @@ void RelaxedHeuristic::Explore(const uint64_t* s) {
       std::push_heap(heap_.begin(), heap_.end());
     }
   };
-  auto reach = [&](int p, int c, int sup) {
-    if (c < cost_[p]) {
-      cost_[p] = c;
-      supporter_[p] = sup;
-      push(c, p);
+  const int words = (num_facts_ + 63) / 64;
+  for (int w = 0; w < words; ++w) {
+    uint64_t bits = s[w];
+    while (bits) {
+      reach(w * 64 + __builtin_ctzll(bits), 0, -1);
+      bits &= bits - 1;
     }
-  };
-  for (int p = 0; p < num_facts_; ++p)
-    if ((s[p >> 6] >> (p & 63)) & 1u) reach(p, 0, -1);
+  }
   for (size_t k = 0; k < neg_fact_.size(); ++k) {
     int f = neg_fact_[k];
     if (!((s[f >> 6] >> (f & 63)) & 1u)) reach(num_facts_ + static_cast<int>(k), 0, -1);
   }
-  for (size_t r = 0; r < num_pre_.size(); ++r) {
-    if (num_pre_[r] != 0) continue;
-    for (int i = eff_begin_[r]; i < eff_begin_[r + 1]; ++i) reach(eff_[i], base_cost_[r], static_cast<int>(r));
-  }
+  for (int r : no_pre_)
+    for (int i = eff_begin_[r]; i < eff_begin_[r + 1]; ++i) reach(eff_[i], base_cost_[r], r);
   int goals_left = static_cast<int>(goal_.size());
-  std::vector<char>* dummy = nullptr;
-  (void)dummy;
-  size_t bucket = 0;
+  const char* is_goal = is_goal_.data();
+  const int* pre_of_begin = pre_of_begin_.data();
+  const int* pre_of = pre_of_.data();
+  int* counter = counter_.data();
+  int* acc = acc_.data();
+  size_t bucket = 0, read = 0;  // fifo within a bucket: first reached, first expanded
   while (true) {
     int c, p;
     if (unit_) {
-      while (bucket < buckets_.size() && buckets_[bucket].empty()) ++bucket;
+      while (bucket < buckets_.size() && read >= buckets_[bucket].size()) {
+        ++bucket;
+        read = 0;
+      }
       if (bucket >= buckets_.size()) break;
-      p = buckets_[bucket].back();
-      buckets_[bucket].pop_back();
+      p = buckets_[bucket][read++];
       c = static_cast<int>(bucket);
     } else {
       if (heap_.empty()) break;
@@ -249,19 +310,18 @@ void RelaxedHeuristic::Explore(const uint64_t* s) {
       p = heap_.back().second;
       heap_.pop_back();
     }
-    if (c > cost_[p]) continue;
-    if (std::binary_search(goal_.begin(), goal_.end(), p) && --goals_left == 0) break;
-    for (int i = pre_of_begin_[p]; i < pre_of_begin_[p + 1]; ++i) {
-      int r = pre_of_[i];
-      acc_[r] = add ? acc_[r] + c : std::max(acc_[r], c);
-      if (--counter_[r] == 0) {
-        int v = base_cost_[r] + acc_[r];
+    if (c > cost[p]) continue;
+    if (is_goal[p] && --goals_left == 0) break;
+    for (int i = pre_of_begin[p]; i < pre_of_begin[p + 1]; ++i) {
+      const int r = pre_of[i];
+      acc[r] = add ? acc[r] + c : std::max(acc[r], c);
+      if (--counter[r] == 0) {
+        int v = base_cost_[r] + acc[r];
         if (v >= kInf) v = kInf - 1;
         for (int e = eff_begin_[r]; e < eff_begin_[r + 1]; ++e) reach(eff_[e], v, r);
       }
     }
   }
-  (void)props;
 }
 
 void RelaxedHeuristic::ExtractPlan() {

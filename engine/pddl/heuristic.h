@@ -48,6 +48,8 @@ class RelaxedHeuristic {
   std::vector<int> eff_begin_, eff_;
   std::vector<int> pre_of_begin_, pre_of_;  // proposition -> relaxed operators
   std::vector<int> goal_;
+  std::vector<char> is_goal_;
+  std::vector<int> no_pre_;
   bool goal_impossible_ = false;
   // per-evaluation scratch
   std::vector<int> cost_, supporter_, counter_, acc_;

@@ -19,27 +19,43 @@ StateSpace::StateSpace(const Task& task) : task_(task) {
       ops_by_fact_[op.pre_pos.front()].push_back(static_cast<int>(o));
     }
   }
-  // axiom layers
+  // axiom rules grouped by layer, flattened
   std::vector<int> fact_layer(n, -1);
   for (const auto& ax : task.axioms) fact_layer[ax.head] = ax.layer;
-  layers_.resize(task.num_axiom_layers);
-  triggers_.resize(n);
-  layer_offset_.assign(task.num_axiom_layers + 1, 0);
-  for (const auto& ax : task.axioms) {
-    AxiomRule r{ax.head, 0, {}, ax.body_neg};
-    for (int f : ax.body_pos) {
-      if (fact_layer[f] == ax.layer) {
-        ++r.pending;
-        triggers_[f].push_back({ax.layer, static_cast<int>(layers_[ax.layer].size())});
-      } else {
-        r.fixed_pos.push_back(f);
+  std::vector<std::vector<int>> by_layer(task.num_axiom_layers);
+  for (size_t a = 0; a < task.axioms.size(); ++a) by_layer[task.axioms[a].layer].push_back(static_cast<int>(a));
+  std::vector<std::vector<int>> triggers(n);
+  layer_begin_.push_back(0);
+  for (int l = 0; l < task.num_axiom_layers; ++l) {
+    for (int a : by_layer[l]) {
+      const Axiom& ax = task.axioms[a];
+      int r = static_cast<int>(rule_begin_.size());
+      rule_begin_.push_back(static_cast<int>(rule_data_.size()));
+      std::vector<int> fixed_pos;
+      int pending = 0;
+      for (int f : ax.body_pos) {
+        if (fact_layer[f] == l) {
+          ++pending;
+          triggers[f].push_back(r);
+        } else {
+          fixed_pos.push_back(f);
+        }
       }
+      rule_data_.push_back(ax.head);
+      rule_data_.push_back(pending);
+      rule_data_.push_back(static_cast<int>(fixed_pos.size()));
+      rule_data_.push_back(static_cast<int>(ax.body_neg.size()));
+      rule_data_.insert(rule_data_.end(), fixed_pos.begin(), fixed_pos.end());
+      rule_data_.insert(rule_data_.end(), ax.body_neg.begin(), ax.body_neg.end());
     }
-    layers_[ax.layer].push_back(std::move(r));
+    layer_begin_.push_back(static_cast<int>(rule_begin_.size()));
   }
-  size_t total = 0;
-  for (size_t l = 0; l < layers_.size(); ++l) total = std::max(total, layers_[l].size());
-  counters_.resize(total);
+  trigger_begin_.push_back(0);
+  for (int f = 0; f < n; ++f) {
+    triggers_.insert(triggers_.end(), triggers[f].begin(), triggers[f].end());
+    trigger_begin_.push_back(static_cast<int>(triggers_.size()));
+  }
+  counters_.resize(rule_begin_.size());
 }
 
 PackedState StateSpace::MakeState(const std::vector<int>& true_basic_facts) const {
@@ -97,35 +113,30 @@ void StateSpace::Apply(const uint64_t* s, int o, uint64_t* out) const {
 void StateSpace::EvaluateAxioms(uint64_t* s) const {
   if (task_.axioms.empty()) return;
   for (int w = 0; w < words_; ++w) s[w] &= basic_mask_[w];
-  for (size_t l = 0; l < layers_.size(); ++l) {
-    const auto& rules = layers_[l];
+  const int* data = rule_data_.data();
+  for (size_t l = 0; l + 1 < layer_begin_.size(); ++l) {
     queue_.clear();
-    for (size_t r = 0; r < rules.size(); ++r) {
-      const AxiomRule& rule = rules[r];
+    for (int r = layer_begin_[l]; r < layer_begin_[l + 1]; ++r) {
+      const int* rule = data + rule_begin_[r];
+      const int head = rule[0], pending = rule[1], npos = rule[2], nneg = rule[3];
+      const int* cond = rule + 4;
       bool ok = true;
-      for (int f : rule.fixed_pos)
-        if (!Holds(s, f)) {
-          ok = false;
-          break;
-        }
-      if (ok)
-        for (int f : rule.fixed_neg)
-          if (Holds(s, f)) {
-            ok = false;
-            break;
-          }
-      // a rule whose fixed part fails can never fire: park its counter out of reach
-      counters_[r] = ok ? rule.pending : -1;
-      if (ok && rule.pending == 0 && !Holds(s, rule.head)) {
-        Set(s, rule.head);
-        queue_.push_back(rule.head);
+      for (int i = 0; i < npos && ok; ++i) ok = Holds(s, cond[i]);
+      for (int i = npos; i < npos + nneg && ok; ++i) ok = !Holds(s, cond[i]);
+      // a rule whose fixed part fails can never fire in this state: park its counter
+      counters_[r] = ok ? pending : -1;
+      if (ok && pending == 0 && !Holds(s, head)) {
+        Set(s, head);
+        queue_.push_back(head);
       }
     }
     for (size_t q = 0; q < queue_.size(); ++q) {
-      for (auto [layer, r] : triggers_[queue_[q]]) {
-        if (static_cast<size_t>(layer) != l || counters_[r] <= 0) continue;
+      const int f = queue_[q];
+      for (int t = trigger_begin_[f]; t < trigger_begin_[f + 1]; ++t) {
+        const int r = triggers_[t];
+        if (counters_[r] <= 0) continue;
         if (--counters_[r] == 0) {
-          int head = rules[r].head;
+          const int head = data[rule_begin_[r]];
           if (!Holds(s, head)) {
             Set(s, head);
             queue_.push_back(head);

@@ -41,17 +41,13 @@ class StateSpace {
   // successor generation: operators indexed by one positive precondition
   std::vector<std::vector<int>> ops_by_fact_;
   std::vector<int> ops_without_pre_;
-  // axioms: per layer, the rules; per rule, the same-layer positive conditions counted at run time
-  struct AxiomRule {
-    int head;
-    int pending;  // same-layer positive conditions
-    std::vector<int> fixed_pos, fixed_neg;
-  };
-  std::vector<std::vector<AxiomRule>> layers_;
-  std::vector<std::vector<std::pair<int, int>>> triggers_;  // derived fact -> (layer, rule)
+  // axioms, flat for speed: rule r is rule_data_[rule_begin_[r]..]: head, pending (same-layer positive
+  // conditions, counted at run time), #fixed pos, #fixed neg, fixed pos..., fixed neg...; rules of layer l
+  // are [layer_begin_[l], layer_begin_[l+1])
+  std::vector<int> rule_data_, rule_begin_, layer_begin_;
+  std::vector<int> trigger_begin_, triggers_;  // derived fact -> rules with it as a same-layer condition
   mutable std::vector<int> counters_;
   mutable std::vector<int> queue_;
-  std::vector<int> layer_offset_;
 };
 
 }  // namespace pushtamp::pddl

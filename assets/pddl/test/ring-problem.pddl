@@ -1,0 +1,5 @@
+(define (problem ring-1)
+  (:domain powered-ring)
+  (:objects a b c)
+  (:init (source b) (link a b) (link b c) (link c a))
+  (:goal (not (powered a))))
