@@ -325,7 +325,7 @@ void Studio::TogglePlay() {
   play_accumulator_ = 0.0;
 }
 
-Eigen::VectorXd Studio::RobotPositions() const {
+Eigen::VectorXd Studio::DisplayedRobotPositions() const {
   int n = 0;
   for (const auto& a : plan_.actions) {
     for (const auto& q : a.trajectory) {
@@ -504,7 +504,7 @@ void Studio::RenderView(int width_px, int height_px) {
   }
   render::SceneDrawOptions options;
   options.robot = &robot_.tree;
-  options.robot_q = RobotPositions();
+  options.robot_q = DisplayedRobotPositions();
   render::SceneDrawList list = render::BuildSceneDrawList(*renderer_, scene_, options, PaletteFrom(config_));
   if (!selected_.empty()) {
     const std::uint32_t id = list.IdOf(selected_);

@@ -80,6 +80,9 @@ class Studio {
   const PlanBackend& plan_backend() const { return *plan_backend_; }
   const Plan& plan() const { return plan_; }
   const Eigen::VectorXd& robot_q() const { return robot_q_; }
+  // what the 3d view draws: the plan's trajectory at the current step, else robot_q()
+  Eigen::VectorXd DisplayedRobotPositions() const;
+  int plan_action() const { return plan_action_; }
   int plan_step() const { return plan_step_; }
   bool playing() const { return playing_; }
   const perception::Observation& observation() const { return observation_; }
@@ -105,7 +108,6 @@ class Studio {
   void Record(const std::string& name, bool enabled = true);
   void RenderView(int width_px, int height_px);
   std::vector<render::DrawItem> OverlayItems() const;
-  Eigen::VectorXd RobotPositions() const;
   void DrawGridOverlay(const ImageOnScreen& image, bool cells) const;
   void DrawPushArrow(const ImageOnScreen& image, const Eigen::Vector2i& start, const Eigen::Vector2i& end) const;
   void DrawObservationImage(const char* id, const Texture& texture, const cv::Mat& image,

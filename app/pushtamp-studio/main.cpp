@@ -75,6 +75,11 @@ int RunHeadless(const Args& a, const pushtamp::ui::StudioConfig& config) {
   result["screenshots"] = played.screenshots;
   result["pushes"] = studio.num_pushes();
   result["log_errors"] = studio.log().num_errors();
+  nlohmann::json log = nlohmann::json::array();
+  for (const auto& line : studio.log().lines()) {
+    log.push_back(std::string(ui::LevelName(line.level)) + ": " + line.text);
+  }
+  result["log"] = log;
   std::string human = "headless studio: " + std::to_string(driver.frames()) + " frames with " +
                       driver.context().description();
   for (const auto& s : played.screenshots) human += "\nwrote " + s;

@@ -229,3 +229,64 @@ TEST(HeadlessStudio, BadScriptsFailClearlyAndLeaveTheStudioWorking) {
 
 }  // namespace
 }  // namespace pushtamp::ui
+
+namespace pushtamp::ui {
+namespace {
+
+// a stand-in solver for the plan panel's mechanics (the real one is engine/tamp's adapter):
+// pick then place of block_0, ten trajectory points each, swinging the first arm joint
+class TestPlanBackend : public PlanBackend {
+ public:
+  bool available() const override { return true; }
+  std::string status() const override { return "test plan backend"; }
+  Plan Solve(const scene::Scene& scene) override {
+    const robot::RobotModel robot = robot::RobotModel::LoadDefault();
+    const Eigen::VectorXd q_arm = Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7);
+    Plan plan;
+    for (const char* name : {"pick", "place"}) {
+      PlanAction a;
+      a.name = name;
+      a.arguments = {"block_0", std::string(name) == "pick" ? "g0" : "p0"};
+      a.object = "block_0";
+      a.has_grasp = true;
+      a.X_WG.translation() = scene.blocks[0].p_WB + Eigen::Vector3d(0, 0, 0.1);
+      a.has_pose = std::string(name) == "place";
+      a.X_WO.translation() = Eigen::Vector3d(0.0, 0.5, 0.03);
+      for (int k = 0; k < 10; ++k) {
+        Eigen::VectorXd q = q_arm;
+        q[0] = (plan.actions.size() * 10 + k) * 0.05;
+        a.trajectory.push_back(robot.FullPositions(q, 0.02));
+      }
+      plan.actions.push_back(a);
+    }
+    plan.summary = "test";
+    return plan;
+  }
+};
+
+TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
+  Shared& shared = Get();
+  Studio studio(DefaultStudioConfig(), kScene, MakePushBackend, [] { return std::make_unique<TestPlanBackend>(); });
+  auto play = [&](const std::string& json) {
+    RunScript(ParseScript(nlohmann::json::parse(json), "plan.json"), *shared.driver, studio);
+  };
+  play(R"({"steps": [{"do": "click", "widget": "plan.solve"}]})");
+  ASSERT_EQ(studio.plan().actions.size(), 2u);
+  ASSERT_NE(studio.widgets().Find("plan.action.1"), nullptr);
+  EXPECT_EQ(studio.plan_step(), 0);
+  play(R"({"steps": [{"do": "step_plan", "count": 2}, {"do": "key", "key": "right"}, {"do": "key", "key": "left"}]})");
+  EXPECT_EQ(studio.plan_step(), 2);
+  EXPECT_NEAR(studio.DisplayedRobotPositions()[0], 0.10, 1e-12);
+  // selecting the second action jumps to its first step
+  play(R"({"steps": [{"do": "click", "widget": "plan.action.1"}]})");
+  EXPECT_EQ(studio.plan_action(), 1);
+  EXPECT_EQ(studio.plan_step(), 10);
+  // space plays at playback_steps_per_s and stops at the end
+  play(R"({"steps": [{"do": "key", "key": "space"}, {"do": "frames", "count": 60}]})");
+  EXPECT_EQ(studio.plan_step(), 19);
+  EXPECT_FALSE(studio.playing());
+  EXPECT_NEAR(studio.DisplayedRobotPositions()[0], 0.95, 1e-12);
+}
+
+}  // namespace
+}  // namespace pushtamp::ui
