@@ -41,7 +41,42 @@ struct World::Impl {
     std::vector<std::unique_ptr<btCollisionShape>> shapes;  // shapes[0] is the body's own shape
     std::unique_ptr<btDefaultMotionState> motion;
     std::unique_ptr<btRigidBody> body;
+    double mass_kg = 0.0;
+    // a held block: the link it follows (-1 when free), its pose there, the links it may touch
+    int attach_link = -1;
+    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+    std::vector<char> gripper_link;  // per tree link index
   };
+
+  // robot links, and blocks held by the robot
+  static bool RobotLike(const Body& b) { return b.role == Role::kRobot || b.attach_link >= 0; }
+
+  Body& Find(const std::string& name) {
+    for (auto& b : bodies) {
+      if (b->name == name) return *b;
+    }
+    throw Error("sim: no body named '" + name + "'");
+  }
+
+  // links that belong with the gripper of `link`: up through fixed joints to the last moving
+  // joint's child, then that link's whole subtree
+  std::vector<char> GripperLinks(int link) const {
+    const auto& links = robot->links();
+    const auto& joints = robot->joints();
+    int root = link;
+    while (links[root].parent_joint >= 0 && joints[links[root].parent_joint].kind == robot::Joint::Kind::kFixed) {
+      root = joints[links[root].parent_joint].parent_link;
+    }
+    std::vector<char> out(links.size(), 0);
+    std::vector<int> stack{root};
+    while (!stack.empty()) {
+      const int l = stack.back();
+      stack.pop_back();
+      out[l] = 1;
+      for (int j : links[l].child_joints) stack.push_back(joints[j].child_link);
+    }
+    return out;
+  }
 
   WorldOptions options;
   btDefaultCollisionConfiguration config;
@@ -67,6 +102,7 @@ struct World::Impl {
     info.m_friction = friction;
     info.m_restitution = 0.0;
     b->body = std::make_unique<btRigidBody>(info);
+    b->mass_kg = mass_kg;
     b->body->setUserIndex(static_cast<int>(bodies.size()));
     b->shapes.push_back(std::move(shape));
     world->addRigidBody(b->body.get());
@@ -171,6 +207,16 @@ void World::SetRobotPositions(const Eigen::VectorXd& q) {
     b->body->setAngularVelocity(btVector3(0, 0, 0));
     w.world->updateSingleAabb(b->body.get());
   }
+  for (auto& b : w.bodies) {
+    if (b->attach_link < 0) continue;
+    const btTransform T = ToBullet(X_WL[b->attach_link] * b->X_LB);
+    b->motion->setWorldTransform(T);
+    b->body->setWorldTransform(T);
+    b->body->setInterpolationWorldTransform(T);
+    b->body->setLinearVelocity(btVector3(0, 0, 0));
+    b->body->setAngularVelocity(btVector3(0, 0, 0));
+    w.world->updateSingleAabb(b->body.get());
+  }
 }
 
 void World::MoveRobotTo(const Eigen::VectorXd& q) {
@@ -181,7 +227,58 @@ void World::MoveRobotTo(const Eigen::VectorXd& q) {
   // only the motion state: bullet derives the link velocity from the last step's transform
   for (auto& b : w.bodies) {
     if (b->role == Role::kRobot) b->motion->setWorldTransform(ToBullet(X_WL[b->link]));
+    if (b->attach_link >= 0) b->motion->setWorldTransform(ToBullet(X_WL[b->attach_link] * b->X_LB));
   }
+}
+
+void World::Attach(const std::string& block, const std::string& link, const Eigen::Isometry3d& X_LB) {
+  Impl& w = *impl_;
+  if (!w.robot) throw Error("sim: this world has no robot");
+  Impl::Body& b = w.Find(block);
+  if (b.role != Role::kBlock) throw Error("sim: only blocks can be attached, not '" + block + "'");
+  if (b.attach_link >= 0) throw Error("sim: block '" + block + "' is already attached");
+  const int l = w.robot->LinkIndex(link);
+  w.world->removeRigidBody(b.body.get());
+  b.body->setMassProps(0.0, btVector3(0, 0, 0));
+  b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  b.body->setActivationState(DISABLE_DEACTIVATION);
+  b.body->setLinearVelocity(btVector3(0, 0, 0));
+  b.body->setAngularVelocity(btVector3(0, 0, 0));
+  b.attach_link = l;
+  b.X_LB = X_LB;
+  b.gripper_link = w.GripperLinks(l);
+  w.world->addRigidBody(b.body.get());
+  const btTransform T = ToBullet(w.robot->LinkPose(w.q, l) * X_LB);
+  b.motion->setWorldTransform(T);
+  b.body->setWorldTransform(T);
+  b.body->setInterpolationWorldTransform(T);
+  w.world->updateSingleAabb(b.body.get());
+}
+
+void World::Detach(const std::string& block) {
+  Impl& w = *impl_;
+  Impl::Body& b = w.Find(block);
+  if (b.attach_link < 0) throw Error("sim: block '" + block + "' is not attached");
+  w.world->removeRigidBody(b.body.get());
+  btVector3 inertia(0, 0, 0);
+  b.shapes[0]->calculateLocalInertia(b.mass_kg, inertia);
+  b.body->setCollisionFlags(b.body->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+  b.body->setMassProps(b.mass_kg, inertia);
+  b.body->updateInertiaTensor();
+  b.body->setLinearVelocity(btVector3(0, 0, 0));
+  b.body->setAngularVelocity(btVector3(0, 0, 0));
+  b.attach_link = -1;
+  b.gripper_link.clear();
+  w.world->addRigidBody(b.body.get());
+  b.body->forceActivationState(ACTIVE_TAG);
+  b.body->activate(true);
+}
+
+bool World::IsAttached(const std::string& block) const {
+  for (const auto& b : impl_->bodies) {
+    if (b->name == block) return b->attach_link >= 0;
+  }
+  throw Error("sim: no body named '" + block + "'");
 }
 
 const Eigen::VectorXd& World::robot_positions() const { return impl_->q; }
@@ -288,6 +385,13 @@ btScalar FilteredCallback::addSingleResult(btManifoldPoint& p, const btCollision
   if (!self_pair) {
     if (filter->ignored_body[ia] || filter->ignored_body[ib]) return 0;
     if (A.role == Role::kRobot && B.role == Role::kRobot) return 0;
+    if (World::Impl::RobotLike(A) && World::Impl::RobotLike(B)) {
+      // a held block against the robot: only links outside the gripper count
+      if (A.attach_link >= 0 && B.attach_link >= 0) return 0;
+      const World::Impl::Body& held = A.attach_link >= 0 ? A : B;
+      const World::Impl::Body& link = A.attach_link >= 0 ? B : A;
+      if (held.gripper_link[link.link]) return 0;
+    }
     // the base stands on the floor
     const int base = w->robot_base_body;
     if ((ia == base && B.role == Role::kFloor) || (ib == base && A.role == Role::kFloor)) return 0;
@@ -306,7 +410,7 @@ std::map<std::pair<int, int>, Contact> QueryRobot(World::Impl& w, const Collisio
   callback.filter = &filter;
   for (auto& b : w.bodies) {
     const int i = b->body->getUserIndex();
-    if (b->role != Role::kRobot || filter.skipped_link[i]) continue;
+    if (!World::Impl::RobotLike(*b) || filter.skipped_link[i] || filter.ignored_body[i]) continue;
     w.world->contactTest(b->body.get(), callback);
     if (stop_at_first && !callback.best.empty()) return callback.best;
   }
@@ -353,7 +457,7 @@ std::vector<Contact> World::Contacts(double max_distance_m) {
     const int ia = manifold->getBody0()->getUserIndex(), ib = manifold->getBody1()->getUserIndex();
     const Impl::Body& A = *w.bodies[ia];
     const Impl::Body& B = *w.bodies[ib];
-    if (A.role == Role::kRobot || B.role == Role::kRobot) continue;
+    if (Impl::RobotLike(A) || Impl::RobotLike(B)) continue;
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
       const btManifoldPoint& p = manifold->getContactPoint(c);
       if (p.getDistance() < max_distance_m) Impl::Keep(best, ia, ib, A, B, p);

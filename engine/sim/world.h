@@ -63,6 +63,15 @@ class World {
   void MoveRobotTo(const Eigen::VectorXd& q);
   const Eigen::VectorXd& robot_positions() const;
 
+  // a held block: the block becomes kinematic and follows robot link `link` at X_LB (the block in
+  // the link frame) in SetRobotPositions / MoveRobotTo; it is checked as part of the robot against
+  // the world, and its contacts with the gripper (the links rigidly joined to `link` or to the last
+  // moving joint above it, and everything below) are ignored. Detach makes it dynamic again where it
+  // is. throws for an unknown block or link, a body that is not a block, or attaching twice.
+  void Attach(const std::string& block, const std::string& link, const Eigen::Isometry3d& X_LB);
+  void Detach(const std::string& block);
+  bool IsAttached(const std::string& block) const;
+
   void Step(int steps = 1);
   double time_s() const;
   const WorldOptions& options() const;

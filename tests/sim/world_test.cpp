@@ -95,6 +95,64 @@ TEST(World, RayCastHitsTheTopOfABlock) {
   EXPECT_EQ(floor->body, "floor");
 }
 
+TEST(World, AttachedBlockFollowsTheToolCountsAsRobotAndFallsWhenDetached) {
+  scene::Scene s = scene::GenerateUniform(1, 4, scene::DefaultGeneratorConfig());
+  World world(s, &Panda().tree);
+  const robot::InverseKinematics ik(Panda().tree, Panda().base_link, Panda().tool_link);
+  const scene::Box& b = s.blocks[0];
+  robot::IkOptions options;
+  const robot::IkResult r = ik.Solve(TopDownPose(b.p_WB, 0.0), StartQ(s), options);
+  ASSERT_TRUE(r.success);
+  Eigen::VectorXd q = r.q;
+  q[Panda().finger] = 0.03;  // open: the fingers clear the 5 cm cube
+  world.SetRobotPositions(q);
+  const Eigen::Isometry3d X_WT = Panda().tree.LinkPose(q, Panda().tool);
+  const Eigen::Isometry3d X_TB = X_WT.inverse() * b.X_WB();
+  world.Attach("block_0", Panda().tool_link, X_TB);
+  EXPECT_TRUE(world.IsAttached("block_0"));
+  EXPECT_THROW(world.Attach("block_0", Panda().tool_link, X_TB), Error);
+  EXPECT_THROW(world.Attach("wall_x_min", Panda().tool_link, X_TB), Error);
+  EXPECT_THROW(world.Attach("block_0", "no_such_link", X_TB), Error);
+  // the held block sits on the floor: the floor contact counts, the open fingers around it do not
+  const CollisionFilter floor_ignored = world.MakeCollisionFilter({"floor"}, {}, {});
+  EXPECT_FALSE(world.RobotInCollision(floor_ignored));
+
+  // lift by 10 cm: the block follows the tool exactly and gravity does not move it
+  const robot::IkResult up = ik.Solve(TopDownPose(b.p_WB + Eigen::Vector3d(0, 0, 0.10), 0.0), q, options);
+  ASSERT_TRUE(up.success);
+  Eigen::VectorXd q_up = up.q;
+  q_up[Panda().finger] = 0.03;
+  world.SetRobotPositions(q_up);
+  world.Step(24);
+  EXPECT_NEAR(world.BodyPose("block_0").translation().z(), b.p_WB.z() + 0.10, 1e-6);
+  EXPECT_FALSE(world.RobotInCollision(world.MakeCollisionFilter({}, {}, {})));
+
+  // lowered into the far wall's place: the held block hits the wall and that counts for the robot
+  const scene::Box& wall = s.walls[1];  // wall_x_max
+  Eigen::Vector3d p_in_wall(wall.p_WB.x(), b.p_WB.y(), b.p_WB.z() + 0.035);
+  const robot::IkResult at_wall = ik.Solve(TopDownPose(p_in_wall + Eigen::Vector3d(0, 0, 0.0), 0.0), q_up, options);
+  ASSERT_TRUE(at_wall.success);
+  Eigen::VectorXd q_wall = at_wall.q;
+  q_wall[Panda().finger] = 0.03;
+  world.SetRobotPositions(q_wall);
+  bool held_hits_wall = false;
+  for (const Contact& c : world.RobotContacts(world.MakeCollisionFilter({}, {}, {}))) {
+    if ((c.body_a == "block_0" && c.body_b == wall.name) || (c.body_b == "block_0" && c.body_a == wall.name)) {
+      held_hits_wall = true;
+    }
+  }
+  EXPECT_TRUE(held_hits_wall);
+
+  // released 10 cm up: it falls back to the floor
+  world.SetRobotPositions(q_up);
+  world.Detach("block_0");
+  EXPECT_FALSE(world.IsAttached("block_0"));
+  EXPECT_THROW(world.Detach("block_0"), Error);
+  world.SetRobotPositions(StartQ(s));
+  world.Settle(2.0);
+  EXPECT_NEAR(world.BodyPose("block_0").translation().z(), 0.025, 2e-3);
+}
+
 TEST(World, UnknownBodyIsAnError) {
   World world(scene::GenerateUniform(1, 0, scene::DefaultGeneratorConfig()), nullptr);
   EXPECT_THROW(world.BodyPose("block_9"), Error);
