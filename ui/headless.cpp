@@ -72,6 +72,7 @@ void HeadlessDriver::SetMouseButton(int button, bool down) { ImGui::GetIO().Mous
 void HeadlessDriver::Wheel(float delta) { pending_wheel_ += delta; }
 void HeadlessDriver::SetKey(int key, bool down) { ImGui::GetIO().KeysDown[key] = down; }
 void HeadlessDriver::SetCtrl(bool down) { ImGui::GetIO().KeyCtrl = down; }
+void HeadlessDriver::SetShift(bool down) { ImGui::GetIO().KeyShift = down; }
 
 void HeadlessDriver::RunFrame(Studio& studio) {
   context_->MakeCurrent();

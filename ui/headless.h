@@ -36,6 +36,7 @@ class HeadlessDriver {
   void Wheel(float delta);
   void SetKey(int key, bool down);
   void SetCtrl(bool down);
+  void SetShift(bool down);
 
   // one frame at a fixed dt (1/60 s): NewFrame, studio.Frame, Render, draw the ui
   void RunFrame(Studio& studio);

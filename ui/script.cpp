@@ -22,7 +22,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"load_scene", {{"path", true}}},
       {"save_scene", {{"path", true}}},
       {"generate", {{"generator", false}, {"blocks", false}, {"seed", false}}},
-      {"click", {{"widget", true}, {"at", false}, {"button", false}}},
+      {"click", {{"widget", true}, {"at", false}, {"button", false}, {"shift", false}}},
       {"click_cell", {{"cell", true}}},
       {"execute_push", {}},
       {"undo_push", {}},
@@ -149,6 +149,7 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
       }
     }
     if (steps[i].contains("delta")) r.Number("delta");
+    if (steps[i].contains("shift")) r.Bool("shift");
     if (steps[i].contains("key")) {
       bool ctrl = false;
       if (keys::KeyFromName(steps[i]["key"].get<std::string>().c_str(), &ctrl) < 0) {
@@ -193,7 +194,10 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       if (!studio.GenerateScene(generator, blocks, seed)) p.CheckNoNewError(step, errors_before);
       p.Frame();
     } else if (step.action == "click") {
+      const bool shift = f.value("shift", false);
+      driver.SetShift(shift);
       p.ClickWidget(step, f["widget"].get<std::string>(), ButtonIndex(step));
+      driver.SetShift(false);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "click_cell") {
       const int ix = f["cell"][0].get<int>(), iy = f["cell"][1].get<int>();

@@ -353,6 +353,7 @@ void Studio::Record(const std::string& name, bool enabled) {
 }
 
 void Studio::Frame(float dt_s) {
+  ImGui::GetIO().FontGlobalScale = config_.font_scale;
   time_s_ += dt_s;
   log_.set_time_s(time_s_);
   widgets_.Clear();
@@ -537,7 +538,11 @@ void Studio::DrawViewport() {
   if (ImGui::Button("Home")) orbit_ = OrbitCamera::FromDefaults(config_.view);
   Record("viewport.home");
   ImGui::SameLine();
-  ImGui::TextDisabled("drag: orbit  right/middle drag: pan  wheel: zoom  click: select");
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("left drag: orbit\nright or middle drag: pan\nwheel: zoom\nclick: select a block\n"
+                      "shift+click: push start / end cell");
+  }
   const float line = ImGui::GetTextLineHeightWithSpacing();
   ImVec2 size = ImGui::GetContentRegionAvail();
   size.y -= line;
@@ -563,8 +568,21 @@ void Studio::DrawViewport() {
     if (d.x * d.x + d.y * d.y < 9.0f && last_view_camera_.width_px == static_cast<int>(size.x)) {
       Eigen::Vector3d origin, direction;
       last_view_camera_.PixelRay(io.MousePos.x - p0.x - 0.5, io.MousePos.y - p0.y - 0.5, &origin, &direction);
-      const auto hit = PickBox(scene_, origin, direction);
-      Select(hit ? hit->body : "");
+      if (io.KeyShift) {
+        // shift+click: the push-grid cell where the ray meets the floor
+        if (direction.z() < -1e-9) {
+          const Eigen::Vector3d p = origin - (origin.z() / direction.z()) * direction;
+          int cx = 0, cy = 0;
+          if (grid_.CellOf(p.head<2>(), &cx, &cy)) {
+            ClickCell(cx, cy);
+          } else {
+            log_.Warning("shift+click: no push-grid cell there");
+          }
+        }
+      } else {
+        const auto hit = PickBox(scene_, origin, direction);
+        Select(hit ? hit->body : "");
+      }
     }
   }
   RenderView(static_cast<int>(size.x), static_cast<int>(size.y));

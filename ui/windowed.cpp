@@ -56,7 +56,6 @@ WindowedResult RunWindowed(const StudioConfig& config, const WindowedOptions& op
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // layout comes from assets/config/studio.json
-  io.FontGlobalScale = config.font_scale;
   ImGui::StyleColorsDark();
   session.imgui_glfw = ImGui_ImplGlfw_InitForOpenGL(session.window, true);
   session.imgui_gl = ImGui_ImplOpenGL3_Init("#version 330");
