@@ -61,7 +61,8 @@ Observation Observer::Observe(const scene::Scene& scene, const robot::KinematicT
   options.robot_q = robot_q;
   Observation obs;
   obs.bodies = render::BuildSceneDrawList(*renderer_, scene, options);
-  obs.frame = render::RenderFrame(*renderer_, &target_, obs.bodies.items, config_.camera, kBackground);
+  obs.frame = render::RenderFrame(*renderer_, &target_, obs.bodies.items, config_.camera, kBackground, {},
+                                  render::FrameParts{config_.read_rgb, true, true});
   obs.object_grid = BinInteriorGrid(scene.bin, config_.rows, config_.cols);
   obs.bin_grid = BinOuterGrid(scene.bin, config_.bin_margin_m, config_.rows, config_.cols);
 

@@ -21,6 +21,8 @@ struct ObservationConfig {
   double epsilon = 3.0;        // "no change": ||o - o'||_2 <= epsilon (paper eqs. 5-6)
   // object image: ignore pixels of the walls and the robot (needs the body-id image)
   bool objects_ignore_walls = true;
+  // read the rgb image back too (depth and body ids are always read); off saves a readback
+  bool read_rgb = true;
   TopViewOptions top_view;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -198,6 +200,41 @@ TEST(Renderer, UnknownMeshHandleIsAnError) {
   DrawItem bad;
   bad.mesh = 9999;
   EXPECT_THROW(RenderFrame(r, &target, {bad}, TopCamera(16, 16), {1, 1, 1}), Error);
+}
+
+}  // namespace
+}  // namespace pushtamp::render
+
+namespace pushtamp::render {
+namespace {
+
+TEST(Renderer, MeshVisualsLoadThroughAssimpOncePerFileAndScale) {
+  Renderer& r = testing::SharedRenderer();
+  const auto path = std::filesystem::temp_directory_path() / "pushtamp_renderer_tet.obj";
+  {
+    std::ofstream out(path);
+    out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  }
+  robot::Shape shape;
+  shape.kind = robot::Shape::Kind::kMesh;
+  shape.mesh_path = path.string();
+  shape.mesh_scale = Eigen::Vector3d::Constant(0.1);
+  const int before = r.num_meshes();
+  const DrawItem a = ShapeDrawItem(r, shape, Eigen::Isometry3d::Identity(), 3);
+  const DrawItem b = ShapeDrawItem(r, shape, Eigen::Isometry3d::Identity(), 3);
+  EXPECT_EQ(a.mesh, b.mesh);
+  EXPECT_EQ(r.num_meshes(), before + 1);
+  shape.mesh_scale = Eigen::Vector3d::Constant(0.2);
+  EXPECT_NE(ShapeDrawItem(r, shape, Eigen::Isometry3d::Identity(), 3).mesh, a.mesh);
+  // it draws: seen from above, the tetrahedron's apex is 0.1 m up
+  const Camera camera = Camera::Orthographic(32, 32, 0.2, 0.05, 1.0, LookAt({0.02, 0.02, 0.5}, {0.02, 0.02, 0}, {1, 0, 0}));
+  std::unique_ptr<OffscreenTarget> target;
+  const Frame frame = RenderFrame(r, &target, {a}, camera, {1, 1, 1});
+  int hits = 0;
+  for (std::uint32_t id : frame.body_id) hits += id == 3u;
+  EXPECT_GT(hits, 10);
+  shape.mesh_path = "/nonexistent/link.stl";
+  EXPECT_THROW(ShapeDrawItem(r, shape, Eigen::Isometry3d::Identity(), 3), Error);
 }
 
 }  // namespace
