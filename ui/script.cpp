@@ -30,6 +30,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"key", {{"key", true}}},
       {"drag", {{"widget", true}, {"from", true}, {"to", true}, {"button", false}}},
       {"wheel", {{"widget", true}, {"delta", true}}},
+      {"hover", {{"widget", true}, {"at", false}}},
       {"frames", {{"count", true}}},
       {"screenshot", {{"path", true}}},
   };
@@ -257,6 +258,17 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.MoveMouse(r.cx(), r.cy());
       p.Frame();
       driver.Wheel(f["delta"].get<float>());
+      p.Frame();
+    } else if (step.action == "hover") {
+      p.Frame();
+      const WidgetRect& r = p.Widget(step, f["widget"].get<std::string>());
+      float x = r.cx(), y = r.cy();
+      if (f.contains("at")) {
+        x = r.x0 + f["at"][0].get<float>() * (r.x1 - r.x0);
+        y = r.y0 + f["at"][1].get<float>() * (r.y1 - r.y0);
+      }
+      driver.MoveMouse(x, y);
+      p.Frame();
       p.Frame();
     } else if (step.action == "frames") {
       for (int k = 0; k < f["count"].get<int>(); ++k) p.Frame();

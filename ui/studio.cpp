@@ -664,6 +664,8 @@ void Studio::DrawObservationImage(const char* id, const Texture& texture, const 
     const int col = std::clamp(static_cast<int>((m.x - p0.x) / w * image.cols), 0, image.cols - 1);
     const int row = std::clamp(static_cast<int>((m.y - p0.y) / h * image.rows), 0, image.rows - 1);
     const Eigen::Vector2d xy = grid.CellCentre(row, col);
+    hovered_pixel_ = HoveredPixel{std::string(id).substr(std::string(id).find('.') + 1), row, col,
+                                  static_cast<int>(image.at<unsigned char>(row, col)), xy};
     ImGui::BeginTooltip();
     ImGui::Text("pixel (row %d, col %d) = %d", row, col, static_cast<int>(image.at<unsigned char>(row, col)));
     ImGui::Text("world x %.3f, y %.3f m", xy.x(), xy.y());
@@ -672,6 +674,7 @@ void Studio::DrawObservationImage(const char* id, const Texture& texture, const 
 }
 
 void Studio::DrawObservationPanel() {
+  hovered_pixel_.reset();
   Place("observation");
   ImGui::Begin("Observation", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::SetNextItemWidth(120);

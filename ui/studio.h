@@ -91,6 +91,14 @@ class Studio {
   const WidgetRegistry& widgets() const { return widgets_; }
   OrbitCamera& view_camera() { return orbit_; }
   const PushGrid& push_grid() const { return grid_; }
+  // the observation pixel under the mouse in the last frame, if any
+  struct HoveredPixel {
+    std::string image;  // "objects" or "bin"
+    int row = 0, col = 0, value = 0;
+    Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
+  };
+  const std::optional<HoveredPixel>& hovered_pixel() const { return hovered_pixel_; }
+  const std::optional<Eigen::Vector2i>& hovered_cell() const { return hovered_cell_; }
   // where a push-grid cell's centre was drawn in the push panel last frame, if it was
   std::optional<Eigen::Vector2f> PushCellOnScreen(int ix, int iy) const;
 
@@ -142,6 +150,7 @@ class Studio {
 
   std::optional<Eigen::Vector2i> push_start_, push_end_;
   std::optional<Eigen::Vector2i> hovered_cell_;
+  std::optional<HoveredPixel> hovered_pixel_;
   struct PushRecord {
     scene::Scene before;
     Eigen::VectorXd q_before;

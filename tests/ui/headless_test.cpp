@@ -90,6 +90,20 @@ TEST(HeadlessStudio, DefaultSceneShowsEveryPanel) {
   const WidgetRect objects = *s.studio->widgets().Find("observation.objects");
   EXPECT_GT(CountColour(shot, objects, {1, 1, 1, 1}, 10), 300);
   EXPECT_EQ(s.studio->observation().objects.rows, 100);
+  // hovering the object image reports the pixel under the mouse
+  Play(R"({"steps": [{"do": "hover", "widget": "observation.objects", "at": [0.505, 0.505]}]})");
+  ASSERT_TRUE(s.studio->hovered_pixel().has_value());
+  const auto& px = *s.studio->hovered_pixel();
+  EXPECT_EQ(px.image, "objects");
+  EXPECT_EQ(px.row, 50);
+  EXPECT_EQ(px.col, 50);
+  EXPECT_EQ(px.value, s.studio->observation().objects.at<unsigned char>(50, 50));
+  EXPECT_NEAR(px.xy_m.x(), 0.50, 0.005);
+  EXPECT_NEAR(px.xy_m.y(), 0.00, 0.005);
+  // and over the push grid the cell
+  Play(R"({"steps": [{"do": "hover", "widget": "push.grid", "at": [0.5, 0.5]}]})");
+  ASSERT_TRUE(s.studio->hovered_cell().has_value());
+  EXPECT_EQ(*s.studio->hovered_cell(), Eigen::Vector2i(10, 15));
   EXPECT_GT(cv::countNonZero(s.studio->observation().objects), 500);
 }
 
