@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # the full ppo reference runs (docs/benchmarks/rl.md): cartpole must reach a mean return >= 475
 # over 100 episodes within 200k steps for each of seeds 1, 2, 3, and the gridpush cnn >= 95 %
-# success. usage: scripts/rl_reference.sh [OUT_DIR]   (PUSHTAMP_BIN overrides build/app/pushtamp)
+# success. usage: scripts/rl_reference.sh [OUT_DIR]   (PUSHTAMP_BIN overrides build/app/pushtamp;
+# RL_ENVS and RL_SEEDS override "cartpole gridpush" and "1 2 3")
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="${PUSHTAMP_BIN:-$here/build/app/pushtamp}"
@@ -13,8 +14,8 @@ field() { grep -o "\"$2\":[^,}]*" "$1" | head -1 | cut -d: -f2; }
 
 failed=0
 echo "env       seed  solved  solved_at  window_return  window_success  greedy_return  greedy_success  wall_s  steps/s"
-for env in cartpole gridpush; do
-  for seed in 1 2 3; do
+for env in ${RL_ENVS:-cartpole gridpush}; do
+  for seed in ${RL_SEEDS:-1 2 3}; do
     run="$out/${env}_seed$seed"
     status=0
     "$bin" rl-selftest --env "$env" --seed "$seed" --steps 200000 --out "$run" --json --no-progress \
