@@ -106,6 +106,33 @@ TEST(Ppo, TargetKlStopsTheEpochsEarly) {
   EXPECT_LT(s.epochs, 50);
 }
 
+TEST(Ppo, MasksAreAppliedInTheUpdateAsWhenActing) {
+  // one epoch, one minibatch: its ratios are measured before the first optimiser step, so
+  // they are exactly 1 only if the update masks the logits the way act() did
+  TrainConfig c = Small("gridpush");
+  c.env_params["mask_start"] = true;
+  c.ppo.update_epochs = 1;
+  c.ppo.num_minibatches = 1;
+  Trainer t(c);
+  t.initialize();
+  t.step();
+  EXPECT_LT(t.history().back().ppo.approx_kl, 1e-6);
+  EXPECT_EQ(t.history().back().ppo.clip_fraction, 0.0);
+  // the same without the mask in the environment is a different (unmasked) run, also consistent
+  c.env_params["mask_start"] = false;
+  Trainer u(c);
+  u.initialize();
+  u.step();
+  EXPECT_LT(u.history().back().ppo.approx_kl, 1e-6);
+  // and a masked run's episodes never push off the marker: no step costs the wrong-start penalty
+  c.env_params["mask_start"] = true;
+  Trainer m(c);
+  m.initialize();
+  const EvalResult e = m.evaluate(16, false, 5);
+  EXPECT_GT(e.mean_return / e.mean_length, -0.05 - 0.5 - 1e-6);  // worst masked step: -0.05 - progress lost
+  EXPECT_GT(e.success_rate, 0.05);  // random ends still hit the goal sometimes once the start is right
+}
+
 void ExpectResumeIsExact(const std::string& env) {
   const fs::path dir = TempDir("resume_" + env);
   const TrainConfig config = Small(env);
