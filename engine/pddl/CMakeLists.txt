@@ -5,6 +5,7 @@ add_library(pushtamp_pddl
   heuristic.cpp
   search.cpp
   plan.cpp
+  lifted_validator.cpp
   planner.cpp
 )
 target_link_libraries(pushtamp_pddl PUBLIC pushtamp_common)

@@ -28,3 +28,12 @@ ValidationResult ValidatePlan(const Task& task, const std::vector<int>& plan);
 ValidationResult ValidatePlan(const Task& task, const std::vector<std::string>& steps);
 
 }  // namespace pushtamp::pddl
+
+namespace pushtamp::pddl {
+
+// an independent check that shares nothing with grounding: replays IPC steps on the lifted domain,
+// evaluating quantifiers over the objects and derived predicates by stratified naive fixpoint.
+// slow (it enumerates every derived atom each step); meant for tests and small tasks.
+ValidationResult ValidatePlanLifted(const Domain& domain, const Problem& problem, const std::vector<std::string>& steps);
+
+}  // namespace pushtamp::pddl

@@ -102,3 +102,62 @@ TEST(PddlPlanCosts, AStarFindsTheCheapestNotTheShortestRoute) {
 
 }  // namespace
 }  // namespace pushtamp::pddl
+
+namespace pushtamp::pddl {
+namespace {
+
+// the lifted replay shares no code with grounding: plans found on the grounded task must hold there
+TEST(PddlLiftedValidation, PlansFoundOnTheGroundedTaskHoldOnTheLiftedDomain) {
+  struct Case {
+    fs::path domain, problem;
+  };
+  fs::path test = fs::path(PUSHTAMP_TEST_DATA_DIR) / "malformed";
+  std::vector<Case> cases = {
+      {Bench("gripper", "domain.pddl"), Bench("gripper", "prob02.pddl")},
+      {Bench("blocks", "domain.pddl"), Bench("blocks", "probBLOCKS-6-1.pddl")},
+      {Bench("logistics00", "domain.pddl"), Bench("logistics00", "probLOGISTICS-5-1.pddl")},
+      {Bench("depot", "domain.pddl"), Bench("depot", "p02.pddl")},
+      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p01-s17-n2-l2-f30.pddl")},
+      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p03-s28-n2-l5-f10.pddl")},
+      {AssetPath("pddl/test/tamp-domain.pddl"), AssetPath("pddl/test/tamp-two.pddl")},
+      {AssetPath("pddl/test/roads-domain.pddl"), AssetPath("pddl/test/roads-problem.pddl")},
+      {AssetPath("pddl/test/ring-domain.pddl"), AssetPath("pddl/test/ring-problem.pddl")},
+  };
+  for (const char* f : {"f3-2.pddl", "f5-3.pddl", "f8-1.pddl", "f12-0.pddl"}) {
+    cases.push_back({Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", f)});
+  }
+  for (const auto& c : cases) {
+    Domain d = ParseDomainFile(c.domain);
+    Problem p = ParseProblemFile(c.problem, d);
+    Task t;
+    PlanResult r = Solve(d, p, SearchOptionsByName("lazy-ff"), &t);
+    ASSERT_TRUE(r.solved()) << c.problem;
+    ValidationResult v = ValidatePlanLifted(d, p, r.steps);
+    EXPECT_TRUE(v.valid) << c.problem << ": " << v.message;
+    EXPECT_EQ(v.cost, r.cost) << c.problem;
+  }
+}
+
+TEST(PddlLiftedValidation, RejectsWhatTheGroundedValidatorRejects) {
+  Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
+  Problem p = ParseProblemFile(Bench("gripper", "prob01.pddl"), d);
+  ValidationResult wrong = ValidatePlanLifted(d, p, PlanFile("gripper-prob01-wrong-step.plan"));
+  EXPECT_FALSE(wrong.valid);
+  EXPECT_EQ(wrong.failed_step, 2);
+  ValidationResult unknown = ValidatePlanLifted(d, p, PlanFile("gripper-prob01-unknown-action.plan"));
+  EXPECT_EQ(unknown.failed_step, 1);
+  ValidationResult short_plan = ValidatePlanLifted(d, p, PlanFile("gripper-prob01-short.plan"));
+  EXPECT_EQ(short_plan.failed_step, 3);
+  EXPECT_FALSE(short_plan.valid);
+  EXPECT_TRUE(ValidatePlanLifted(d, p, PlanFile("gripper-prob01-valid.plan")).valid);
+}
+
+TEST(PddlLiftedValidation, DerivedUnsafeBlocksThePickInTheLiftedSemanticsToo) {
+  Domain d = ParseDomainFile(AssetPath("pddl/test/tamp-domain.pddl"));
+  Problem p = ParseProblemFile(AssetPath("pddl/test/tamp-obstructed.pddl"), d);
+  EXPECT_FALSE(ValidatePlanLifted(d, p, {"(pick b1 p1)"}).valid);
+  EXPECT_TRUE(ValidatePlanLifted(d, p, {"(push b2 p2)", "(pick b1 p1)", "(place-on-plate b1)"}).valid);
+}
+
+}  // namespace
+}  // namespace pushtamp::pddl
