@@ -1,0 +1,398 @@
+#include "engine/tamp/bin_picking.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+#include "engine/motion/cartesian_path.h"
+#include "engine/scene/scene_generators.h"
+
+namespace pushtamp::tamp {
+
+TampConfig LoadTampConfig(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const nlohmann::json j = ParseJsonFile(source);
+  const JsonReader r(j, "", source);
+  TampConfig c;
+  c.algorithm = r.String("algorithm");
+  try {
+    AlgorithmByName(c.algorithm);
+  } catch (const Error& e) {
+    throw FieldError(source, "algorithm", e.what());
+  }
+  c.time_limit_s = r.Positive("time_limit_s");
+  c.search = r.String("search");
+  try {
+    pddl::SearchOptionsByName(c.search);
+  } catch (const std::exception& e) {
+    throw FieldError(source, "search", e.what());
+  }
+  c.search_sample_ratio = r.Positive("search_sample_ratio");
+  c.initial_complexity = static_cast<int>(r.Integer("initial_complexity"));
+  if (c.initial_complexity < 0) throw FieldError(source, "initial_complexity", "must be >= 0");
+  const nlohmann::json& eager = r.Array("eager_streams");
+  for (size_t i = 0; i < eager.size(); ++i) {
+    if (!eager[i].is_string()) throw FieldError(source, "eager_streams[" + std::to_string(i) + "]", "expected a string");
+    c.eager_streams.push_back(eager[i].get<std::string>());
+  }
+  c.finger_margin_m = r.NonNegative("finger_margin_m");
+  c.tcp_above_centre_m = r.Number("tcp_above_centre_m");
+  c.approach_height_m = r.Positive("approach_height_m");
+  c.finger_clearance_m = r.NonNegative("finger_clearance_m");
+  c.obstacle_height_m = r.Positive("obstacle_height_m");
+  c.placement_pitch_m = r.Positive("placement_pitch_m");
+  c.placement_drop_m = r.NonNegative("placement_drop_m");
+  c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
+  if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
+  c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));
+  c.cartesian_step_m = r.Positive("cartesian_step_m");
+  c.motion_resolution_rad = r.Positive("motion_resolution_rad");
+  c.motion_time_limit_s = r.Positive("motion_time_limit_s");
+  c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
+  c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
+  return c;
+}
+
+TampConfig DefaultTampConfig() { return LoadTampConfig(AssetPath("config/tamp.json")); }
+
+AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algorithm, double time_limit_s) {
+  AlgorithmOptions o;
+  o.algorithm = algorithm;
+  o.time_limit_s = time_limit_s;
+  o.search_sample_ratio = config.search_sample_ratio;
+  o.initial_complexity = config.initial_complexity;
+  o.eager_streams = config.eager_streams;
+  o.search = pddl::SearchOptionsByName(config.search);
+  return o;
+}
+
+scene::Box BoxAt(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const std::string& name) {
+  scene::Box b;
+  b.name = name;
+  b.size_m = size_m;
+  b.set_X_WB(X_WB);
+  return b;
+}
+
+namespace {
+
+ValuePtr Make(Value v) { return std::make_shared<const Value>(std::move(v)); }
+
+// world aabb of a box of size s at X
+std::pair<Eigen::Vector3d, Eigen::Vector3d> BoxAabb(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d h = X.linear().cwiseAbs() * (size_m / 2.0);
+  return {X.translation() - h, X.translation() + h};
+}
+
+}  // namespace
+
+BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene::Scene& scene,
+                                     const TampConfig& config, const motion::MotionConfig& motion)
+    : model_(model), scene_(scene), config_(config), motion_(motion),
+      ik_(model.tree, model.base_link, model.tool_link) {
+  const double edge = scene.blocks.empty() ? 0.05 : scene.blocks[0].size_m.x();
+  finger_m_ = edge / 2.0 + config.finger_margin_m;
+  home_ = model.FullPositions(Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), finger_m_);
+  motion_.validity_resolution_rad = config.motion_resolution_rad;
+  motion_.time_limit_s = config.motion_time_limit_s;
+
+  world_ = std::make_unique<sim::World>(scene_, &model.tree);
+  world_->SetRobotPositions(home_);
+  checker_ = std::make_unique<motion::RobotCollisionChecker>(model, *world_, motion_, home_);
+  planner_ = std::make_unique<motion::MotionPlanner>(*checker_, motion_);
+  std::vector<std::string> all_blocks;
+  for (const auto& b : scene_.blocks) all_blocks.push_back(b.name);
+  static_filter_ = checker_->MakeFilter(all_blocks, {});
+
+  // gripper shapes in the tool frame, kept when they reach below the obstacle height in a grasp
+  const std::vector<Eigen::Isometry3d> X_WL = model.tree.LinkPoses(home_);
+  const Eigen::Isometry3d X_TW = X_WL[model.tool].inverse();
+  int root = model.tool;
+  const auto& links = model.tree.links();
+  const auto& joints = model.tree.joints();
+  while (links[root].parent_joint >= 0 && joints[links[root].parent_joint].kind == robot::Joint::Kind::kFixed) {
+    root = joints[links[root].parent_joint].parent_link;
+  }
+  std::vector<int> stack{root};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    for (int j : links[l].child_joints) stack.push_back(joints[j].child_link);
+    for (const robot::Shape& s : links[l].collisions) {
+      if (s.kind != robot::Shape::Kind::kBox) continue;
+      const Eigen::Isometry3d X_TS = X_TW * X_WL[l] * s.X_LS;
+      const auto [lo, hi] = BoxAabb(s.box_size_m, X_TS);
+      // tool z points down in a grasp: the largest tool z is the lowest point
+      const double bottom = edge / 2.0 + config.tcp_above_centre_m - hi.z();
+      if (bottom < config.obstacle_height_m) gripper_.push_back({X_TS, s.box_size_m});
+    }
+  }
+
+  for (size_t i = 0; i < scene_.blocks.size(); ++i) {
+    Value b;
+    b.kind = Value::Kind::kBlock;
+    b.name = scene_.blocks[i].name;
+    b.block = static_cast<int>(i);
+    blocks_.push_back(Make(b));
+    Value p;
+    p.kind = Value::Kind::kPose;
+    p.name = scene_.blocks[i].name;
+    p.block = static_cast<int>(i);
+    p.X = scene_.blocks[i].X_WB();
+    poses_.push_back(Make(p));
+  }
+  Value r;
+  r.kind = Value::Kind::kRegion;
+  r.name = "plate";
+  plate_ = Make(r);
+}
+
+BinPickingStreams::~BinPickingStreams() = default;
+
+std::vector<Eigen::Isometry3d> BinPickingStreams::TopGrasps() const {
+  std::vector<Eigen::Isometry3d> out;
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Isometry3d X_BT = Eigen::Isometry3d::Identity();
+    X_BT.linear() = (Eigen::AngleAxisd(k * M_PI / 2.0, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    X_BT.translation() = Eigen::Vector3d(0, 0, config_.tcp_above_centre_m);
+    out.push_back(X_BT.inverse());
+  }
+  return out;
+}
+
+std::vector<scene::Box> BinPickingStreams::FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const {
+  std::vector<scene::Box> out;
+  const Eigen::Isometry3d X_WT = X_WB * X_TB.inverse();
+  for (const GripperShape& g : gripper_) out.push_back(BoxAt(g.size_m, X_WT * g.X_TS, "finger"));
+  return out;
+}
+
+std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
+  // plate slots on a grid, nearest to the robot first; block i takes slots i, i + n, i + 2n, ...
+  const scene::Box& plate = scene_.plate;
+  const double edge = scene_.blocks[block].size_m.x();
+  const double pitch = config_.placement_pitch_m;
+  const int nx = std::max(1, static_cast<int>(std::floor((plate.size_m.x() - edge) / pitch)) + 1);
+  const int ny = std::max(1, static_cast<int>(std::floor((plate.size_m.y() - edge) / pitch)) + 1);
+  std::vector<Eigen::Vector2d> slots;
+  for (int ix = 0; ix < nx; ++ix) {
+    for (int iy = 0; iy < ny; ++iy) {
+      slots.emplace_back(plate.p_WB.x() + (ix - (nx - 1) / 2.0) * pitch, plate.p_WB.y() + (iy - (ny - 1) / 2.0) * pitch);
+    }
+  }
+  std::stable_sort(slots.begin(), slots.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.squaredNorm() < b.squaredNorm();
+  });
+  const int n = static_cast<int>(scene_.blocks.size());
+  std::vector<ValuePtr> out;
+  const double z = plate.p_WB.z() + plate.size_m.z() / 2.0 + scene_.blocks[block].size_m.z() / 2.0 + config_.placement_drop_m;
+  for (size_t s = block; s < slots.size(); s += n) {
+    Value p;
+    p.kind = Value::Kind::kPose;
+    p.name = scene_.blocks[block].name;
+    p.block = block;
+    p.X = Eigen::Isometry3d::Identity();
+    p.X.translation() = Eigen::Vector3d(slots[s].x(), slots[s].y(), z);
+    out.push_back(Make(p));
+  }
+  return out;
+}
+
+std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Value& block, const Value& pose,
+                                                                        const Value& grasp) {
+  // fingers against the walls first: cheap
+  for (const scene::Box& f : FingerBoxes(pose.X, grasp.X)) {
+    for (const scene::Box& w : scene_.walls) {
+      if (scene::FootprintsOverlap(f, w, config_.finger_clearance_m)) return {};
+    }
+  }
+  (void)block;
+  const Eigen::Isometry3d X_WT = pose.X * grasp.X.inverse();
+  Eigen::Isometry3d X_WT_above = X_WT;
+  X_WT_above.translation().z() += config_.approach_height_m;
+  robot::IkOptions o;
+  o.max_attempts = config_.ik_attempts;
+  o.seed = config_.ik_seed;
+  const robot::IkResult r = ik_.Solve(X_WT_above, home_, o);
+  if (!r.success) return {};
+  Eigen::VectorXd q_above = r.q;
+  q_above[model_.finger] = finger_m_;
+  const motion::CartesianPath line = motion::PlanCartesianLine(model_, ik_, q_above, X_WT, config_.cartesian_step_m,
+                                                               motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+  if (!line.success) return {};
+  Value q;
+  q.kind = Value::Kind::kConf;
+  q.q = q_above;
+  Value t;
+  t.kind = Value::Kind::kTraj;
+  t.path = line.q;
+  return {{Make(q), Make(t)}};
+}
+
+std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
+                                                                 const Value& conf) {
+  motion::PlanResult r;
+  if (held_block) {
+    std::vector<std::string> others;
+    for (const auto& b : scene_.blocks) {
+      if (b.name != held_block->name) others.push_back(b.name);
+    }
+    const sim::CollisionFilter filter = checker_->MakeFilter(others, {});
+    world_->SetRobotPositions(home_);
+    world_->Attach(held_block->name, model_.tool_link, grasp->X);
+    try {
+      r = planner_->Plan(home_, conf.q, filter);
+    } catch (...) {
+      world_->Detach(held_block->name);
+      throw;
+    }
+    world_->Detach(held_block->name);
+  } else {
+    r = planner_->Plan(home_, conf.q, static_filter_);
+  }
+  if (!r.solved) return {};
+  Value m;
+  m.kind = Value::Kind::kTraj;
+  m.path = r.path;
+  if (held_block) {
+    m.held = held_block->name;
+    m.X = grasp->X;
+  }
+  return {{Make(m)}};
+}
+
+void BinPickingStreams::Sweep(const Value& traj) const {
+  if (!traj.swept.empty() || traj.path.empty()) return;
+  const auto& links = model_.tree.links();
+  const Eigen::Vector3d edge = scene_.blocks.empty() ? Eigen::Vector3d::Constant(0.05) : scene_.blocks[0].size_m;
+  auto add = [&](const Eigen::VectorXd& q) {
+    const std::vector<Eigen::Isometry3d> X_WL = model_.tree.LinkPoses(q);
+    for (size_t l = 0; l < links.size(); ++l) {
+      if (static_cast<int>(l) == model_.base) continue;  // the base stands on the floor, far from the bin
+      for (const robot::Shape& s : links[l].collisions) {
+        const Eigen::Isometry3d X = X_WL[l] * s.X_LS;
+        Eigen::Vector3d size = s.box_size_m;
+        if (s.kind == robot::Shape::Kind::kCylinder) size = Eigen::Vector3d(2 * s.radius_m, 2 * s.radius_m, s.length_m);
+        if (s.kind == robot::Shape::Kind::kSphere) size = Eigen::Vector3d::Constant(2 * s.radius_m);
+        traj.swept.push_back(BoxAabb(size, X));
+      }
+    }
+    if (!traj.held.empty()) traj.swept.push_back(BoxAabb(edge, X_WL[model_.tool] * traj.X));
+  };
+  for (size_t i = 0; i + 1 < traj.path.size(); ++i) {
+    const double d = (traj.path[i + 1] - traj.path[i]).cwiseAbs().maxCoeff();
+    const int n = std::max(1, static_cast<int>(std::ceil(d / config_.trajectory_check_resolution_rad)));
+    for (int k = 0; k < n; ++k) add(traj.path[i] + (traj.path[i + 1] - traj.path[i]) * (static_cast<double>(k) / n));
+  }
+  add(traj.path.back());
+}
+
+bool BinPickingStreams::TrajectoryClears(const Value& traj, const Eigen::Isometry3d& X_WB) const {
+  Sweep(traj);
+  const Eigen::Vector3d edge = scene_.blocks.empty() ? Eigen::Vector3d::Constant(0.05) : scene_.blocks[0].size_m;
+  auto [lo, hi] = BoxAabb(edge, X_WB);
+  lo -= Eigen::Vector3d::Constant(config_.trajectory_margin_m);
+  hi += Eigen::Vector3d::Constant(config_.trajectory_margin_m);
+  for (const auto& [a, b] : traj.swept) {
+    if ((a.array() <= hi.array()).all() && (lo.array() <= b.array()).all()) return false;
+  }
+  return true;
+}
+
+StreamRegistry BinPickingStreams::Registry() {
+  StreamRegistry r;
+  r["sample-pose"] = {[this](const std::vector<ValuePtr>& in) { return ListGenerator(
+                          [&] {
+                            std::vector<std::vector<ValuePtr>> items;
+                            for (const ValuePtr& p : PlacementsFor(in[0]->block)) items.push_back({p});
+                            return items;
+                          }(),
+                          1); },
+                      1};
+  r["sample-grasp"] = {[this](const std::vector<ValuePtr>& in) {
+                         std::vector<std::vector<ValuePtr>> items;
+                         for (const Eigen::Isometry3d& X_TB : TopGrasps()) {
+                           Value g;
+                           g.kind = Value::Kind::kGrasp;
+                           g.name = in[0]->name;
+                           g.block = in[0]->block;
+                           g.X = X_TB;
+                           g.finger_m = finger_m_;
+                           items.push_back({Make(g)});
+                         }
+                         return ListGenerator(std::move(items), 4);
+                       },
+                       1};
+  r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) {
+                               return OnceGenerator([this, in] { return InverseKinematics(*in[0], *in[1], *in[2]); });
+                             },
+                             2};
+  r["plan-free-motion"] = {[this](const std::vector<ValuePtr>& in) {
+                             return OnceGenerator([this, in] { return PlanMotion(nullptr, nullptr, *in[0]); });
+                           },
+                           3};
+  // inputs (?b ?p ?g ?q ?t)
+  r["plan-holding-motion"] = {[this](const std::vector<ValuePtr>& in) {
+                                return OnceGenerator([this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3]); });
+                              },
+                              3};
+  // inputs (?b ?p ?g ?b2 ?p2)
+  r["test-cfree-approach"] = {[this](const std::vector<ValuePtr>& in) {
+                                return TestGenerator([this, in] {
+                                  if (in[0]->block == in[3]->block) return true;
+                                  const scene::Box other = BoxAt(scene_.blocks[in[3]->block].size_m, in[4]->X);
+                                  for (const scene::Box& f : FingerBoxes(in[1]->X, in[2]->X)) {
+                                    if (scene::FootprintsOverlap(f, other, config_.finger_clearance_m)) return false;
+                                  }
+                                  return true;
+                                });
+                              },
+                              0};
+  // inputs (?b ?p ?b2 ?p2)
+  r["test-cfree-pose"] = {[this](const std::vector<ValuePtr>& in) {
+                            return TestGenerator([this, in] {
+                              if (in[0]->block == in[2]->block) return true;
+                              const scene::Box a = BoxAt(scene_.blocks[in[0]->block].size_m, in[1]->X);
+                              const scene::Box b = BoxAt(scene_.blocks[in[2]->block].size_m, in[3]->X);
+                              return std::abs(a.p_WB.z() - b.p_WB.z()) > a.size_m.z() ||
+                                     !scene::FootprintsOverlap(a, b, config_.finger_clearance_m);
+                            });
+                          },
+                          0};
+  // inputs (?m ?b2 ?p2)
+  r["test-cfree-traj"] = {[this](const std::vector<ValuePtr>& in) {
+                            return TestGenerator([this, in] {
+                              if (!in[0]->held.empty() && in[0]->held == in[1]->name) return true;
+                              return TrajectoryClears(*in[0], in[2]->X);
+                            });
+                          },
+                          0};
+  return r;
+}
+
+StreamProblem BinPickingStreams::Problem() const {
+  StreamProblem p;
+  p.objects.emplace_back("plate", plate_);
+  std::vector<pddl::Condition> goals;
+  p.init.push_back({"region", {"plate"}, {}});
+  p.init.push_back({"handempty", {}, {}});
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    const std::string b = blocks_[i]->name;
+    const std::string pose = "pose_" + b;
+    p.objects.emplace_back(b, blocks_[i]);
+    p.objects.emplace_back(pose, poses_[i]);
+    p.init.push_back({"block", {b}, {}});
+    p.init.push_back({"pose", {b, pose}, {}});
+    p.init.push_back({"atpose", {b, pose}, {}});
+    if (scene::FootprintOnPlate(scene_.blocks[i], scene_.plate, 0.0)) p.init.push_back({"contain", {b, pose, "plate"}, {}});
+    goals.push_back(pddl::Condition::MakeAtom("on", {b, "plate"}));
+  }
+  p.goal = pddl::Condition::And(std::move(goals));
+  return p;
+}
+
+}  // namespace pushtamp::tamp

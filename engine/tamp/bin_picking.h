@@ -1,0 +1,99 @@
+#pragma once
+
+// the bin-picking streams (assets/pddl/bin_picking/stream.pddl) bound to geometry: placements on the
+// plate, top grasps, ik with a straight approach, ompl motions from home, and collision tests.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/motion/motion_planner.h"
+#include "engine/motion/robot_collision_checker.h"
+#include "engine/robot/inverse_kinematics.h"
+#include "engine/robot/robot_model.h"
+#include "engine/scene/scene.h"
+#include "engine/sim/world.h"
+#include "engine/tamp/stream.h"
+#include "engine/tamp/stream_solver.h"
+
+namespace pushtamp::tamp {
+
+// solver settings; assets/config/tamp.json holds the defaults
+struct TampConfig {
+  std::string algorithm = "adaptive";
+  double time_limit_s = 20.0;
+  std::string search = "lazy-ff";
+  double search_sample_ratio = 1.0;
+  int initial_complexity = 4;
+  std::vector<std::string> eager_streams;
+  double finger_margin_m = 0.005;       // each finger opens to half the cube edge plus this
+  double tcp_above_centre_m = 0.0;      // grasp height of the tool centre over the cube centre
+  double approach_height_m = 0.10;      // the approach configuration this far above the grasp
+  double finger_clearance_m = 0.002;    // finger footprints keep this far from other cubes and walls
+  double obstacle_height_m = 0.05;      // gripper shapes lower than this in a grasp are footprint-checked
+  double placement_pitch_m = 0.07;      // plate slots
+  double placement_drop_m = 0.001;      // placed cubes are released this high above the plate
+  int ik_attempts = 20;
+  unsigned ik_seed = 1;
+  double cartesian_step_m = 0.02;
+  double motion_resolution_rad = 0.05;
+  double motion_time_limit_s = 0.5;
+  double trajectory_check_resolution_rad = 0.05;
+  double trajectory_margin_m = 0.005;
+};
+
+TampConfig LoadTampConfig(const std::filesystem::path& path);
+TampConfig DefaultTampConfig();  // assets/config/tamp.json
+AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algorithm, double time_limit_s);
+
+// a box in world (for footprint tests)
+scene::Box BoxAt(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const std::string& name = "");
+
+// the streams of one scene: owns a bullet world of the scene (for ik and motion checks) and the
+// values of blocks, the plate and the initial poses
+class BinPickingStreams {
+ public:
+  BinPickingStreams(const robot::RobotModel& model, const scene::Scene& scene, const TampConfig& config,
+                    const motion::MotionConfig& motion);
+  ~BinPickingStreams();
+
+  StreamRegistry Registry();
+  StreamProblem Problem() const;
+  // the home configuration (the scene's start with the fingers open to the grasp width)
+  const Eigen::VectorXd& home() const { return home_; }
+  double finger_opening_m() const { return finger_m_; }
+
+  // the gripper shapes that reach below the obstacle height in a grasp, as boxes in world
+  std::vector<scene::Box> FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
+  // the top grasps of a cube at yaw k * pi / 2, k = 0..3 (both face axes, both hand yaws): X_TB
+  std::vector<Eigen::Isometry3d> TopGrasps() const;
+  // robot (and held block) world aabbs along a path, and a cube at X_WB against them
+  void Sweep(const Value& traj) const;
+  bool TrajectoryClears(const Value& traj, const Eigen::Isometry3d& X_WB) const;
+
+ private:
+  struct GripperShape {
+    Eigen::Isometry3d X_TS;
+    Eigen::Vector3d size_m;
+  };
+  std::vector<ValuePtr> PlacementsFor(int block) const;
+  std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& block, const Value& pose, const Value& grasp);
+  std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const Value& conf);
+
+  const robot::RobotModel& model_;
+  scene::Scene scene_;
+  TampConfig config_;
+  motion::MotionConfig motion_;
+  double finger_m_ = 0.0;
+  Eigen::VectorXd home_;
+  robot::InverseKinematics ik_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<motion::RobotCollisionChecker> checker_;
+  std::unique_ptr<motion::MotionPlanner> planner_;
+  sim::CollisionFilter static_filter_;  // every cube ignored: walls, plate, floor and self
+  std::vector<GripperShape> gripper_;
+  std::vector<ValuePtr> blocks_, poses_;
+  ValuePtr plate_;
+};
+
+}  // namespace pushtamp::tamp

@@ -1,0 +1,208 @@
+#include "engine/tamp/solver.h"
+
+#include <cmath>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/motion/robot_collision_checker.h"
+#include "engine/pddl/parser.h"
+#include "engine/sim/world.h"
+
+namespace pushtamp::tamp {
+
+BinPickingFiles BinPickingFiles::Load(const std::filesystem::path& domain_file, const std::filesystem::path& stream_file) {
+  BinPickingFiles f;
+  f.domain = pddl::ParseDomainFile(domain_file);
+  f.streams = ParseStreamFile(stream_file);
+  CheckStreams(f.streams, f.domain);
+  return f;
+}
+
+BinPickingFiles BinPickingFiles::LoadDefault() {
+  return Load(AssetPath("pddl/bin_picking/domain.pddl"), AssetPath("pddl/bin_picking/stream.pddl"));
+}
+
+SolveSession::SolveSession(const robot::RobotModel& model, const BinPickingFiles& files, const TampConfig& config,
+                           const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm,
+                           double time_limit_s)
+    : streams_(model, scene, config, motion), registry_(streams_.Registry()), algorithm_(algorithm) {
+  solver_ = std::make_unique<StreamSolver>(files.domain, files.streams, registry_, streams_.Problem(),
+                                           MakeAlgorithmOptions(config, algorithm, time_limit_s));
+}
+
+SolveResult SolveSession::result() const {
+  SolveResult r;
+  r.status = solver_->status();
+  r.stats = solver_->statistics();
+  r.algorithm = algorithm_;
+  r.home = streams_.home();
+  if (r.status != Status::SOLVED) return r;
+  auto value = [&](int id) -> const Value& {
+    const ValuePtr& v = solver_->object(id).value;
+    if (!v) throw Error("tamp: plan object '" + solver_->object(id).name + "' has no value");
+    return *v;
+  };
+  for (const GAction& a : solver_->plan()) {
+    r.pddl_plan.push_back(solver_->FormatAction(a));
+    if (a.action != "pick" && a.action != "place") continue;
+    PlanStep s;
+    s.action = a.action;
+    s.block = value(a.args[0]).name;
+    s.X_WB = value(a.args[1]).X;
+    s.X_TB = value(a.args[2]).X;
+    s.finger_m = value(a.args[2]).finger_m;
+    s.q_above = value(a.args[3]).q;
+    s.approach = value(a.args[4]).path;
+    s.to = value(a.args[5]).path;
+    s.back = value(a.args[6]).path;
+    r.steps.push_back(std::move(s));
+  }
+  return r;
+}
+
+Solver::Solver()
+    : owned_model_(std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault())),
+      model_(owned_model_.get()),
+      files_(BinPickingFiles::LoadDefault()),
+      config_(DefaultTampConfig()),
+      motion_(motion::DefaultMotionConfig()) {}
+
+Solver::Solver(const robot::RobotModel& model, BinPickingFiles files, TampConfig config, motion::MotionConfig motion)
+    : model_(&model), files_(std::move(files)), config_(std::move(config)), motion_(std::move(motion)) {}
+
+std::unique_ptr<SolveSession> Solver::start(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const {
+  return std::make_unique<SolveSession>(*model_, files_, config_, motion_, scene, algorithm, time_limit_s);
+}
+
+SolveResult Solver::solve(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto session = start(scene, time_limit_s, algorithm);
+  session->initialize();
+  while (session->step() == Status::IN_PROGRESS) {
+  }
+  SolveResult r = session->result();
+  r.stats.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
+                            const motion::MotionConfig& motion, double check_resolution_rad,
+                            double penetration_tolerance_m) {
+  ExecutionResult out;
+  out.scene_after = scene;
+  if (!plan.solved()) {
+    out.problems.push_back("the plan is not solved");
+    return out;
+  }
+  sim::World world(scene, &model.tree);
+  const Eigen::VectorXd home = plan.home.size() ? plan.home : model.FullPositions(
+      Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
+  world.SetRobotPositions(home);
+  motion::RobotCollisionChecker checker(model, world, motion, home);
+  sim::CollisionFilter filter = checker.full_filter();
+  filter.max_distance_m = -penetration_tolerance_m;
+  Eigen::VectorXd q = home;
+  auto go = [&](const std::vector<Eigen::VectorXd>& path, bool reversed, const std::string& what) {
+    std::vector<Eigen::VectorXd> p = path;
+    if (reversed) std::reverse(p.begin(), p.end());
+    if (p.empty()) return;
+    if ((p.front() - q).cwiseAbs().maxCoeff() > 1e-6) {
+      out.problems.push_back(what + ": starts away from the robot's configuration");
+    }
+    for (size_t i = 0; i + 1 < p.size(); ++i) {
+      const double d = (p[i + 1] - p[i]).cwiseAbs().maxCoeff();
+      const int n = std::max(1, static_cast<int>(std::ceil(d / check_resolution_rad)));
+      for (int k = 1; k <= n; ++k) {
+        q = p[i] + (p[i + 1] - p[i]) * (static_cast<double>(k) / n);
+        world.SetRobotPositions(q);
+        if (world.RobotInCollision(filter)) {
+          if (out.collisions == 0) {
+            const auto contacts = world.RobotContacts(filter);
+            std::string who = contacts.empty() ? "self" : contacts[0].body_a + " / " + contacts[0].body_b;
+            out.problems.push_back(what + ": collision (" + who + ")");
+          }
+          ++out.collisions;
+        }
+        world.Step(1);
+      }
+    }
+  };
+  for (const PlanStep& s : plan.steps) {
+    const std::string tag = s.action + " " + s.block;
+    go(s.to, false, tag + " to");
+    go(s.approach, false, tag + " approach");
+    if (s.action == "pick") {
+      const Eigen::Isometry3d X_WT = model.tree.LinkPose(q, model.tool);
+      world.Attach(s.block, model.tool_link, X_WT.inverse() * world.BodyPose(s.block));
+    } else {
+      world.Detach(s.block);
+    }
+    go(s.approach, true, tag + " retreat");
+    go(s.back, true, tag + " back");
+  }
+  world.Settle(2.0);
+  out.simulated_s = world.time_s();
+  world.ReadBack(out.scene_after);
+  const double z_on_plate = scene.plate.p_WB.z() + scene.plate.size_m.z() / 2.0;
+  for (const scene::Box& b : out.scene_after.blocks) {
+    const bool on = scene::FootprintOnPlate(b, scene.plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005;
+    if (on) {
+      ++out.blocks_on_plate;
+    } else {
+      out.problems.push_back(b.name + " is not on the plate");
+    }
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::json PoseJson(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.rotation());
+  return {{"p_m", {X.translation().x(), X.translation().y(), X.translation().z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+
+nlohmann::json QJson(const Eigen::VectorXd& q) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < q.size(); ++i) a.push_back(q[i]);
+  return a;
+}
+
+nlohmann::json PathJson(const std::vector<Eigen::VectorXd>& p) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& q : p) a.push_back(QJson(q));
+  return a;
+}
+
+}  // namespace
+
+nlohmann::json StatsJson(const Statistics& s) {
+  nlohmann::json by = nlohmann::json::object();
+  for (const auto& [k, v] : s.calls_by_stream) by[k] = v;
+  return {{"iterations", s.iterations},       {"searches", s.searches},
+          {"failed_searches", s.failed_searches}, {"skeletons", s.skeletons},
+          {"bindings_processed", s.bindings_processed}, {"stream_calls", s.stream_calls},
+          {"calls_by_stream", by},            {"complexity_limit", s.complexity_limit},
+          {"instances", s.instances},         {"real_facts", s.real_facts},
+          {"last_problem_facts", s.last_problem_facts}, {"search_s", s.search_s},
+          {"sample_s", s.sample_s},           {"total_s", s.total_s}};
+}
+
+nlohmann::json ToJson(const SolveResult& r, bool with_paths) {
+  nlohmann::json steps = nlohmann::json::array();
+  for (const PlanStep& s : r.steps) {
+    nlohmann::json j = {{"action", s.action}, {"block", s.block}, {"pose", PoseJson(s.X_WB)},
+                        {"grasp_X_TB", PoseJson(s.X_TB)}, {"finger_m", s.finger_m}, {"q_above", QJson(s.q_above)}};
+    if (with_paths) {
+      j["to"] = PathJson(s.to);
+      j["approach"] = PathJson(s.approach);
+      j["back"] = PathJson(s.back);
+    }
+    steps.push_back(std::move(j));
+  }
+  return {{"status", ToString(r.status)}, {"solved", r.solved()}, {"algorithm", ToString(r.algorithm)},
+          {"pddl_plan", r.pddl_plan},      {"steps", steps},        {"home", QJson(r.home)},
+          {"stats", StatsJson(r.stats)}};
+}
+
+}  // namespace pushtamp::tamp

@@ -1,0 +1,744 @@
+#include "engine/tamp/stream_solver.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+
+#include "engine/common/error.h"
+#include "engine/pddl/task.h"
+
+namespace pushtamp::tamp {
+
+const char* ToString(Status s) {
+  switch (s) {
+    case Status::IN_PROGRESS: return "IN_PROGRESS";
+    case Status::SOLVED: return "SOLVED";
+    case Status::FAILED: return "FAILED";
+    case Status::TIMEOUT: return "TIMEOUT";
+  }
+  return "?";
+}
+
+Algorithm AlgorithmByName(const std::string& name) {
+  if (name == "adaptive") return Algorithm::kAdaptive;
+  if (name == "incremental") return Algorithm::kIncremental;
+  throw Error("tamp: unknown algorithm '" + name + "' (expected adaptive or incremental)");
+}
+
+const char* ToString(Algorithm a) { return a == Algorithm::kAdaptive ? "adaptive" : "incremental"; }
+
+bool StreamSolver::BindingLess::operator()(const Binding& a, const Binding& b) const {
+  // the priority queue pops the largest: fewer visits first, then deeper, then older
+  if (a.visits != b.visits) return a.visits > b.visits;
+  if (a.index != b.index) return a.index < b.index;
+  return a.order > b.order;
+}
+
+namespace {
+
+void CollectEffects(const pddl::Effect& e, std::set<std::string>& out) {
+  if (e.kind == pddl::Effect::Kind::kAdd || e.kind == pddl::Effect::Kind::kDelete) out.insert(e.atom.predicate);
+  for (const auto& c : e.children) CollectEffects(c, out);
+}
+
+}  // namespace
+
+StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams, const StreamRegistry& registry,
+                           const StreamProblem& problem, const AlgorithmOptions& options)
+    : domain_(domain), streams_(streams), registry_(registry), options_(options) {
+  CheckStreams(streams, domain);
+  CheckBindings(streams, registry);
+  for (const StreamDecl& s : streams.streams) {
+    for (const auto& a : s.certified) certified_predicates_.insert(a.predicate);
+    eager_.push_back(std::find(options.eager_streams.begin(), options.eager_streams.end(), s.name) !=
+                     options.eager_streams.end());
+  }
+  for (const pddl::Action& a : domain.actions) CollectEffects(a.effect, fluent_predicates_);
+  for (const auto& c : domain.constants) AddObject(c.name, nullptr, false, -1);
+  for (const auto& [name, value] : problem.objects) {
+    if (object_index_.count(name)) throw Error("tamp: object '" + name + "' given twice");
+    AddObject(name, value, false, -1);
+  }
+  for (const pddl::Atom& a : problem.init) {
+    GFact f{a.predicate, {}};
+    for (const std::string& n : a.args) {
+      auto it = object_index_.find(n);
+      if (it == object_index_.end()) throw Error("tamp: init fact (" + a.predicate + " ...) names unknown object '" + n + "'");
+      f.args.push_back(it->second);
+    }
+    if (fluent_predicates_.count(a.predicate)) {
+      fluent_init_.push_back(f);
+    } else {
+      AddRealFact(f);
+    }
+  }
+  goal_ = problem.goal;
+  complexity_ = options.initial_complexity;
+}
+
+std::string StreamSolver::Key(const std::string& predicate, const std::vector<int>& args) {
+  std::string k = predicate;
+  for (int a : args) {
+    k.push_back(' ');
+    k += std::to_string(a);
+  }
+  return k;
+}
+
+int StreamSolver::AddObject(const std::string& name, ValuePtr value, bool optimistic, int producer) {
+  const int id = static_cast<int>(objects_.size());
+  objects_.push_back({name, std::move(value), optimistic, producer});
+  object_index_[name] = id;
+  return id;
+}
+
+int StreamSolver::InstanceOf(int stream, const std::vector<int>& inputs) {
+  const std::string key = Key("#" + std::to_string(stream), inputs);
+  auto it = instance_index_.find(key);
+  if (it != instance_index_.end()) return it->second;
+  const int id = static_cast<int>(instances_.size());
+  auto inst = std::make_unique<Instance>();
+  inst->stream = stream;
+  inst->inputs = inputs;
+  for (size_t k = 0; k < streams_.streams[stream].outputs.size(); ++k) {
+    inst->opt_outputs.push_back(AddObject("#o" + std::to_string(counter_++), nullptr, true, id));
+  }
+  instances_.push_back(std::move(inst));
+  instance_index_[key] = id;
+  stats_.instances = static_cast<int>(instances_.size());
+  return id;
+}
+
+void StreamSolver::AddRealFact(const GFact& f) {
+  const std::string key = Key(f.predicate, f.args);
+  auto [it, fresh] = facts_.try_emplace(key);
+  if (!fresh) return;
+  it->second.fact = f;
+  it->second.real = true;
+  real_index_[f.predicate].push_back(&it->second);
+  new_facts_ = true;
+  stats_.real_facts = static_cast<int>(facts_.size());
+}
+
+int StreamSolver::Evaluate(int instance) {
+  Instance& inst = *instances_[instance];
+  if (inst.exhausted) return 0;
+  const StreamDecl& decl = streams_.streams[inst.stream];
+  if (!inst.gen) {
+    std::vector<ValuePtr> values;
+    for (int i : inst.inputs) values.push_back(objects_[i].value);
+    inst.gen = registry_.at(decl.name).make(values);
+  }
+  const std::vector<std::vector<ValuePtr>> outs = inst.gen->Next();
+  ++inst.calls;
+  ++stats_.stream_calls;
+  ++stats_.calls_by_stream[decl.name];
+  inst.exhausted = inst.gen->exhausted();
+  int fresh = 0;
+  for (const auto& out : outs) {
+    if (out.size() != decl.outputs.size()) {
+      throw Error("tamp: stream " + decl.name + " returned " + std::to_string(out.size()) + " outputs, declared " +
+                  std::to_string(decl.outputs.size()));
+    }
+    std::vector<int> ids;
+    for (size_t k = 0; k < out.size(); ++k) {
+      const std::string prefix = decl.outputs[k].substr(1);
+      ids.push_back(AddObject(prefix + std::to_string(counter_++), out[k], false, -1));
+    }
+    // certified facts over the inputs and these outputs
+    for (const pddl::Atom& a : decl.certified) {
+      GFact f{a.predicate, {}};
+      for (const std::string& v : a.args) {
+        auto in = std::find(decl.inputs.begin(), decl.inputs.end(), v);
+        if (in != decl.inputs.end()) {
+          f.args.push_back(inst.inputs[in - decl.inputs.begin()]);
+        } else {
+          auto o = std::find(decl.outputs.begin(), decl.outputs.end(), v);
+          f.args.push_back(o != decl.outputs.end() ? ids[o - decl.outputs.begin()] : object_index_.at(v));
+        }
+      }
+      AddRealFact(f);
+    }
+    inst.results.push_back(std::move(ids));
+    ++fresh;
+  }
+  return fresh;
+}
+
+std::vector<std::pair<std::vector<int>, int>> StreamSolver::Candidates(int stream, bool optimistic) const {
+  const StreamDecl& s = streams_.streams[stream];
+  std::vector<std::pair<std::vector<int>, int>> out;
+  std::vector<int> binding(s.inputs.size(), -1);
+  std::function<void(size_t, int)> join = [&](size_t k, int cx) {
+    if (k == s.domain.size()) {
+      out.emplace_back(binding, cx);
+      return;
+    }
+    const pddl::Atom& atom = s.domain[k];
+    auto visit = [&](const std::vector<const FactInfo*>& list) {
+      for (size_t i = 0; i < list.size(); ++i) {
+        const FactInfo* f = list[i];
+        std::vector<int> set_here;
+        bool ok = true;
+        for (size_t j = 0; j < atom.args.size() && ok; ++j) {
+          const std::string& a = atom.args[j];
+          if (a[0] == '?') {
+            const int pos = static_cast<int>(std::find(s.inputs.begin(), s.inputs.end(), a) - s.inputs.begin());
+            if (binding[pos] < 0) {
+              binding[pos] = f->fact.args[j];
+              set_here.push_back(pos);
+            } else if (binding[pos] != f->fact.args[j]) {
+              ok = false;
+            }
+          } else {
+            auto it = object_index_.find(a);
+            ok = it != object_index_.end() && it->second == f->fact.args[j];
+          }
+        }
+        if (ok) join(k + 1, std::max(cx, f->complexity));
+        for (int p : set_here) binding[p] = -1;
+      }
+    };
+    auto r = real_index_.find(atom.predicate);
+    if (r != real_index_.end()) visit(r->second);
+    if (optimistic) {
+      auto o = opt_index_.find(atom.predicate);
+      if (o != opt_index_.end()) visit(o->second);
+    }
+  };
+  join(0, 0);
+  return out;
+}
+
+bool StreamSolver::Instantiate(int limit) {
+  opt_.clear();
+  opt_index_.clear();
+  bool pruned = false;
+  std::set<std::string> seen;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int si = 0; si < static_cast<int>(streams_.streams.size()); ++si) {
+      const StreamDecl& decl = streams_.streams[si];
+      for (const auto& [inputs, cx] : Candidates(si, true)) {
+        const std::string key = Key("#" + std::to_string(si), inputs);
+        if (!seen.insert(key).second) continue;
+        const int id = InstanceOf(si, inputs);
+        bool all_real = true;
+        for (int i : inputs) all_real &= !objects_[i].optimistic;
+        if (all_real && eager_[si] && instances_[id]->calls == 0) {
+          Evaluate(id);
+          changed = true;
+        }
+        const Instance& inst = *instances_[id];
+        if (inst.exhausted) continue;
+        const int c = cx + 1 + inst.calls;
+        if (c > limit) {
+          pruned = true;
+          continue;
+        }
+        for (const pddl::Atom& a : decl.certified) {
+          GFact f{a.predicate, {}};
+          for (const std::string& v : a.args) {
+            auto in = std::find(decl.inputs.begin(), decl.inputs.end(), v);
+            if (in != decl.inputs.end()) {
+              f.args.push_back(inputs[in - decl.inputs.begin()]);
+            } else {
+              auto o = std::find(decl.outputs.begin(), decl.outputs.end(), v);
+              f.args.push_back(o != decl.outputs.end() ? inst.opt_outputs[o - decl.outputs.begin()] : object_index_.at(v));
+            }
+          }
+          const std::string fk = Key(f.predicate, f.args);
+          if (facts_.count(fk) || opt_.count(fk)) continue;
+          FactInfo& info = opt_[fk];
+          info.fact = f;
+          info.real = false;
+          info.complexity = c;
+          info.producer = id;
+          opt_index_[f.predicate].push_back(&info);
+          changed = true;
+        }
+      }
+    }
+  }
+  return pruned;
+}
+
+bool StreamSolver::Plan(std::vector<GAction>* out) {
+  pddl::Problem problem;
+  problem.name = "tamp";
+  problem.domain_name = domain_.name;
+  std::set<int> used;
+  auto add_fact = [&](const GFact& f) {
+    std::vector<std::string> args;
+    for (int a : f.args) {
+      used.insert(a);
+      args.push_back(objects_[a].name);
+    }
+    problem.AddInit(f.predicate, std::move(args));
+  };
+  for (const auto& [k, f] : facts_) add_fact(f.fact);
+  for (const auto& [k, f] : opt_) add_fact(f.fact);
+  for (const GFact& f : fluent_init_) add_fact(f);
+  std::set<std::string> constants;
+  for (const auto& c : domain_.constants) constants.insert(c.name);
+  for (int id : used) {
+    if (!constants.count(objects_[id].name)) problem.AddObject(objects_[id].name);
+  }
+  problem.goal = goal_;
+  stats_.last_problem_facts = static_cast<int>(problem.init.size());
+  ++stats_.searches;
+  const auto g0 = std::chrono::steady_clock::now();
+  pddl::Task task = pddl::BuildTask(domain_, problem);
+  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
+    std::cerr << "  ground " << std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count()
+              << "s facts=" << task.facts.size() << " ops=" << task.operators.size() << " axioms=" << task.axioms.size()
+              << " impossible=" << task.goal_impossible << "\n";
+  }
+  if (task.goal_impossible) return false;
+  pddl::SearchOptions so = options_.search;
+  const double left = options_.time_limit_s - Elapsed();
+  so.time_limit_s = std::max(1e-3, left);
+  auto search = pddl::MakeSearch(task, so);
+  if (search->search() != pddl::SearchStatus::SOLVED) return false;
+  out->clear();
+  for (int op : search->plan()) {
+    const pddl::Operator& o = task.operators[op];
+    GAction a{o.action, {}};
+    for (const std::string& n : o.args) a.args.push_back(object_index_.at(n));
+    out->push_back(std::move(a));
+  }
+  return true;
+}
+
+// ---- condition evaluation over the fluent state and the (real, optionally optimistic) facts
+
+bool StreamSolver::Lookup(const std::string& predicate, const std::vector<int>& args, const Eval& ev) const {
+  const std::string k = Key(predicate, args);
+  if (fluent_predicates_.count(predicate)) return ev.state->count(k) > 0;
+  if (facts_.count(k)) return true;
+  if (ev.use_opt) {
+    auto it = opt_.find(k);
+    if (it != opt_.end()) {
+      if (ev.needed) ev.needed->insert(it->second.producer);
+      return true;
+    }
+  }
+  return false;
+}
+
+int StreamSolver::Resolve(const std::string& term, const std::map<std::string, int>& subst) const {
+  if (!term.empty() && term[0] == '?') {
+    auto it = subst.find(term);
+    return it == subst.end() ? -1 : it->second;
+  }
+  auto it = object_index_.find(term);
+  return it == object_index_.end() ? -1 : it->second;
+}
+
+bool StreamSolver::ExistsHolds(const std::vector<pddl::TypedName>& vars, const pddl::Condition& body,
+                               std::map<std::string, int> subst, const Eval& ev) const {
+  std::vector<const pddl::Condition*> lits;
+  if (body.kind == pddl::Condition::Kind::kAnd) {
+    for (const auto& c : body.children) lits.push_back(&c);
+  } else {
+    lits.push_back(&body);
+  }
+  std::vector<std::string> free;
+  for (const auto& v : vars) free.push_back(v.name);
+  // bind the free variables from positive atoms (static from the fact index, fluents from the state)
+  std::function<bool(size_t)> join = [&](size_t k) -> bool {
+    if (k == lits.size()) {
+      for (const std::string& v : free) {
+        if (!subst.count(v)) throw Error("tamp: variable " + v + " is bound by no positive atom");
+      }
+      for (const pddl::Condition* c : lits) {
+        if (!Holds(*c, subst, ev)) return false;
+      }
+      return true;
+    }
+    const pddl::Condition& c = *lits[k];
+    if (c.kind != pddl::Condition::Kind::kAtom || domain_.FindPredicate(c.atom.predicate) == nullptr) return join(k + 1);
+    bool binds = false;
+    for (const std::string& a : c.atom.args) binds |= a[0] == '?' && !subst.count(a);
+    if (!binds) return join(k + 1);
+    bool is_derived = false;
+    for (const auto& d : domain_.derived) is_derived |= d.predicate == c.atom.predicate;
+    if (is_derived) return join(k + 1);
+    std::vector<const GFact*> candidates;
+    if (fluent_predicates_.count(c.atom.predicate)) {
+      for (const auto& [key, f] : *ev.state) {
+        if (f.predicate == c.atom.predicate) candidates.push_back(&f);
+      }
+    } else {
+      auto r = real_index_.find(c.atom.predicate);
+      if (r != real_index_.end()) {
+        for (const FactInfo* f : r->second) candidates.push_back(&f->fact);
+      }
+      if (ev.use_opt) {
+        auto o = opt_index_.find(c.atom.predicate);
+        if (o != opt_index_.end()) {
+          for (const FactInfo* f : o->second) candidates.push_back(&f->fact);
+        }
+      }
+    }
+    for (const GFact* f : candidates) {
+      std::vector<std::string> set_here;
+      bool ok = true;
+      for (size_t j = 0; j < c.atom.args.size() && ok; ++j) {
+        const std::string& a = c.atom.args[j];
+        if (a[0] == '?' && !subst.count(a)) {
+          subst[a] = f->args[j];
+          set_here.push_back(a);
+        } else {
+          ok = Resolve(a, subst) == f->args[j];
+        }
+      }
+      const bool found = ok && join(k + 1);
+      for (const auto& v : set_here) subst.erase(v);
+      if (found) return true;
+    }
+    return false;
+  };
+  return join(0);
+}
+
+bool StreamSolver::Holds(const pddl::Condition& c, const std::map<std::string, int>& subst, const Eval& ev) const {
+  using K = pddl::Condition::Kind;
+  switch (c.kind) {
+    case K::kTrue: return true;
+    case K::kEquals: return Resolve(c.atom.args[0], subst) == Resolve(c.atom.args[1], subst);
+    case K::kNot: return !Holds(c.children[0], subst, ev);
+    case K::kAnd:
+      for (const auto& ch : c.children) {
+        if (!Holds(ch, subst, ev)) return false;
+      }
+      return true;
+    case K::kOr:
+      for (const auto& ch : c.children) {
+        if (Holds(ch, subst, ev)) return true;
+      }
+      return false;
+    case K::kImply: return !Holds(c.children[0], subst, ev) || Holds(c.children[1], subst, ev);
+    case K::kExists: return ExistsHolds(c.variables, c.children[0], subst, ev);
+    case K::kForall: throw Error("tamp: forall conditions are not supported by the stream-plan analysis");
+    case K::kAtom: {
+      std::vector<int> args;
+      for (const std::string& a : c.atom.args) {
+        const int id = Resolve(a, subst);
+        if (id < 0) return false;
+        args.push_back(id);
+      }
+      for (const auto& d : domain_.derived) {
+        if (d.predicate != c.atom.predicate) continue;
+        std::map<std::string, int> inner;
+        for (size_t i = 0; i < d.parameters.size(); ++i) inner[d.parameters[i].name] = args[i];
+        if (d.body.kind == K::kExists) return ExistsHolds(d.body.variables, d.body.children[0], inner, ev);
+        return ExistsHolds({}, d.body, inner, ev);
+      }
+      return Lookup(c.atom.predicate, args, ev);
+    }
+  }
+  return false;
+}
+
+const pddl::Action& StreamSolver::FindAction(const std::string& name) const {
+  for (const auto& a : domain_.actions) {
+    if (a.name == name) return a;
+  }
+  throw Error("tamp: no action '" + name + "'");
+}
+
+void StreamSolver::Apply(const pddl::Effect& e, const std::map<std::string, int>& subst,
+                         std::unordered_map<std::string, GFact>& state, bool adds) const {
+  using K = pddl::Effect::Kind;
+  if (e.kind == K::kAnd) {
+    for (const auto& c : e.children) Apply(c, subst, state, adds);
+    return;
+  }
+  if ((e.kind == K::kAdd && adds) || (e.kind == K::kDelete && !adds)) {
+    GFact f{e.atom.predicate, {}};
+    for (const std::string& a : e.atom.args) f.args.push_back(Resolve(a, subst));
+    const std::string k = Key(f.predicate, f.args);
+    if (adds) {
+      state[k] = f;
+    } else {
+      state.erase(k);
+    }
+  }
+}
+
+bool StreamSolver::Simulate(const std::vector<GAction>& actions, const Eval& ev_template) const {
+  std::unordered_map<std::string, GFact> state;
+  for (const GFact& f : fluent_init_) state[Key(f.predicate, f.args)] = f;
+  Eval ev = ev_template;
+  ev.state = &state;
+  for (const GAction& a : actions) {
+    const pddl::Action& A = FindAction(a.action);
+    std::map<std::string, int> subst;
+    for (size_t i = 0; i < A.parameters.size(); ++i) subst[A.parameters[i].name] = a.args[i];
+    if (!Holds(A.precondition, subst, ev)) return false;
+    Apply(A.effect, subst, state, false);
+    Apply(A.effect, subst, state, true);
+  }
+  return Holds(goal_, {}, ev);
+}
+
+std::vector<int> StreamSolver::ExtractStreamPlan(const std::vector<GAction>& actions) {
+  std::set<int> needed;
+  Eval ev;
+  ev.use_opt = true;
+  ev.needed = &needed;
+  Simulate(actions, ev);
+  // close over the producers of optimistic inputs
+  std::vector<int> work(needed.begin(), needed.end());
+  while (!work.empty()) {
+    const int i = work.back();
+    work.pop_back();
+    for (int in : instances_[i]->inputs) {
+      const int p = objects_[in].producer;
+      if (objects_[in].optimistic && p >= 0 && needed.insert(p).second) work.push_back(p);
+    }
+  }
+  // topological order, cheap streams first among the ready ones
+  std::map<int, std::set<int>> deps;
+  for (int i : needed) {
+    deps[i];
+    for (int in : instances_[i]->inputs) {
+      if (objects_[in].optimistic && objects_[in].producer >= 0) deps[i].insert(objects_[in].producer);
+    }
+  }
+  std::vector<int> order;
+  std::set<int> done;
+  while (order.size() < needed.size()) {
+    int best = -1;
+    std::pair<int, int> best_key{1 << 30, 1 << 30};
+    for (const auto& [i, d] : deps) {
+      if (done.count(i)) continue;
+      bool ready = true;
+      for (int x : d) ready &= done.count(x) > 0;
+      if (!ready) continue;
+      const std::pair<int, int> key{registry_.at(streams_.streams[instances_[i]->stream].name).cost_class, i};
+      if (key < best_key) {
+        best_key = key;
+        best = i;
+      }
+    }
+    if (best < 0) break;  // a cycle cannot happen: producers are made before their consumers
+    done.insert(best);
+    order.push_back(best);
+  }
+  return order;
+}
+
+bool StreamSolver::ValidateReal(const std::vector<GAction>& actions) const {
+  Eval ev;
+  ev.use_opt = false;
+  return Simulate(actions, ev);
+}
+
+bool StreamSolver::TimeUp() const { return options_.time_limit_s > 0 && Elapsed() >= options_.time_limit_s; }
+
+double StreamSolver::Elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+Status StreamSolver::initialize() {
+  start_ = std::chrono::steady_clock::now();
+  initialized_ = true;
+  status_ = Status::IN_PROGRESS;
+  return status_;
+}
+
+Status StreamSolver::ProcessBinding() {
+  Binding b = queue_.top();
+  queue_.pop();
+  ++stats_.bindings_processed;
+  last_binding_ = b;
+  const Skeleton& skel = skeletons_[b.skeleton];
+  if (b.index == static_cast<int>(skel.stream_plan.size())) {
+    std::vector<GAction> real = skel.actions;
+    for (GAction& a : real) {
+      for (int& id : a.args) {
+        if (!objects_[id].optimistic) continue;
+        auto it = b.mapping.find(id);
+        if (it == b.mapping.end()) return Status::IN_PROGRESS;  // an object no stream plan bound
+        id = it->second;
+      }
+    }
+    if (ValidateReal(real)) {
+      plan_ = std::move(real);
+      return Status::SOLVED;
+    }
+    return Status::IN_PROGRESS;
+  }
+  const int opt_id = skel.stream_plan[b.index];
+  std::vector<int> inputs = instances_[opt_id]->inputs;
+  for (int& id : inputs) {
+    if (!objects_[id].optimistic) continue;
+    auto it = b.mapping.find(id);
+    if (it == b.mapping.end()) return Status::IN_PROGRESS;  // its producer failed in this binding
+    id = it->second;
+  }
+  const int ri = InstanceOf(instances_[opt_id]->stream, inputs);
+  if (instances_[ri]->results.size() <= b.consumed && !instances_[ri]->exhausted) Evaluate(ri);
+  const Instance& inst = *instances_[ri];
+  const std::vector<int> outs = instances_[opt_id]->opt_outputs;
+  for (size_t k = b.consumed; k < inst.results.size(); ++k) {
+    Binding child;
+    child.skeleton = b.skeleton;
+    child.index = b.index + 1;
+    child.mapping = b.mapping;
+    for (size_t j = 0; j < outs.size(); ++j) child.mapping[outs[j]] = inst.results[k][j];
+    child.visits = b.visits;
+    child.order = binding_order_++;
+    queue_.push(std::move(child));
+  }
+  b.consumed = inst.results.size();
+  if (!inst.exhausted) {
+    ++b.visits;
+    queue_.push(std::move(b));
+  }
+  return Status::IN_PROGRESS;
+}
+
+Status StreamSolver::AdaptiveStep() {
+  const bool can_search = !search_exhausted_ || new_facts_;
+  const bool sample = !queue_.empty() && (!can_search || stats_.sample_s <= options_.search_sample_ratio * stats_.search_s);
+  if (sample) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Status s = ProcessBinding();
+    stats_.sample_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  }
+  if (!can_search) return Status::FAILED;  // nothing to sample and nothing new to plan with
+  const auto t0 = std::chrono::steady_clock::now();
+  new_facts_ = false;
+  const bool pruned = Instantiate(complexity_);
+  std::vector<GAction> actions;
+  const bool found = Plan(&actions);
+  stats_.search_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
+    std::cerr << "search c=" << complexity_ << " facts=" << stats_.last_problem_facts << " opt=" << opt_.size()
+              << " found=" << found << " pruned=" << pruned << " queue=" << queue_.size()
+              << " t=" << Elapsed() << "\n";
+  }
+  if (found) {
+    Skeleton skel{actions, ExtractStreamPlan(actions)};
+    if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
+      for (const auto& a : actions) std::cerr << "  " << FormatAction(a) << "\n";
+      std::cerr << "  stream plan: " << skel.stream_plan.size() << "\n";
+    }
+    skeletons_.push_back(std::move(skel));
+    ++stats_.skeletons;
+    Binding b;
+    b.skeleton = static_cast<int>(skeletons_.size()) - 1;
+    b.order = binding_order_++;
+    queue_.push(std::move(b));
+    search_exhausted_ = false;
+    return Status::IN_PROGRESS;
+  }
+  ++stats_.failed_searches;
+  if (TimeUp()) return Status::TIMEOUT;
+  if (pruned) {
+    ++complexity_;
+    stats_.complexity_limit = complexity_;
+    return Status::IN_PROGRESS;
+  }
+  search_exhausted_ = true;
+  if (queue_.empty() && !new_facts_) return Status::FAILED;
+  return Status::IN_PROGRESS;
+}
+
+Status StreamSolver::IncrementalStep() {
+  // evaluate every instance over real facts at most level_ + 1 times, to a fixpoint
+  bool evaluated = false;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int si = 0; si < static_cast<int>(streams_.streams.size()); ++si) {
+      for (const auto& [inputs, cx] : Candidates(si, false)) {
+        const int id = InstanceOf(si, inputs);
+        if (instances_[id]->exhausted || instances_[id]->calls > level_) continue;
+        Evaluate(id);
+        evaluated = changed = true;
+        if (TimeUp()) return Status::TIMEOUT;
+      }
+    }
+  }
+  stats_.sample_s = Elapsed() - stats_.search_s;
+  opt_.clear();
+  opt_index_.clear();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<GAction> actions;
+  const bool found = Plan(&actions);
+  stats_.search_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (found && ValidateReal(actions)) {
+    plan_ = std::move(actions);
+    skeletons_.push_back({plan_, {}});
+    return Status::SOLVED;
+  }
+  ++stats_.failed_searches;
+  if (TimeUp()) return Status::TIMEOUT;
+  if (!evaluated) return Status::FAILED;
+  ++level_;
+  stats_.complexity_limit = level_;
+  return Status::IN_PROGRESS;
+}
+
+Status StreamSolver::step() {
+  if (!initialized_) initialize();
+  if (status_ != Status::IN_PROGRESS) return status_;
+  ++stats_.iterations;
+  if (TimeUp()) {
+    status_ = Status::TIMEOUT;
+  } else {
+    status_ = options_.algorithm == Algorithm::kAdaptive ? AdaptiveStep() : IncrementalStep();
+    if (status_ == Status::IN_PROGRESS && TimeUp()) status_ = Status::TIMEOUT;
+  }
+  stats_.total_s = Elapsed();
+  return status_;
+}
+
+Status StreamSolver::solve() {
+  if (!initialized_) initialize();
+  while (step() == Status::IN_PROGRESS) {
+  }
+  return status_;
+}
+
+std::string StreamSolver::FormatAction(const GAction& a) const {
+  std::string s = "(" + a.action;
+  for (int id : a.args) s += " " + objects_[id].name;
+  return s + ")";
+}
+
+std::vector<std::string> StreamSolver::optimistic_plan() const {
+  std::vector<std::string> out;
+  if (skeletons_.empty()) return out;
+  for (const GAction& a : skeletons_.back().actions) out.push_back(FormatAction(a));
+  return out;
+}
+
+std::vector<std::string> StreamSolver::stream_plan() const {
+  std::vector<std::string> out;
+  if (skeletons_.empty()) return out;
+  for (int i : skeletons_.back().stream_plan) {
+    const Instance& inst = *instances_[i];
+    std::string s = "(" + streams_.streams[inst.stream].name;
+    for (int id : inst.inputs) s += " " + objects_[id].name;
+    s += ") ->";
+    for (int id : inst.opt_outputs) s += " " + objects_[id].name;
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<std::string> StreamSolver::bindings() const {
+  std::vector<std::string> out;
+  for (const auto& [from, to] : last_binding_.mapping) out.push_back(objects_[from].name + " -> " + objects_[to].name);
+  return out;
+}
+
+}  // namespace pushtamp::tamp

@@ -1,0 +1,208 @@
+#pragma once
+
+// the pddlstream algorithms over a domain, a stream file and bound generators (Garrett et al.,
+// icaps 2020): adaptive (optimistic instantiation with complexity levels, optimistic planning,
+// stream-plan extraction, a queue of skeleton bindings, search/sample time split) and incremental.
+// both are stepping objects: initialize(), then step() until SOLVED, FAILED or TIMEOUT.
+#include <chrono>
+#include <map>
+#include <memory>
+#include <queue>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/pddl/ast.h"
+#include "engine/pddl/search.h"
+#include "engine/tamp/stream.h"
+
+namespace pushtamp::tamp {
+
+enum class Status { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
+const char* ToString(Status s);
+
+enum class Algorithm { kAdaptive, kIncremental };
+Algorithm AlgorithmByName(const std::string& name);  // "adaptive" | "incremental"; throws otherwise
+const char* ToString(Algorithm a);
+
+struct AlgorithmOptions {
+  Algorithm algorithm = Algorithm::kAdaptive;
+  double time_limit_s = 20.0;
+  double search_sample_ratio = 1.0;  // adaptive: search again once sampling took this many times the search time
+  int initial_complexity = 0;        // adaptive: the first complexity limit
+  std::vector<std::string> eager_streams;  // evaluated as soon as their inputs are real (cheap tests)
+  pddl::SearchOptions search = pddl::SearchOptionsByName("lazy-ff");
+};
+
+struct Statistics {
+  int iterations = 0;        // step() calls
+  int searches = 0;          // optimistic (or real) planner calls
+  int failed_searches = 0;
+  int skeletons = 0;
+  int bindings_processed = 0;
+  int stream_calls = 0;
+  std::map<std::string, int> calls_by_stream;
+  int complexity_limit = 0;
+  int instances = 0;
+  int real_facts = 0;
+  int last_problem_facts = 0;  // init facts of the last pddl problem
+  double search_s = 0, sample_s = 0, total_s = 0;
+};
+
+// an object known to the solver: a real value, or an optimistic placeholder for a stream output
+struct Object {
+  std::string name;
+  ValuePtr value;     // null for optimistic objects and for the problem's own constants
+  bool optimistic = false;
+  int producer = -1;  // the stream instance an optimistic object stands for
+};
+
+// a fact over object ids
+struct GFact {
+  std::string predicate;
+  std::vector<int> args;
+};
+
+// one plan step over object ids
+struct GAction {
+  std::string action;
+  std::vector<int> args;
+};
+
+// the problem: objects with values, initial facts (static and fluent) and a goal, all by name
+struct StreamProblem {
+  std::vector<std::pair<std::string, ValuePtr>> objects;
+  std::vector<pddl::Atom> init;
+  pddl::Condition goal;
+};
+
+class StreamSolver {
+ public:
+  StreamSolver(const pddl::Domain& domain, const StreamFile& streams, const StreamRegistry& registry,
+               const StreamProblem& problem, const AlgorithmOptions& options);
+
+  Status initialize();
+  Status step();
+  Status solve();  // initialize() if needed, then step() until done
+
+  Status status() const { return status_; }
+  const Statistics& statistics() const { return stats_; }
+  // SOLVED: the plan over real objects
+  const std::vector<GAction>& plan() const { return plan_; }
+  const Object& object(int id) const { return objects_[id]; }
+  int num_objects() const { return static_cast<int>(objects_.size()); }
+
+  // introspection between steps (the workstation shows these)
+  std::vector<std::string> optimistic_plan() const;   // the last skeleton's actions, "(pick b0 #p1 ...)"
+  std::vector<std::string> stream_plan() const;       // its stream instances in evaluation order
+  std::vector<std::string> bindings() const;          // "#o3 -> p7" of the binding processed last
+  size_t queue_size() const { return queue_.size(); }
+  std::string FormatAction(const GAction& a) const;
+
+ private:
+  struct Instance {
+    int stream = -1;
+    std::vector<int> inputs;
+    std::vector<int> opt_outputs;  // optimistic objects for its outputs (made once)
+    std::unique_ptr<Generator> gen;
+    int calls = 0;
+    bool exhausted = false;
+    std::vector<std::vector<int>> results;  // real output ids per result
+  };
+  struct FactInfo {
+    GFact fact;
+    bool real = false;
+    int complexity = 0;
+    int producer = -1;
+  };
+  struct Skeleton {
+    std::vector<GAction> actions;
+    std::vector<int> stream_plan;  // instance ids
+  };
+  struct Binding {
+    int skeleton = -1;
+    int index = 0;
+    std::map<int, int> mapping;  // optimistic object -> real object
+    size_t consumed = 0;         // results of the current instance already turned into children
+    int visits = 0;
+    long long order = 0;
+  };
+  struct BindingLess {
+    bool operator()(const Binding& a, const Binding& b) const;
+  };
+
+  // how conditions are evaluated: over real facts only, or real and optimistic ones, recording
+  // the producers of the optimistic facts whose truth was used
+  struct Eval {
+    bool use_opt = false;
+    std::set<int>* needed = nullptr;
+    const std::unordered_map<std::string, GFact>* state = nullptr;
+  };
+
+  static std::string Key(const std::string& predicate, const std::vector<int>& args);
+  int AddObject(const std::string& name, ValuePtr value, bool optimistic, int producer);
+  int InstanceOf(int stream, const std::vector<int>& inputs);
+  void AddRealFact(const GFact& f);
+  // call an instance once (real inputs); returns the number of new results
+  int Evaluate(int instance);
+  // input tuples whose domain facts hold (real, or also optimistic), with their complexity
+  std::vector<std::pair<std::vector<int>, int>> Candidates(int stream, bool optimistic) const;
+  // optimistic facts of every unexhausted instance up to the complexity limit (eager streams are
+  // evaluated on the way); returns whether the limit left something out
+  bool Instantiate(int limit);
+  // plan over real + optimistic facts; false when the planner finds nothing
+  bool Plan(std::vector<GAction>* out);
+  std::vector<int> ExtractStreamPlan(const std::vector<GAction>& actions);
+  // the plan over real objects is valid on the real facts alone
+  bool ValidateReal(const std::vector<GAction>& actions) const;
+  bool Simulate(const std::vector<GAction>& actions, const Eval& ev) const;
+  bool Holds(const pddl::Condition& c, const std::map<std::string, int>& subst, const Eval& ev) const;
+  bool ExistsHolds(const std::vector<pddl::TypedName>& vars, const pddl::Condition& body,
+                   std::map<std::string, int> subst, const Eval& ev) const;
+  bool Lookup(const std::string& predicate, const std::vector<int>& args, const Eval& ev) const;
+  int Resolve(const std::string& term, const std::map<std::string, int>& subst) const;
+  const pddl::Action& FindAction(const std::string& name) const;
+  void Apply(const pddl::Effect& e, const std::map<std::string, int>& subst,
+             std::unordered_map<std::string, GFact>& state, bool adds) const;
+  Status ProcessBinding();
+  Status AdaptiveStep();
+  Status IncrementalStep();
+  bool TimeUp() const;
+  double Elapsed() const;
+
+  const pddl::Domain& domain_;
+  const StreamFile& streams_;
+  const StreamRegistry& registry_;
+  AlgorithmOptions options_;
+  std::set<std::string> certified_predicates_, fluent_predicates_;
+  std::vector<bool> eager_;
+
+  std::vector<Object> objects_;
+  std::unordered_map<std::string, int> object_index_;
+  std::vector<std::unique_ptr<Instance>> instances_;
+  std::unordered_map<std::string, int> instance_index_;
+  std::unordered_map<std::string, FactInfo> facts_;  // real facts
+  std::unordered_map<std::string, FactInfo> opt_;    // optimistic facts of the last instantiation
+  std::unordered_map<std::string, std::vector<const FactInfo*>> real_index_, opt_index_;  // by predicate
+  std::vector<GFact> fluent_init_;
+  pddl::Condition goal_;
+  int counter_ = 0;
+
+  std::vector<Skeleton> skeletons_;
+  std::priority_queue<Binding, std::vector<Binding>, BindingLess> queue_;
+  long long binding_order_ = 0;
+  Binding last_binding_;
+  int complexity_ = 0;
+  bool search_exhausted_ = false;
+  bool new_facts_ = false;
+  int level_ = 0;
+
+  std::vector<GAction> plan_;
+  Status status_ = Status::IN_PROGRESS;
+  bool initialized_ = false;
+  Statistics stats_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace pushtamp::tamp
