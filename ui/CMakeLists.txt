@@ -30,3 +30,11 @@ if(PUSHTAMP_UI_WITH_PUSH AND TARGET pushtamp_push)
   target_link_libraries(pushtamp_ui PUBLIC pushtamp_push)
   target_compile_definitions(pushtamp_ui PRIVATE PUSHTAMP_UI_HAVE_PUSH=1)
 endif()
+
+# the plan panel lists and plays the tamp solver's plan once engine/tamp exists
+option(PUSHTAMP_UI_WITH_TAMP "studio: solve plans through engine/tamp when it is built" ON)
+if(PUSHTAMP_UI_WITH_TAMP AND TARGET pushtamp_tamp)
+  target_sources(pushtamp_ui PRIVATE plan_backend_engine.cpp)
+  target_link_libraries(pushtamp_ui PUBLIC pushtamp_tamp)
+  target_compile_definitions(pushtamp_ui PRIVATE PUSHTAMP_UI_HAVE_TAMP=1)
+endif()

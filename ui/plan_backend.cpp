@@ -12,13 +12,19 @@ class UnavailablePlanBackend : public PlanBackend {
   std::string status() const override {
     return "tamp solver not available: engine/tamp is not built into this studio";
   }
-  Plan Solve(const scene::Scene&) override { throw Error(status()); }
+  void Start(const scene::Scene&) override { throw Error(status()); }
+  bool Step() override { return true; }
+  Plan Result() override { return Plan{{}, status()}; }
+  std::string Progress() const override { return ""; }
+  double time_limit_s() const override { return 0.0; }
 };
 
 }  // namespace
 
 #ifndef PUSHTAMP_UI_HAVE_TAMP
-std::unique_ptr<PlanBackend> MakePlanBackend() { return std::make_unique<UnavailablePlanBackend>(); }
+std::unique_ptr<PlanBackend> MakePlanBackend(const robot::RobotModel&) {
+  return std::make_unique<UnavailablePlanBackend>();
+}
 #endif
 
 }  // namespace pushtamp::ui

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 
 namespace pushtamp::ui {
@@ -20,6 +22,10 @@ struct PlanAction {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  // the object's placed pose
   std::string object;
   std::vector<Eigen::VectorXd> trajectory;  // full robot positions, in order
+  // the object rides in the hand (X_TB: the object in the tool frame) from trajectory index
+  // attach_index on (a pick), or until detach_index (a place, which then leaves it at X_WO); -1 = never
+  int attach_index = -1, detach_index = -1;
+  Eigen::Isometry3d X_TB = Eigen::Isometry3d::Identity();
 };
 
 struct Plan {
@@ -28,15 +34,35 @@ struct Plan {
 };
 
 // the studio's view of the tamp solver; the adapter is compiled in once engine/tamp exists
+// a solve is stepped (Start, then Step until it returns true, then Result) so the ui keeps
+// drawing while the solver works
 class PlanBackend {
  public:
   virtual ~PlanBackend() = default;
   virtual bool available() const = 0;
   virtual std::string status() const = 0;
-  // throws pushtamp::Error when unavailable; a plan with no actions = no solution found
-  virtual Plan Solve(const scene::Scene& scene) = 0;
+  // throws pushtamp::Error when unavailable
+  virtual void Start(const scene::Scene& scene) = 0;
+  // one step of the solver; true once it has finished (solved or not)
+  virtual bool Step() = 0;
+  // the finished solve; a plan with no actions = no solution found (summary says why)
+  virtual Plan Result() = 0;
+  // one line on how far the running solve got
+  virtual std::string Progress() const = 0;
+  // the solver's own time limit, seconds
+  virtual double time_limit_s() const = 0;
+
+  // Start, Step until done, Result
+  Plan Solve(const scene::Scene& scene) {
+    Start(scene);
+    while (!Step()) {
+    }
+    return Result();
+  }
 };
 
-std::unique_ptr<PlanBackend> MakePlanBackend();
+// engine/tamp's solver when built in (PUSHTAMP_UI_HAVE_TAMP), else one that says it is not available
+std::unique_ptr<PlanBackend> MakePlanBackend(const robot::RobotModel& robot);
+using PlanBackendFactory = std::function<std::unique_ptr<PlanBackend>(const robot::RobotModel& robot)>;
 
 }  // namespace pushtamp::ui

@@ -1,6 +1,7 @@
 #include "ui/script.h"
 
 #include <cfloat>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
@@ -31,6 +32,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"drag", {{"widget", true}, {"from", true}, {"to", true}, {"button", false}}},
       {"wheel", {{"widget", true}, {"delta", true}}},
       {"hover", {{"widget", true}, {"at", false}}},
+      {"wait_plan", {{"timeout_s", false}}},
       {"frames", {{"count", true}}},
       {"screenshot", {{"path", true}}},
   };
@@ -150,6 +152,7 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
       }
     }
     if (steps[i].contains("delta")) r.Number("delta");
+    if (steps[i].contains("timeout_s")) r.Positive("timeout_s");
     if (steps[i].contains("shift")) r.Bool("shift");
     if (steps[i].contains("key")) {
       bool ctrl = false;
@@ -270,6 +273,21 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.MoveMouse(x, y);
       p.Frame();
       p.Frame();
+    } else if (step.action == "wait_plan") {
+      // frames until the solver finishes; the timeout is wall-clock seconds
+      const double timeout_s = f.value("timeout_s", 120.0);
+      const auto start = std::chrono::steady_clock::now();
+      p.Frame();
+      while (studio.solving()) {
+        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
+          studio.CancelSolve();
+          throw Error(step.where + " (wait_plan): the solver did not finish within " + std::to_string(timeout_s) +
+                      " s");
+        }
+        p.Frame();
+      }
+      p.Frame();
+      p.CheckNoNewError(step, errors_before);
     } else if (step.action == "frames") {
       for (int k = 0; k < f["count"].get<int>(); ++k) p.Frame();
     } else if (step.action == "screenshot") {

@@ -1,6 +1,7 @@
 #include "ui/studio.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -71,7 +72,7 @@ std::string FormatPose(const scene::Box& box) {
 }  // namespace
 
 Studio::Studio(StudioConfig config, const std::string& scene_path, const PushBackendFactory& push,
-               const std::function<std::unique_ptr<PlanBackend>()>& plan)
+               const PlanBackendFactory& plan)
     : config_(std::move(config)), log_(config_.log_max_lines), robot_(robot::RobotModel::LoadDefault()) {
   generator_ = config_.generator;
   generator_blocks_ = config_.generator_blocks;
@@ -81,7 +82,7 @@ Studio::Studio(StudioConfig config, const std::string& scene_path, const PushBac
   renderer_ = std::make_unique<render::Renderer>();
   observer_ = std::make_unique<perception::Observer>(perception::DefaultObservationConfig());
   push_backend_ = push(config_, robot_, *observer_);
-  plan_backend_ = plan();
+  plan_backend_ = plan(robot_);
   grid_ = push_backend_->grid();
   log_.Info("gl: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   log_.Info(push_backend_->status());
@@ -101,7 +102,11 @@ Studio::Studio(StudioConfig config, const std::string& scene_path, const PushBac
   }
 }
 
-Studio::~Studio() = default;
+Studio::~Studio() {
+  // the backends hold references to the robot and the observer: they go first
+  push_backend_.reset();
+  plan_backend_.reset();
+}
 
 void Studio::set_scene_path(const std::string& path) {
   scene_path_ = path;
@@ -118,11 +123,13 @@ void Studio::SetScene(const scene::Scene& s, const std::string& label, bool as_i
     last_push_.reset();
     push_start_.reset();
     push_end_.reset();
-    plan_ = Plan{};
-    plan_step_ = 0;
-    plan_action_ = -1;
-    playing_ = false;
   }
+  // a plan belongs to the scene it was solved for
+  if (solving_) CancelSolve();
+  plan_ = Plan{};
+  plan_step_ = 0;
+  plan_action_ = -1;
+  playing_ = false;
   if (!selected_.empty() && !scene_.FindBlock(selected_)) selected_.clear();
   Observe();
   log_.Info(label);
@@ -272,20 +279,63 @@ void Studio::Select(const std::string& body) {
   log_.Info("selected " + body + (box ? ": " + FormatPose(*box) : ""));
 }
 
+namespace {
+double WallClockS() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 bool Studio::SolvePlan() {
   if (!plan_backend_->available()) {
     log_.Error(plan_backend_->status());
     return false;
   }
+  if (solving_) return true;
   try {
-    plan_ = plan_backend_->Solve(scene_);
+    plan_ = Plan{};
     plan_step_ = 0;
-    plan_action_ = plan_.actions.empty() ? -1 : 0;
-    log_.Info("plan: " + std::to_string(plan_.actions.size()) + " actions. " + plan_.summary);
-    return !plan_.actions.empty();
+    plan_action_ = -1;
+    playing_ = false;
+    plan_backend_->Start(scene_);
+    solving_ = true;
+    solve_started_s_ = WallClockS();
+    log_.Info("solving (" + plan_backend_->status() + ")");
+    return true;
   } catch (const std::exception& e) {
     log_.Error(std::string("solve failed: ") + e.what());
     return false;
+  }
+}
+
+void Studio::CancelSolve() {
+  if (!solving_) return;
+  solving_ = false;
+  log_.Warning("solve cancelled after " + std::to_string(WallClockS() - solve_started_s_) + " s: " +
+               plan_backend_->Progress());
+}
+
+void Studio::StepSolver() {
+  // solver steps for up to a slice of wall time per frame, so the ui stays responsive
+  constexpr double kSliceS = 0.05;
+  const double frame_start = WallClockS();
+  try {
+    bool done = false;
+    while (!done && WallClockS() - frame_start < kSliceS) done = plan_backend_->Step();
+    if (!done) return;
+    solving_ = false;
+    plan_ = plan_backend_->Result();
+    plan_step_ = 0;
+    plan_action_ = plan_.actions.empty() ? -1 : 0;
+    char text[80];
+    std::snprintf(text, sizeof(text), " (%.1f s)", WallClockS() - solve_started_s_);
+    if (plan_.actions.empty()) {
+      log_.Warning("no plan: " + plan_.summary + text);
+    } else {
+      log_.Info("plan: " + std::to_string(plan_.actions.size()) + " actions, " + plan_.summary + text);
+    }
+  } catch (const std::exception& e) {
+    solving_ = false;
+    log_.Error(std::string("solve failed: ") + e.what());
   }
 }
 
@@ -335,6 +385,35 @@ Eigen::VectorXd Studio::DisplayedRobotPositions() const {
   return robot_q_;
 }
 
+scene::Scene Studio::DisplayedScene() const {
+  scene::Scene shown = scene_;
+  if (plan_.actions.empty() || plan_action_ < 0) return shown;
+  // replay the actions up to the current step: which block is held, where placed ones stand
+  std::string held;
+  Eigen::Isometry3d X_TB = Eigen::Isometry3d::Identity();
+  int first = 0;
+  for (int i = 0; i < static_cast<int>(plan_.actions.size()); ++i) {
+    const PlanAction& a = plan_.actions[i];
+    const int n = static_cast<int>(a.trajectory.size());
+    const bool current = plan_step_ < first + n;
+    const int k = current ? plan_step_ - first : n;  // trajectory index reached in this action
+    if (a.attach_index >= 0 && k >= a.attach_index) {
+      held = a.object;
+      X_TB = a.X_TB;
+    }
+    if (a.detach_index >= 0 && k >= a.detach_index) {
+      if (held == a.object) held.clear();
+      if (scene::Box* b = shown.FindBlock(a.object)) b->set_X_WB(a.X_WO);
+    }
+    if (current) break;
+    first += n;
+  }
+  if (!held.empty()) {
+    if (scene::Box* b = shown.FindBlock(held)) b->set_X_WB(robot_.ToolPose(DisplayedRobotPositions()) * X_TB);
+  }
+  return shown;
+}
+
 std::optional<Eigen::Vector2f> Studio::PushCellOnScreen(int ix, int iy) const {
   if (!push_image_.valid() || !grid_.Contains(ix, iy)) return std::nullopt;
   return push_image_.ToScreen(grid_.CellCentre(ix, iy));
@@ -367,6 +446,7 @@ void Studio::Frame(float dt_s) {
       if (plan_step_ >= TotalSteps(plan_) - 1) playing_ = false;
     }
   }
+  if (solving_) StepSolver();
   HandleKeyboard();
   DrawScenePanel();
   DrawPlanPanel();
@@ -506,7 +586,8 @@ void Studio::RenderView(int width_px, int height_px) {
   render::SceneDrawOptions options;
   options.robot = &robot_.tree;
   options.robot_q = DisplayedRobotPositions();
-  render::SceneDrawList list = render::BuildSceneDrawList(*renderer_, scene_, options, PaletteFrom(config_));
+  render::SceneDrawList list =
+      render::BuildSceneDrawList(*renderer_, DisplayedScene(), options, PaletteFrom(config_));
   if (!selected_.empty()) {
     const std::uint32_t id = list.IdOf(selected_);
     for (auto& item : list.items) {
@@ -813,10 +894,18 @@ void Studio::DrawPlanPanel() {
   ImGui::PushStyleColor(ImGuiCol_Text, ToImVec4(config_.Colour(available ? "valid" : "invalid")));
   ImGui::TextWrapped("%s", plan_backend_->status().c_str());
   ImGui::PopStyleColor();
-  ImGui::BeginDisabled(!available);
-  if (ImGui::Button("Solve")) SolvePlan();
-  ImGui::EndDisabled();
-  Record("plan.solve", available);
+  if (solving_) {
+    if (ImGui::Button("Cancel")) CancelSolve();
+    Record("plan.cancel");
+    ImGui::SameLine();
+    ImGui::Text("solving %.1f s", WallClockS() - solve_started_s_);
+    ImGui::TextWrapped("%s", plan_backend_->Progress().c_str());
+  } else {
+    ImGui::BeginDisabled(!available);
+    if (ImGui::Button("Solve")) SolvePlan();
+    ImGui::EndDisabled();
+    Record("plan.solve", available);
+  }
   const int total = TotalSteps(plan_);
   const bool has_trajectory = total > 0;
   ImGui::SameLine();
@@ -836,7 +925,7 @@ void Studio::DrawPlanPanel() {
   ImGui::EndDisabled();
   ImGui::Separator();
   if (plan_.actions.empty()) {
-    ImGui::TextDisabled(available ? "no plan yet: press Solve" : "no plan: the solver is not available");
+    ImGui::TextDisabled(solving_ ? "solving..." : available ? "no plan: press Solve" : "no plan: the solver is not available");
   }
   ImGui::BeginChild("##actions");
   for (int i = 0; i < static_cast<int>(plan_.actions.size()); ++i) {

@@ -42,7 +42,7 @@ class Studio {
   // opens the default scene (config generator) unless a scene path is given; a bad scene path
   // throws pushtamp::Error naming the file
   Studio(StudioConfig config, const std::string& scene_path = "", const PushBackendFactory& push = MakePushBackend,
-         const std::function<std::unique_ptr<PlanBackend>()>& plan = MakePlanBackend);
+         const PlanBackendFactory& plan = MakePlanBackend);
   ~Studio();
   Studio(const Studio&) = delete;
   Studio& operator=(const Studio&) = delete;
@@ -61,7 +61,10 @@ class Studio {
   bool ExecutePush();
   bool UndoPush();
   void Select(const std::string& body);  // "" clears
+  // starts the solver; it runs a slice of steps each frame until it finishes or is cancelled
   bool SolvePlan();
+  void CancelSolve();
+  bool solving() const { return solving_; }
   void StepPlan(int delta);
   void TogglePlay();
 
@@ -82,6 +85,9 @@ class Studio {
   const Eigen::VectorXd& robot_q() const { return robot_q_; }
   // what the 3d view draws: the plan's trajectory at the current step, else robot_q()
   Eigen::VectorXd DisplayedRobotPositions() const;
+  // the scene as the 3d view draws it: with a plan, blocks picked so far ride in the hand or
+  // stand where they were placed at the current step
+  scene::Scene DisplayedScene() const;
   int plan_action() const { return plan_action_; }
   int plan_step() const { return plan_step_; }
   bool playing() const { return playing_; }
@@ -163,6 +169,9 @@ class Studio {
   ImageOnScreen push_image_;
 
   Plan plan_;
+  bool solving_ = false;
+  double solve_started_s_ = 0.0;  // wall clock
+  void StepSolver();
   int plan_action_ = -1;
   int plan_step_ = 0;
   bool playing_ = false;

@@ -266,7 +266,16 @@ class TestPlanBackend : public PlanBackend {
  public:
   bool available() const override { return true; }
   std::string status() const override { return "test plan backend"; }
-  Plan Solve(const scene::Scene& scene) override {
+  void Start(const scene::Scene& scene) override {
+    scene_ = scene;
+    steps_ = 0;
+  }
+  // three steps, one per frame slice at most... all within one slice here
+  bool Step() override { return ++steps_ >= 3; }
+  std::string Progress() const override { return std::to_string(steps_) + " steps"; }
+  double time_limit_s() const override { return 1.0; }
+  Plan Result() override {
+    const scene::Scene& scene = scene_;
     const robot::RobotModel robot = robot::RobotModel::LoadDefault();
     const Eigen::VectorXd q_arm = Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7);
     Plan plan;
@@ -279,6 +288,9 @@ class TestPlanBackend : public PlanBackend {
       a.X_WG.translation() = scene.blocks[0].p_WB + Eigen::Vector3d(0, 0, 0.1);
       a.has_pose = std::string(name) == "place";
       a.X_WO.translation() = Eigen::Vector3d(0.0, 0.5, 0.03);
+      a.attach_index = std::string(name) == "pick" ? 5 : -1;
+      a.detach_index = std::string(name) == "place" ? 5 : -1;
+      a.X_TB.translation() = Eigen::Vector3d(0, 0, 0.02);
       for (int k = 0; k < 10; ++k) {
         Eigen::VectorXd q = q_arm;
         q[0] = (plan.actions.size() * 10 + k) * 0.05;
@@ -289,21 +301,34 @@ class TestPlanBackend : public PlanBackend {
     plan.summary = "test";
     return plan;
   }
+
+ private:
+  scene::Scene scene_;
+  int steps_ = 0;
 };
 
 TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
   Shared& shared = Get();
-  Studio studio(DefaultStudioConfig(), kScene, MakePushBackend, [] { return std::make_unique<TestPlanBackend>(); });
+  Studio studio(DefaultStudioConfig(), kScene, MakePushBackend,
+                [](const robot::RobotModel&) { return std::make_unique<TestPlanBackend>(); });
   auto play = [&](const std::string& json) {
     RunScript(ParseScript(nlohmann::json::parse(json), "plan.json"), *shared.driver, studio);
   };
-  play(R"({"steps": [{"do": "click", "widget": "plan.solve"}]})");
+  play(R"({"steps": [{"do": "click", "widget": "plan.solve"}, {"do": "wait_plan", "timeout_s": 10}]})");
+  EXPECT_FALSE(studio.solving());
   ASSERT_EQ(studio.plan().actions.size(), 2u);
   ASSERT_NE(studio.widgets().Find("plan.action.1"), nullptr);
   EXPECT_EQ(studio.plan_step(), 0);
   play(R"({"steps": [{"do": "step_plan", "count": 2}, {"do": "key", "key": "right"}, {"do": "key", "key": "left"}]})");
   EXPECT_EQ(studio.plan_step(), 2);
   EXPECT_NEAR(studio.DisplayedRobotPositions()[0], 0.10, 1e-12);
+  // before the grasp block_0 stands where it was; after it, it rides in the hand
+  EXPECT_TRUE(studio.DisplayedScene().blocks[0].p_WB.isApprox(studio.scene().blocks[0].p_WB));
+  play(R"({"steps": [{"do": "step_plan", "count": 5}]})");
+  EXPECT_EQ(studio.plan_step(), 7);
+  const robot::RobotModel robot = robot::RobotModel::LoadDefault();
+  const Eigen::Vector3d in_hand = robot.ToolPose(studio.DisplayedRobotPositions()) * Eigen::Vector3d(0, 0, 0.02);
+  EXPECT_TRUE(studio.DisplayedScene().blocks[0].p_WB.isApprox(in_hand, 1e-9));
   // selecting the second action jumps to its first step
   play(R"({"steps": [{"do": "click", "widget": "plan.action.1"}]})");
   EXPECT_EQ(studio.plan_action(), 1);
@@ -313,6 +338,9 @@ TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
   EXPECT_EQ(studio.plan_step(), 19);
   EXPECT_FALSE(studio.playing());
   EXPECT_NEAR(studio.DisplayedRobotPositions()[0], 0.95, 1e-12);
+  // placed: on the plate, and the real scene is untouched
+  EXPECT_TRUE(studio.DisplayedScene().blocks[0].p_WB.isApprox(Eigen::Vector3d(0.0, 0.5, 0.03)));
+  EXPECT_FALSE(studio.scene().blocks[0].p_WB.isApprox(Eigen::Vector3d(0.0, 0.5, 0.03)));
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+// the plan panel's backend over engine/tamp (compiled in when that module is built)
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include "engine/common/error.h"
+#include "engine/motion/motion_config.h"
+#include "engine/tamp/solver.h"
+#include "ui/plan_backend.h"
+
+namespace pushtamp::ui {
+
+namespace {
+
+class EnginePlanBackend : public PlanBackend {
+ public:
+  explicit EnginePlanBackend(const robot::RobotModel& robot)
+      : robot_(robot),
+        config_(tamp::DefaultTampConfig()),
+        solver_(robot, tamp::BinPickingFiles::LoadDefault(), config_, motion::DefaultMotionConfig()) {}
+
+  bool available() const override { return true; }
+  std::string status() const override {
+    char text[160];
+    std::snprintf(text, sizeof(text), "engine/tamp: %s, %.0f s limit", config_.algorithm.c_str(),
+                  config_.time_limit_s);
+    return text;
+  }
+
+  double time_limit_s() const override { return config_.time_limit_s; }
+
+  void Start(const scene::Scene& scene) override {
+    session_ = solver_.start(scene, config_.time_limit_s, solver_.default_algorithm());
+    state_ = session_->initialize();
+  }
+
+  bool Step() override {
+    if (!session_) return true;
+    if (state_ == tamp::Status::IN_PROGRESS) state_ = session_->step();
+    return state_ != tamp::Status::IN_PROGRESS;
+  }
+
+  std::string Progress() const override {
+    if (!session_) return "";
+    const tamp::Statistics& st = session_->solver().statistics();
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s: %d iterations, %d searches, %d stream calls",
+                  tamp::ToString(state_), st.iterations, st.searches, st.stream_calls);
+    return text;
+  }
+
+  Plan Result() override {
+    if (!session_) return Plan{{}, "no solve was started"};
+    const tamp::SolveResult r = session_->result();
+    session_.reset();
+    Plan plan;
+    plan.summary = std::string(tamp::ToString(r.status)) + " after " + std::to_string(r.stats.iterations) +
+                   " iterations, " + std::to_string(r.stats.searches) + " searches";
+    if (!r.solved()) return plan;
+    for (const tamp::PlanStep& s : r.steps) {
+      PlanAction a;
+      a.name = s.action;
+      a.object = s.block;
+      a.arguments = {s.block};
+      a.X_TB = s.X_TB;
+      a.has_grasp = true;
+      a.X_WG = s.X_WB * s.X_TB.inverse();  // the tool when it holds the block at X_WB
+      a.has_pose = true;
+      a.X_WO = s.X_WB;
+      // to, approach, (attach or detach), approach reversed, back reversed
+      auto add = [&](const std::vector<Eigen::VectorXd>& path, bool reversed) {
+        for (size_t k = 0; k < path.size(); ++k) {
+          const Eigen::VectorXd& q = reversed ? path[path.size() - 1 - k] : path[k];
+          a.trajectory.push_back(q.size() == static_cast<int>(robot_.arm.size()) ? robot_.FullPositions(q, s.finger_m)
+                                                                                 : q);
+        }
+      };
+      add(s.to, false);
+      add(s.approach, false);
+      const int at_grasp = static_cast<int>(a.trajectory.size());
+      if (s.action == "pick") a.attach_index = at_grasp;
+      if (s.action == "place") a.detach_index = at_grasp;
+      add(s.approach, true);
+      add(s.back, true);
+      plan.actions.push_back(a);
+    }
+    return plan;
+  }
+
+ private:
+  const robot::RobotModel& robot_;
+  tamp::TampConfig config_;
+  tamp::Solver solver_;
+  std::unique_ptr<tamp::SolveSession> session_;
+  tamp::Status state_ = tamp::Status::FAILED;
+};
+
+}  // namespace
+
+std::unique_ptr<PlanBackend> MakePlanBackend(const robot::RobotModel& robot) {
+  return std::make_unique<EnginePlanBackend>(robot);
+}
+
+}  // namespace pushtamp::ui
