@@ -42,7 +42,8 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.approach_height_m = r.Positive("approach_height_m");
   c.finger_clearance_m = r.NonNegative("finger_clearance_m");
   c.obstacle_height_m = r.Positive("obstacle_height_m");
-  c.placement_pitch_m = r.Positive("placement_pitch_m");
+  c.placement_pitch_m = r.Numbers("placement_pitch_m", 2);
+  if ((c.placement_pitch_m.array() <= 0).any()) throw FieldError(source, "placement_pitch_m", "must be positive");
   c.placement_drop_m = r.NonNegative("placement_drop_m");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
@@ -175,13 +176,13 @@ std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
   // plate slots on a grid, nearest to the robot first; block i takes slots i, i + n, i + 2n, ...
   const scene::Box& plate = scene_.plate;
   const double edge = scene_.blocks[block].size_m.x();
-  const double pitch = config_.placement_pitch_m;
-  const int nx = std::max(1, static_cast<int>(std::floor((plate.size_m.x() - edge) / pitch)) + 1);
-  const int ny = std::max(1, static_cast<int>(std::floor((plate.size_m.y() - edge) / pitch)) + 1);
+  const double px = config_.placement_pitch_m.x(), py = config_.placement_pitch_m.y();
+  const int nx = std::max(1, static_cast<int>(std::floor((plate.size_m.x() - edge) / px + 1e-9)) + 1);
+  const int ny = std::max(1, static_cast<int>(std::floor((plate.size_m.y() - edge) / py + 1e-9)) + 1);
   std::vector<Eigen::Vector2d> slots;
   for (int ix = 0; ix < nx; ++ix) {
     for (int iy = 0; iy < ny; ++iy) {
-      slots.emplace_back(plate.p_WB.x() + (ix - (nx - 1) / 2.0) * pitch, plate.p_WB.y() + (iy - (ny - 1) / 2.0) * pitch);
+      slots.emplace_back(plate.p_WB.x() + (ix - (nx - 1) / 2.0) * px, plate.p_WB.y() + (iy - (ny - 1) / 2.0) * py);
     }
   }
   std::stable_sort(slots.begin(), slots.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

@@ -31,7 +31,7 @@ struct TampConfig {
   double approach_height_m = 0.10;      // the approach configuration this far above the grasp
   double finger_clearance_m = 0.002;    // finger footprints keep this far from other cubes and walls
   double obstacle_height_m = 0.05;      // gripper shapes lower than this in a grasp are footprint-checked
-  double placement_pitch_m = 0.07;      // plate slots
+  Eigen::Vector2d placement_pitch_m{0.075, 0.10};  // plate slots (x, y): wide enough in y for the fingers
   double placement_drop_m = 0.001;      // placed cubes are released this high above the plate
   int ik_attempts = 20;
   unsigned ik_seed = 1;

@@ -554,58 +554,78 @@ Status StreamSolver::initialize() {
 Status StreamSolver::ProcessBinding() {
   Binding b = queue_.top();
   queue_.pop();
-  ++stats_.bindings_processed;
-  last_binding_ = b;
-  const Skeleton& skel = skeletons_[b.skeleton];
-  if (b.index == static_cast<int>(skel.stream_plan.size())) {
-    std::vector<GAction> real = skel.actions;
-    for (GAction& a : real) {
-      for (int& id : a.args) {
-        if (!objects_[id].optimistic) continue;
-        auto it = b.mapping.find(id);
-        if (it == b.mapping.end()) return Status::IN_PROGRESS;  // an object no stream plan bound
-        id = it->second;
+  // a binding runs down its stream plan while each stream gives exactly one result and is done
+  // (tests, ik, motions); it branches into the queue where a stream gives several or may give more
+  while (true) {
+    ++stats_.bindings_processed;
+    last_binding_ = b;
+    const Skeleton& skel = skeletons_[b.skeleton];
+    if (b.index == static_cast<int>(skel.stream_plan.size())) {
+      std::vector<GAction> real = skel.actions;
+      for (GAction& a : real) {
+        for (int& id : a.args) {
+          if (!objects_[id].optimistic) continue;
+          auto it = b.mapping.find(id);
+          if (it == b.mapping.end()) return Status::IN_PROGRESS;  // an object no stream plan bound
+          id = it->second;
+        }
       }
+      if (ValidateReal(real)) {
+        plan_ = std::move(real);
+        return Status::SOLVED;
+      }
+      return Status::IN_PROGRESS;
     }
-    if (ValidateReal(real)) {
-      plan_ = std::move(real);
-      return Status::SOLVED;
+    const int opt_id = skel.stream_plan[b.index];
+    std::vector<int> inputs = instances_[opt_id]->inputs;
+    for (int& id : inputs) {
+      if (!objects_[id].optimistic) continue;
+      auto it = b.mapping.find(id);
+      if (it == b.mapping.end()) return Status::IN_PROGRESS;  // its producer failed in this binding
+      id = it->second;
+    }
+    const int ri = InstanceOf(instances_[opt_id]->stream, inputs);
+    // the plan used this instance's optimistic facts although it had results: they stand for a
+    // result still to come, so the results so far are not this binding's
+    if (ri == opt_id && b.consumed == 0 && !b.fresh_call_done) {
+      b.consumed = instances_[ri]->results.size();
+      b.fresh_call_done = true;
+    }
+    if (instances_[ri]->results.size() <= b.consumed && !instances_[ri]->exhausted) Evaluate(ri);
+    const Instance& inst = *instances_[ri];
+    const std::vector<int> outs = instances_[opt_id]->opt_outputs;
+    std::vector<Binding> children;
+    for (size_t k = b.consumed; k < inst.results.size(); ++k) {
+      Binding child;
+      child.skeleton = b.skeleton;
+      child.index = b.index + 1;
+      child.mapping = b.mapping;
+      for (size_t j = 0; j < outs.size(); ++j) child.mapping[outs[j]] = inst.results[k][j];
+      child.visits = b.visits;
+      child.order = binding_order_++;
+      child.fresh_call_done = false;
+      children.push_back(std::move(child));
+    }
+    b.consumed = inst.results.size();
+    if (children.size() == 1 && inst.exhausted) {
+      b = std::move(children[0]);
+      continue;
+    }
+    for (Binding& c : children) queue_.push(std::move(c));
+    if (!inst.exhausted) {
+      ++b.visits;
+      queue_.push(std::move(b));
     }
     return Status::IN_PROGRESS;
   }
-  const int opt_id = skel.stream_plan[b.index];
-  std::vector<int> inputs = instances_[opt_id]->inputs;
-  for (int& id : inputs) {
-    if (!objects_[id].optimistic) continue;
-    auto it = b.mapping.find(id);
-    if (it == b.mapping.end()) return Status::IN_PROGRESS;  // its producer failed in this binding
-    id = it->second;
-  }
-  const int ri = InstanceOf(instances_[opt_id]->stream, inputs);
-  if (instances_[ri]->results.size() <= b.consumed && !instances_[ri]->exhausted) Evaluate(ri);
-  const Instance& inst = *instances_[ri];
-  const std::vector<int> outs = instances_[opt_id]->opt_outputs;
-  for (size_t k = b.consumed; k < inst.results.size(); ++k) {
-    Binding child;
-    child.skeleton = b.skeleton;
-    child.index = b.index + 1;
-    child.mapping = b.mapping;
-    for (size_t j = 0; j < outs.size(); ++j) child.mapping[outs[j]] = inst.results[k][j];
-    child.visits = b.visits;
-    child.order = binding_order_++;
-    queue_.push(std::move(child));
-  }
-  b.consumed = inst.results.size();
-  if (!inst.exhausted) {
-    ++b.visits;
-    queue_.push(std::move(b));
-  }
-  return Status::IN_PROGRESS;
 }
 
 Status StreamSolver::AdaptiveStep() {
   const bool can_search = !search_exhausted_ || new_facts_;
-  const bool sample = !queue_.empty() && (!can_search || stats_.sample_s <= options_.search_sample_ratio * stats_.search_s);
+  // fresh bindings share time with search; bindings that want another call of a stream wait
+  // until planning has nothing new to try
+  const bool fresh = !queue_.empty() && queue_.top().visits == 0;
+  const bool sample = !queue_.empty() && (!can_search || (fresh && stats_.sample_s <= options_.search_sample_ratio * stats_.search_s));
   if (sample) {
     const auto t0 = std::chrono::steady_clock::now();
     const Status s = ProcessBinding();
@@ -616,8 +636,13 @@ Status StreamSolver::AdaptiveStep() {
   const auto t0 = std::chrono::steady_clock::now();
   new_facts_ = false;
   const bool pruned = Instantiate(complexity_);
+  const auto t1 = std::chrono::steady_clock::now();
   std::vector<GAction> actions;
   const bool found = Plan(&actions);
+  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
+    std::cerr << "  instantiate " << std::chrono::duration<double>(t1 - t0).count() << "s plan "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() << "s\n";
+  }
   stats_.search_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
     std::cerr << "search c=" << complexity_ << " facts=" << stats_.last_problem_facts << " opt=" << opt_.size()

@@ -127,6 +127,7 @@ class StreamSolver {
     size_t consumed = 0;         // results of the current instance already turned into children
     int visits = 0;
     long long order = 0;
+    bool fresh_call_done = false;  // the current instance was asked for a result of its own
   };
   struct BindingLess {
     bool operator()(const Binding& a, const Binding& b) const;

@@ -50,6 +50,86 @@ TEST(Solver, SpreadOutFiveBlocksAreSolvedAndTheExecutedPlanLeavesThemOnThePlate)
   EXPECT_EQ(e.blocks_on_plate, 5);
 }
 
+TEST(Solver, InterlockIsUnsolvableAndBecomesSolvableWithItsBlocksMovedApart) {
+  const scene::Scene s = scene::GenerateInterlock(4, 3, scene::DefaultGeneratorConfig());
+  const SolveResult r = TheSolver().solve(s, 10.0, Algorithm::kAdaptive);
+  EXPECT_NE(r.status, Status::SOLVED);
+  // every grasp of every cube fails its approach test against a neighbour: a proof, not a timeout
+  EXPECT_EQ(r.status, Status::FAILED) << StatsJson(r.stats).dump();
+
+  // the same lattice at twice the pitch (7 cm gaps)
+  scene::Scene apart = s;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& b : s.blocks) centre += b.p_WB / 4.0;
+  for (auto& b : apart.blocks) b.p_WB = centre + 2.0 * (b.p_WB - centre);
+  const SolveResult r2 = TheSolver().solve(apart, 20.0, Algorithm::kAdaptive);
+  ASSERT_EQ(r2.status, Status::SOLVED) << StatsJson(r2.stats).dump();
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), apart, r2, motion::DefaultMotionConfig());
+  EXPECT_EQ(e.blocks_on_plate, 4);
+  EXPECT_EQ(e.collisions, 0);
+}
+
+TEST(Solver, AnOrderOnlySolvableSceneIsSolvedInThatOrder) {
+  // block_0 has block_1 1.2 cm off its +x face and block_2 1.2 cm off its +y face: no grasp of
+  // block_0 fits until one of them is gone; both of them can be grasped across the other axis
+  const scene::Scene s = SceneWith({Cube(0, 0.50, 0.0), Cube(1, 0.562, 0.0), Cube(2, 0.50, 0.062)});
+  const SolveResult r = TheSolver().solve(s, 20.0, Algorithm::kAdaptive);
+  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  std::vector<std::string> picks;
+  for (const PlanStep& step : r.steps) {
+    if (step.action == "pick") picks.push_back(step.block);
+  }
+  ASSERT_EQ(picks.size(), 3u);
+  EXPECT_NE(picks[0], "block_0");
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
+  EXPECT_EQ(e.blocks_on_plate, 3);
+  EXPECT_EQ(e.collisions, 0);
+
+  // with only block_1 in the way (block_2 far off) block_0 can go first: the order is not forced
+  const scene::Scene free = SceneWith({Cube(0, 0.50, 0.0), Cube(1, 0.562, 0.0), Cube(2, 0.45, -0.12)});
+  EXPECT_EQ(TheSolver().solve(free, 20.0, Algorithm::kAdaptive).status, Status::SOLVED);
+}
+
+TEST(Solver, ASceneWithoutBlocksIsSolvedByTheEmptyPlan) {
+  const scene::Scene s = SceneWith({});
+  for (Algorithm a : {Algorithm::kAdaptive, Algorithm::kIncremental}) {
+    const SolveResult r = TheSolver().solve(s, 5.0, a);
+    EXPECT_EQ(r.status, Status::SOLVED);
+    EXPECT_TRUE(r.steps.empty());
+  }
+}
+
+TEST(Solver, AdaptiveAndIncrementalAgreeOnRandomScenes) {
+  // a small sample here (the 50-scene comparison is bench_tamp --agree 50, docs/benchmarks/tamp.md)
+  const auto cfg = scene::DefaultGeneratorConfig();
+  int solved = 0;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const scene::Scene s = scene::GenerateUniform(3, seed, cfg);
+    const SolveResult a = TheSolver().solve(s, 30.0, Algorithm::kAdaptive);
+    const SolveResult i = TheSolver().solve(s, 30.0, Algorithm::kIncremental);
+    ASSERT_NE(a.status, Status::TIMEOUT) << "seed " << seed;
+    ASSERT_NE(i.status, Status::TIMEOUT) << "seed " << seed;
+    EXPECT_EQ(a.solved(), i.solved()) << "seed " << seed;
+    solved += a.solved();
+  }
+  EXPECT_GT(solved, 0);
+}
+
+TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
+  auto session = TheSolver().start(SpreadOut5(), 20.0, Algorithm::kAdaptive);
+  session->initialize();
+  bool saw_plan = false, saw_streams = false;
+  Status st = Status::IN_PROGRESS;
+  while ((st = session->step()) == Status::IN_PROGRESS) {
+    saw_plan |= !session->solver().optimistic_plan().empty();
+    saw_streams |= !session->solver().stream_plan().empty();
+  }
+  EXPECT_EQ(st, Status::SOLVED);
+  EXPECT_TRUE(saw_plan);
+  EXPECT_TRUE(saw_streams);
+  EXPECT_FALSE(session->result().pddl_plan.empty());
+}
+
 TEST(Solver, DevTrace) {
   const char* n_env = std::getenv("TAMP_DEV_N");
   if (!n_env) GTEST_SKIP();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/assets.h"
+#include "engine/common/error.h"
 #include "engine/pddl/parser.h"
 
 namespace pushtamp::tamp {
@@ -20,6 +21,65 @@ TEST(Streams, TheBinPickingStreamFileParsesAndFitsItsDomain) {
   EXPECT_TRUE(f.streams[5].is_test());
   ASSERT_EQ(f.functions.size(), 1u);
   EXPECT_EQ(f.functions[0].name, "distance");
+}
+
+TEST(Streams, MalformedStreamFilesNameTheLine) {
+  const char* cases[] = {
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?x) :certified (Q ?x)",    // not closed
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?y) :certified (Q ?x)))",  // ?y not an input
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?x) :outputs (?x) :certified (Q ?x)))",
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?x)))",                   // no :certified
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?x) :bogus () :certified (Q ?x)))",
+      "(define (stream s)\n (:stream a :inputs (x) :domain (P x) :certified (Q x)))",    // no '?'
+      "(define (stream s) (:stream a :inputs (?x) :domain (P ?x) :certified (Q ?x ?z)))",
+      "(define (stream s) (:gadget a))",
+      "",
+  };
+  for (const char* text : cases) {
+    try {
+      ParseStreams(text, "bad.pddl");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const pddl::ParseError& e) {
+      EXPECT_EQ(e.file(), "bad.pddl");
+      EXPECT_GE(e.line(), 1) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.pddl:"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Streams, APredicateTheDomainLacksOrAStreamWithoutImplementationIsAClearError) {
+  const pddl::Domain d = pddl::ParseDomainFile(AssetPath("pddl/bin_picking/domain.pddl"));
+  const StreamFile unknown = ParseStreams(
+      "(define (stream s)\n (:stream sample-pose :inputs (?b) :domain (Block ?b) :outputs (?p)\n :certified (Nowhere ?b ?p)))",
+      "s.pddl");
+  try {
+    CheckStreams(unknown, d);
+    ADD_FAILURE();
+  } catch (const pddl::ParseError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_NE(std::string(e.what()).find("nowhere"), std::string::npos) << e.what();
+  }
+  const StreamFile f = ParseStreamFile(AssetPath("pddl/bin_picking/stream.pddl"));
+  StreamRegistry partial;
+  partial["sample-pose"] = {[](const std::vector<ValuePtr>&) { return TestGenerator([] { return true; }); }, 0};
+  try {
+    CheckBindings(f, partial);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'sample-grasp' has no implementation"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("stream.pddl"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Streams, GeneratorsAreFiniteAndSayWhenExhausted) {
+  auto list = ListGenerator({{}, {}, {}}, 2);
+  EXPECT_EQ(list->Next().size(), 2u);
+  EXPECT_FALSE(list->exhausted());
+  EXPECT_EQ(list->Next().size(), 1u);
+  EXPECT_TRUE(list->exhausted());
+  auto test = TestGenerator([] { return false; });
+  EXPECT_TRUE(test->Next().empty());
+  EXPECT_TRUE(test->exhausted());
 }
 
 }  // namespace
