@@ -169,6 +169,10 @@ bool Studio::GenerateScene(const std::string& generator, int num_blocks, int see
   try {
     const scene::Scene s = scene::Generate(generator, num_blocks, static_cast<std::uint64_t>(seed),
                                            scene::DefaultGeneratorConfig());
+    // the scene panel shows what made the scene
+    generator_ = generator;
+    generator_blocks_ = num_blocks;
+    generator_seed_ = seed;
     SetScene(s,
              "generated " + generator + ", " + std::to_string(num_blocks) + " blocks, seed " + std::to_string(seed),
              true);

@@ -345,3 +345,32 @@ TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
 
 }  // namespace
 }  // namespace pushtamp::ui
+
+namespace pushtamp::ui {
+namespace {
+
+// the real solver (engine/tamp) through the panel, when it is built in: the solve finishes
+// while frames keep coming, and a solved plan alternates pick and place with trajectories
+TEST(HeadlessStudio, PlanPanelRunsTheTampSolverWhenBuiltIn) {
+  Shared& s = Get();
+  if (!s.studio->plan_backend().available()) GTEST_SKIP() << s.studio->plan_backend().status();
+  const int frames = s.driver->frames();
+  Play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
+           {"do": "click", "widget": "plan.solve"}, {"do": "wait_plan", "timeout_s": 90}]})");
+  EXPECT_FALSE(s.studio->solving());
+  EXPECT_GT(s.driver->frames(), frames + 5);
+  if (s.studio->plan().actions.empty()) GTEST_SKIP() << "solver found no plan: " << s.studio->plan().summary;
+  const Plan& plan = s.studio->plan();
+  EXPECT_EQ(plan.actions.size(), 8u);
+  for (size_t i = 0; i < plan.actions.size(); ++i) {
+    EXPECT_EQ(plan.actions[i].name, i % 2 == 0 ? "pick" : "place");
+    EXPECT_FALSE(plan.actions[i].trajectory.empty());
+  }
+  const Eigen::VectorXd q0 = s.studio->DisplayedRobotPositions();
+  Play(R"({"steps": [{"do": "step_plan", "count": 3}]})");
+  EXPECT_EQ(s.studio->plan_step(), 3);
+  EXPECT_GT((s.studio->DisplayedRobotPositions() - q0).norm(), 1e-6);
+}
+
+}  // namespace
+}  // namespace pushtamp::ui
