@@ -32,10 +32,12 @@ Shared& Get() {
   return s;
 }
 
-// the default scene with every panel shown, mouse outside the display
+// the default scene with every panel shown, mouse outside the display, the camera turning a
+// little each frame so the 3d view is rendered every frame (as while orbiting or playing a plan)
 void BM_StudioFrame1280x720(benchmark::State& state) {
   Shared& s = Get();
   for (auto _ : state) {
+    s.studio->view_camera().yaw_rad += 1e-3;
     s.driver->RunFrame(*s.studio);
     glFinish();
   }
@@ -43,12 +45,24 @@ void BM_StudioFrame1280x720(benchmark::State& state) {
 }
 BENCHMARK(BM_StudioFrame1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// the same with a push defined (grid, cells and arrow in 3d and in two panels)
+// nothing changes: the 3d view's texture is reused, only the ui is drawn
+void BM_StudioIdleFrame1280x720(benchmark::State& state) {
+  Shared& s = Get();
+  for (auto _ : state) {
+    s.driver->RunFrame(*s.studio);
+    glFinish();
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_StudioIdleFrame1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// the same with a push defined (grid, cells and arrow in 3d and in two panels), view rendered
 void BM_StudioFrameWithPushCells(benchmark::State& state) {
   Shared& s = Get();
   s.studio->ClickCell(10, 3);
   s.studio->ClickCell(10, 12);
   for (auto _ : state) {
+    s.studio->view_camera().yaw_rad += 1e-3;
     s.driver->RunFrame(*s.studio);
     glFinish();
   }
@@ -60,6 +74,7 @@ BENCHMARK(BM_StudioFrameWithPushCells)->Unit(benchmark::kMillisecond)->UseRealTi
 void BM_StudioFrameAndScreenshot(benchmark::State& state) {
   Shared& s = Get();
   for (auto _ : state) {
+    s.studio->view_camera().yaw_rad += 1e-3;
     s.driver->RunFrame(*s.studio);
     benchmark::DoNotOptimize(s.driver->Screenshot());
   }

@@ -106,6 +106,12 @@ Studio::~Studio() {
   // the backends hold references to the robot and the observer: they go first
   push_backend_.reset();
   plan_backend_.reset();
+  view_target_.reset();
+  observer_.reset();
+  renderer_.reset();
+  // a deleted program stays current until another is used; imgui's backend restores the
+  // current program after drawing, so leave none current rather than a dead one
+  glUseProgram(0);
 }
 
 void Studio::set_scene_path(const std::string& path) {
@@ -115,6 +121,7 @@ void Studio::set_scene_path(const std::string& path) {
 
 void Studio::SetScene(const scene::Scene& s, const std::string& label, bool as_initial) {
   scene_ = s;
+  ++scene_version_;
   if (as_initial) {
     const Eigen::VectorXd q_arm = Eigen::Map<const Eigen::VectorXd>(scene_.robot.q_rad.data(), 7);
     robot_q_ = robot_.FullPositions(q_arm, scene_.robot.finger_m);
@@ -582,11 +589,31 @@ std::vector<render::DrawItem> Studio::OverlayItems() const {
   return items;
 }
 
+std::vector<double> Studio::ViewSignature(int width_px, int height_px) const {
+  std::vector<double> v = {static_cast<double>(width_px), static_cast<double>(height_px), orbit_.target_m.x(),
+                           orbit_.target_m.y(), orbit_.target_m.z(), orbit_.yaw_rad, orbit_.pitch_rad,
+                           orbit_.distance_m, orbit_.fov_y_rad, static_cast<double>(scene_version_),
+                           static_cast<double>(plan_.actions.size()), static_cast<double>(plan_step_),
+                           static_cast<double>(plan_action_), grid_in_3d_ ? 1.0 : 0.0};
+  for (const auto& c : {push_start_, push_end_}) {
+    v.push_back(c ? c->x() : -1.0);
+    v.push_back(c ? c->y() : -1.0);
+  }
+  for (char ch : selected_) v.push_back(ch);
+  return v;
+}
+
 void Studio::RenderView(int width_px, int height_px) {
   if (!view_target_ || view_target_->width_px() != width_px || view_target_->height_px() != height_px) {
     view_target_.reset();
     view_target_ = std::make_unique<ColorTarget>(width_px, height_px);
+    last_view_signature_.clear();
   }
+  // the texture keeps the last render while nothing it shows changed
+  std::vector<double> signature = ViewSignature(width_px, height_px);
+  if (signature == last_view_signature_) return;
+  last_view_signature_ = std::move(signature);
+  ++view_renders_;
   render::SceneDrawOptions options;
   options.robot = &robot_.tree;
   options.robot_q = DisplayedRobotPositions();

@@ -96,6 +96,8 @@ class Studio {
   const Log& log() const { return log_; }
   const WidgetRegistry& widgets() const { return widgets_; }
   OrbitCamera& view_camera() { return orbit_; }
+  // how many times the 3d view was rendered (it is skipped while nothing it shows changed)
+  int view_renders() const { return view_renders_; }
   const PushGrid& push_grid() const { return grid_; }
   // the observation pixel under the mouse in the last frame, if any
   struct HoveredPixel {
@@ -121,6 +123,11 @@ class Studio {
   void Place(const char* panel);
   void Record(const std::string& name, bool enabled = true);
   void RenderView(int width_px, int height_px);
+  // everything the 3d view depends on; the view is re-rendered only when this changes
+  std::vector<double> ViewSignature(int width_px, int height_px) const;
+  std::vector<double> last_view_signature_;
+  long scene_version_ = 0;
+  int view_renders_ = 0;
   std::vector<render::DrawItem> OverlayItems() const;
   void DrawGridOverlay(const ImageOnScreen& image, bool cells) const;
   void DrawPushArrow(const ImageOnScreen& image, const Eigen::Vector2i& start, const Eigen::Vector2i& end) const;

@@ -208,10 +208,15 @@ TEST(HeadlessStudio, ClickingABlockInThe3dViewSelectsIt) {
   ASSERT_TRUE(s.studio->push_start().has_value());
   EXPECT_EQ(*s.studio->push_start(), Eigen::Vector2i(3, 27));
   EXPECT_EQ(s.studio->selected(), target.name);
+  // idle frames reuse the last render of the 3d view; a camera move renders again
+  const int renders = s.studio->view_renders();
+  Play(R"({"steps": [{"do": "frames", "count": 5}]})");
+  EXPECT_EQ(s.studio->view_renders(), renders);
   // a drag orbits instead of selecting
   const double yaw = s.studio->view_camera().yaw_rad;
   Play(R"({"steps": [{"do": "drag", "widget": "viewport.image", "from": [0.5, 0.5], "to": [0.7, 0.5]}]})");
   EXPECT_NE(s.studio->view_camera().yaw_rad, yaw);
+  EXPECT_GT(s.studio->view_renders(), renders);
   EXPECT_EQ(s.studio->selected(), target.name);
 }
 
