@@ -369,12 +369,35 @@ struct FilteredCallback : btCollisionWorld::ContactResultCallback {
   const World::Impl* w = nullptr;
   const CollisionFilter* filter = nullptr;
   bool self_pair = false;
+  int querying = -1;  // the robot body whose contacts are being collected
   std::map<std::pair<int, int>, Contact> best;
+  // the same rules as addSingleResult, before bullet runs the narrow phase on a pair
+  bool needsCollision(btBroadphaseProxy* proxy) const override;
   btScalar addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
                            const btCollisionObjectWrapper* b, int, int) override;
 };
 
 }  // namespace
+
+bool FilteredCallback::needsCollision(btBroadphaseProxy* proxy) const {
+  if (!ContactResultCallback::needsCollision(proxy)) return false;
+  if (self_pair || querying < 0) return true;
+  const int ib = static_cast<const btCollisionObject*>(proxy->m_clientObject)->getUserIndex();
+  if (ib < 0 || ib >= static_cast<int>(w->bodies.size())) return true;
+  if (filter->ignored_body[ib] || filter->ignored_body[querying]) return false;
+  const World::Impl::Body& A = *w->bodies[querying];
+  const World::Impl::Body& B = *w->bodies[ib];
+  if (A.role == Role::kRobot && B.role == Role::kRobot) return false;
+  if (World::Impl::RobotLike(A) && World::Impl::RobotLike(B)) {
+    if (A.attach_link >= 0 && B.attach_link >= 0) return false;
+    const World::Impl::Body& held = A.attach_link >= 0 ? A : B;
+    const World::Impl::Body& link = A.attach_link >= 0 ? B : A;
+    if (held.gripper_link[link.link]) return false;
+  }
+  const int base = w->robot_base_body;
+  if ((querying == base && B.role == Role::kFloor) || (ib == base && A.role == Role::kFloor)) return false;
+  return true;
+}
 
 btScalar FilteredCallback::addSingleResult(btManifoldPoint& p, const btCollisionObjectWrapper* a, int, int,
                                            const btCollisionObjectWrapper* b, int, int) {
@@ -411,6 +434,7 @@ std::map<std::pair<int, int>, Contact> QueryRobot(World::Impl& w, const Collisio
   for (auto& b : w.bodies) {
     const int i = b->body->getUserIndex();
     if (!World::Impl::RobotLike(*b) || filter.skipped_link[i] || filter.ignored_body[i]) continue;
+    callback.querying = i;
     w.world->contactTest(b->body.get(), callback);
     if (stop_at_first && !callback.best.empty()) return callback.best;
   }

@@ -37,6 +37,12 @@ bool StreamSolver::BindingLess::operator()(const Binding& a, const Binding& b) c
 
 namespace {
 
+std::string StreamTag(int stream) {
+  std::string t = "#";
+  t += std::to_string(stream);
+  return t;
+}
+
 void CollectEffects(const pddl::Effect& e, std::set<std::string>& out) {
   if (e.kind == pddl::Effect::Kind::kAdd || e.kind == pddl::Effect::Kind::kDelete) out.insert(e.atom.predicate);
   for (const auto& c : e.children) CollectEffects(c, out);
@@ -94,7 +100,7 @@ int StreamSolver::AddObject(const std::string& name, ValuePtr value, bool optimi
 }
 
 int StreamSolver::InstanceOf(int stream, const std::vector<int>& inputs) {
-  const std::string key = Key("#" + std::to_string(stream), inputs);
+  const std::string key = Key(StreamTag(stream), inputs);
   auto it = instance_index_.find(key);
   if (it != instance_index_.end()) return it->second;
   const int id = static_cast<int>(instances_.size());
@@ -102,7 +108,9 @@ int StreamSolver::InstanceOf(int stream, const std::vector<int>& inputs) {
   inst->stream = stream;
   inst->inputs = inputs;
   for (size_t k = 0; k < streams_.streams[stream].outputs.size(); ++k) {
-    inst->opt_outputs.push_back(AddObject("#o" + std::to_string(counter_++), nullptr, true, id));
+    std::string name = "#o";
+    name += std::to_string(counter_++);
+    inst->opt_outputs.push_back(AddObject(name, nullptr, true, id));
   }
   instances_.push_back(std::move(inst));
   instance_index_[key] = id;
@@ -222,7 +230,7 @@ bool StreamSolver::Instantiate(int limit) {
     for (int si = 0; si < static_cast<int>(streams_.streams.size()); ++si) {
       const StreamDecl& decl = streams_.streams[si];
       for (const auto& [inputs, cx] : Candidates(si, true)) {
-        const std::string key = Key("#" + std::to_string(si), inputs);
+        const std::string key = Key(StreamTag(si), inputs);
         if (!seen.insert(key).second) continue;
         const int id = InstanceOf(si, inputs);
         bool all_real = true;
