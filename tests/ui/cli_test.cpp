@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,6 +16,16 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+// a folder of this process's own, so parallel test runs do not share files
+fs::path TempDir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("pushtamp_ui_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
 
 struct ShellRun {
   int status = -1;
@@ -51,7 +63,7 @@ nlohmann::json LastJsonLine(const std::string& output) {
 
 TEST(StudioCli, HeadlessWithoutScriptWritesOneScreenshotOfTheDefaultScene) {
   REQUIRE_STUDIO();
-  const fs::path shot = fs::temp_directory_path() / "pushtamp_studio_cli_default.png";
+  const fs::path shot = TempDir() / "pushtamp_studio_cli_default.png";
   fs::remove(shot);
   const ShellRun r = RunShell(studio + " --headless --json --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
@@ -74,7 +86,7 @@ TEST(StudioCli, MissingSceneFileIsAClearErrorNotACrash) {
 
 TEST(StudioCli, ScriptNamingAnUnknownWidgetIsAClearError) {
   REQUIRE_STUDIO();
-  const fs::path script = fs::temp_directory_path() / "pushtamp_studio_cli_bad.json";
+  const fs::path script = TempDir() / "pushtamp_studio_cli_bad.json";
   std::ofstream(script) << R"({"steps": [{"do": "load_scene", "path": ")" << kScene
                         << R"("}, {"do": "click", "widget": "scene.lode"}]})";
   const ShellRun r = RunShell(studio + " --headless --script " + script.string());
@@ -86,7 +98,7 @@ TEST(StudioCli, ScriptNamingAnUnknownWidgetIsAClearError) {
 
 TEST(StudioCli, ScriptWithUnknownActionFailsBeforeAnyGl) {
   REQUIRE_STUDIO();
-  const fs::path script = fs::temp_directory_path() / "pushtamp_studio_cli_action.json";
+  const fs::path script = TempDir() / "pushtamp_studio_cli_action.json";
   std::ofstream(script) << R"({"steps": [{"do": "explode"}]})";
   const ShellRun r = RunShell(studio + " --headless --script " + script.string());
   EXPECT_EQ(WEXITSTATUS(r.status), 1) << r.output;
@@ -97,7 +109,7 @@ TEST(StudioCli, ScriptWithUnknownActionFailsBeforeAnyGl) {
 TEST(StudioCli, WindowUnderXvfbRendersThirtyFrames) {
   REQUIRE_STUDIO();
   if (RunShell("command -v xvfb-run").status != 0) GTEST_SKIP() << "xvfb-run not installed (scripts/setup installs it)";
-  const fs::path shot = fs::temp_directory_path() / "pushtamp_studio_cli_window.png";
+  const fs::path shot = TempDir() / "pushtamp_studio_cli_window.png";
   fs::remove(shot);
   const ShellRun r = RunShell("xvfb-run -a -s '-screen 0 1280x720x24' " + studio +
                               " --frames 30 --no-vsync --json --screenshot " + shot.string());

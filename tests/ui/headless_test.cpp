@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <memory>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -20,6 +22,16 @@ namespace pushtamp::ui {
 namespace {
 
 namespace fs = std::filesystem;
+
+// a folder of this process's own, so parallel test runs do not share files
+fs::path TempDir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("pushtamp_ui_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
 
 const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 const fs::path kGolden = fs::path(PUSHTAMP_TEST_DATA_DIR) / "golden" / "push_grid.png";
@@ -109,7 +121,7 @@ TEST(HeadlessStudio, DefaultSceneShowsEveryPanel) {
 
 TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
   Shared& s = Get();
-  const fs::path shot_path = fs::temp_directory_path() / "pushtamp_ui_push.png";
+  const fs::path shot_path = TempDir() / "pushtamp_ui_push.png";
   // a push along +y into the interlocked 2 x 2 block at the bin centre
   Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "click_cell", "cell": [10, 3]}, {"do": "click_cell", "cell": [10, 12]},
@@ -222,7 +234,7 @@ TEST(HeadlessStudio, ClickingABlockInThe3dViewSelectsIt) {
 
 TEST(HeadlessStudio, KeyboardResetsAndSaves) {
   Shared& s = Get();
-  const fs::path saved = fs::temp_directory_path() / "pushtamp_ui_saved.json";
+  const fs::path saved = TempDir() / "pushtamp_ui_saved.json";
   fs::remove(saved);
   Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "click_cell", "cell": [1, 1]}, {"do": "click_cell", "cell": [2, 2]}]})");

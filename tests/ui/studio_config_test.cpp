@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -14,13 +16,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// a folder of this process's own, so parallel test runs do not share files
+fs::path TempDir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("pushtamp_ui_test_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
 nlohmann::json DefaultJson() {
   std::ifstream in(AssetPath("config/studio.json"));
   return nlohmann::json::parse(in);
 }
 
 fs::path WriteTemp(const nlohmann::json& j, const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("pushtamp_ui_" + name + ".json");
+  const fs::path p = TempDir() / ("pushtamp_ui_" + name + ".json");
   std::ofstream(p) << j.dump(2);
   return p;
 }
