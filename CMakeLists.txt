@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 if(PUSHTAMP_BUILD_TESTS)

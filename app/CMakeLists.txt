@@ -5,7 +5,18 @@ add_executable(pushtamp
   pushtamp/cmd_scene.cpp
   pushtamp/cmd_kinematics.cpp
   pushtamp/cmd_demo.cpp
+  pushtamp/cmd_render.cpp
+  pushtamp/cmd_push.cpp
+  pushtamp/cmd_rl.cpp
+  pushtamp/cmd_plan.cpp
+  pushtamp/cmd_solve.cpp
+  pushtamp/cmd_dataset.cpp
 )
 target_link_libraries(pushtamp PRIVATE
-  pushtamp_scene pushtamp_robot pushtamp_sim
+  pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push
+  pushtamp_rl pushtamp_pddl pushtamp_tamp
   CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# the workstation (ui/): a glfw window, or --headless with scripted inputs and screenshots
+add_executable(pushtamp-studio pushtamp-studio/main.cpp)
+target_link_libraries(pushtamp-studio PRIVATE pushtamp_ui CLI11::CLI11 nlohmann_json::nlohmann_json)

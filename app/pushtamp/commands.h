@@ -8,5 +8,11 @@ namespace pushtamp::app {
 void RegisterSceneCommand(CLI::App& app);
 void RegisterKinematicsCommands(CLI::App& app);
 void RegisterDemoCommand(CLI::App& app);
+void RegisterPushCommand(CLI::App& app);
+void RegisterRenderCommand(CLI::App& app);
+void RegisterRlCommand(CLI::App& app);
+void RegisterPlanCommand(CLI::App& app);
+void RegisterSolveCommand(CLI::App& app);
+void RegisterDatasetCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

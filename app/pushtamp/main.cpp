@@ -15,6 +15,12 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterSceneCommand(app);
   pushtamp::app::RegisterKinematicsCommands(app);
   pushtamp::app::RegisterDemoCommand(app);
+  pushtamp::app::RegisterPushCommand(app);
+  pushtamp::app::RegisterRenderCommand(app);
+  pushtamp::app::RegisterRlCommand(app);
+  pushtamp::app::RegisterPlanCommand(app);
+  pushtamp::app::RegisterSolveCommand(app);
+  pushtamp::app::RegisterDatasetCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -31,7 +31,7 @@ fs::path Temp(const std::string& name) { return fs::temp_directory_path() / ("pu
 TEST(Cli, HelpListsTheSubcommands) {
   const CliRun r = Cli("--help");
   EXPECT_EQ(r.code, 0);
-  for (const char* sub : {"scene", "fk", "ik", "demo"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  for (const char* sub : {"scene", "fk", "ik", "demo", "push"}) EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
   EXPECT_NE(Cli("").code, 0);
 }
 
@@ -78,6 +78,39 @@ TEST(Cli, IkSolvesAndFailsWithExitCodes) {
   EXPECT_TRUE(j["success"].get<bool>());
   EXPECT_LT(j["position_error_m"].get<double>(), 1e-3);
   EXPECT_EQ(Cli("ik --pose 2.5,0,0.1,3.14159265,0,0 --json").code, 1);
+}
+
+TEST(Cli, PushPrintsFlagsAndWritesTheSceneAfter) {
+  const fs::path s = Temp("push_s.json"), after = Temp("push_after.json"), images = Temp("push_images");
+  ASSERT_EQ(Cli("scene --generate interlock --blocks 4 --seed 3 --out " + s.string()).code, 0);
+  const CliRun r = Cli("push " + s.string() + " 10 2 10 19 --json --out " + after.string() + " --images " + images.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["valid_i"].get<bool>());
+  EXPECT_TRUE(j["valid_e"].get<bool>());
+  EXPECT_TRUE(j["valid_c"].get<bool>());
+  EXPECT_TRUE(fs::exists(after));
+  for (const char* f : {"objects_before.png", "objects_after.png", "bin_before.png", "bin_after.png", "push.png"}) {
+    EXPECT_TRUE(fs::exists(images / f)) << f;
+  }
+  fs::remove(s);
+  fs::remove(after);
+  fs::remove_all(images);
+}
+
+TEST(Cli, PushWithBadIndicesOrSceneWritesNothing) {
+  const fs::path s = Temp("push_bad_s.json"), after = Temp("push_bad_after.json");
+  ASSERT_EQ(Cli("scene --generate interlock --blocks 4 --seed 3 --out " + s.string()).code, 0);
+  const CliRun r = Cli("push " + s.string() + " 10 2 10 31 --out " + after.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.out.find("ey = 31 is outside the grid [0, 30]"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(after));
+  std::ofstream(s) << "{\"schema_version\": 1}";
+  const CliRun bad = Cli("push " + s.string() + " 1 1 2 2 --out " + after.string());
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.out.find("field 'bin': missing"), std::string::npos) << bad.out;
+  EXPECT_FALSE(fs::exists(after));
+  fs::remove(s);
 }
 
 TEST(Cli, DemoRunsOnTheDefaultScene) {

@@ -1,0 +1,70 @@
+// one push end to end: plan + bullet physics + observation + validity, per push
+#include <algorithm>
+#include <chrono>
+#include <random>
+
+#include <benchmark/benchmark.h>
+
+#include "engine/motion/motion_config.h"
+#include "engine/push/push_executor.h"
+#include "engine/render/egl_context.h"
+#include "engine/scene/scene_generators.h"
+
+namespace {
+
+using namespace pushtamp;
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+// random pushes on random 8-block interlock scenes; each push timed on its own
+void BM_PushEndToEnd(benchmark::State& state) {
+  const auto context = render::EglContext::Create();
+  const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  perception::Observer observer(perception::DefaultObservationConfig());
+  push::PushExecutor executor(model, observer, push::DefaultPushConfig(), motion::DefaultMotionConfig());
+  const scene::GeneratorConfig generator = scene::DefaultGeneratorConfig();
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> ux(0, 20), uy(0, 30);
+  std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms;
+  int valid = 0, planned = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < static_cast<int>(state.range(0)); ++i) {
+      const scene::Scene s = scene::GenerateInterlock(8, static_cast<std::uint64_t>(i), generator);
+      const Eigen::VectorXd q =
+          model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
+      const push::PushAction a{ux(rng), uy(rng), ux(rng), uy(rng)};
+      const auto t0 = std::chrono::steady_clock::now();
+      const push::PushResult r = executor.Execute(s, a, q);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      all_ms.push_back(ms);
+      if (r.valid_i) {
+        executed_ms.push_back(ms);
+        plan_ms.push_back(r.plan_s * 1e3);
+        sim_ms.push_back(r.simulate_s * 1e3);
+        observe_ms.push_back(r.observe_s * 1e3);
+        ++planned;
+      }
+      valid += r.valid() ? 1 : 0;
+    }
+  }
+  state.counters["pushes"] = static_cast<double>(all_ms.size());
+  state.counters["executed"] = planned;
+  state.counters["valid"] = valid;
+  state.counters["median_ms"] = Percentile(all_ms, 0.5);
+  state.counters["p95_ms"] = Percentile(all_ms, 0.95);
+  if (!executed_ms.empty()) {
+    state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
+    state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
+    state.counters["plan_median_ms"] = Percentile(plan_ms, 0.5);
+    state.counters["physics_median_ms"] = Percentile(sim_ms, 0.5);
+    state.counters["observe_median_ms"] = Percentile(observe_ms, 0.5);
+  }
+}
+BENCHMARK(BM_PushEndToEnd)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
