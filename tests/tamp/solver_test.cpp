@@ -1,8 +1,6 @@
 #include "engine/tamp/solver.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <iostream>
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
@@ -128,20 +126,6 @@ TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
   EXPECT_TRUE(saw_plan);
   EXPECT_TRUE(saw_streams);
   EXPECT_FALSE(session->result().pddl_plan.empty());
-}
-
-TEST(Solver, DevTrace) {
-  const char* n_env = std::getenv("TAMP_DEV_N");
-  if (!n_env) GTEST_SKIP();
-  scene::Scene s = SpreadOut5();
-  s.blocks.resize(std::atoi(n_env));
-  const SolveResult r = TheSolver().solve(s, 5.0, Algorithm::kAdaptive);
-  std::cerr << ToJson(r, false).dump(1) << "\n";
-  if (r.solved()) {
-    const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
-    std::cerr << "on plate " << e.blocks_on_plate << " collisions " << e.collisions << "\n";
-    for (const auto& p : e.problems) std::cerr << p << "\n";
-  }
 }
 
 }  // namespace
