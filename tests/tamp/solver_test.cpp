@@ -88,6 +88,18 @@ TEST(Solver, AnOrderOnlySolvableSceneIsSolvedInThatOrder) {
   EXPECT_EQ(TheSolver().solve(free, 20.0, Algorithm::kAdaptive).status, Status::SOLVED);
 }
 
+TEST(Solver, PlansForRandomScenesExecuteWithoutCollisions) {
+  const auto cfg = scene::DefaultGeneratorConfig();
+  for (std::uint64_t seed : {3u, 7u, 11u}) {
+    const scene::Scene s = scene::GenerateUniform(5, seed, cfg);
+    const SolveResult r = TheSolver().solve(s, 20.0, Algorithm::kAdaptive);
+    if (!r.solved()) continue;
+    const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
+    for (const auto& p : e.problems) ADD_FAILURE() << "seed " << seed << ": " << p;
+    EXPECT_EQ(e.blocks_on_plate, 5) << "seed " << seed;
+  }
+}
+
 TEST(Solver, ASceneWithoutBlocksIsSolvedByTheEmptyPlan) {
   const scene::Scene s = SceneWith({});
   for (Algorithm a : {Algorithm::kAdaptive, Algorithm::kIncremental}) {
