@@ -2,6 +2,7 @@
 //
 //   bench_tamp --benchmark_filter=spread5          one solvable, spread-out 5-block scene, repeated
 //   bench_tamp --benchmark_filter=sweep            random uniform scenes for 4..8 blocks
+//   bench_tamp --benchmark_filter=interlock        time to the unsolvable verdict on 5-block interlocks
 //   bench_tamp --benchmark_filter=agree            adaptive vs incremental verdicts on random scenes
 // environment: PUSHTAMP_TAMP_COUNT (scenes per block count, default 100), PUSHTAMP_TAMP_TIME_LIMIT
 // (seconds, default 20), PUSHTAMP_TAMP_BLOCKS (agree: blocks per scene, default 5).
@@ -87,6 +88,31 @@ void BM_Sweep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Sweep)->Name("sweep")->DenseRange(4, 8)->Iterations(1)->Unit(benchmark::kSecond);
+
+void BM_Interlock(benchmark::State& state) {
+  const int count = static_cast<int>(EnvNumber("PUSHTAMP_TAMP_COUNT", 100));
+  const double limit = EnvNumber("PUSHTAMP_TAMP_TIME_LIMIT", 20.0);
+  const auto cfg = scene::DefaultGeneratorConfig();
+  TheSolver();
+  for (auto _ : state) {
+    std::vector<double> failed_s;
+    int solved = 0, timeouts = 0;
+    for (int seed = 0; seed < count; ++seed) {
+      const scene::Scene s = scene::GenerateInterlock(5, static_cast<std::uint64_t>(seed), cfg);
+      const tamp::SolveResult r = TheSolver().solve(s, limit);
+      solved += r.solved();
+      timeouts += r.status == tamp::Status::TIMEOUT;
+      if (r.status == tamp::Status::FAILED) failed_s.push_back(r.stats.total_s);
+      std::fprintf(stderr, "interlock seed %d %s %.4f s\n", seed, tamp::ToString(r.status), r.stats.total_s);
+    }
+    state.counters["scenes"] = count;
+    state.counters["solved"] = solved;
+    state.counters["timeouts"] = timeouts;
+    state.counters["failed_median_ms"] = 1e3 * Quantile(failed_s, 0.5);
+    state.counters["failed_p95_ms"] = 1e3 * Quantile(failed_s, 0.95);
+  }
+}
+BENCHMARK(BM_Interlock)->Name("interlock")->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_Agree(benchmark::State& state) {
   const int count = static_cast<int>(EnvNumber("PUSHTAMP_TAMP_COUNT", 50));
