@@ -123,6 +123,10 @@ TEST(Solver, AdaptiveAndIncrementalAgreeOnRandomScenes) {
     solved += a.solved();
   }
   EXPECT_GT(solved, 0);
+  // and on an unsolvable one: uniform 7 blocks, seed 12 (docs/benchmarks/tamp.md)
+  const scene::Scene s = scene::GenerateUniform(7, 12, cfg);
+  EXPECT_EQ(TheSolver().solve(s, 30.0, Algorithm::kAdaptive).status, Status::FAILED);
+  EXPECT_EQ(TheSolver().solve(s, 30.0, Algorithm::kIncremental).status, Status::FAILED);
 }
 
 TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
