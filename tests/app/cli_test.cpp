@@ -113,6 +113,49 @@ TEST(Cli, PushWithBadIndicesOrSceneWritesNothing) {
   fs::remove(s);
 }
 
+TEST(Cli, SolveSolvesASpreadSceneAndRejectsAnInterlock) {
+  const fs::path spread = Temp("solve_u4.json"), lock = Temp("solve_i4.json"), plan = Temp("solve_plan.json");
+  ASSERT_EQ(Cli("scene --generate uniform --blocks 4 --seed 0 --out " + spread.string()).code, 0);
+  ASSERT_EQ(Cli("scene --generate interlock --blocks 4 --seed 3 --out " + lock.string()).code, 0);
+  const CliRun ok = Cli("solve " + spread.string() + " --json --plan-out " + plan.string());
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(j["solved"].get<bool>());
+  EXPECT_EQ(j["status"], "SOLVED");
+  EXPECT_EQ(j["pddl_plan"].size(), 8u);  // a pick and a place per block
+  EXPECT_TRUE(fs::exists(plan));
+  const CliRun no = Cli("solve " + lock.string() + " --json");
+  EXPECT_EQ(no.code, 1) << no.out;
+  EXPECT_EQ(nlohmann::json::parse(no.out)["status"], "FAILED");
+  EXPECT_NE(Cli("solve " + Temp("missing.json").string()).code, 0);
+  for (const auto& f : {spread, lock, plan}) fs::remove(f);
+}
+
+TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
+  const fs::path out = Temp("dataset.jsonl");
+  const CliRun r = Cli("dataset --blocks 8 --count 6 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(out);
+  std::string line;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    const nlohmann::json j = nlohmann::json::parse(line);
+    EXPECT_TRUE(j.contains("seed")) << line;
+    // every scene kept is one the solver cannot solve when asked again on its own
+    const fs::path scene = Temp("dataset_scene.json");
+    std::ofstream(scene) << j["scene"].dump();
+    const CliRun again = Cli("solve " + scene.string() + " --json");
+    EXPECT_EQ(again.code, 1) << again.out;
+    EXPECT_FALSE(nlohmann::json::parse(again.out)["solved"].get<bool>());
+    fs::remove(scene);
+    ++lines;
+  }
+  // eight random blocks in the centre region jam often: some of six seeds must be kept
+  EXPECT_GE(lines, 1);
+  EXPECT_LE(lines, 6);
+  fs::remove(out);
+}
+
 TEST(Cli, DemoRunsOnTheDefaultScene) {
   const CliRun r = Cli("demo --json");
   ASSERT_EQ(r.code, 0) << r.out;
