@@ -1,5 +1,6 @@
 // pushtamp demo: the main job on the default scene. for now: generate it, settle it in
-// physics, check the robot at its start, and reach above every block with ik.
+// physics, check the robot at its start, reach above every block with ik, and ask the tamp
+// solver whether the settled scene can be picked clean (the pusher joins when it is trained).
 #include <cmath>
 #include <cstdio>
 
@@ -13,6 +14,7 @@
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/world.h"
+#include "engine/tamp/solver.h"
 
 namespace pushtamp::app {
 
@@ -71,6 +73,10 @@ void RunDemo(const DemoArgs& a) {
     reached += r.success ? 1 : 0;
   }
 
+  // the solver's verdict on the settled scene
+  const tamp::Solver solver;
+  const tamp::SolveResult solve = solver.solve(scene, solver.config().time_limit_s);
+
   if (!a.out.empty()) scene::SaveScene(scene, a.out);
   const Eigen::Isometry3d X_WT = model.ToolPose(q_start);
   const nlohmann::json result = {
@@ -82,6 +88,8 @@ void RunDemo(const DemoArgs& a) {
       {"robot_start_contacts", robot_contacts.size()},
       {"tool_start_p_m", {X_WT.translation().x(), X_WT.translation().y(), X_WT.translation().z()}},
       {"approach_ik_reached", reached},
+      {"solver", {{"status", tamp::ToString(solve.status)}, {"algorithm", tamp::ToString(solve.algorithm)},
+                  {"plan", solve.pddl_plan}, {"seconds", solve.stats.total_s}}},
       {"written_to", a.out},
   };
   PrintResult(a.json, result, [&] {
@@ -99,8 +107,16 @@ void RunDemo(const DemoArgs& a) {
                 X_WT.translation().y(), X_WT.translation().z(), robot_contacts.size());
     std::printf("  top-down approach %.2f m above each block: %d of %zu reachable\n", approach_m, reached,
                 scene.blocks.size());
+    std::printf("  tamp solver (%s): %s in %.3f s", tamp::ToString(solve.algorithm), tamp::ToString(solve.status),
+                solve.stats.total_s);
+    if (solve.solved()) {
+      std::printf(", %zu actions:\n", solve.pddl_plan.size());
+      for (const std::string& step : solve.pddl_plan) std::printf("    %s\n", step.c_str());
+    } else {
+      std::printf(": no collision-free pick order for this scene; it needs a push first\n");
+    }
     if (!a.out.empty()) std::printf("  settled scene written to %s\n", a.out.c_str());
-    std::printf("(the hybrid solver + pusher run joins this command as the solver and pusher land)\n");
+    std::printf("(the trained pusher and the hybrid loop join this command when they land)\n");
   });
   if (!settle.settled || !penetrations.empty()) throw ExitStatus{1};
 }

@@ -163,6 +163,9 @@ TEST(Cli, DemoRunsOnTheDefaultScene) {
   EXPECT_TRUE(j["settle"]["settled"].get<bool>());
   EXPECT_EQ(j["initial_penetrations_over_1mm"], 0);
   EXPECT_LT(j["max_block_move_m"].get<double>(), 1e-3);
+  // the default scene is an interlock: no pick order works until something is pushed
+  EXPECT_EQ(j["solver"]["status"], "FAILED");
+  EXPECT_TRUE(j["solver"]["plan"].empty());
 }
 
 }  // namespace
