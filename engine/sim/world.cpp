@@ -197,25 +197,21 @@ void World::SetRobotPositions(const Eigen::VectorXd& q) {
   if (!w.robot) throw Error("sim: this world has no robot");
   const std::vector<Eigen::Isometry3d> X_WL = w.robot->LinkPoses(q);
   w.q = q;
+  // robot links, then the blocks they hold, at once and at rest
+  auto place = [&](Impl::Body& b, const Eigen::Isometry3d& X_WB) {
+    const btTransform T = ToBullet(X_WB);
+    b.motion->setWorldTransform(T);
+    b.body->setWorldTransform(T);
+    b.body->setInterpolationWorldTransform(T);
+    b.body->setLinearVelocity(btVector3(0, 0, 0));
+    b.body->setAngularVelocity(btVector3(0, 0, 0));
+    w.world->updateSingleAabb(b.body.get());
+  };
   for (auto& b : w.bodies) {
-    if (b->role != Role::kRobot) continue;
-    const btTransform T = ToBullet(X_WL[b->link]);
-    b->motion->setWorldTransform(T);
-    b->body->setWorldTransform(T);
-    b->body->setInterpolationWorldTransform(T);
-    b->body->setLinearVelocity(btVector3(0, 0, 0));
-    b->body->setAngularVelocity(btVector3(0, 0, 0));
-    w.world->updateSingleAabb(b->body.get());
+    if (b->role == Role::kRobot) place(*b, X_WL[b->link]);
   }
   for (auto& b : w.bodies) {
-    if (b->attach_link < 0) continue;
-    const btTransform T = ToBullet(X_WL[b->attach_link] * b->X_LB);
-    b->motion->setWorldTransform(T);
-    b->body->setWorldTransform(T);
-    b->body->setInterpolationWorldTransform(T);
-    b->body->setLinearVelocity(btVector3(0, 0, 0));
-    b->body->setAngularVelocity(btVector3(0, 0, 0));
-    w.world->updateSingleAabb(b->body.get());
+    if (b->attach_link >= 0) place(*b, X_WL[b->attach_link] * b->X_LB);
   }
 }
 
