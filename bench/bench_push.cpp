@@ -65,6 +65,50 @@ void BM_PushEndToEnd(benchmark::State& state) {
 }
 BENCHMARK(BM_PushEndToEnd)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+// pushes as an episode makes them: 10 scenes x 10 pushes, each push starting from the last
+// one's scene, robot configuration and observation (so one render per push)
+void BM_PushInAnEpisode(benchmark::State& state) {
+  const auto context = render::EglContext::Create();
+  const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  perception::Observer observer(perception::DefaultObservationConfig());
+  push::PushExecutor executor(model, observer, push::DefaultPushConfig(), motion::DefaultMotionConfig());
+  const scene::GeneratorConfig generator = scene::DefaultGeneratorConfig();
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> ux(0, 20), uy(0, 30);
+  std::vector<double> all_ms, executed_ms;
+  int valid = 0;
+  for (auto _ : state) {
+    for (int episode = 0; episode < 10; ++episode) {
+      scene::Scene s = scene::GenerateInterlock(5, static_cast<std::uint64_t>(100 + episode), generator);
+      Eigen::VectorXd q =
+          model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
+      perception::Observation obs = observer.Observe(s);
+      for (int k = 0; k < 10; ++k) {
+        const push::PushAction a{ux(rng), uy(rng), ux(rng), uy(rng)};
+        const auto t0 = std::chrono::steady_clock::now();
+        push::PushResult r = executor.Execute(s, a, q, &obs);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        all_ms.push_back(ms);
+        if (r.valid_i) executed_ms.push_back(ms);
+        valid += r.valid() ? 1 : 0;
+        s = r.scene_after;
+        q = r.q_after;
+        obs = std::move(r.observation_after);
+      }
+    }
+  }
+  state.counters["pushes"] = static_cast<double>(all_ms.size());
+  state.counters["executed"] = static_cast<double>(executed_ms.size());
+  state.counters["valid"] = valid;
+  state.counters["median_ms"] = Percentile(all_ms, 0.5);
+  state.counters["p95_ms"] = Percentile(all_ms, 0.95);
+  if (!executed_ms.empty()) {
+    state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
+    state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
+  }
+}
+BENCHMARK(BM_PushInAnEpisode)->Iterations(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -139,6 +139,7 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
     result.valid_c = true;
     result.objects_after = result.objects_before.clone();
     result.bin_after = result.bin_before.clone();
+    result.observation_after = obs_before;
     return result;
   }
   result.valid_i = true;
@@ -163,9 +164,9 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
 
   // observe after and judge
   t_observe = Clock::now();
-  const perception::Observation after = observer_.Observe(result.scene_after);
-  result.objects_after = after.objects.clone();
-  result.bin_after = after.bin.clone();
+  result.observation_after = observer_.Observe(result.scene_after);
+  result.objects_after = result.observation_after.objects.clone();
+  result.bin_after = result.observation_after.bin.clone();
   result.observe_s += Seconds(t_observe);
   result.objects_l2 = perception::ImageDifferenceL2(result.objects_before, result.objects_after);
   result.bin_l2 = perception::ImageDifferenceL2(result.bin_before, result.bin_after);
@@ -180,6 +181,7 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
                       std::to_string(result.epsilon) + "): a wall was hit";
     if (config_.reset_scene_after_wall_hit) {
       result.scene_after = scene;
+      result.observation_after = obs_before;
       result.scene_reset = true;
     }
   }

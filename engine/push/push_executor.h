@@ -29,6 +29,8 @@ struct PushResult {
 
   double objects_l2 = 0.0, bin_l2 = 0.0, epsilon = 0.0;
   cv::Mat objects_before, objects_after, bin_before, bin_after;  // CV_8U 0 / 1
+  // the observation of scene_after: pass it as `before` to the next push of an episode
+  perception::Observation observation_after;
 
   std::vector<Eigen::VectorXd> transit;  // joint path from the start configuration to above the push
   motion::JointTrajectory trajectory;    // approach, push line and retreat, as executed in bullet

@@ -14,7 +14,7 @@ namespace pushtamp::sim {
 
 struct WorldOptions {
   double time_step_s = 1.0 / 240.0;  // fixed rate
-  int solver_iterations = 50;
+  int solver_iterations = 20;
   double collision_margin_m = 0.001;  // bullet's default 4 cm would round 5 cm cubes
   double gravity_mps2 = 9.81;
 };

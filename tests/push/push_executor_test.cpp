@@ -4,6 +4,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/rotation.h"
+#include "engine/perception/images.h"
 #include "engine/motion/robot_collision_checker.h"
 #include "engine/render/egl_context.h"
 #include "engine/scene/scene_generators.h"
@@ -60,6 +61,10 @@ TEST_F(PushTest, PushThroughTheInterlockMovesBlocks) {
   EXPECT_GT(moved, 0.02);
   EXPECT_NO_THROW(scene::Validate(r.scene_after, "after"));
   EXPECT_GT(r.trajectory.q.size(), 10u);
+  // the observation handed on for the next push is the scene after, as observed afresh
+  const perception::Observation fresh = observer_->Observe(r.scene_after);
+  EXPECT_EQ(perception::ImageDifferenceL2(r.observation_after.objects, fresh.objects), 0.0);
+  EXPECT_EQ(perception::ImageDifferenceL2(r.observation_after.bin, fresh.bin), 0.0);
 }
 
 TEST_F(PushTest, PushThroughEmptySpaceChangesNothing) {
