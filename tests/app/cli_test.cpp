@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/test_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -17,13 +19,8 @@ struct CliRun {
 };
 
 CliRun Cli(const std::string& args) {
-  CliRun r;
-  const std::string command = std::string(PUSHTAMP_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-  r.code = WEXITSTATUS(pclose(pipe));
-  return r;
+  const auto run = pushtamp::testing_support::RunShell(std::string(PUSHTAMP_CLI) + " " + args);
+  return {run.exit_code(), run.output};
 }
 
 fs::path Temp(const std::string& name) { return fs::temp_directory_path() / ("pushtamp_cli_" + name); }

@@ -9,26 +9,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include "tests/support/test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ShellRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-ShellRun RunShell(const std::string& command) {
-  ShellRun run;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  run.status = pclose(pipe);
-  return run;
-}
+using pushtamp::testing_support::RunShell;
+using pushtamp::testing_support::ShellRun;
 
 std::string Cli() {
 #ifdef PUSHTAMP_CLI_PATH

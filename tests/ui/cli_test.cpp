@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sys/wait.h>
+#include "tests/support/test_support.h"
 
 namespace {
 
@@ -19,29 +20,12 @@ namespace fs = std::filesystem;
 
 // a folder of this process's own, so parallel test runs do not share files
 fs::path TempDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("pushtamp_ui_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_ui_test_");
   return dir;
 }
 
-struct ShellRun {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-ShellRun RunShell(const std::string& command) {
-  ShellRun run;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.output.append(buf.data(), n);
-  run.status = pclose(pipe);
-  return run;
-}
+using pushtamp::testing_support::RunShell;
+using pushtamp::testing_support::ShellRun;
 
 std::string Studio() {
 #ifdef PUSHTAMP_STUDIO_PATH

@@ -17,6 +17,7 @@
 #include "ui/headless.h"
 #include "ui/script.h"
 #include "ui/studio.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::ui {
 namespace {
@@ -25,11 +26,7 @@ namespace fs = std::filesystem;
 
 // a folder of this process's own, so parallel test runs do not share files
 fs::path TempDir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("pushtamp_ui_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = testing_support::ProcessTempDir("pushtamp_ui_test_");
   return dir;
 }
 
