@@ -19,25 +19,38 @@ double Percentile(std::vector<double> v, double p) {
   return v[static_cast<size_t>(p * (v.size() - 1))];
 }
 
+// everything a push needs, with random actions uniform over the push grid
+struct PushRig {
+  explicit PushRig(std::uint64_t seed) : rng(seed) {}
+
+  push::PushAction RandomAction() {
+    const push::PushGrid& g = executor.config().grid;
+    std::uniform_int_distribution<int> ux(0, g.cells_x - 1), uy(0, g.cells_y - 1);
+    return {ux(rng), uy(rng), ux(rng), uy(rng)};
+  }
+  Eigen::VectorXd StartConfiguration(const scene::Scene& s) const {
+    return model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
+  }
+
+  std::unique_ptr<render::EglContext> context = render::EglContext::Create();
+  robot::RobotModel model = robot::RobotModel::LoadDefault();
+  perception::Observer observer{perception::DefaultObservationConfig()};
+  push::PushExecutor executor{model, observer, push::DefaultPushConfig(), motion::DefaultMotionConfig()};
+  scene::GeneratorConfig generator = scene::DefaultGeneratorConfig();
+  std::mt19937_64 rng;
+};
+
 // random pushes on random 8-block interlock scenes; each push timed on its own
 void BM_PushEndToEnd(benchmark::State& state) {
-  const auto context = render::EglContext::Create();
-  const robot::RobotModel model = robot::RobotModel::LoadDefault();
-  perception::Observer observer(perception::DefaultObservationConfig());
-  push::PushExecutor executor(model, observer, push::DefaultPushConfig(), motion::DefaultMotionConfig());
-  const scene::GeneratorConfig generator = scene::DefaultGeneratorConfig();
-  std::mt19937_64 rng(5);
-  std::uniform_int_distribution<int> ux(0, 20), uy(0, 30);
+  PushRig rig(5);
   std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms;
   int valid = 0, planned = 0;
   for (auto _ : state) {
     for (int i = 0; i < static_cast<int>(state.range(0)); ++i) {
-      const scene::Scene s = scene::GenerateInterlock(8, static_cast<std::uint64_t>(i), generator);
-      const Eigen::VectorXd q =
-          model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
-      const push::PushAction a{ux(rng), uy(rng), ux(rng), uy(rng)};
+      const scene::Scene s = scene::GenerateInterlock(8, static_cast<std::uint64_t>(i), rig.generator);
+      const push::PushAction a = rig.RandomAction();
       const auto t0 = std::chrono::steady_clock::now();
-      const push::PushResult r = executor.Execute(s, a, q);
+      const push::PushResult r = rig.executor.Execute(s, a, rig.StartConfiguration(s));
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       all_ms.push_back(ms);
       if (r.valid_i) {
@@ -68,25 +81,18 @@ BENCHMARK(BM_PushEndToEnd)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecon
 // pushes as an episode makes them: 10 scenes x 10 pushes, each push starting from the last
 // one's scene, robot configuration and observation (so one render per push)
 void BM_PushInAnEpisode(benchmark::State& state) {
-  const auto context = render::EglContext::Create();
-  const robot::RobotModel model = robot::RobotModel::LoadDefault();
-  perception::Observer observer(perception::DefaultObservationConfig());
-  push::PushExecutor executor(model, observer, push::DefaultPushConfig(), motion::DefaultMotionConfig());
-  const scene::GeneratorConfig generator = scene::DefaultGeneratorConfig();
-  std::mt19937_64 rng(7);
-  std::uniform_int_distribution<int> ux(0, 20), uy(0, 30);
+  PushRig rig(7);
   std::vector<double> all_ms, executed_ms;
   int valid = 0;
   for (auto _ : state) {
     for (int episode = 0; episode < 10; ++episode) {
-      scene::Scene s = scene::GenerateInterlock(5, static_cast<std::uint64_t>(100 + episode), generator);
-      Eigen::VectorXd q =
-          model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
-      perception::Observation obs = observer.Observe(s);
+      scene::Scene s = scene::GenerateInterlock(5, static_cast<std::uint64_t>(100 + episode), rig.generator);
+      Eigen::VectorXd q = rig.StartConfiguration(s);
+      perception::Observation obs = rig.observer.Observe(s);
       for (int k = 0; k < 10; ++k) {
-        const push::PushAction a{ux(rng), uy(rng), ux(rng), uy(rng)};
+        const push::PushAction a = rig.RandomAction();
         const auto t0 = std::chrono::steady_clock::now();
-        push::PushResult r = executor.Execute(s, a, q, &obs);
+        push::PushResult r = rig.executor.Execute(s, a, q, &obs);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         all_ms.push_back(ms);
         if (r.valid_i) executed_ms.push_back(ms);

@@ -1,4 +1,6 @@
 // ik solve time over random top-down tool poses above the bin
+#include <algorithm>
+#include <chrono>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -11,48 +13,48 @@ namespace {
 
 using namespace pushtamp;
 
+// the ik test's distribution: random top-down tool poses over the bin interior
+struct IkRig {
+  explicit IkRig(std::uint64_t seed) : rng(seed) {}
+  Eigen::Isometry3d RandomTarget() { return TopDownPose({ux(rng), uy(rng), uz(rng)}, uyaw(rng)); }
+
+  robot::RobotModel m = robot::RobotModel::LoadDefault();
+  robot::InverseKinematics ik{m.tree, m.base_link, m.tool_link};
+  Eigen::VectorXd seed = m.FullPositions((Eigen::VectorXd(7) << 0, 0, 0, -0.5, 0, 0.5, 0).finished(), 0.0);
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> ux{0.39, 0.61}, uy{-0.17, 0.17}, uz{0.02, 0.20}, uyaw{-M_PI / 2, M_PI / 2};
+};
+
+// throughput: mean time per solve over the same 1000 targets
 void BM_IkTopDownOverBin(benchmark::State& state) {
-  const robot::RobotModel m = robot::RobotModel::LoadDefault();
-  const robot::InverseKinematics ik(m.tree, m.base_link, m.tool_link);
-  const Eigen::VectorXd seed = m.FullPositions((Eigen::VectorXd(7) << 0, 0, 0, -0.5, 0, 0.5, 0).finished(), 0.0);
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> ux(0.39, 0.61), uy(-0.17, 0.17), uz(0.02, 0.20), uyaw(-M_PI / 2, M_PI / 2);
+  IkRig rig(1);
   std::vector<Eigen::Isometry3d> targets;
-  for (int i = 0; i < 1000; ++i) targets.push_back(TopDownPose({ux(rng), uy(rng), uz(rng)}, uyaw(rng)));
+  for (int i = 0; i < 1000; ++i) targets.push_back(rig.RandomTarget());
   size_t i = 0;
   int failures = 0;
   for (auto _ : state) {
     robot::IkOptions options;
     options.seed = i;
-    const robot::IkResult r = ik.Solve(targets[i++ % targets.size()], seed, options);
+    const robot::IkResult r = rig.ik.Solve(targets[i++ % targets.size()], rig.seed, options);
     failures += r.success ? 0 : 1;
     benchmark::DoNotOptimize(r.q.data());
   }
   state.counters["failures"] = failures;
 }
-BENCHMARK(BM_IkTopDownOverBin)->Unit(benchmark::kMicrosecond)->Iterations(1000)->Repetitions(5)->ReportAggregatesOnly(false)
-    ->ComputeStatistics("p95", [](const std::vector<double>& v) {
-      std::vector<double> s = v;
-      std::sort(s.begin(), s.end());
-      return s[static_cast<size_t>(0.95 * (s.size() - 1))];
-    });
+BENCHMARK(BM_IkTopDownOverBin)->Unit(benchmark::kMicrosecond)->Iterations(1000);
 
 // per-solve distribution: time each solve on its own and report median and p95
 void BM_IkPerSolveDistribution(benchmark::State& state) {
-  const robot::RobotModel m = robot::RobotModel::LoadDefault();
-  const robot::InverseKinematics ik(m.tree, m.base_link, m.tool_link);
-  const Eigen::VectorXd seed = m.FullPositions((Eigen::VectorXd(7) << 0, 0, 0, -0.5, 0, 0.5, 0).finished(), 0.0);
-  std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> ux(0.39, 0.61), uy(-0.17, 0.17), uz(0.02, 0.20), uyaw(-M_PI / 2, M_PI / 2);
+  IkRig rig(2);
   std::vector<double> times_us;
   for (auto _ : state) {
     times_us.clear();
     for (int i = 0; i < 1000; ++i) {
-      const Eigen::Isometry3d target = TopDownPose({ux(rng), uy(rng), uz(rng)}, uyaw(rng));
+      const Eigen::Isometry3d target = rig.RandomTarget();
       robot::IkOptions options;
       options.seed = static_cast<std::uint64_t>(i);
       const auto t0 = std::chrono::steady_clock::now();
-      const robot::IkResult r = ik.Solve(target, seed, options);
+      const robot::IkResult r = rig.ik.Solve(target, rig.seed, options);
       const auto t1 = std::chrono::steady_clock::now();
       benchmark::DoNotOptimize(r.q.data());
       times_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());

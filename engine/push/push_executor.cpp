@@ -26,18 +26,64 @@ std::string Names(const std::vector<sim::Contact>& contacts) {
   return out.empty() ? "?" : out;
 }
 
-// the three straight tool moves of a push, planned; empty reason on success
-struct PushPlan {
-  std::vector<Eigen::VectorXd> transit;
-  motion::JointTrajectory trajectory;
-  std::string failure;
-};
-
 }  // namespace
 
 PushExecutor::PushExecutor(const robot::RobotModel& model, perception::Observer& observer, const PushConfig& config,
                            const motion::MotionConfig& motion)
     : model_(model), observer_(observer), config_(config), motion_(motion) {}
+
+PushPlan PushExecutor::PlanPushAtYaw(const Eigen::Vector3d& p_start_W, const Eigen::Vector3d& p_end_W, double yaw,
+                                     const Eigen::VectorXd& q_start, motion::RobotCollisionChecker& checker,
+                                     motion::MotionPlanner& planner, const robot::InverseKinematics& ik,
+                                     const sim::CollisionFilter& pushing) const {
+  PushPlan plan;
+  const Eigen::Vector3d up_m(0, 0, config_.safe_height_m - config_.push_height_m);
+  robot::IkOptions options;
+  options.seed = motion_.seed;
+  options.max_attempts = config_.ik_attempts;
+  const robot::IkResult above = ik.Solve(TopDownPose(p_start_W + up_m, yaw), q_start, options);
+  if (!above.success) {
+    plan.failure = "no ik solution above the start cell";
+    return plan;
+  }
+  if (!checker.Valid(above.q)) {
+    plan.failure = "the pose above the start cell collides (" + Names(checker.Contacts(above.q)) + ")";
+    return plan;
+  }
+  const motion::PlanResult transit = planner.Plan(q_start, above.q);
+  if (!transit.solved) {
+    plan.failure = "transit: " + transit.status;
+    return plan;
+  }
+  // down must touch nothing; along the line and up the hand and fingers may touch blocks and walls
+  auto line_to = [&](const Eigen::VectorXd& from, const Eigen::Vector3d& p_W, const sim::CollisionFilter* filter) {
+    return motion::PlanCartesianLine(model_, ik, from, TopDownPose(p_W, yaw), motion_.cartesian_step_m,
+                                     motion_.max_joint_jump_rad, &checker, filter);
+  };
+  const motion::CartesianPath down = line_to(above.q, p_start_W, nullptr);
+  if (!down.success) {
+    plan.failure = "approach: " + down.failure;
+    if (down.failed_q.size()) plan.failure += " (" + Names(checker.Contacts(down.failed_q)) + ")";
+    return plan;
+  }
+  const motion::CartesianPath line = line_to(down.q.back(), p_end_W, &pushing);
+  if (!line.success) {
+    plan.failure = "push line: " + line.failure;
+    return plan;
+  }
+  const motion::CartesianPath up = line_to(line.q.back(), p_end_W + up_m, &pushing);
+  if (!up.success) {
+    plan.failure = "retreat: " + up.failure;
+    return plan;
+  }
+  const Eigen::VectorXd v_max = model_.tree.MaxVelocities();
+  const double step = motion_.cartesian_step_m;
+  plan.transit = transit.path;
+  plan.trajectory = motion::TimeParameterize(down.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps);
+  plan.trajectory.Append(motion::TimeParameterize(line.q, v_max, motion_.velocity_scale, step / config_.push_speed_mps));
+  plan.trajectory.Append(motion::TimeParameterize(up.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps));
+  return plan;
+}
 
 PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& action, const Eigen::VectorXd& q_robot,
                                  const perception::Observation* before) {
@@ -74,59 +120,10 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
 
   const Eigen::Vector2d d = e - s;
   const double yaw0 = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : 0.0;
-  PushPlan plan;
-  plan.failure = "no plan tried";
   // the closed gripper is symmetric under a half turn: try both hand yaws
+  PushPlan plan;
   for (double yaw : {yaw0, yaw0 + M_PI}) {
-    PushPlan attempt;
-    const Eigen::Isometry3d X_above_start = TopDownPose({s.x(), s.y(), config_.safe_height_m}, yaw);
-    const Eigen::Isometry3d X_start = TopDownPose(result.p_start_W, yaw);
-    const Eigen::Isometry3d X_end = TopDownPose(result.p_end_W, yaw);
-    const Eigen::Isometry3d X_above_end = TopDownPose({e.x(), e.y(), config_.safe_height_m}, yaw);
-    robot::IkOptions options;
-    options.seed = motion_.seed;
-    options.max_attempts = config_.ik_attempts;
-    const robot::IkResult above = ik.Solve(X_above_start, q_start, options);
-    if (!above.success) {
-      attempt.failure = "no ik solution above the start cell";
-    } else if (!checker.Valid(above.q)) {
-      attempt.failure = "the pose above the start cell collides (" + Names(checker.Contacts(above.q)) + ")";
-    } else {
-      const motion::PlanResult transit = planner.Plan(q_start, above.q);
-      if (!transit.solved) {
-        attempt.failure = "transit: " + transit.status;
-      } else {
-        const auto down = motion::PlanCartesianLine(model_, ik, above.q, X_start, motion_.cartesian_step_m,
-                                                    motion_.max_joint_jump_rad, &checker);
-        if (!down.success) {
-          attempt.failure = "approach: " + down.failure;
-          if (down.failed_q.size()) attempt.failure += " (" + Names(checker.Contacts(down.failed_q)) + ")";
-        } else {
-          const auto line = motion::PlanCartesianLine(model_, ik, down.q.back(), X_end, motion_.cartesian_step_m,
-                                                      motion_.max_joint_jump_rad, &checker, &pushing);
-          if (!line.success) {
-            attempt.failure = "push line: " + line.failure;
-          } else {
-            const auto up = motion::PlanCartesianLine(model_, ik, line.q.back(), X_above_end, motion_.cartesian_step_m,
-                                                      motion_.max_joint_jump_rad, &checker, &pushing);
-            if (!up.success) {
-              attempt.failure = "retreat: " + up.failure;
-            } else {
-              const Eigen::VectorXd v_max = model_.tree.MaxVelocities();
-              const double step = motion_.cartesian_step_m;
-              attempt.transit = transit.path;
-              attempt.trajectory = motion::TimeParameterize(down.q, v_max, motion_.velocity_scale,
-                                                            step / config_.approach_speed_mps);
-              attempt.trajectory.Append(
-                  motion::TimeParameterize(line.q, v_max, motion_.velocity_scale, step / config_.push_speed_mps));
-              attempt.trajectory.Append(
-                  motion::TimeParameterize(up.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps));
-            }
-          }
-        }
-      }
-    }
-    plan = std::move(attempt);
+    plan = PlanPushAtYaw(result.p_start_W, result.p_end_W, yaw, q_start, checker, planner, ik, pushing);
     if (plan.failure.empty()) break;
   }
   result.plan_s = Seconds(t_plan);

@@ -14,7 +14,26 @@
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 
+namespace pushtamp::motion {
+class MotionPlanner;
+class RobotCollisionChecker;
+}  // namespace pushtamp::motion
+namespace pushtamp::robot {
+class InverseKinematics;
+}  // namespace pushtamp::robot
+namespace pushtamp::sim {
+struct CollisionFilter;
+}  // namespace pushtamp::sim
+
 namespace pushtamp::push {
+
+// the planned motion of one push: transit, then approach, line and retreat timed; an empty
+// failure means it was found
+struct PushPlan {
+  std::vector<Eigen::VectorXd> transit;
+  motion::JointTrajectory trajectory;
+  std::string failure;
+};
 
 // everything one push did and why it counts as valid or not (paper eqs. 4-7)
 struct PushResult {
@@ -60,6 +79,12 @@ class PushExecutor {
   const robot::RobotModel& model() const { return model_; }
 
  private:
+  // transit above the start, straight down, along the line and up, with the hand at `yaw`
+  PushPlan PlanPushAtYaw(const Eigen::Vector3d& p_start_W, const Eigen::Vector3d& p_end_W, double yaw,
+                         const Eigen::VectorXd& q_start, motion::RobotCollisionChecker& checker,
+                         motion::MotionPlanner& planner, const robot::InverseKinematics& ik,
+                         const sim::CollisionFilter& pushing) const;
+
   const robot::RobotModel& model_;
   perception::Observer& observer_;
   PushConfig config_;

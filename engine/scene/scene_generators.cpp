@@ -1,5 +1,6 @@
 #include "engine/scene/scene_generators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -47,8 +48,9 @@ bool InsideRegion(const Box& b, const Eigen::Vector2d& centre, const Eigen::Vect
   return true;
 }
 
-bool Clear(const Box& candidate, const std::vector<Box>& placed, size_t first, double gap_m) {
-  for (size_t i = first; i < placed.size(); ++i) {
+// true if the candidate keeps gap_m from placed[begin, end)
+bool Clear(const Box& candidate, const std::vector<Box>& placed, size_t begin, size_t end, double gap_m) {
+  for (size_t i = begin; i < std::min(end, placed.size()); ++i) {
     if (FootprintsOverlap(candidate, placed[i], gap_m)) return false;
   }
   return true;
@@ -68,10 +70,8 @@ bool PlaceRandomBlocks(Scene& s, int total, double gap_first_m, size_t gap_first
       const Box b = MakeBlock(c, static_cast<int>(s.blocks.size()), xy, rng.Uniform(-M_PI / 4, M_PI / 4));
       if (!InsideRegion(b, centre, c.centre_region_m)) continue;
       // blocks of the first group (the lattice) keep the wider gap
-      if (!Clear(b, s.blocks, 0, 0.0)) continue;
-      std::vector<Box> first(s.blocks.begin(), s.blocks.begin() + std::min(gap_first_count, s.blocks.size()));
-      if (!Clear(b, first, 0, gap_first_m)) continue;
-      if (!Clear(b, s.blocks, gap_first_count, gap_m)) continue;
+      if (!Clear(b, s.blocks, 0, gap_first_count, gap_first_m)) continue;
+      if (!Clear(b, s.blocks, gap_first_count, s.blocks.size(), gap_m)) continue;
       s.blocks.push_back(b);
       placed = true;
     }
