@@ -3,8 +3,10 @@
 //
 //   bench_pddl --benchmark_filter='sweep_first12'      first 12 instances of every domain
 //   bench_pddl --benchmark_filter='sweep_all'          every instance
-// environment: PUSHTAMP_PDDL_SEARCH (default lazy-ff), PUSHTAMP_PDDL_TIME_LIMIT (seconds, default 30).
-// one line per instance goes to stderr.
+// environment: PUSHTAMP_PDDL_SEARCH (default lazy-ff), PUSHTAMP_PDDL_TIME_LIMIT (seconds, default 30),
+// PUSHTAMP_PDDL_CLOCK (cpu, the default here: the limit counts this thread's cpu time, fair on a loaded
+// machine; or wall), PUSHTAMP_PDDL_ONLY (comma-separated instance names such as p06,f16-4: only those).
+// one line per instance goes to stderr, with wall and cpu seconds.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,11 +51,25 @@ bool NaturalLess(const std::string& a, const std::string& b) {
   return a.size() - i < b.size() - j;
 }
 
+// instance names from PUSHTAMP_PDDL_ONLY; empty: all
+std::vector<std::string> OnlyInstances() {
+  std::vector<std::string> out;
+  const char* only = std::getenv("PUSHTAMP_PDDL_ONLY");
+  if (!only) return out;
+  std::stringstream ss(only);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 std::vector<fs::path> Problems(const std::string& domain) {
   std::vector<fs::path> out;
+  const std::vector<std::string> only = OnlyInstances();
   for (const auto& f : fs::directory_iterator(BenchDir() / domain)) {
     std::string name = f.path().filename().string();
-    if (f.path().extension() == ".pddl" && name.find("domain") == std::string::npos) out.push_back(f.path());
+    if (f.path().extension() != ".pddl" || name.find("domain") != std::string::npos) continue;
+    if (!only.empty() && std::find(only.begin(), only.end(), f.path().stem().string()) == only.end()) continue;
+    out.push_back(f.path());
   }
   std::sort(out.begin(), out.end(), [](const fs::path& a, const fs::path& b) {
     return NaturalLess(a.filename().string(), b.filename().string());
@@ -65,6 +82,8 @@ SearchOptions Options() {
   SearchOptions o = SearchOptionsByName(s ? s : "lazy-ff");
   const char* t = std::getenv("PUSHTAMP_PDDL_TIME_LIMIT");
   o.time_limit_s = t ? std::atof(t) : 30.0;
+  const char* c = std::getenv("PUSHTAMP_PDDL_CLOCK");
+  o.time_limit_clock = c && std::string(c) == "wall" ? TimeLimitClock::kWall : TimeLimitClock::kThreadCpu;
   return o;
 }
 
@@ -74,7 +93,7 @@ void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
   SearchOptions options = Options();
   for (auto _ : state) {
     int solved = 0, unsolvable = 0, timeouts = 0, invalid = 0;
-    double total_s = 0, solved_s = 0, max_s = 0;
+    double total_s = 0, solved_s = 0, max_s = 0, total_cpu_s = 0, solved_cpu_s = 0, max_cpu_s = 0;
     long length = 0;
     for (const auto& p : problems) {
       Task task;
@@ -83,6 +102,7 @@ void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
       if (r.solved()) {
         ++solved;
         solved_s += r.total_seconds;
+        solved_cpu_s += r.total_cpu_seconds;
         length += static_cast<long>(r.steps.size());
         invalid += valid ? 0 : 1;
       }
@@ -90,9 +110,13 @@ void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
       timeouts += r.status == SearchStatus::TIMEOUT ? 1 : 0;
       total_s += r.total_seconds;
       max_s = std::max(max_s, r.total_seconds);
-      std::fprintf(stderr, "%-16s %-36s %-8s len %4zu  %8.3f s  expanded %9zu  facts %5d ops %6d axioms %5d%s\n",
+      total_cpu_s += r.total_cpu_seconds;
+      max_cpu_s = std::max(max_cpu_s, r.total_cpu_seconds);
+      std::fprintf(stderr,
+                   "%-16s %-24s %-8s len %4zu  wall %8.3f s  cpu %8.3f s  expanded %9zu generated %9zu evaluated %9zu  "
+                   "facts %5d ops %6d axioms %5d%s\n",
                    domain.c_str(), p.filename().string().c_str(), ToString(r.status), r.steps.size(),
-                   r.total_seconds, r.search.expanded, r.num_facts, r.num_operators, r.num_axioms,
+                   r.total_seconds, r.total_cpu_seconds, r.search.expanded, r.search.generated, r.search.evaluated, r.num_facts, r.num_operators, r.num_axioms,
                    r.solved() && !valid ? "  INVALID PLAN" : "");
     }
     state.counters["instances"] = static_cast<double>(problems.size());
@@ -103,6 +127,9 @@ void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
     state.counters["total_s"] = total_s;
     state.counters["solved_s"] = solved_s;
     state.counters["max_s"] = max_s;
+    state.counters["total_cpu_s"] = total_cpu_s;
+    state.counters["solved_cpu_s"] = solved_cpu_s;
+    state.counters["max_cpu_s"] = max_cpu_s;
     state.counters["plan_len"] = static_cast<double>(length);
   }
 }

@@ -19,11 +19,12 @@ struct PlanResult {
   SearchStatistics search;
   GroundingStatistics grounding;
   int num_facts = 0, num_operators = 0, num_axioms = 0;
-  double total_seconds = 0;
+  double total_seconds = 0;      // wall, parse (SolveFiles) + ground + search
+  double total_cpu_seconds = 0;  // the same span in thread cpu time
   bool solved() const { return status == SearchStatus::SOLVED; }
 };
 
-// ground then search; the task is filled in when `task_out` is given (e.g. to validate the plan)
+// ground then search; a time limit covers grounding and search, on the options' clock; the task is filled in when `task_out` is given (e.g. to validate the plan)
 PlanResult Solve(const Domain& domain, const Problem& problem, const SearchOptions& options = {},
                  Task* task_out = nullptr);
 PlanResult SolveFiles(const std::filesystem::path& domain, const std::filesystem::path& problem,

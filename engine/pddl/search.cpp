@@ -5,6 +5,8 @@
 #include <deque>
 #include <queue>
 
+#include <time.h>
+
 #include "engine/common/error.h"
 
 namespace pushtamp::pddl {
@@ -45,17 +47,33 @@ SearchOptions SearchOptionsByName(const std::string& name) {
   throw Error("unknown search '" + name + "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar or astar)");
 }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // ---------- state registry ----------
+StateRegistry::StateRegistry(int words, std::vector<uint64_t> key_mask) : words_(words), mask_(std::move(key_mask)) {
+  if (mask_.empty()) mask_.assign(words_, ~uint64_t{0});
+}
+
 size_t StateRegistry::Hash(const uint64_t* bits) const {
   uint64_t h = 0x9e3779b97f4a7c15ull;
   for (int w = 0; w < words_; ++w) {
-    uint64_t x = bits[w] + 0x9e3779b97f4a7c15ull * (w + 1);
+    uint64_t x = (bits[w] & mask_[w]) + 0x9e3779b97f4a7c15ull * (w + 1);
     x ^= x >> 33;
     x *= 0xff51afd7ed558ccdull;
     x ^= x >> 33;
     h = (h ^ x) * 0xc4ceb9fe1a85ec53ull;
   }
   return static_cast<size_t>(h ^ (h >> 29));
+}
+
+bool StateRegistry::SameKey(const uint64_t* a, const uint64_t* b) const {
+  for (int w = 0; w < words_; ++w)
+    if ((a[w] ^ b[w]) & mask_[w]) return false;
+  return true;
 }
 
 void StateRegistry::Grow() {
@@ -68,12 +86,20 @@ void StateRegistry::Grow() {
   }
 }
 
+int StateRegistry::Find(const uint64_t* bits) const {
+  if (table_.empty()) return -1;
+  size_t mask = table_.size() - 1;
+  for (size_t i = Hash(bits) & mask; table_[i] >= 0; i = (i + 1) & mask)
+    if (SameKey(Get(table_[i]), bits)) return table_[i];
+  return -1;
+}
+
 int StateRegistry::Insert(const uint64_t* bits, bool* fresh) {
   if ((count_ + 1) * 2 > table_.size()) Grow();
   size_t mask = table_.size() - 1;
   size_t i = Hash(bits) & mask;
   while (table_[i] >= 0) {
-    if (std::memcmp(Get(table_[i]), bits, sizeof(uint64_t) * words_) == 0) {
+    if (SameKey(Get(table_[i]), bits)) {
       if (fresh) *fresh = false;
       return table_[i];
     }
@@ -92,14 +118,16 @@ SearchEngine::SearchEngine(const Task& task, const SearchOptions& options)
       options_(options),
       space_(task),
       heuristic_(task, options.heuristic),
-      registry_(space_.words()),
+      registry_(space_.words(), space_.basic_mask()),
       scratch_(space_.words()) {}
 
 SearchStatus SearchEngine::initialize() {
   start_ = std::chrono::steady_clock::now();
+  start_cpu_s_ = ThreadCpuSeconds();
   initialized_ = true;
   status_ = DoInitialize();
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
   return status_;
 }
 
@@ -112,6 +140,8 @@ SearchStatus SearchEngine::step() {
     status_ = DoStep();
   }
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  // the cpu clock is a system call: read it only when the search ends
+  if (status_ != SearchStatus::IN_PROGRESS) stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
   return status_;
 }
 
@@ -123,6 +153,8 @@ SearchStatus SearchEngine::search() {
 
 bool SearchEngine::TimeUp() const {
   if (options_.time_limit_s <= 0) return false;
+  if (options_.time_limit_clock == TimeLimitClock::kThreadCpu)
+    return ThreadCpuSeconds() - start_cpu_s_ > options_.time_limit_s;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit_s;
 }
 
@@ -278,10 +310,14 @@ class LazyGreedySearch : public SearchEngine {
   SearchStatus DoStep() override {
     while (!open_.empty()) {
       GreedyEntry e = open_.Pop();
-      space_.Apply(registry_.Get(e.state), e.op, scratch_.data());
+      const uint64_t* parent = registry_.Get(e.state);
+      space_.ApplyEffects(parent, e.op, scratch_.data());
       ++stats_.generated;
-      bool fresh = false;
-      int id = Register(scratch_.data(), &fresh);
+      // a closed successor is skipped before its axioms are evaluated
+      int id = registry_.Find(scratch_.data());
+      if (id >= 0 && node(id).closed) continue;
+      space_.UpdateAxioms(parent, scratch_.data());
+      if (id < 0) id = Register(scratch_.data(), nullptr);
       Node& n = node(id);
       if (n.closed) continue;  // reached before; try the next entry
       n.parent = e.state;
@@ -398,10 +434,16 @@ class EagerSearch : public SearchEngine {
     std::vector<int> ops = applicable_;
     const int g = node(id).g;
     for (int o : ops) {
-      space_.Apply(registry_.Get(id), o, scratch_.data());
+      const uint64_t* parent = registry_.Get(id);
+      space_.ApplyEffects(parent, o, scratch_.data());
       ++stats_.generated;
-      bool fresh = false;
-      int s = Register(scratch_.data(), &fresh);
+      // axioms only for states not seen before
+      int s = registry_.Find(scratch_.data());
+      const bool fresh = s < 0;
+      if (fresh) {
+        space_.UpdateAxioms(parent, scratch_.data());
+        s = Register(scratch_.data(), nullptr);
+      }
       int ng = g + task_.operators[o].cost;
       if (!fresh) {
         Node& n = node(s);

@@ -26,6 +26,13 @@ enum class SearchAlgorithm {
   kAStar,          // eager, f = g + h, reopens closed states
 };
 
+// which clock a time limit reads: wall (steady) time, or the cpu time of the calling thread, which
+// does not run while the thread waits for a core (fair on a loaded machine)
+enum class TimeLimitClock { kWall, kThreadCpu };
+
+// cpu seconds used by the calling thread so far
+double ThreadCpuSeconds();
+
 struct SearchOptions {
   SearchAlgorithm algorithm = SearchAlgorithm::kLazyGreedy;
   HeuristicKind heuristic = HeuristicKind::kFF;
@@ -33,6 +40,7 @@ struct SearchOptions {
   int boost = 1000;                 // preferred-queue boost on progress (lazy and eager greedy)
   double weight = 5;                // weighted a*
   double time_limit_s = 0;          // 0: none
+  TimeLimitClock time_limit_clock = TimeLimitClock::kWall;
   size_t max_expansions = 0;        // 0: none
 };
 
@@ -47,22 +55,29 @@ struct SearchStatistics {
   size_t dead_ends = 0;
   int initial_h = -1;
   int best_h = -1;
-  double seconds = 0;
+  double seconds = 0;      // wall
+  double cpu_seconds = 0;  // thread cpu, updated when the search ends (and at initialize())
 };
 
-// interned packed states with per-state search bookkeeping
+// interned packed states with per-state search bookkeeping. states are hashed and compared on the
+// bits of key_mask only (the basic facts: derived facts follow from them), so a successor can be looked
+// up before its axioms are evaluated; an empty mask means every bit
 class StateRegistry {
  public:
-  explicit StateRegistry(int words) : words_(words) {}
+  explicit StateRegistry(int words, std::vector<uint64_t> key_mask = {});
   // id of the state, inserting it if new; `fresh` tells which
   int Insert(const uint64_t* bits, bool* fresh);
+  // id of a registered state with the same key bits, or -1
+  int Find(const uint64_t* bits) const;
   const uint64_t* Get(int id) const { return data_.data() + static_cast<size_t>(id) * words_; }
   size_t size() const { return count_; }
 
  private:
   size_t Hash(const uint64_t* bits) const;
+  bool SameKey(const uint64_t* a, const uint64_t* b) const;
   void Grow();
   int words_;
+  std::vector<uint64_t> mask_;
   size_t count_ = 0;
   std::vector<uint64_t> data_;
   std::vector<int> table_;
@@ -145,6 +160,7 @@ class SearchEngine {
   PackedState scratch_;
   bool progress_ = false;  // set by NoteProgress when best_h improved
   std::chrono::steady_clock::time_point start_;
+  double start_cpu_s_ = 0;
 };
 
 std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options);

@@ -86,6 +86,15 @@ bool StateSpace::IsGoal(const uint64_t* s) const {
 }
 
 void StateSpace::Apply(const uint64_t* s, int o, uint64_t* out) const {
+  ApplyEffects(s, o, out);
+  UpdateAxioms(s, out);
+}
+
+void StateSpace::UpdateAxioms(const uint64_t* /*s*/, uint64_t* out) const {
+  if (!task_.axioms.empty()) EvaluateAxioms(out);
+}
+
+void StateSpace::ApplyEffects(const uint64_t* s, int o, uint64_t* out) const {
   const auto& op = task_.operators[o];
   std::copy(s, s + words_, out);
   // conditions are read in s; deletes first so that adds win
@@ -107,7 +116,6 @@ void StateSpace::Apply(const uint64_t* s, int o, uint64_t* out) const {
     for (int f : op.dels) Clear(out, f);
     for (int f : op.adds) Set(out, f);
   }
-  if (!task_.axioms.empty()) EvaluateAxioms(out);
 }
 
 void StateSpace::EvaluateAxioms(uint64_t* s) const {

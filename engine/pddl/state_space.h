@@ -27,7 +27,13 @@ class StateSpace {
   bool IsGoal(const uint64_t* s) const;
   // out = result of op in s, axioms re-evaluated; out may not alias s
   void Apply(const uint64_t* s, int op, uint64_t* out) const;
+  // the two halves of Apply: the effects on basic facts (derived bits still those of s), then the
+  // derived facts of out brought up to date, given the state s it came from
+  void ApplyEffects(const uint64_t* s, int op, uint64_t* out) const;
+  void UpdateAxioms(const uint64_t* s, uint64_t* out) const;
   void EvaluateAxioms(uint64_t* s) const;
+  // bits of the basic (non-derived) facts
+  const std::vector<uint64_t>& basic_mask() const { return basic_mask_; }
   void ApplicableOperators(const uint64_t* s, std::vector<int>& out) const;
   std::vector<int> TrueFacts(const uint64_t* s) const;
 
