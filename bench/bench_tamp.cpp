@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -41,6 +42,13 @@ scene::Box Cube(int i, double x, double y) {
   return b;
 }
 
+// cpu seconds of the calling thread (per-scene times that the machine's load does not inflate)
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double Quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -69,14 +77,18 @@ void BM_Sweep(benchmark::State& state) {
   const auto cfg = scene::DefaultGeneratorConfig();
   TheSolver();
   for (auto _ : state) {
-    std::vector<double> solved_s, failed_s;
+    std::vector<double> solved_s, failed_s, solved_cpu_s, failed_cpu_s;
     int timeouts = 0;
     for (int seed = 0; seed < count; ++seed) {
       const scene::Scene s = scene::GenerateUniform(blocks, static_cast<std::uint64_t>(seed), cfg);
+      const double c0 = ThreadCpuSeconds();
       const tamp::SolveResult r = TheSolver().solve(s, limit);
+      const double cpu_s = ThreadCpuSeconds() - c0;
       (r.solved() ? solved_s : failed_s).push_back(r.stats.total_s);
+      (r.solved() ? solved_cpu_s : failed_cpu_s).push_back(cpu_s);
       timeouts += r.status == tamp::Status::TIMEOUT;
-      std::fprintf(stderr, "blocks %d seed %d %s %.4f s\n", blocks, seed, tamp::ToString(r.status), r.stats.total_s);
+      std::fprintf(stderr, "blocks %d seed %d %s %.4f s wall %.4f s cpu\n", blocks, seed, tamp::ToString(r.status),
+                   r.stats.total_s, cpu_s);
     }
     state.counters["scenes"] = count;
     state.counters["solved"] = static_cast<double>(solved_s.size());
@@ -85,6 +97,9 @@ void BM_Sweep(benchmark::State& state) {
     state.counters["solved_p95_ms"] = 1e3 * Quantile(solved_s, 0.95);
     state.counters["unsolvable_median_ms"] = 1e3 * Quantile(failed_s, 0.5);
     state.counters["unsolvable_p95_ms"] = 1e3 * Quantile(failed_s, 0.95);
+    state.counters["solved_cpu_median_ms"] = 1e3 * Quantile(solved_cpu_s, 0.5);
+    state.counters["solved_cpu_p95_ms"] = 1e3 * Quantile(solved_cpu_s, 0.95);
+    state.counters["unsolvable_cpu_median_ms"] = 1e3 * Quantile(failed_cpu_s, 0.5);
   }
 }
 BENCHMARK(BM_Sweep)->Name("sweep")->DenseRange(4, 8)->Iterations(1)->Unit(benchmark::kSecond);

@@ -37,6 +37,7 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
     if (!eager[i].is_string()) throw FieldError(source, "eager_streams[" + std::to_string(i) + "]", "expected a string");
     c.eager_streams.push_back(eager[i].get<std::string>());
   }
+  c.negate_tests = r.Bool("negate_tests");
   c.finger_margin_m = r.NonNegative("finger_margin_m");
   c.tcp_above_centre_m = r.Number("tcp_above_centre_m");
   c.approach_height_m = r.Positive("approach_height_m");
@@ -65,6 +66,7 @@ AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algori
   o.search_sample_ratio = config.search_sample_ratio;
   o.initial_complexity = config.initial_complexity;
   o.eager_streams = config.eager_streams;
+  o.negate_tests = config.negate_tests;
   o.search = pddl::SearchOptionsByName(config.search);
   return o;
 }
@@ -235,8 +237,17 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
 }
 
 std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
-                                                                 const Value& conf) {
+                                                                 const Value& conf, bool direct_only) {
   motion::PlanResult r;
+  auto plan = [&](const sim::CollisionFilter& filter) {
+    if (!direct_only) {
+      r = planner_->Plan(home_, conf.q, filter);
+    } else if (checker_->Valid(home_, filter) && checker_->Valid(conf.q, filter) &&
+               checker_->SegmentValid(home_, conf.q, motion_.validity_resolution_rad, filter)) {
+      r.solved = true;
+      r.path = {home_, conf.q};
+    }
+  };
   if (held_block) {
     std::vector<std::string> others;
     for (const auto& b : scene_.blocks) {
@@ -246,14 +257,14 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* he
     world_->SetRobotPositions(home_);
     world_->Attach(held_block->name, model_.tool_link, grasp->X);
     try {
-      r = planner_->Plan(home_, conf.q, filter);
+      plan(filter);
     } catch (...) {
       world_->Detach(held_block->name);
       throw;
     }
     world_->Detach(held_block->name);
   } else {
-    r = planner_->Plan(home_, conf.q, static_filter_);
+    plan(static_filter_);
   }
   if (!r.solved) return {};
   Value m;
@@ -332,13 +343,17 @@ StreamRegistry BinPickingStreams::Registry() {
                                return OnceGenerator([this, in] { return InverseKinematics(*in[0], *in[1], *in[2]); });
                              },
                              2};
+  // the straight joint-space segment first; ompl only when the planner finds nothing without it
   r["plan-free-motion"] = {[this](const std::vector<ValuePtr>& in) {
-                             return OnceGenerator([this, in] { return PlanMotion(nullptr, nullptr, *in[0]); });
+                             return FallbackGenerator([this, in] { return PlanMotion(nullptr, nullptr, *in[0], true); },
+                                                      [this, in] { return PlanMotion(nullptr, nullptr, *in[0], false); });
                            },
                            3};
   // inputs (?b ?p ?g ?q ?t)
   r["plan-holding-motion"] = {[this](const std::vector<ValuePtr>& in) {
-                                return OnceGenerator([this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3]); });
+                                return FallbackGenerator(
+                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3], true); },
+                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3], false); });
                               },
                               3};
   // inputs (?b ?p ?g ?b2 ?p2)

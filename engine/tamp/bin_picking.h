@@ -26,6 +26,7 @@ struct TampConfig {
   double search_sample_ratio = 1.0;
   int initial_complexity = 4;
   std::vector<std::string> eager_streams;
+  bool negate_tests = true;  // adaptive: plan over failed tests (AlgorithmOptions::negate_tests)
   double finger_margin_m = 0.005;       // each finger opens to half the cube edge plus this
   double tcp_above_centre_m = 0.0;      // grasp height of the tool centre over the cube centre
   double approach_height_m = 0.10;      // the approach configuration this far above the grasp
@@ -78,7 +79,9 @@ class BinPickingStreams {
   };
   std::vector<ValuePtr> PlacementsFor(int block) const;
   std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& block, const Value& pose, const Value& grasp);
-  std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const Value& conf);
+  // home -> conf (holding held_block in grasp when given); direct_only: the straight segment or nothing
+  std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const Value& conf,
+                                                bool direct_only);
 
   const robot::RobotModel& model_;
   scene::Scene scene_;

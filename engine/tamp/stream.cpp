@@ -319,7 +319,30 @@ class List : public Generator {
   int per_call_;
 };
 
+class Fallback : public Generator {
+ public:
+  using Fn = std::function<std::vector<std::vector<ValuePtr>>()>;
+  Fallback(Fn cheap, Fn costly) : cheap_(std::move(cheap)), costly_(std::move(costly)) {}
+  std::vector<std::vector<ValuePtr>> Next() override {
+    if (calls_ >= 2) return {};
+    auto out = ++calls_ == 1 ? cheap_() : costly_();
+    if (!out.empty()) calls_ = 2;
+    return out;
+  }
+  bool exhausted() const override { return calls_ >= 2; }
+  bool deferred() const override { return calls_ == 1; }
+
+ private:
+  Fn cheap_, costly_;
+  int calls_ = 0;
+};
+
 }  // namespace
+
+std::unique_ptr<Generator> FallbackGenerator(std::function<std::vector<std::vector<ValuePtr>>()> cheap,
+                                             std::function<std::vector<std::vector<ValuePtr>>()> costly) {
+  return std::make_unique<Fallback>(std::move(cheap), std::move(costly));
+}
 
 std::unique_ptr<Generator> OnceGenerator(std::function<std::vector<std::vector<ValuePtr>>()> fn) {
   return std::make_unique<Once>(std::move(fn));

@@ -62,6 +62,9 @@ class Generator {
   virtual ~Generator() = default;
   virtual std::vector<std::vector<ValuePtr>> Next() = 0;
   virtual bool exhausted() const = 0;
+  // the next call is a costly fallback after a cheap try gave nothing: the adaptive planner
+  // leaves the instance out until it finds no plan without it
+  virtual bool deferred() const { return false; }
 };
 
 // what a stream name is bound to
@@ -75,6 +78,10 @@ using StreamRegistry = std::map<std::string, StreamImpl>;
 std::unique_ptr<Generator> OnceGenerator(std::function<std::vector<std::vector<ValuePtr>>()> fn);
 // a generator over a list computed up front, one tuple per Next()
 std::unique_ptr<Generator> ListGenerator(std::vector<std::vector<ValuePtr>> items, int per_call = 1);
+// a cheap try first; where it gives nothing, a second call runs the costly one (deferred until
+// then); exhausted after the try that gave something, or after both
+std::unique_ptr<Generator> FallbackGenerator(std::function<std::vector<std::vector<ValuePtr>>()> cheap,
+                                             std::function<std::vector<std::vector<ValuePtr>>()> costly);
 // a test: one empty tuple when fn() holds, nothing otherwise; exhausted after one call
 std::unique_ptr<Generator> TestGenerator(std::function<bool()> fn);
 

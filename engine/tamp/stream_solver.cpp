@@ -48,6 +48,39 @@ void CollectEffects(const pddl::Effect& e, std::set<std::string>& out) {
   for (const auto& c : e.children) CollectEffects(c, out);
 }
 
+std::string NegatedName(const std::string& predicate) { return "not-" + predicate; }
+
+// "(not (P ...))" of each negated predicate becomes "(not-P ...)"
+void RewriteNegated(pddl::Condition& c, const std::set<std::string>& negated) {
+  using K = pddl::Condition::Kind;
+  if (c.kind == K::kNot && c.children[0].kind == K::kAtom && negated.count(c.children[0].atom.predicate)) {
+    pddl::Atom a = c.children[0].atom;
+    a.predicate = NegatedName(a.predicate);
+    c.kind = K::kAtom;
+    c.atom = std::move(a);
+    c.children.clear();
+    return;
+  }
+  for (auto& ch : c.children) RewriteNegated(ch, negated);
+}
+
+// the conjunction holds each domain atom of the test, over the args the negated atom gives its inputs
+bool HoldsDomainAtoms(const pddl::Condition& conj, const StreamDecl& test, const std::vector<int>& input_of_arg,
+                      const pddl::Atom& negated) {
+  std::map<std::string, std::string> term;
+  for (size_t j = 0; j < negated.args.size(); ++j) term[test.inputs[input_of_arg[j]]] = negated.args[j];
+  for (const pddl::Atom& d : test.domain) {
+    std::vector<std::string> args;
+    for (const std::string& a : d.args) args.push_back(term.count(a) ? term.at(a) : a);
+    bool found = false;
+    for (const auto& ch : conj.children) {
+      found |= ch.kind == pddl::Condition::Kind::kAtom && ch.atom.predicate == d.predicate && ch.atom.args == args;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams, const StreamRegistry& registry,
@@ -61,6 +94,7 @@ StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams
                      options.eager_streams.end());
   }
   for (const pddl::Action& a : domain.actions) CollectEffects(a.effect, fluent_predicates_);
+  SetUpNegatedTests(problem.goal);
   for (const auto& c : domain.constants) AddObject(c.name, nullptr, false, -1);
   for (const auto& [name, value] : problem.objects) {
     if (object_index_.count(name)) throw Error("tamp: object '" + name + "' given twice");
@@ -81,6 +115,67 @@ StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams
   }
   goal_ = problem.goal;
   complexity_ = options.initial_complexity;
+}
+
+void StreamSolver::SetUpNegatedTests(const pddl::Condition& goal) {
+  using K = pddl::Condition::Kind;
+  negated_.assign(streams_.streams.size(), false);
+  plan_domain_ = domain_;
+  plan_goal_ = goal;
+  if (options_.algorithm != Algorithm::kAdaptive || !options_.negate_tests) return;
+  std::set<std::string> rewritten;
+  for (size_t si = 0; si < streams_.streams.size(); ++si) {
+    const StreamDecl& decl = streams_.streams[si];
+    if (!decl.is_test() || decl.certified.size() != 1) continue;
+    const pddl::Atom& c = decl.certified[0];
+    // the certified args are the inputs, each once; no other stream certifies or consumes it
+    Negated n{static_cast<int>(si), {}};
+    bool ok = c.args.size() == decl.inputs.size() && !fluent_predicates_.count(c.predicate) &&
+              !domain_.FindPredicate(NegatedName(c.predicate));
+    for (const std::string& a : c.args) {
+      const auto at = std::find(decl.inputs.begin(), decl.inputs.end(), a);
+      const int pos = static_cast<int>(at - decl.inputs.begin());
+      ok &= at != decl.inputs.end() && std::find(n.input_of_arg.begin(), n.input_of_arg.end(), pos) == n.input_of_arg.end();
+      n.input_of_arg.push_back(pos);
+    }
+    for (size_t sj = 0; sj < streams_.streams.size() && ok; ++sj) {
+      const StreamDecl& other = streams_.streams[sj];
+      for (const auto& a : other.certified) ok &= sj == si || a.predicate != c.predicate;
+      for (const auto& a : other.domain) ok &= a.predicate != c.predicate;
+    }
+    if (!ok) continue;
+    // every use reads "(not (P ...))" inside a conjunction that holds the test's domain atoms
+    int uses = 0;
+    std::function<void(const pddl::Condition&, const pddl::Condition*)> visit = [&](const pddl::Condition& x,
+                                                                                    const pddl::Condition* conj) {
+      if (x.kind == K::kAtom && x.atom.predicate == c.predicate) ok = false;
+      if (x.kind == K::kNot && x.children[0].kind == K::kAtom && x.children[0].atom.predicate == c.predicate) {
+        ++uses;
+        ok &= conj != nullptr && HoldsDomainAtoms(*conj, decl, n.input_of_arg, x.children[0].atom);
+        return;
+      }
+      for (const auto& ch : x.children) visit(ch, x.kind == K::kAnd ? &x : nullptr);
+    };
+    for (const auto& a : domain_.actions) visit(a.precondition, nullptr);
+    for (const auto& d : domain_.derived) visit(d.body, nullptr);
+    visit(goal, nullptr);
+    if (!ok || uses == 0) continue;
+    negated_[si] = true;
+    negated_by_predicate_[c.predicate] = n;
+    rewritten.insert(c.predicate);
+    pddl::PredicateDecl p = *domain_.FindPredicate(c.predicate);
+    p.name = NegatedName(c.predicate);
+    plan_domain_.predicates.push_back(std::move(p));
+  }
+  for (auto& a : plan_domain_.actions) RewriteNegated(a.precondition, rewritten);
+  for (auto& d : plan_domain_.derived) RewriteNegated(d.body, rewritten);
+  RewriteNegated(plan_goal_, rewritten);
+}
+
+std::vector<int> StreamSolver::NegatedInputs(const Negated& n, const std::vector<int>& args) const {
+  std::vector<int> inputs(args.size(), -1);
+  for (size_t j = 0; j < args.size(); ++j) inputs[n.input_of_arg[j]] = args[j];
+  return inputs;
 }
 
 std::string StreamSolver::Key(const std::string& predicate, const std::vector<int>& args) {
@@ -124,8 +219,10 @@ void StreamSolver::AddRealFact(const GFact& f) {
   if (!fresh) return;
   it->second.fact = f;
   it->second.real = true;
+  // a negated test's pass changes nothing the planner sees (it was assumed)
+  it->second.negated = negated_by_predicate_.count(f.predicate) > 0;
   real_index_[f.predicate].push_back(&it->second);
-  new_facts_ = true;
+  if (!it->second.negated) new_facts_ = true;
   stats_.real_facts = static_cast<int>(facts_.size());
 }
 
@@ -143,6 +240,14 @@ int StreamSolver::Evaluate(int instance) {
   ++stats_.stream_calls;
   ++stats_.calls_by_stream[decl.name];
   inst.exhausted = inst.gen->exhausted();
+  if (negated_[inst.stream] && outs.empty()) {
+    // a failed negated test: the planner learns it as "(not-P ...)"
+    const Negated& n = negated_by_predicate_.at(decl.certified[0].predicate);
+    GFact f{NegatedName(decl.certified[0].predicate), {}};
+    for (int in : n.input_of_arg) f.args.push_back(inst.inputs[in]);
+    negated_failures_.push_back(std::move(f));
+    new_facts_ = true;
+  }
   int fresh = 0;
   for (const auto& out : outs) {
     if (out.size() != decl.outputs.size()) {
@@ -223,12 +328,22 @@ bool StreamSolver::Instantiate(int limit) {
   opt_.clear();
   opt_index_.clear();
   bool pruned = false;
+  deferred_skipped_ = false;
   std::set<std::string> seen;
   bool changed = true;
   while (changed) {
     changed = false;
     for (int si = 0; si < static_cast<int>(streams_.streams.size()); ++si) {
       const StreamDecl& decl = streams_.streams[si];
+      if (negated_[si]) {
+        // no optimistic facts: the planner assumes every unevaluated negated test passes
+        if (!eager_[si]) continue;
+        for (const auto& [inputs, cx] : Candidates(si, false)) {
+          const int id = InstanceOf(si, inputs);
+          if (instances_[id]->calls == 0) Evaluate(id);
+        }
+        continue;
+      }
       for (const auto& [inputs, cx] : Candidates(si, true)) {
         const std::string key = Key(StreamTag(si), inputs);
         if (!seen.insert(key).second) continue;
@@ -241,6 +356,10 @@ bool StreamSolver::Instantiate(int limit) {
         }
         const Instance& inst = *instances_[id];
         if (inst.exhausted) continue;
+        if (!include_deferred_ && inst.gen && inst.gen->deferred()) {
+          deferred_skipped_ = true;
+          continue;
+        }
         const int c = cx + 1 + inst.calls;
         if (c > limit) {
           pruned = true;
@@ -286,19 +405,22 @@ bool StreamSolver::Plan(std::vector<GAction>* out) {
     }
     problem.AddInit(f.predicate, std::move(args));
   };
-  for (const auto& [k, f] : facts_) add_fact(f.fact);
+  for (const auto& [k, f] : facts_) {
+    if (!f.negated) add_fact(f.fact);
+  }
   for (const auto& [k, f] : opt_) add_fact(f.fact);
+  for (const GFact& f : negated_failures_) add_fact(f);
   for (const GFact& f : fluent_init_) add_fact(f);
   std::set<std::string> constants;
   for (const auto& c : domain_.constants) constants.insert(c.name);
   for (int id : used) {
     if (!constants.count(objects_[id].name)) problem.AddObject(objects_[id].name);
   }
-  problem.goal = goal_;
+  problem.goal = plan_goal_;
   stats_.last_problem_facts = static_cast<int>(problem.init.size());
   ++stats_.searches;
   const auto g0 = std::chrono::steady_clock::now();
-  pddl::Task task = pddl::BuildTask(domain_, problem);
+  pddl::Task task = pddl::BuildTask(plan_domain_, problem);
   if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
     std::cerr << "  ground " << std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count()
               << "s facts=" << task.facts.size() << " ops=" << task.operators.size() << " axioms=" << task.axioms.size()
@@ -326,6 +448,26 @@ bool StreamSolver::Lookup(const std::string& predicate, const std::vector<int>& 
   const std::string k = Key(predicate, args);
   if (fluent_predicates_.count(predicate)) return ev.state->count(k) > 0;
   if (facts_.count(k)) return true;
+  auto n = negated_by_predicate_.find(predicate);
+  if (n != negated_by_predicate_.end()) {
+    if (!ev.use_opt) return false;
+    // an evaluated negated test without its fact failed; an unevaluated one is assumed to pass
+    // where its domain holds
+    const std::vector<int> inputs = NegatedInputs(n->second, args);
+    auto it = instance_index_.find(Key(StreamTag(n->second.stream), inputs));
+    if (it != instance_index_.end() && instances_[it->second]->calls > 0) return false;
+    const StreamDecl& decl = streams_.streams[n->second.stream];
+    for (const pddl::Atom& d : decl.domain) {
+      std::vector<int> dargs;
+      for (const std::string& a : d.args) {
+        const auto at = std::find(decl.inputs.begin(), decl.inputs.end(), a);
+        dargs.push_back(at != decl.inputs.end() ? inputs[at - decl.inputs.begin()] : Resolve(a, {}));
+      }
+      if (!Lookup(d.predicate, dargs, ev)) return false;
+    }
+    if (ev.needed_tests) ev.needed_tests->insert({n->second.stream, inputs});
+    return true;
+  }
   if (ev.use_opt) {
     auto it = opt_.find(k);
     if (it != opt_.end()) {
@@ -495,10 +637,13 @@ bool StreamSolver::Simulate(const std::vector<GAction>& actions, const Eval& ev_
 
 std::vector<int> StreamSolver::ExtractStreamPlan(const std::vector<GAction>& actions) {
   std::set<int> needed;
+  std::set<std::pair<int, std::vector<int>>> needed_tests;
   Eval ev;
   ev.use_opt = true;
   ev.needed = &needed;
+  ev.needed_tests = &needed_tests;
   Simulate(actions, ev);
+  for (const auto& [stream, inputs] : needed_tests) needed.insert(InstanceOf(stream, inputs));
   // close over the producers of optimistic inputs
   std::vector<int> work(needed.begin(), needed.end());
   while (!work.empty()) {
@@ -642,8 +787,8 @@ Status StreamSolver::AdaptiveStep() {
   }
   if (!can_search) return Status::FAILED;  // nothing to sample and nothing new to plan with
   const auto t0 = std::chrono::steady_clock::now();
-  new_facts_ = false;
   const bool pruned = Instantiate(complexity_);
+  new_facts_ = false;  // what the instantiation found, this search has
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<GAction> actions;
   const bool found = Plan(&actions);
@@ -674,6 +819,11 @@ Status StreamSolver::AdaptiveStep() {
   }
   ++stats_.failed_searches;
   if (TimeUp()) return Status::TIMEOUT;
+  if (deferred_skipped_ && !include_deferred_) {
+    // nothing without the costly fallbacks: plan with them from now on
+    include_deferred_ = true;
+    return Status::IN_PROGRESS;
+  }
   if (pruned) {
     ++complexity_;
     stats_.complexity_limit = complexity_;

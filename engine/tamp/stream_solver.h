@@ -32,6 +32,10 @@ struct AlgorithmOptions {
   double search_sample_ratio = 1.0;  // adaptive: search again once sampling took this many times the search time
   int initial_complexity = 0;        // adaptive: the first complexity limit
   std::vector<std::string> eager_streams;  // evaluated as soon as their inputs are real (cheap tests)
+  // adaptive: a test whose certified fact the domain only reads negated, next to the test's domain
+  // facts, is planned with over its failures (pddlstream's negated streams): the planner gets a
+  // fact "(not-P ...)" per failed instance instead of a "(P ...)" per passed or optimistic one
+  bool negate_tests = true;
   pddl::SearchOptions search = pddl::SearchOptionsByName("lazy-ff");
 };
 
@@ -113,6 +117,7 @@ class StreamSolver {
   struct FactInfo {
     GFact fact;
     bool real = false;
+    bool negated = false;  // certified by a negated test: not given to the planner
     int complexity = 0;
     int producer = -1;
   };
@@ -138,10 +143,22 @@ class StreamSolver {
   struct Eval {
     bool use_opt = false;
     std::set<int>* needed = nullptr;
+    // negated tests assumed to pass: (stream, inputs), their instances made by the caller
+    std::set<std::pair<int, std::vector<int>>>* needed_tests = nullptr;
     const std::unordered_map<std::string, GFact>* state = nullptr;
+  };
+  // a negated test stream: its certified predicate and where each of its args comes from
+  struct Negated {
+    int stream = -1;
+    std::vector<int> input_of_arg;  // certified arg j is input input_of_arg[j]
   };
 
   static std::string Key(const std::string& predicate, const std::vector<int>& args);
+  // which test streams are negated (see AlgorithmOptions::negate_tests), and the planner's domain
+  // with "(not (P ...))" of each rewritten to "(not-P ...)"
+  void SetUpNegatedTests(const pddl::Condition& goal);
+  // a negated test's inputs from its certified fact's args
+  std::vector<int> NegatedInputs(const Negated& n, const std::vector<int>& args) const;
   int AddObject(const std::string& name, ValuePtr value, bool optimistic, int producer);
   int InstanceOf(int stream, const std::vector<int>& inputs);
   void AddRealFact(const GFact& f);
@@ -178,6 +195,10 @@ class StreamSolver {
   AlgorithmOptions options_;
   std::set<std::string> certified_predicates_, fluent_predicates_;
   std::vector<bool> eager_;
+  std::vector<bool> negated_;                         // per stream
+  std::unordered_map<std::string, Negated> negated_by_predicate_;
+  pddl::Domain plan_domain_;                          // what the planner sees (negated tests rewritten)
+  std::vector<GFact> negated_failures_;               // "(not-P ...)" of every failed negated test
 
   std::vector<Object> objects_;
   std::unordered_map<std::string, int> object_index_;
@@ -187,7 +208,7 @@ class StreamSolver {
   std::unordered_map<std::string, FactInfo> opt_;    // optimistic facts of the last instantiation
   std::unordered_map<std::string, std::vector<const FactInfo*>> real_index_, opt_index_;  // by predicate
   std::vector<GFact> fluent_init_;
-  pddl::Condition goal_;
+  pddl::Condition goal_, plan_goal_;
   int counter_ = 0;
 
   std::vector<Skeleton> skeletons_;
@@ -195,6 +216,8 @@ class StreamSolver {
   long long binding_order_ = 0;
   Binding last_binding_;
   int complexity_ = 0;
+  bool include_deferred_ = false;  // deferred instances (Generator::deferred) count from now on
+  bool deferred_skipped_ = false;  // the last instantiation left one out
   bool search_exhausted_ = false;
   bool new_facts_ = false;
   int level_ = 0;
