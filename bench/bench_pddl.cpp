@@ -5,7 +5,8 @@
 //   bench_pddl --benchmark_filter='sweep_all'          every instance
 // environment: PUSHTAMP_PDDL_SEARCH (default lazy-ff), PUSHTAMP_PDDL_TIME_LIMIT (seconds, default 30),
 // PUSHTAMP_PDDL_CLOCK (cpu, the default here: the limit counts this thread's cpu time, fair on a loaded
-// machine; or wall), PUSHTAMP_PDDL_ONLY (comma-separated instance names such as p06,f16-4: only those).
+// machine; or wall), PUSHTAMP_PDDL_ONLY (comma-separated instance names, or
+// name prefixes up to a '-', such as p06,f16-4,p38: only those).
 // one line per instance goes to stderr, with wall and cpu seconds.
 #include <benchmark/benchmark.h>
 
@@ -68,7 +69,9 @@ std::vector<fs::path> Problems(const std::string& domain) {
   for (const auto& f : fs::directory_iterator(BenchDir() / domain)) {
     std::string name = f.path().filename().string();
     if (f.path().extension() != ".pddl" || name.find("domain") != std::string::npos) continue;
-    if (!only.empty() && std::find(only.begin(), only.end(), f.path().stem().string()) == only.end()) continue;
+    const std::string stem = f.path().stem().string();
+    auto picked = [&](const std::string& item) { return stem == item || stem.rfind(item + "-", 0) == 0; };
+    if (!only.empty() && std::none_of(only.begin(), only.end(), picked)) continue;
     out.push_back(f.path());
   }
   std::sort(out.begin(), out.end(), [](const fs::path& a, const fs::path& b) {
@@ -84,6 +87,9 @@ SearchOptions Options() {
   o.time_limit_s = t ? std::atof(t) : 30.0;
   const char* c = std::getenv("PUSHTAMP_PDDL_CLOCK");
   o.time_limit_clock = c && std::string(c) == "wall" ? TimeLimitClock::kWall : TimeLimitClock::kThreadCpu;
+  // a search still running after 1 s tries a projection proof of unsolvability (2 s budget)
+  const char* u = std::getenv("PUSHTAMP_PDDL_UNSOLVABILITY_CHECK_AFTER");
+  o.unsolvability_check_after_s = u ? std::atof(u) : 1.0;
   return o;
 }
 
@@ -114,9 +120,10 @@ void Sweep(benchmark::State& state, const std::string& domain, size_t limit) {
       max_cpu_s = std::max(max_cpu_s, r.total_cpu_seconds);
       std::fprintf(stderr,
                    "%-16s %-24s %-8s len %4zu  wall %8.3f s  cpu %8.3f s  expanded %9zu generated %9zu evaluated %9zu  "
-                   "facts %5d ops %6d axioms %5d%s\n",
+                   "facts %5d ops %6d axioms %5d%s%s\n",
                    domain.c_str(), p.filename().string().c_str(), ToString(r.status), r.steps.size(),
                    r.total_seconds, r.total_cpu_seconds, r.search.expanded, r.search.generated, r.search.evaluated, r.num_facts, r.num_operators, r.num_axioms,
+                   r.search.proved_unsolvable_by_projection ? "  (projection proof)" : "",
                    r.solved() && !valid ? "  INVALID PLAN" : "");
     }
     state.counters["instances"] = static_cast<double>(problems.size());

@@ -4,6 +4,7 @@ add_library(pushtamp_pddl
   state_space.cpp
   heuristic.cpp
   search.cpp
+  projection.cpp
   plan.cpp
   lifted_validator.cpp
   planner.cpp

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "engine/common/error.h"
+#include "engine/pddl/projection.h"
 
 namespace pushtamp::pddl {
 
@@ -44,7 +45,13 @@ SearchOptions SearchOptionsByName(const std::string& name) {
     o.preferred_operators = false;
     return o;
   }
-  throw Error("unknown search '" + name + "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar or astar)");
+  if (name == "bfs") {
+    o.algorithm = SearchAlgorithm::kBreadthFirst;
+    o.preferred_operators = false;
+    return o;
+  }
+  throw Error("unknown search '" + name +
+              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar or bfs)");
 }
 
 double ThreadCpuSeconds() {
@@ -136,6 +143,16 @@ SearchStatus SearchEngine::step() {
   if (status_ != SearchStatus::IN_PROGRESS) return status_;
   if (TimeUp() || (options_.max_expansions && stats_.expanded >= options_.max_expansions)) {
     status_ = SearchStatus::TIMEOUT;
+  } else if (!unsolvability_checked_ && options_.unsolvability_check_after_s >= 0 &&
+             Elapsed() >= options_.unsolvability_check_after_s) {
+    // a search that runs long may be on an unsolvable task: try a proof once
+    unsolvability_checked_ = true;
+    ProjectionOptions po;
+    po.time_budget_s = options_.unsolvability_check_budget_s;
+    const UnsolvabilityProof proof = ProveUnsolvableByProjection(task_, po);
+    stats_.projection_seconds = proof.seconds;
+    stats_.proved_unsolvable_by_projection = proof.proved;
+    status_ = proof.proved ? SearchStatus::FAILED : SearchStatus::IN_PROGRESS;
   } else {
     status_ = DoStep();
   }
@@ -151,12 +168,12 @@ SearchStatus SearchEngine::search() {
   return status_;
 }
 
-bool SearchEngine::TimeUp() const {
-  if (options_.time_limit_s <= 0) return false;
-  if (options_.time_limit_clock == TimeLimitClock::kThreadCpu)
-    return ThreadCpuSeconds() - start_cpu_s_ > options_.time_limit_s;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > options_.time_limit_s;
+double SearchEngine::Elapsed() const {
+  if (options_.time_limit_clock == TimeLimitClock::kThreadCpu) return ThreadCpuSeconds() - start_cpu_s_;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
+
+bool SearchEngine::TimeUp() const { return options_.time_limit_s > 0 && Elapsed() > options_.time_limit_s; }
 
 int SearchEngine::plan_cost() const {
   int c = 0;
@@ -502,10 +519,77 @@ class EagerSearch : public SearchEngine {
   uint32_t stamp_ = 0;
 };
 
+// blind breadth-first search: every reachable state once, goal test on generation, no heuristic
+class BreadthFirstSearch : public SearchEngine {
+ public:
+  using SearchEngine::SearchEngine;
+  size_t open_list_size() const override { return queue_.size() - head_; }
+  std::vector<OpenEntry> open_list_contents(size_t max) const override {
+    std::vector<OpenEntry> out;
+    for (size_t i = head_; i < queue_.size() && out.size() < max; ++i)
+      out.push_back({queue_[i], -1, nodes_[queue_[i]].g, 0, static_cast<double>(nodes_[queue_[i]].g), false});
+    return out;
+  }
+
+ protected:
+  SearchStatus DoInitialize() override {
+    PackedState s0 = space_.InitialState();
+    int id = Register(s0.data(), nullptr);
+    current_ = id;
+    current_h_ = 0;
+    stats_.initial_h = 0;
+    if (space_.IsGoal(s0.data())) {
+      ExtractPlan(id);
+      return SearchStatus::SOLVED;
+    }
+    queue_.push_back(id);
+    return SearchStatus::IN_PROGRESS;
+  }
+
+  SearchStatus DoStep() override {
+    if (head_ >= queue_.size()) return SearchStatus::FAILED;
+    const int id = queue_[head_++];
+    current_ = id;
+    node(id).closed = true;
+    ++stats_.expanded;
+    space_.ApplicableOperators(registry_.Get(id), applicable_);
+    const int g = node(id).g;
+    for (int o : applicable_) {
+      const uint64_t* parent = registry_.Get(id);
+      space_.ApplyEffects(parent, o, scratch_.data());
+      ++stats_.generated;
+      if (registry_.Find(scratch_.data()) >= 0) continue;
+      space_.UpdateAxioms(parent, scratch_.data());
+      int s = Register(scratch_.data(), nullptr);
+      Node& n = node(s);
+      n.parent = id;
+      n.op = o;
+      n.g = g + task_.operators[o].cost;
+      if (space_.IsGoal(registry_.Get(s))) {
+        current_ = s;
+        ExtractPlan(s);
+        return SearchStatus::SOLVED;
+      }
+      queue_.push_back(s);
+    }
+    // the queue front is dropped in chunks so it does not grow without bound
+    if (head_ > 4096 && head_ * 2 > queue_.size()) {
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(head_));
+      head_ = 0;
+    }
+    return SearchStatus::IN_PROGRESS;
+  }
+
+ private:
+  std::vector<int> queue_;
+  size_t head_ = 0;
+};
+
 }  // namespace
 
 std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options) {
   if (options.algorithm == SearchAlgorithm::kLazyGreedy) return std::make_unique<LazyGreedySearch>(task, options);
+  if (options.algorithm == SearchAlgorithm::kBreadthFirst) return std::make_unique<BreadthFirstSearch>(task, options);
   return std::make_unique<EagerSearch>(task, options);
 }
 

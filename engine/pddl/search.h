@@ -24,6 +24,7 @@ enum class SearchAlgorithm {
   kEagerGreedy,    // eager gbfs: successors evaluated when generated
   kWeightedAStar,  // eager, f = g + w * h, reopens closed states
   kAStar,          // eager, f = g + h, reopens closed states
+  kBreadthFirst,   // blind, with duplicate detection: exhausts the reachable states (proves unsolvability)
 };
 
 // which clock a time limit reads: wall (steady) time, or the cpu time of the calling thread, which
@@ -42,9 +43,13 @@ struct SearchOptions {
   double time_limit_s = 0;          // 0: none
   TimeLimitClock time_limit_clock = TimeLimitClock::kWall;
   size_t max_expansions = 0;        // 0: none
+  // once the search has run this long (on its clock), try once to prove the task unsolvable by
+  // projection (projection.h), with this budget in cpu seconds; < 0: never (the default)
+  double unsolvability_check_after_s = -1;
+  double unsolvability_check_budget_s = 2;
 };
 
-// "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max)
+// "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind)
 SearchOptions SearchOptionsByName(const std::string& name);
 
 struct SearchStatistics {
@@ -55,6 +60,8 @@ struct SearchStatistics {
   size_t dead_ends = 0;
   int initial_h = -1;
   int best_h = -1;
+  bool proved_unsolvable_by_projection = false;  // FAILED because a projection has no plan
+  double projection_seconds = 0;                 // cpu spent on that check
   double seconds = 0;      // wall
   double cpu_seconds = 0;  // thread cpu, updated when the search ends (and at initialize())
 };
@@ -141,6 +148,7 @@ class SearchEngine {
   Node& node(int id) { return nodes_[id]; }
   void ExtractPlan(int goal_state);
   bool TimeUp() const;
+  double Elapsed() const;  // on the time limit's clock
   void NoteProgress(int h);
 
   const Task& task_;
@@ -161,6 +169,7 @@ class SearchEngine {
   bool progress_ = false;  // set by NoteProgress when best_h improved
   std::chrono::steady_clock::time_point start_;
   double start_cpu_s_ = 0;
+  bool unsolvability_checked_ = false;
 };
 
 std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options);

@@ -136,7 +136,30 @@ TEST(PddlSearch, UnsolvableTasksFail) {
   }
 }
 
-TEST(PddlSearch, UnknownSearchNameThrows) { EXPECT_THROW(SearchOptionsByName("bfs"), Error); }
+TEST(PddlSearch, BreadthFirstIsOptimalAndExhaustsUnsolvableTasks) {
+  // unit costs: breadth-first plans are shortest (gripper prob01: 11 steps)
+  PlanResult r = SolveFiles(Bench("gripper", "domain.pddl"), Bench("gripper", "prob01.pddl"), SearchOptionsByName("bfs"));
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.steps.size(), 11u);
+  EXPECT_EQ(r.search.evaluated, 0u);  // blind
+  // miconic f10-2 is unsolvable with 63315 reachable states (also counted by an independent script)
+  PlanResult u =
+      SolveFiles(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", "f10-2.pddl"), SearchOptionsByName("bfs"));
+  EXPECT_EQ(u.status, SearchStatus::FAILED);
+  EXPECT_EQ(u.search.expanded, 63315u);
+}
+
+TEST(PddlSearch, CpuClockLimitStopsWithTimeout) {
+  SearchOptions o = SearchOptionsByName("lazy-ff");
+  o.time_limit_clock = TimeLimitClock::kThreadCpu;
+  o.time_limit_s = 0.05;
+  // depot p06 takes far longer than 0.05 s
+  PlanResult r = SolveFiles(Bench("depot", "domain.pddl"), Bench("depot", "p06.pddl"), o);
+  EXPECT_EQ(r.status, SearchStatus::TIMEOUT);
+  EXPECT_GT(r.total_cpu_seconds, 0.0);
+}
+
+TEST(PddlSearch, UnknownSearchNameThrows) { EXPECT_THROW(SearchOptionsByName("dfs"), Error); }
 
 }  // namespace
 }  // namespace pushtamp::pddl
