@@ -3,6 +3,8 @@
 #include <chrono>
 #include <random>
 
+#include <time.h>
+
 #include <benchmark/benchmark.h>
 
 #include "engine/motion/motion_config.h"
@@ -17,6 +19,13 @@ using namespace pushtamp;
 double Percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+// cpu time of the whole process (llvmpipe's threads included), milliseconds
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
 // everything a push needs, with random actions uniform over the push grid
@@ -43,18 +52,23 @@ struct PushRig {
 // random pushes on random 8-block interlock scenes; each push timed on its own
 void BM_PushEndToEnd(benchmark::State& state) {
   PushRig rig(5);
-  std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms;
+  std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms, cpu_ms, executed_cpu_ms;
   int valid = 0, planned = 0;
   for (auto _ : state) {
     for (int i = 0; i < static_cast<int>(state.range(0)); ++i) {
       const scene::Scene s = scene::GenerateInterlock(8, static_cast<std::uint64_t>(i), rig.generator);
       const push::PushAction a = rig.RandomAction();
+      const Eigen::VectorXd q = rig.StartConfiguration(s);
       const auto t0 = std::chrono::steady_clock::now();
-      const push::PushResult r = rig.executor.Execute(s, a, rig.StartConfiguration(s));
+      const double cpu0 = ProcessCpuMs();
+      const push::PushResult r = rig.executor.Execute(s, a, q);
+      const double cpu = ProcessCpuMs() - cpu0;
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       all_ms.push_back(ms);
+      cpu_ms.push_back(cpu);
       if (r.valid_i) {
         executed_ms.push_back(ms);
+        executed_cpu_ms.push_back(cpu);
         plan_ms.push_back(r.plan_s * 1e3);
         sim_ms.push_back(r.simulate_s * 1e3);
         observe_ms.push_back(r.observe_s * 1e3);
@@ -68,9 +82,13 @@ void BM_PushEndToEnd(benchmark::State& state) {
   state.counters["valid"] = valid;
   state.counters["median_ms"] = Percentile(all_ms, 0.5);
   state.counters["p95_ms"] = Percentile(all_ms, 0.95);
+  state.counters["cpu_median_ms"] = Percentile(cpu_ms, 0.5);
+  state.counters["cpu_p95_ms"] = Percentile(cpu_ms, 0.95);
   if (!executed_ms.empty()) {
     state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
     state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
+    state.counters["executed_cpu_median_ms"] = Percentile(executed_cpu_ms, 0.5);
+    state.counters["executed_cpu_p95_ms"] = Percentile(executed_cpu_ms, 0.95);
     state.counters["plan_median_ms"] = Percentile(plan_ms, 0.5);
     state.counters["physics_median_ms"] = Percentile(sim_ms, 0.5);
     state.counters["observe_median_ms"] = Percentile(observe_ms, 0.5);
@@ -82,7 +100,7 @@ BENCHMARK(BM_PushEndToEnd)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecon
 // one's scene, robot configuration and observation (so one render per push)
 void BM_PushInAnEpisode(benchmark::State& state) {
   PushRig rig(7);
-  std::vector<double> all_ms, executed_ms;
+  std::vector<double> all_ms, executed_ms, cpu_ms, executed_cpu_ms;
   int valid = 0;
   for (auto _ : state) {
     for (int episode = 0; episode < 10; ++episode) {
@@ -92,10 +110,16 @@ void BM_PushInAnEpisode(benchmark::State& state) {
       for (int k = 0; k < 10; ++k) {
         const push::PushAction a = rig.RandomAction();
         const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = ProcessCpuMs();
         push::PushResult r = rig.executor.Execute(s, a, q, &obs);
+        const double cpu = ProcessCpuMs() - cpu0;
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         all_ms.push_back(ms);
-        if (r.valid_i) executed_ms.push_back(ms);
+        cpu_ms.push_back(cpu);
+        if (r.valid_i) {
+          executed_ms.push_back(ms);
+          executed_cpu_ms.push_back(cpu);
+        }
         valid += r.valid() ? 1 : 0;
         s = r.scene_after;
         q = r.q_after;
@@ -108,9 +132,13 @@ void BM_PushInAnEpisode(benchmark::State& state) {
   state.counters["valid"] = valid;
   state.counters["median_ms"] = Percentile(all_ms, 0.5);
   state.counters["p95_ms"] = Percentile(all_ms, 0.95);
+  state.counters["cpu_median_ms"] = Percentile(cpu_ms, 0.5);
+  state.counters["cpu_p95_ms"] = Percentile(cpu_ms, 0.95);
   if (!executed_ms.empty()) {
     state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
     state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
+    state.counters["executed_cpu_median_ms"] = Percentile(executed_cpu_ms, 0.5);
+    state.counters["executed_cpu_p95_ms"] = Percentile(executed_cpu_ms, 0.95);
   }
 }
 BENCHMARK(BM_PushInAnEpisode)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -39,6 +39,30 @@ GridSpec BinOuterGrid(const scene::BinSpec& bin, double margin_m, int rows, int 
   return g;
 }
 
+render::Camera TopDownGridCamera(const GridSpec& grid, double eye_z_m, double near_m, double far_m) {
+  if (grid.rows <= 0 || grid.cols <= 0) throw Error("grid camera: rows and cols must be positive");
+  if (!(grid.cell_dx_m() > 0.0 && grid.cell_dy_m() > 0.0)) throw Error("grid camera: the grid has no area");
+  if (!(far_m > near_m)) throw Error("grid camera: need near < far");
+  render::Camera c;
+  c.projection = render::Camera::Projection::kOrthographic;
+  c.width_px = grid.cols;
+  c.height_px = grid.rows;
+  // image x runs along -y of the world (columns), image y along -x (rows), the view down -z
+  c.fx = 1.0 / grid.cell_dy_m();
+  c.fy = 1.0 / grid.cell_dx_m();
+  c.cx = 0.5 * grid.cols - 0.5;
+  c.cy = 0.5 * grid.rows - 0.5;
+  c.near_m = near_m;
+  c.far_m = far_m;
+  c.X_WC = Eigen::Isometry3d::Identity();
+  c.X_WC.linear() << 0, -1, 0,  //
+      -1, 0, 0,                  //
+      0, 0, -1;
+  const Eigen::Vector2d centre = 0.5 * (grid.min_xy_m + grid.max_xy_m);
+  c.X_WC.translation() = Eigen::Vector3d(centre.x(), centre.y(), eye_z_m);
+  return c;
+}
+
 cv::Mat HeightAboveFloor(const cv::Mat& depth_m, const render::Camera& camera, double floor_z_m) {
   if (depth_m.type() != CV_32F) throw Error("height: depth must be CV_32F metres");
   cv::Mat height(depth_m.size(), CV_32F);
@@ -114,30 +138,49 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
         // f = seen depth - expected depth along the line: positive above a surface (the camera
         // sees past the point), negative inside or behind it. a surface top is where f turns
         // from >= 0 to < 0 smoothly; a jump means an occluding edge, not a surface at this cell.
+        struct Sample {
+          bool usable = false;
+          int ui = -1, vi = -1;
+          double f = 0.0;
+        };
+        auto sample = [&](int k) {
+          Sample s;
+          const double h = top - k * options.step_m;
+          const Eigen::Vector3d p_C = base_C + h * up_C;
+          if (p_C.z() <= 0.0) return s;
+          const double u = perspective ? camera.fx * p_C.x() / p_C.z() + camera.cx : camera.fx * p_C.x() + camera.cx;
+          const double v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
+          // the nearest pixel, inside the image (u + 0.5 > 0, so the cast rounds down)
+          if (!(u > -0.5 && v > -0.5 && u + 0.5 < depth_m.cols && v + 0.5 < depth_m.rows)) return s;
+          s.ui = static_cast<int>(u + 0.5);
+          s.vi = static_cast<int>(v + 0.5);
+          const float d = depth_m.at<float>(s.vi, s.ui);
+          s.usable = (pixel_mask.empty() || pixel_mask.at<std::uint8_t>(s.vi, s.ui)) && d > 0.0f;
+          s.f = d - p_C.z();
+          return s;
+        };
+        // the whole line seen through one pixel (a top-down grid camera, or straight below a
+        // pinhole looking down): f falls steadily down the line by less than the jump limit a
+        // step, so it meets a surface exactly when f turns negative between its two ends
+        const Sample first = sample(0), last = sample(steps - 1);
+        if (up_C.z() < 0.0 && first.usable && last.usable && first.ui == last.ui && first.vi == last.vi) {
+          out.at<std::uint8_t>(r, c) = first.f >= 0.0 && last.f < 0.0;
+          continue;
+        }
         bool have_previous = false;
         double previous_f = 0.0;
         for (int k = 0; k < steps; ++k) {
-          const double h = top - k * options.step_m;
-          const Eigen::Vector3d p_C = base_C + h * up_C;
-          have_previous = have_previous && p_C.z() > 0.0;
-          if (p_C.z() <= 0.0) continue;
-          const double u = perspective ? camera.fx * p_C.x() / p_C.z() + camera.cx : camera.fx * p_C.x() + camera.cx;
-          const double v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
-          const int ui = static_cast<int>(std::lround(u)), vi = static_cast<int>(std::lround(v));
-          const bool usable = ui >= 0 && vi >= 0 && ui < depth_m.cols && vi < depth_m.rows &&
-                              (pixel_mask.empty() || pixel_mask.at<std::uint8_t>(vi, ui)) &&
-                              depth_m.at<float>(vi, ui) > 0.0f;
-          if (!usable) {
+          const Sample s = k == 0 ? first : k == steps - 1 ? last : sample(k);
+          if (!s.usable) {
             have_previous = false;
             continue;
           }
-          const double f = depth_m.at<float>(vi, ui) - p_C.z();
-          if (have_previous && previous_f >= 0.0 && f < 0.0 && previous_f - f <= jump_limit) {
+          if (have_previous && previous_f >= 0.0 && s.f < 0.0 && previous_f - s.f <= jump_limit) {
             out.at<std::uint8_t>(r, c) = 1;
             break;
           }
           have_previous = true;
-          previous_f = f;
+          previous_f = s.f;
         }
       }
     }

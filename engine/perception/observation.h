@@ -29,6 +29,11 @@ GridSpec BinInteriorGrid(const scene::BinSpec& bin, int rows, int cols);
 // the bin's outer rectangle (walls included) grown by margin_m on every side
 GridSpec BinOuterGrid(const scene::BinSpec& bin, double margin_m, int rows, int cols);
 
+// a top-down orthographic camera over a grid, one pixel per cell: pixel (u, v) = (c, r) has its
+// centre straight above cell (r, c)'s centre, with the grid's layout (row 0 at x_max, column 0
+// at y_max; cells need not be square). the eye is at height eye_z_m over the grid's centre.
+render::Camera TopDownGridCamera(const GridSpec& grid, double eye_z_m, double near_m, double far_m);
+
 // height of each pixel's surface point above the floor plane z = floor_z_m (CV_32F metres;
 // NaN where the depth is 0 = nothing seen)
 cv::Mat HeightAboveFloor(const cv::Mat& depth_m, const render::Camera& camera, double floor_z_m);

@@ -11,6 +11,35 @@ namespace {
 
 const Eigen::Vector3f kBackground{1.0f, 1.0f, 1.0f};
 
+// the frame's depth as an opencv header over its pixels (no copy)
+cv::Mat DepthView(const render::Frame& frame) {
+  return cv::Mat(frame.height_px, frame.width_px, CV_32F, const_cast<float*>(frame.depth_m.data()));
+}
+
+// pixel masks from the body ids in one pass: wall pixels, and (objects) pixels of anything
+// but walls and robot links
+struct PixelMasks {
+  cv::Mat walls, objects;
+};
+PixelMasks MasksOf(const render::Frame& frame, const render::SceneDrawList& bodies) {
+  enum : std::uint8_t { kOther = 0, kWall = 1, kRobot = 2 };
+  std::vector<std::uint8_t> role(bodies.body_names.size(), kOther);
+  for (std::uint32_t id : bodies.wall_ids) role.at(id) = kWall;
+  for (std::uint32_t id : bodies.robot_ids) role.at(id) = kRobot;
+  PixelMasks m;
+  m.walls.create(frame.height_px, frame.width_px, CV_8U);
+  m.objects.create(frame.height_px, frame.width_px, CV_8U);
+  std::uint8_t* walls = m.walls.ptr<std::uint8_t>();
+  std::uint8_t* objects = m.objects.ptr<std::uint8_t>();
+  for (size_t i = 0; i < frame.body_id.size(); ++i) {
+    const std::uint32_t id = frame.body_id[i];
+    const std::uint8_t r = id < role.size() ? role[id] : std::uint8_t{kOther};
+    walls[i] = r == kWall;
+    objects[i] = r == kOther;
+  }
+  return m;
+}
+
 }  // namespace
 
 ObservationConfig LoadObservationConfig(const std::filesystem::path& path) {
@@ -39,6 +68,29 @@ ObservationConfig LoadObservationConfig(const std::filesystem::path& path) {
   if (config.top_view.max_height_m <= config.top_view.min_height_m) {
     throw FieldError(source, obs.Child("max_height_m"), "must exceed min_height_m");
   }
+  // optional: files from before the grid cameras sample the grids with them too
+  if (obs.Has("sampling")) {
+    const std::string sampling = obs.String("sampling");
+    if (sampling == "grid_cameras") {
+      config.sampling = Sampling::kGridCameras;
+    } else if (sampling == "depth_camera") {
+      config.sampling = Sampling::kDepthCamera;
+    } else {
+      throw FieldError(source, obs.Child("sampling"), "expected \"grid_cameras\" or \"depth_camera\"");
+    }
+  }
+  if (obs.Has("grid_camera")) {
+    JsonReader grid = obs.Object("grid_camera");
+    config.grid_camera.eye_z_m = grid.Number("eye_z_m");
+    config.grid_camera.near_m = grid.Positive("near_m");
+    config.grid_camera.far_m = grid.Positive("far_m");
+    if (config.grid_camera.far_m <= config.grid_camera.near_m) {
+      throw FieldError(source, grid.Child("far_m"), "must exceed near_m");
+    }
+    if (config.grid_camera.eye_z_m - config.grid_camera.near_m <= config.top_view.floor_z_m + config.top_view.max_height_m) {
+      throw FieldError(source, grid.Child("eye_z_m"), "the near plane must lie above floor_z_m + max_height_m");
+    }
+  }
   return config;
 }
 
@@ -61,25 +113,48 @@ Observation Observer::Observe(const scene::Scene& scene, const robot::KinematicT
   options.robot_q = robot_q;
   Observation obs;
   obs.bodies = render::BuildSceneDrawList(*renderer_, scene, options);
-  obs.frame = render::RenderFrame(*renderer_, &target_, obs.bodies.items, config_.camera, kBackground, {},
-                                  render::FrameParts{config_.read_rgb, true, true});
   obs.object_grid = BinInteriorGrid(scene.bin, config_.rows, config_.cols);
   obs.bin_grid = BinOuterGrid(scene.bin, config_.bin_margin_m, config_.rows, config_.cols);
-
-  const cv::Mat depth = DepthImage(obs.frame);
-  const cv::Mat ids = BodyIdImage(obs.frame);
-  // masks from the body ids: wall pixels, and (for objects) everything but walls and robot
-  cv::Mat wall_mask = cv::Mat::zeros(ids.size(), CV_8U);
-  cv::Mat object_mask;
-  for (std::uint32_t id : obs.bodies.wall_ids) wall_mask |= (ids == static_cast<int>(id));
-  if (config_.objects_ignore_walls) {
-    cv::Mat ignore = wall_mask.clone();
-    for (std::uint32_t id : obs.bodies.robot_ids) ignore |= (ids == static_cast<int>(id));
-    object_mask = ignore == 0;
+  const render::FrameParts parts{config_.read_rgb, true, true};
+  auto render = [&](const render::Camera& camera, const render::FrameParts& what) {
+    return render::RenderFrame(*renderer_, &target_, obs.bodies.items, camera, kBackground, {}, what);
+  };
+  // objects: over the bin interior, walls and robot ignored (unless configured otherwise);
+  // bin: over the outer rectangle, wall pixels only (the wall tops)
+  auto objects_of = [&](const render::Frame& frame, const render::Camera& camera, const PixelMasks& masks) {
+    return BinaryTopView(DepthView(frame), camera, obs.object_grid, config_.top_view,
+                         config_.objects_ignore_walls ? masks.objects : cv::Mat());
+  };
+  auto bin_of = [&](const render::Frame& frame, const render::Camera& camera, const PixelMasks& masks) {
+    return BinaryTopView(DepthView(frame), camera, obs.bin_grid, config_.top_view, masks.walls);
+  };
+  if (config_.sampling == Sampling::kDepthCamera) {
+    obs.object_camera = obs.bin_camera = config_.camera;
+    obs.frame = render(config_.camera, parts);
+    const PixelMasks masks = MasksOf(obs.frame, obs.bodies);
+    obs.objects = objects_of(obs.frame, config_.camera, masks);
+    obs.bin = bin_of(obs.frame, config_.camera, masks);
+    return obs;
   }
-  obs.objects = BinaryTopView(depth, config_.camera, obs.object_grid, config_.top_view, object_mask);
-  obs.bin = BinaryTopView(depth, config_.camera, obs.bin_grid, config_.top_view, wall_mask);
+  const GridCameraOptions& g = config_.grid_camera;
+  obs.object_camera = TopDownGridCamera(obs.object_grid, g.eye_z_m, g.near_m, g.far_m);
+  obs.bin_camera = TopDownGridCamera(obs.bin_grid, g.eye_z_m, g.near_m, g.far_m);
+  obs.frame = render(obs.object_camera, parts);
+  obs.objects = objects_of(obs.frame, obs.object_camera, MasksOf(obs.frame, obs.bodies));
+  const render::Frame bin_frame = render(obs.bin_camera, render::FrameParts{false, true, true});
+  obs.bin = bin_of(bin_frame, obs.bin_camera, MasksOf(bin_frame, obs.bodies));
   return obs;
+}
+
+render::Frame Observer::CameraFrame(const scene::Scene& scene, const robot::KinematicTree* robot,
+                                    const Eigen::VectorXd& robot_q) {
+  render::SceneDrawOptions options;
+  options.plate = false;
+  options.robot = robot;
+  options.robot_q = robot_q;
+  const render::SceneDrawList list = render::BuildSceneDrawList(*renderer_, scene, options);
+  return render::RenderFrame(*renderer_, &view_target_, list.items, config_.camera, kBackground, {},
+                             render::FrameParts{true, true, true});
 }
 
 render::Frame Observer::View(const scene::Scene& scene, const robot::KinematicTree* robot,
@@ -89,7 +164,7 @@ render::Frame Observer::View(const scene::Scene& scene, const robot::KinematicTr
   options.robot_q = robot_q;
   options.floor_half_extent_m = 1.5;
   const render::SceneDrawList list = render::BuildSceneDrawList(*renderer_, scene, options);
-  return render::RenderFrame(*renderer_, &target_, list.items, config_.view_camera, Eigen::Vector3f(0.92f, 0.94f, 0.97f),
+  return render::RenderFrame(*renderer_, &view_target_, list.items, config_.view_camera, Eigen::Vector3f(0.92f, 0.94f, 0.97f),
                              {}, render::FrameParts{true, false, false});
 }
 

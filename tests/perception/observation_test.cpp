@@ -129,6 +129,38 @@ TEST(BinaryTopView, SamplesFootprintsDespitePerspectiveAndSideFaces) {
   EXPECT_EQ(image.at<std::uint8_t>(r, c), 0);
 }
 
+TEST(TopDownGridCamera, OnePixelStraightAboveEachCellCentre) {
+  for (const GridSpec& grid : {BinInteriorGrid(Bin(), 100, 100), BinOuterGrid(Bin(), 0.02, 50, 70)}) {
+    const render::Camera camera = TopDownGridCamera(grid, 1.0, 0.05, 2.0);
+    ASSERT_EQ(camera.width_px, grid.cols);
+    ASSERT_EQ(camera.height_px, grid.rows);
+    const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+    for (const auto& [r, c] : {std::pair{0, 0}, std::pair{grid.rows - 1, 0}, std::pair{7, grid.cols - 1}}) {
+      const Eigen::Vector2d xy = grid.CellCentre(r, c);
+      // a floor point and one 5 cm above it land on the same pixel centre (u, v) = (c, r)
+      for (double z : {0.0, 0.05}) {
+        const Eigen::Vector2d uv = camera.Project(X_CW * Eigen::Vector3d(xy.x(), xy.y(), z));
+        EXPECT_NEAR(uv.x(), c, 1e-9);
+        EXPECT_NEAR(uv.y(), r, 1e-9);
+      }
+    }
+    EXPECT_NEAR((X_CW * Eigen::Vector3d(0.5, 0.0, 0.05)).z(), 0.95, 1e-12);  // depth = eye height - z
+  }
+  EXPECT_THROW(TopDownGridCamera(BinInteriorGrid(Bin(), 10, 10), 1.0, 0.5, 0.5), Error);
+}
+
+TEST(BinaryTopView, GridCameraSamplesEveryCellCentreExactly) {
+  const GridSpec grid = BinInteriorGrid(Bin(), 100, 100);
+  const render::Camera camera = TopDownGridCamera(grid, 1.0, 0.05, 2.0);
+  const std::vector<SynthBox> boxes{{{0.42, 0.14, 0.025}, {0.05, 0.05, 0.05}, 0.4},
+                                    {{0.58, -0.12, 0.025}, {0.05, 0.05, 0.05}, -0.2},
+                                    {{0.51, 0.01, 0.025}, {0.05, 0.05, 0.05}, 0.7}};
+  const cv::Mat image = BinaryTopView(RayCastDepth(camera, boxes), camera, grid);
+  EXPECT_EQ(cv::countNonZero(image != TruthAtCellCentres(grid, boxes)), 0);
+  // a 5 mm slab stays below the 1 cm threshold here too
+  EXPECT_EQ(cv::countNonZero(BinaryTopView(RayCastDepth(camera, {{{0.5, 0.0, 0.0025}, {0.1, 0.1, 0.005}}}), camera, grid)), 0);
+}
+
 TEST(BinaryTopView, CoarseCameraStillFindsTheCubes) {
   const render::Camera camera = BinCamera(100, 100);
   const GridSpec grid = BinInteriorGrid(Bin(), 100, 100);
