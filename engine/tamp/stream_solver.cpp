@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <unordered_set>
 
 #include "engine/common/error.h"
 #include "engine/pddl/task.h"
@@ -89,6 +90,7 @@ StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams
   CheckStreams(streams, domain);
   CheckBindings(streams, registry);
   for (const StreamDecl& s : streams.streams) {
+    cost_class_.push_back(registry.at(s.name).cost_class);
     for (const auto& a : s.certified) certified_predicates_.insert(a.predicate);
     eager_.push_back(std::find(options.eager_streams.begin(), options.eager_streams.end(), s.name) !=
                      options.eager_streams.end());
@@ -179,12 +181,25 @@ std::vector<int> StreamSolver::NegatedInputs(const Negated& n, const std::vector
 }
 
 std::string StreamSolver::Key(const std::string& predicate, const std::vector<int>& args) {
-  std::string k = predicate;
-  for (int a : args) {
-    k.push_back(' ');
-    k += std::to_string(a);
-  }
+  // the name, a terminator, then the ids' bytes: unique, and cheaper than decimal text
+  std::string k;
+  k.reserve(predicate.size() + 1 + args.size() * sizeof(int));
+  k += predicate;
+  k.push_back('\0');
+  k.append(reinterpret_cast<const char*>(args.data()), args.size() * sizeof(int));
   return k;
+}
+
+std::vector<size_t> StreamSolver::DomainSizes(int stream, bool optimistic) const {
+  std::vector<size_t> sizes;
+  for (const pddl::Atom& a : streams_.streams[stream].domain) {
+    auto r = real_index_.find(a.predicate);
+    sizes.push_back(r == real_index_.end() ? 0 : r->second.size());
+    if (!optimistic) continue;
+    auto o = opt_index_.find(a.predicate);
+    sizes.push_back(o == opt_index_.end() ? 0 : o->second.size());
+  }
+  return sizes;
 }
 
 int StreamSolver::AddObject(const std::string& name, ValuePtr value, bool optimistic, int producer) {
@@ -222,6 +237,7 @@ void StreamSolver::AddRealFact(const GFact& f) {
   // a negated test's pass changes nothing the planner sees (it was assumed)
   it->second.negated = negated_by_predicate_.count(f.predicate) > 0;
   real_index_[f.predicate].push_back(&it->second);
+  real_order_.push_back(&it->second);
   if (!it->second.negated) new_facts_ = true;
   stats_.real_facts = static_cast<int>(facts_.size());
 }
@@ -327,9 +343,14 @@ std::vector<std::pair<std::vector<int>, int>> StreamSolver::Candidates(int strea
 bool StreamSolver::Instantiate(int limit) {
   opt_.clear();
   opt_index_.clear();
+  opt_order_.clear();
   bool pruned = false;
   deferred_skipped_ = false;
-  std::set<std::string> seen;
+  std::unordered_set<std::string> seen;
+  // a stream whose domain predicates have the facts they had at its last join has no new candidates
+  const std::vector<size_t> never{SIZE_MAX};
+  std::vector<std::vector<size_t>> joined_at(streams_.streams.size(), never);
+  negated_joined_at_.resize(streams_.streams.size(), never);
   bool changed = true;
   while (changed) {
     changed = false;
@@ -338,12 +359,18 @@ bool StreamSolver::Instantiate(int limit) {
       if (negated_[si]) {
         // no optimistic facts: the planner assumes every unevaluated negated test passes
         if (!eager_[si]) continue;
+        std::vector<size_t> sizes = DomainSizes(si, false);
+        if (sizes == negated_joined_at_[si]) continue;
+        negated_joined_at_[si] = std::move(sizes);
         for (const auto& [inputs, cx] : Candidates(si, false)) {
           const int id = InstanceOf(si, inputs);
           if (instances_[id]->calls == 0) Evaluate(id);
         }
         continue;
       }
+      std::vector<size_t> sizes = DomainSizes(si, true);
+      if (sizes == joined_at[si]) continue;
+      joined_at[si] = std::move(sizes);
       for (const auto& [inputs, cx] : Candidates(si, true)) {
         const std::string key = Key(StreamTag(si), inputs);
         if (!seen.insert(key).second) continue;
@@ -384,6 +411,7 @@ bool StreamSolver::Instantiate(int limit) {
           info.complexity = c;
           info.producer = id;
           opt_index_[f.predicate].push_back(&info);
+          opt_order_.push_back(&info);
           changed = true;
         }
       }
@@ -405,10 +433,11 @@ bool StreamSolver::Plan(std::vector<GAction>* out) {
     }
     problem.AddInit(f.predicate, std::move(args));
   };
-  for (const auto& [k, f] : facts_) {
-    if (!f.negated) add_fact(f.fact);
+  // in the order the facts were made (not the hash order): the same problem for the same solve
+  for (const FactInfo* f : real_order_) {
+    if (!f->negated) add_fact(f->fact);
   }
-  for (const auto& [k, f] : opt_) add_fact(f.fact);
+  for (const FactInfo* f : opt_order_) add_fact(f->fact);
   for (const GFact& f : negated_failures_) add_fact(f);
   for (const GFact& f : fluent_init_) add_fact(f);
   std::set<std::string> constants;
@@ -654,35 +683,33 @@ std::vector<int> StreamSolver::ExtractStreamPlan(const std::vector<GAction>& act
       if (objects_[in].optimistic && p >= 0 && needed.insert(p).second) work.push_back(p);
     }
   }
-  // topological order, cheap streams first among the ready ones
-  std::map<int, std::set<int>> deps;
+  // topological order, cheap streams first among the ready ones (kahn's algorithm)
+  std::map<int, int> waiting;               // instance -> producers not yet ordered
+  std::map<int, std::vector<int>> consumers;  // producer -> instances that wait for it
   for (int i : needed) {
-    deps[i];
+    std::set<int> producers;
     for (int in : instances_[i]->inputs) {
-      if (objects_[in].optimistic && objects_[in].producer >= 0) deps[i].insert(objects_[in].producer);
+      if (objects_[in].optimistic && objects_[in].producer >= 0) producers.insert(objects_[in].producer);
     }
+    waiting[i] = static_cast<int>(producers.size());
+    for (int p : producers) consumers[p].push_back(i);
+  }
+  using Ready = std::pair<int, int>;  // (cost class, instance)
+  std::priority_queue<Ready, std::vector<Ready>, std::greater<Ready>> ready;
+  auto cost_class = [&](int i) { return cost_class_[instances_[i]->stream]; };
+  for (const auto& [i, n] : waiting) {
+    if (n == 0) ready.push({cost_class(i), i});
   }
   std::vector<int> order;
-  std::set<int> done;
-  while (order.size() < needed.size()) {
-    int best = -1;
-    std::pair<int, int> best_key{1 << 30, 1 << 30};
-    for (const auto& [i, d] : deps) {
-      if (done.count(i)) continue;
-      bool ready = true;
-      for (int x : d) ready &= done.count(x) > 0;
-      if (!ready) continue;
-      const std::pair<int, int> key{registry_.at(streams_.streams[instances_[i]->stream].name).cost_class, i};
-      if (key < best_key) {
-        best_key = key;
-        best = i;
-      }
+  while (!ready.empty()) {
+    const int i = ready.top().second;
+    ready.pop();
+    order.push_back(i);
+    for (int c : consumers[i]) {
+      if (--waiting[c] == 0) ready.push({cost_class(c), c});
     }
-    if (best < 0) break;  // a cycle cannot happen: producers are made before their consumers
-    done.insert(best);
-    order.push_back(best);
   }
-  return order;
+  return order;  // a cycle cannot happen: producers are made before their consumers
 }
 
 bool StreamSolver::ValidateReal(const std::vector<GAction>& actions) const {
@@ -853,6 +880,7 @@ Status StreamSolver::IncrementalStep() {
   stats_.sample_s = Elapsed() - stats_.search_s;
   opt_.clear();
   opt_index_.clear();
+  opt_order_.clear();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<GAction> actions;
   const bool found = Plan(&actions);

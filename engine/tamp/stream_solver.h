@@ -164,6 +164,8 @@ class StreamSolver {
   void AddRealFact(const GFact& f);
   // call an instance once (real inputs); returns the number of new results
   int Evaluate(int instance);
+  // how many real (and optimistic) facts each domain predicate of a stream has
+  std::vector<size_t> DomainSizes(int stream, bool optimistic) const;
   // input tuples whose domain facts hold (real, or also optimistic), with their complexity
   std::vector<std::pair<std::vector<int>, int>> Candidates(int stream, bool optimistic) const;
   // optimistic facts of every unexhausted instance up to the complexity limit (eager streams are
@@ -195,6 +197,8 @@ class StreamSolver {
   AlgorithmOptions options_;
   std::set<std::string> certified_predicates_, fluent_predicates_;
   std::vector<bool> eager_;
+  std::vector<int> cost_class_;                       // per stream, from the registry
+  std::vector<std::vector<size_t>> negated_joined_at_;  // DomainSizes at a negated test's last join
   std::vector<bool> negated_;                         // per stream
   std::unordered_map<std::string, Negated> negated_by_predicate_;
   pddl::Domain plan_domain_;                          // what the planner sees (negated tests rewritten)
@@ -207,6 +211,7 @@ class StreamSolver {
   std::unordered_map<std::string, FactInfo> facts_;  // real facts
   std::unordered_map<std::string, FactInfo> opt_;    // optimistic facts of the last instantiation
   std::unordered_map<std::string, std::vector<const FactInfo*>> real_index_, opt_index_;  // by predicate
+  std::vector<const FactInfo*> real_order_, opt_order_;  // in the order they were added
   std::vector<GFact> fluent_init_;
   pddl::Condition goal_, plan_goal_;
   int counter_ = 0;
