@@ -180,6 +180,11 @@ World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const
   for (const scene::Box& wall : scene.walls) w.AddBox(wall, Role::kWall);
   for (const scene::Box& block : scene.blocks) w.AddBox(block, Role::kBlock);
   w.AddBox(scene.plate, Role::kPlate);
+  if (options.start_asleep) {
+    for (auto& b : w.bodies) {
+      if (b->role == Role::kBlock || b->role == Role::kWall) b->body->setActivationState(ISLAND_SLEEPING);
+    }
+  }
   if (robot) {
     w.robot = robot;
     for (int i = 0; i < static_cast<int>(robot->links().size()); ++i) w.AddRobotLink(i);

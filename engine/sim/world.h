@@ -17,6 +17,11 @@ struct WorldOptions {
   int solver_iterations = 20;
   double collision_margin_m = 0.001;  // bullet's default 4 cm would round 5 cm cubes
   double gravity_mps2 = 9.81;
+  // blocks and walls start asleep (bullet's sleeping state): a scene that is at rest stays
+  // exactly where it is until something touches it (the robot or a body it set moving), and
+  // bodies nothing touches cost no solver time. for settled scenes only: a body that should
+  // fall waits for a touch.
+  bool start_asleep = false;
 };
 
 // a contact or near-contact between two named bodies; distance < 0 means interpenetration

@@ -82,6 +82,39 @@ TEST(World, RobotAtStartTouchesNothingButReachingIntoABlockDoes) {
   EXPECT_TRUE(finger_in_block);
 }
 
+TEST(World, ASceneStartedAsleepStaysExactlyPutUntilTheRobotTouchesIt) {
+  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
+  s.blocks = scene::GenerateUniform(1, 0, scene::DefaultGeneratorConfig()).blocks;
+  s.blocks[0].set_X_WB(PoseFromXyzYaw({0.50, 0.0, 0.025}, 0.0));
+  WorldOptions options;
+  options.start_asleep = true;
+  World world(s, &Panda().tree, options);
+  world.SetRobotPositions(StartQ(s));
+  world.Step(240);
+  scene::Scene after = s;
+  world.ReadBack(after);
+  // exactly where they were, up to bullet's scalar precision (awake, they drift by ~0.06 mm)
+  for (size_t i = 0; i < s.walls.size(); ++i) EXPECT_LE((after.walls[i].p_WB - s.walls[i].p_WB).norm(), 1e-6) << s.walls[i].name;
+  EXPECT_LE((after.blocks[0].p_WB - s.blocks[0].p_WB).norm(), 1e-6);
+
+  // the closed fingers at block mid-height sweep 8 cm along +x through where the block stands
+  const robot::InverseKinematics ik(Panda().tree, Panda().base_link, Panda().tool_link);
+  Eigen::VectorXd q = StartQ(s);
+  q[Panda().finger] = 0.0;
+  for (int k = 0; k <= 80; ++k) {
+    const robot::IkResult r = ik.Solve(TopDownPose({0.42 + 0.001 * k, 0.0, 0.025}, 0.0), q, robot::IkOptions{});
+    ASSERT_TRUE(r.success) << k;
+    q = r.q;
+    q[Panda().finger] = 0.0;
+    if (k == 0) world.SetRobotPositions(q);
+    world.MoveRobotTo(q);
+    world.Step(2);
+  }
+  world.ReadBack(after);
+  EXPECT_GT(after.blocks[0].p_WB.x() - s.blocks[0].p_WB.x(), 0.01);
+  for (size_t i = 0; i < s.walls.size(); ++i) EXPECT_LE((after.walls[i].p_WB - s.walls[i].p_WB).norm(), 1e-3) << s.walls[i].name;
+}
+
 TEST(World, RayCastHitsTheTopOfABlock) {
   scene::Scene s = scene::GenerateUniform(3, 7, scene::DefaultGeneratorConfig());
   World world(s, nullptr);
