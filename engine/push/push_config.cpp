@@ -43,6 +43,7 @@ PushConfig LoadPushConfig(const std::filesystem::path& path) {
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.reset_scene_after_wall_hit = r.Bool("reset_scene_after_wall_hit");
+  if (r.Has("scene_starts_at_rest")) c.scene_starts_at_rest = r.Bool("scene_starts_at_rest");
   return c;
 }
 

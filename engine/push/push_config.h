@@ -35,6 +35,9 @@ struct PushConfig {
   double settle_s = 1.0;            // most time the blocks get to come to rest after the push
   int ik_attempts = 30;
   bool reset_scene_after_wall_hit = true;
+  // the scene a push starts from is at rest: its blocks and walls start asleep in bullet and
+  // wake when touched (sim::WorldOptions::start_asleep)
+  bool scene_starts_at_rest = true;
 };
 
 PushConfig LoadPushConfig(const std::filesystem::path& path);

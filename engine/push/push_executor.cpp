@@ -108,7 +108,9 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
 
   // plan: transit to above the start, down, along the line, up
   const auto t_plan = Clock::now();
-  sim::World world(scene, &model_.tree);
+  sim::WorldOptions world_options;
+  world_options.start_asleep = config_.scene_starts_at_rest;
+  sim::World world(scene, &model_.tree, world_options);
   Eigen::VectorXd q_start = q_robot;
   if (model_.finger >= 0) q_start[model_.finger] = config_.finger_m;
   motion::RobotCollisionChecker checker(model_, world, motion_, q_start);

@@ -68,11 +68,22 @@ TEST_F(PushTest, PushThroughTheInterlockMovesBlocks) {
 }
 
 TEST_F(PushTest, PushThroughEmptySpaceChangesNothing) {
-  const PushResult r = Push(Interlock(), {0, 0, 0, 5});  // along x = 0.40, far from the lattice
+  const scene::Scene s = Interlock();
+  const PushResult r = Push(s, {0, 0, 0, 5});  // along x = 0.40, far from the lattice
   ASSERT_TRUE(r.valid_i) << r.reason_i;
   EXPECT_FALSE(r.valid_e);
-  // settling may flip a pixel or two at a block's edge, never more than epsilon allows
-  EXPECT_LE(r.objects_l2, r.epsilon);
+  // the scene starts at rest, so what the robot does not touch stays exactly where it was
+  EXPECT_EQ(r.objects_l2, 0.0);
+  EXPECT_EQ(r.bin_l2, 0.0);
+  for (size_t i = 0; i < s.blocks.size(); ++i) {
+    EXPECT_LE((r.scene_after.blocks[i].p_WB - s.blocks[i].p_WB).norm(), 1e-6) << s.blocks[i].name;
+  }
+  // started awake, settling may flip a pixel or two at a block's edge, never more than epsilon allows
+  PushConfig awake = DefaultPushConfig();
+  awake.scene_starts_at_rest = false;
+  const PushResult w = Push(s, {0, 0, 0, 5}, awake);
+  EXPECT_FALSE(w.valid_e);
+  EXPECT_LE(w.objects_l2, w.epsilon);
   EXPECT_TRUE(r.valid_c);
   EXPECT_FALSE(r.valid());
   EXPECT_FALSE(r.reason_e.empty());
