@@ -45,13 +45,17 @@ SearchOptions SearchOptionsByName(const std::string& name) {
     o.preferred_operators = false;
     return o;
   }
+  if (name == "portfolio") {
+    o.algorithm = SearchAlgorithm::kPortfolio;
+    return o;
+  }
   if (name == "bfs") {
     o.algorithm = SearchAlgorithm::kBreadthFirst;
     o.preferred_operators = false;
     return o;
   }
   throw Error("unknown search '" + name +
-              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar or bfs)");
+              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs or portfolio)");
 }
 
 double ThreadCpuSeconds() {
@@ -168,12 +172,15 @@ SearchStatus SearchEngine::search() {
   return status_;
 }
 
-double SearchEngine::Elapsed() const {
-  if (options_.time_limit_clock == TimeLimitClock::kThreadCpu) return ThreadCpuSeconds() - start_cpu_s_;
+double SearchEngine::Elapsed() {
+  if (options_.time_limit_clock == TimeLimitClock::kThreadCpu) {
+    if ((clock_calls_++ & 15) == 0) cpu_elapsed_s_ = ThreadCpuSeconds() - start_cpu_s_;
+    return cpu_elapsed_s_;
+  }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-bool SearchEngine::TimeUp() const { return options_.time_limit_s > 0 && Elapsed() > options_.time_limit_s; }
+bool SearchEngine::TimeUp() { return options_.time_limit_s > 0 && Elapsed() > options_.time_limit_s; }
 
 int SearchEngine::plan_cost() const {
   int c = 0;
@@ -585,11 +592,95 @@ class BreadthFirstSearch : public SearchEngine {
   size_t head_ = 0;
 };
 
+// several searches on one task in turns of a few cpu tenths of a second each; the first that solves the
+// task or proves it unsolvable (every engine here is complete, and dead ends are real) ends the search.
+// time and expansion limits apply to the whole; introspection shows the search whose turn it is
+class PortfolioSearch : public SearchEngine {
+ public:
+  PortfolioSearch(const Task& task, const SearchOptions& options) : SearchEngine(task, options) {
+    for (const char* name : {"lazy-ff", "lazy-add", "eager-ff"}) {
+      SearchOptions o = SearchOptionsByName(name);
+      o.time_limit_s = 0;
+      o.max_expansions = 0;
+      o.unsolvability_check_after_s = -1;
+      parts_.push_back(MakeSearch(task, o));
+    }
+  }
+  size_t open_list_size() const override { return parts_[active_]->open_list_size(); }
+  std::vector<OpenEntry> open_list_contents(size_t max) const override {
+    return parts_[active_]->open_list_contents(max);
+  }
+  std::vector<int> current_state_facts() const override { return parts_[active_]->current_state_facts(); }
+
+ protected:
+  SearchStatus DoInitialize() override {
+    for (active_ = 0; active_ < parts_.size(); ++active_) {
+      SearchStatus s = parts_[active_]->initialize();
+      if (s != SearchStatus::IN_PROGRESS) return Finish(s);
+    }
+    active_ = 0;
+    Mirror();
+    turn_start_s_ = ThreadCpuSeconds();
+    return SearchStatus::IN_PROGRESS;
+  }
+
+  SearchStatus DoStep() override {
+    SearchStatus s = parts_[active_]->step();
+    if (s != SearchStatus::IN_PROGRESS) return Finish(s);
+    Mirror();
+    if ((++steps_ & 7) == 0) {
+      const double now = ThreadCpuSeconds();
+      if (now - turn_start_s_ >= options_.portfolio_slice_s) {
+        active_ = (active_ + 1) % parts_.size();
+        turn_start_s_ = now;
+      }
+    }
+    return SearchStatus::IN_PROGRESS;
+  }
+
+ private:
+  SearchStatus Finish(SearchStatus s) {
+    Mirror();
+    if (s == SearchStatus::SOLVED) plan_ = parts_[active_]->plan();
+    return s;
+  }
+  // the statistics summed over the searches; the state and relaxed plan of the active one
+  void Mirror() {
+    const SearchEngine& a = *parts_[active_];
+    current_ = a.current_state_id();
+    current_h_ = a.current_h();
+    relaxed_plan_ = a.current_relaxed_plan();
+    preferred_ops_ = a.current_preferred();
+    SearchStatistics sum;
+    sum.initial_h = parts_[0]->statistics().initial_h;
+    sum.proved_unsolvable_by_projection = stats_.proved_unsolvable_by_projection;
+    sum.projection_seconds = stats_.projection_seconds;
+    for (const auto& p : parts_) {
+      const SearchStatistics& ps = p->statistics();
+      sum.expanded += ps.expanded;
+      sum.generated += ps.generated;
+      sum.evaluated += ps.evaluated;
+      sum.reopened += ps.reopened;
+      sum.dead_ends += ps.dead_ends;
+      if (ps.best_h >= 0 && (sum.best_h < 0 || ps.best_h < sum.best_h)) sum.best_h = ps.best_h;
+    }
+    sum.seconds = stats_.seconds;
+    sum.cpu_seconds = stats_.cpu_seconds;
+    stats_ = sum;
+  }
+
+  std::vector<std::unique_ptr<SearchEngine>> parts_;
+  size_t active_ = 0;
+  double turn_start_s_ = 0;
+  uint32_t steps_ = 0;
+};
+
 }  // namespace
 
 std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options) {
   if (options.algorithm == SearchAlgorithm::kLazyGreedy) return std::make_unique<LazyGreedySearch>(task, options);
   if (options.algorithm == SearchAlgorithm::kBreadthFirst) return std::make_unique<BreadthFirstSearch>(task, options);
+  if (options.algorithm == SearchAlgorithm::kPortfolio) return std::make_unique<PortfolioSearch>(task, options);
   return std::make_unique<EagerSearch>(task, options);
 }
 

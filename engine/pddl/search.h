@@ -25,6 +25,7 @@ enum class SearchAlgorithm {
   kWeightedAStar,  // eager, f = g + w * h, reopens closed states
   kAStar,          // eager, f = g + h, reopens closed states
   kBreadthFirst,   // blind, with duplicate detection: exhausts the reachable states (proves unsolvability)
+  kPortfolio,      // lazy-ff, lazy-add and eager-ff side by side, in turns of portfolio_slice_s cpu seconds
 };
 
 // which clock a time limit reads: wall (steady) time, or the cpu time of the calling thread, which
@@ -47,9 +48,11 @@ struct SearchOptions {
   // projection (projection.h), with this budget in cpu seconds; < 0: never (the default)
   double unsolvability_check_after_s = -1;
   double unsolvability_check_budget_s = 2;
+  double portfolio_slice_s = 0.2;  // portfolio: cpu seconds per turn
 };
 
-// "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind)
+// "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind),
+// "portfolio" (lazy-ff, lazy-add and eager-ff in turns; the first to finish decides)
 SearchOptions SearchOptionsByName(const std::string& name);
 
 struct SearchStatistics {
@@ -122,7 +125,7 @@ class SearchEngine {
   virtual std::vector<OpenEntry> open_list_contents(size_t max) const = 0;
   // the state expanded (or evaluated, for lazy search) last; -1 before initialize()
   int current_state_id() const { return current_; }
-  std::vector<int> current_state_facts() const;
+  virtual std::vector<int> current_state_facts() const;
   int current_h() const { return current_h_; }
   // operators of the relaxed plan of the state evaluated last, and its preferred operators
   const std::vector<int>& current_relaxed_plan() const { return relaxed_plan_; }
@@ -147,8 +150,8 @@ class SearchEngine {
   int Register(const uint64_t* bits, bool* fresh);
   Node& node(int id) { return nodes_[id]; }
   void ExtractPlan(int goal_state);
-  bool TimeUp() const;
-  double Elapsed() const;  // on the time limit's clock
+  bool TimeUp();
+  double Elapsed();  // on the time limit's clock; the cpu clock is read every 16th call (a system call)
   void NoteProgress(int h);
 
   const Task& task_;
@@ -169,6 +172,8 @@ class SearchEngine {
   bool progress_ = false;  // set by NoteProgress when best_h improved
   std::chrono::steady_clock::time_point start_;
   double start_cpu_s_ = 0;
+  double cpu_elapsed_s_ = 0;
+  uint32_t clock_calls_ = 0;
   bool unsolvability_checked_ = false;
 };
 
