@@ -333,7 +333,8 @@ void RelaxedHeuristic::ExtractPlan() {
     std::fill(op_mark_.begin(), op_mark_.end(), 0);
     stamp_ = 1;
   }
-  std::vector<int> stack(goal_.begin(), goal_.end());
+  std::vector<int>& stack = stack_;
+  stack.assign(goal_.begin(), goal_.end());
   while (!stack.empty()) {
     int p = stack.back();
     stack.pop_back();

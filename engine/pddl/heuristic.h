@@ -55,7 +55,7 @@ class RelaxedHeuristic {
   std::vector<int> cost_, supporter_, counter_, acc_;
   std::vector<std::vector<int>> buckets_;
   std::vector<std::pair<int, int>> heap_;
-  std::vector<int> plan_, preferred_;
+  std::vector<int> plan_, preferred_, stack_;
   std::vector<uint32_t> prop_mark_, op_mark_, rop_mark_;
   uint32_t stamp_ = 0;
 };

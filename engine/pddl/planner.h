@@ -20,7 +20,7 @@ struct PlanResult {
   GroundingStatistics grounding;
   int num_facts = 0, num_operators = 0, num_axioms = 0;
   double total_seconds = 0;      // wall, parse (SolveFiles) + ground + search
-  double total_cpu_seconds = 0;  // the same span in thread cpu time
+  double total_cpu_seconds = 0;  // the same span in thread cpu time, when the limit is on that clock (else 0)
   bool solved() const { return status == SearchStatus::SOLVED; }
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <deque>
 #include <queue>
 
 #include <time.h>
@@ -134,11 +133,13 @@ SearchEngine::SearchEngine(const Task& task, const SearchOptions& options)
 
 SearchStatus SearchEngine::initialize() {
   start_ = std::chrono::steady_clock::now();
-  start_cpu_s_ = ThreadCpuSeconds();
+  // the cpu clock is a system call (microseconds on a virtual machine): read only on the cpu clock
+  const bool cpu = options_.time_limit_clock == TimeLimitClock::kThreadCpu;
+  start_cpu_s_ = cpu ? ThreadCpuSeconds() : 0;
   initialized_ = true;
   status_ = DoInitialize();
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
+  if (cpu) stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
   return status_;
 }
 
@@ -161,8 +162,8 @@ SearchStatus SearchEngine::step() {
     status_ = DoStep();
   }
   stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  // the cpu clock is a system call: read it only when the search ends
-  if (status_ != SearchStatus::IN_PROGRESS) stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
+  if (status_ != SearchStatus::IN_PROGRESS && options_.time_limit_clock == TimeLimitClock::kThreadCpu)
+    stats_.cpu_seconds = ThreadCpuSeconds() - start_cpu_s_;
   return status_;
 }
 
@@ -226,20 +227,28 @@ void SearchEngine::ExtractPlan(int goal_state) {
 
 namespace {
 
-// fifo buckets by integer key; the alternation open list of greedy search is two of these
+// fifo buckets by integer key; the alternation open list of greedy search is two of these. a bucket
+// is a vector read from `head`; its consumed front is dropped when it is half the vector
 template <typename E>
 class BucketQueue {
  public:
   void Push(int key, const E& e) {
     if (static_cast<size_t>(key) >= buckets_.size()) buckets_.resize(key + 1);
-    buckets_[key].push_back(e);
+    buckets_[key].items.push_back(e);
     min_ = std::min(min_, static_cast<size_t>(key));
     ++size_;
   }
   E Pop() {
-    while (buckets_[min_].empty()) ++min_;
-    E e = buckets_[min_].front();
-    buckets_[min_].pop_front();
+    while (buckets_[min_].head == buckets_[min_].items.size()) ++min_;
+    Bucket& b = buckets_[min_];
+    E e = b.items[b.head++];
+    if (b.head == b.items.size()) {
+      b.items.clear();
+      b.head = 0;
+    } else if (b.head > 1024 && b.head * 2 > b.items.size()) {
+      b.items.erase(b.items.begin(), b.items.begin() + static_cast<std::ptrdiff_t>(b.head));
+      b.head = 0;
+    }
     --size_;
     return e;
   }
@@ -249,14 +258,18 @@ class BucketQueue {
   void Visit(size_t max, F&& f) const {
     size_t n = 0;
     for (size_t k = min_; k < buckets_.size() && n < max; ++k)
-      for (const auto& e : buckets_[k]) {
+      for (size_t i = buckets_[k].head; i < buckets_[k].items.size(); ++i) {
         if (n++ >= max) return;
-        f(static_cast<int>(k), e);
+        f(static_cast<int>(k), buckets_[k].items[i]);
       }
   }
 
  private:
-  std::vector<std::deque<E>> buckets_;
+  struct Bucket {
+    std::vector<E> items;
+    size_t head = 0;
+  };
+  std::vector<Bucket> buckets_;
   size_t min_ = SIZE_MAX;
   size_t size_ = 0;
 };

@@ -66,7 +66,7 @@ struct SearchStatistics {
   bool proved_unsolvable_by_projection = false;  // FAILED because a projection has no plan
   double projection_seconds = 0;                 // cpu spent on that check
   double seconds = 0;      // wall
-  double cpu_seconds = 0;  // thread cpu, updated when the search ends (and at initialize())
+  double cpu_seconds = 0;  // thread cpu when the limit is on that clock (else 0), set when the search ends
 };
 
 // interned packed states with per-state search bookkeeping. states are hashed and compared on the
