@@ -54,6 +54,7 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.motion_time_limit_s = r.Positive("motion_time_limit_s");
   c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
   c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
+  c.floor_clearance_m = r.Positive("floor_clearance_m");
   return c;
 }
 
@@ -108,6 +109,30 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
   std::vector<std::string> all_blocks;
   for (const auto& b : scene_.blocks) all_blocks.push_back(b.name);
   static_filter_ = checker_->MakeFilter(all_blocks, {});
+  std::vector<std::string> no_floor = all_blocks;
+  no_floor.push_back("floor");  // sim::World's floor: the plane z = 0
+  static_no_floor_ = checker_->MakeFilter(no_floor, {});
+  for (const auto& held : scene_.blocks) {
+    std::vector<std::string> others;
+    for (const auto& b : scene_.blocks) {
+      if (b.name != held.name) others.push_back(b.name);
+    }
+    held_filter_.push_back(checker_->MakeFilter(others, {}));
+    others.push_back("floor");
+    held_no_floor_.push_back(checker_->MakeFilter(others, {}));
+  }
+  for (const robot::Link& link : model.tree.links()) {
+    double r = -1.0;
+    for (const robot::Shape& sh : link.collisions) {
+      double half = 0.0;
+      if (sh.kind == robot::Shape::Kind::kBox) half = sh.box_size_m.norm() / 2.0;
+      if (sh.kind == robot::Shape::Kind::kCylinder) half = std::hypot(sh.radius_m, sh.length_m / 2.0);
+      if (sh.kind == robot::Shape::Kind::kSphere) half = sh.radius_m;
+      r = std::max(r, sh.X_LS.translation().norm() + half);
+    }
+    link_radius_m_.push_back(r);
+  }
+  cube_radius_m_ = (scene_.blocks.empty() ? Eigen::Vector3d::Constant(0.05) : scene_.blocks[0].size_m).norm() / 2.0;
 
   // gripper shapes in the tool frame, kept when they reach below the obstacle height in a grasp
   const std::vector<Eigen::Isometry3d> X_WL = model.tree.LinkPoses(home_);
@@ -236,35 +261,49 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
   return {{Make(q), Make(t)}};
 }
 
+bool BinPickingStreams::AboveFloor(const Eigen::VectorXd& q, const Eigen::Isometry3d* X_TB) const {
+  const std::vector<Eigen::Isometry3d> X_WL = model_.tree.LinkPoses(q);
+  for (size_t l = 0; l < X_WL.size(); ++l) {
+    if (static_cast<int>(l) == model_.base || link_radius_m_[l] < 0) continue;  // the base stands on the floor
+    if (X_WL[l].translation().z() - link_radius_m_[l] < config_.floor_clearance_m) return false;
+  }
+  return !X_TB || (X_WL[model_.tool] * *X_TB).translation().z() - cube_radius_m_ >= config_.floor_clearance_m;
+}
+
 std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
                                                                  const Value& conf, bool direct_only) {
   motion::PlanResult r;
-  auto plan = [&](const sim::CollisionFilter& filter) {
+  const sim::CollisionFilter& filter = held_block ? held_filter_[held_block->block] : static_filter_;
+  const sim::CollisionFilter& no_floor = held_block ? held_no_floor_[held_block->block] : static_no_floor_;
+  const Eigen::Isometry3d* X_TB = held_block ? &grasp->X : nullptr;
+  auto plan = [&] {
     if (!direct_only) {
       r = planner_->Plan(home_, conf.q, filter);
-    } else if (checker_->Valid(home_, filter) && checker_->Valid(conf.q, filter) &&
-               checker_->SegmentValid(home_, conf.q, motion_.validity_resolution_rad, filter)) {
-      r.solved = true;
-      r.path = {home_, conf.q};
+      return;
     }
+    // the straight segment, sampled as RobotCollisionChecker::SegmentValid does; the floor only
+    // where a link comes near it
+    const double length = (conf.q - home_).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / motion_.validity_resolution_rad)));
+    for (int i = 0; i <= steps; ++i) {
+      const Eigen::VectorXd q = home_ + (conf.q - home_) * (static_cast<double>(i) / steps);
+      if (!checker_->Valid(q, AboveFloor(q, X_TB) ? no_floor : filter)) return;
+    }
+    r.solved = true;
+    r.path = {home_, conf.q};
   };
   if (held_block) {
-    std::vector<std::string> others;
-    for (const auto& b : scene_.blocks) {
-      if (b.name != held_block->name) others.push_back(b.name);
-    }
-    const sim::CollisionFilter filter = checker_->MakeFilter(others, {});
     world_->SetRobotPositions(home_);
     world_->Attach(held_block->name, model_.tool_link, grasp->X);
     try {
-      plan(filter);
+      plan();
     } catch (...) {
       world_->Detach(held_block->name);
       throw;
     }
     world_->Detach(held_block->name);
   } else {
-    plan(static_filter_);
+    plan();
   }
   if (!r.solved) return {};
   Value m;
