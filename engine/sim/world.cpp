@@ -78,8 +78,18 @@ struct World::Impl {
     return out;
   }
 
+  // bullet's default pools hold 4096 manifolds and 4096 algorithms (~4.5 MB, every element
+  // written when the world is made); a scene has a few hundred pairs at most, and past the pool
+  // bullet allocates on the heap, so smaller pools change nothing but the cost of a world
+  static btDefaultCollisionConstructionInfo PoolSizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 512;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 512;
+    return info;
+  }
+
   WorldOptions options;
-  btDefaultCollisionConfiguration config;
+  btDefaultCollisionConfiguration config{PoolSizes()};
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -397,6 +407,13 @@ bool FilteredCallback::needsCollision(btBroadphaseProxy* proxy) const {
   }
   const int base = w->robot_base_body;
   if ((querying == base && B.role == Role::kFloor) || (ib == base && A.role == Role::kFloor)) return false;
+  // the floor is the plane z = 0: a body whose bounding box lies higher than the counted
+  // distance cannot come that close (skips a compound-vs-plane narrow phase per link and query)
+  if (B.role == Role::kFloor) {
+    btVector3 lo, hi;
+    A.body->getAabb(lo, hi);
+    if (lo.z() > filter->max_distance_m) return false;
+  }
   return true;
 }
 
