@@ -139,7 +139,7 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
         // sees past the point), negative inside or behind it. a surface top is where f turns
         // from >= 0 to < 0 smoothly; a jump means an occluding edge, not a surface at this cell.
         struct Sample {
-          bool usable = false;
+          bool in_image = false, usable = false;
           int ui = -1, vi = -1;
           double f = 0.0;
         };
@@ -152,6 +152,7 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
           const double v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
           // the nearest pixel, inside the image (u + 0.5 > 0, so the cast rounds down)
           if (!(u > -0.5 && v > -0.5 && u + 0.5 < depth_m.cols && v + 0.5 < depth_m.rows)) return s;
+          s.in_image = true;
           s.ui = static_cast<int>(u + 0.5);
           s.vi = static_cast<int>(v + 0.5);
           const float d = depth_m.at<float>(s.vi, s.ui);
@@ -161,10 +162,11 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
         };
         // the whole line seen through one pixel (a top-down grid camera, or straight below a
         // pinhole looking down): f falls steadily down the line by less than the jump limit a
-        // step, so it meets a surface exactly when f turns negative between its two ends
+        // step, so it meets a surface exactly when the pixel is usable and f turns negative
+        // between the line's two ends
         const Sample first = sample(0), last = sample(steps - 1);
-        if (up_C.z() < 0.0 && first.usable && last.usable && first.ui == last.ui && first.vi == last.vi) {
-          out.at<std::uint8_t>(r, c) = first.f >= 0.0 && last.f < 0.0;
+        if (up_C.z() < 0.0 && first.in_image && last.in_image && first.ui == last.ui && first.vi == last.vi) {
+          out.at<std::uint8_t>(r, c) = first.usable && first.f >= 0.0 && last.f < 0.0;
           continue;
         }
         bool have_previous = false;
