@@ -118,8 +118,10 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
       if (b.name != held.name) others.push_back(b.name);
     }
     held_filter_.push_back(checker_->MakeFilter(others, {}));
+    held_only_.push_back(world_->MakeCollisionFilter(others, world_->robot_link_bodies(), {}));
     others.push_back("floor");
     held_no_floor_.push_back(checker_->MakeFilter(others, {}));
+    held_only_no_floor_.push_back(world_->MakeCollisionFilter(others, world_->robot_link_bodies(), {}));
   }
   for (const robot::Link& link : model.tree.links()) {
     double r = -1.0;
@@ -271,26 +273,33 @@ bool BinPickingStreams::AboveFloor(const Eigen::VectorXd& q, const Eigen::Isomet
 }
 
 std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
-                                                                 const Value& conf, bool direct_only) {
+                                                                 const ValuePtr& conf, bool direct_only) {
   motion::PlanResult r;
-  const sim::CollisionFilter& filter = held_block ? held_filter_[held_block->block] : static_filter_;
-  const sim::CollisionFilter& no_floor = held_block ? held_no_floor_[held_block->block] : static_no_floor_;
+  const Eigen::VectorXd& q_to = conf->q;
+  // holding: where the arm alone is known to clear the segment, only the held cube is checked
+  auto arm = arm_segment_clear_.find(conf);
+  const bool arm_clear = held_block && arm != arm_segment_clear_.end() && arm->second;
+  if (direct_only && held_block && arm != arm_segment_clear_.end() && !arm->second) return {};
+  const int b = held_block ? held_block->block : -1;
+  const sim::CollisionFilter& filter = !held_block ? static_filter_ : arm_clear ? held_only_[b] : held_filter_[b];
+  const sim::CollisionFilter& no_floor =
+      !held_block ? static_no_floor_ : arm_clear ? held_only_no_floor_[b] : held_no_floor_[b];
   const Eigen::Isometry3d* X_TB = held_block ? &grasp->X : nullptr;
   auto plan = [&] {
     if (!direct_only) {
-      r = planner_->Plan(home_, conf.q, filter);
+      r = planner_->Plan(home_, q_to, held_block ? held_filter_[b] : static_filter_);
       return;
     }
     // the straight segment, sampled as RobotCollisionChecker::SegmentValid does; the floor only
     // where a link comes near it
-    const double length = (conf.q - home_).norm();
+    const double length = (q_to - home_).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(length / motion_.validity_resolution_rad)));
     for (int i = 0; i <= steps; ++i) {
-      const Eigen::VectorXd q = home_ + (conf.q - home_) * (static_cast<double>(i) / steps);
+      const Eigen::VectorXd q = home_ + (q_to - home_) * (static_cast<double>(i) / steps);
       if (!checker_->Valid(q, AboveFloor(q, X_TB) ? no_floor : filter)) return;
     }
     r.solved = true;
-    r.path = {home_, conf.q};
+    r.path = {home_, q_to};
   };
   if (held_block) {
     world_->SetRobotPositions(home_);
@@ -305,6 +314,8 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* he
   } else {
     plan();
   }
+  // the arm's own verdict on the straight segment: an empty-hand check, or a holding one that held
+  if (direct_only && (!held_block || r.solved)) arm_segment_clear_.emplace(conf, r.solved);
   if (!r.solved) return {};
   Value m;
   m.kind = Value::Kind::kTraj;
@@ -384,15 +395,15 @@ StreamRegistry BinPickingStreams::Registry() {
                              2};
   // the straight joint-space segment first; ompl only when the planner finds nothing without it
   r["plan-free-motion"] = {[this](const std::vector<ValuePtr>& in) {
-                             return FallbackGenerator([this, in] { return PlanMotion(nullptr, nullptr, *in[0], true); },
-                                                      [this, in] { return PlanMotion(nullptr, nullptr, *in[0], false); });
+                             return FallbackGenerator([this, in] { return PlanMotion(nullptr, nullptr, in[0], true); },
+                                                      [this, in] { return PlanMotion(nullptr, nullptr, in[0], false); });
                            },
                            3};
   // inputs (?b ?p ?g ?q ?t)
   r["plan-holding-motion"] = {[this](const std::vector<ValuePtr>& in) {
                                 return FallbackGenerator(
-                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3], true); },
-                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), *in[3], false); });
+                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), in[3], true); },
+                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), in[3], false); });
                               },
                               3};
   // inputs (?b ?p ?g ?b2 ?p2)

@@ -3,6 +3,7 @@
 // the bin-picking streams (assets/pddl/bin_picking/stream.pddl) bound to geometry: placements on the
 // plate, top grasps, ik with a straight approach, ompl motions from home, and collision tests.
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,7 +85,7 @@ class BinPickingStreams {
   bool AboveFloor(const Eigen::VectorXd& q, const Eigen::Isometry3d* X_TB) const;
   std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& block, const Value& pose, const Value& grasp);
   // home -> conf (holding held_block in grasp when given); direct_only: the straight segment or nothing
-  std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const Value& conf,
+  std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const ValuePtr& conf,
                                                 bool direct_only);
 
   const robot::RobotModel& model_;
@@ -100,6 +101,9 @@ class BinPickingStreams {
   sim::CollisionFilter static_filter_;  // every cube ignored: walls, plate, floor and self
   sim::CollisionFilter static_no_floor_;  // the same without the floor
   std::vector<sim::CollisionFilter> held_filter_, held_no_floor_;  // per held block: the other cubes ignored
+  std::vector<sim::CollisionFilter> held_only_, held_only_no_floor_;  // the same, only the held cube queried
+  // whether the arm alone (cubes ignored) clears the straight segment home -> conf
+  std::map<ValuePtr, bool> arm_segment_clear_;
   std::vector<double> link_radius_m_;     // per link: a sphere about its origin holding its shapes (-1: none)
   double cube_radius_m_ = 0.0;
   std::vector<GripperShape> gripper_;
