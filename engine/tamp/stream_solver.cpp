@@ -1,9 +1,7 @@
 #include "engine/tamp/stream_solver.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <functional>
-#include <iostream>
 #include <unordered_set>
 
 #include "engine/common/error.h"
@@ -448,13 +446,7 @@ bool StreamSolver::Plan(std::vector<GAction>* out) {
   problem.goal = plan_goal_;
   stats_.last_problem_facts = static_cast<int>(problem.init.size());
   ++stats_.searches;
-  const auto g0 = std::chrono::steady_clock::now();
   pddl::Task task = pddl::BuildTask(plan_domain_, problem);
-  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
-    std::cerr << "  ground " << std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count()
-              << "s facts=" << task.facts.size() << " ops=" << task.operators.size() << " axioms=" << task.axioms.size()
-              << " impossible=" << task.goal_impossible << "\n";
-  }
   if (task.goal_impossible) return false;
   pddl::SearchOptions so = options_.search;
   const double left = options_.time_limit_s - Elapsed();
@@ -816,25 +808,11 @@ Status StreamSolver::AdaptiveStep() {
   const auto t0 = std::chrono::steady_clock::now();
   const bool pruned = Instantiate(complexity_);
   new_facts_ = false;  // what the instantiation found, this search has
-  const auto t1 = std::chrono::steady_clock::now();
   std::vector<GAction> actions;
   const bool found = Plan(&actions);
-  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
-    std::cerr << "  instantiate " << std::chrono::duration<double>(t1 - t0).count() << "s plan "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() << "s\n";
-  }
   stats_.search_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
-    std::cerr << "search c=" << complexity_ << " facts=" << stats_.last_problem_facts << " opt=" << opt_.size()
-              << " found=" << found << " pruned=" << pruned << " queue=" << queue_.size()
-              << " t=" << Elapsed() << "\n";
-  }
   if (found) {
     Skeleton skel{actions, ExtractStreamPlan(actions)};
-    if (std::getenv("PUSHTAMP_TAMP_TRACE")) {
-      for (const auto& a : actions) std::cerr << "  " << FormatAction(a) << "\n";
-      std::cerr << "  stream plan: " << skel.stream_plan.size() << "\n";
-    }
     skeletons_.push_back(std::move(skel));
     ++stats_.skeletons;
     Binding b;
