@@ -129,6 +129,26 @@ TEST(Solver, AdaptiveAndIncrementalAgreeOnRandomScenes) {
   EXPECT_EQ(TheSolver().solve(s, 30.0, Algorithm::kIncremental).status, Status::FAILED);
 }
 
+TEST(Solver, NegatedTestsGiveTheVerdictsOfThePositiveCFreeFacts) {
+  // the planner sees failed collision tests instead of passed ones: the same answers
+  TampConfig positive = DefaultTampConfig();
+  positive.negate_tests = false;
+  const Solver plain(TheSolver().model(), BinPickingFiles::LoadDefault(), positive, motion::DefaultMotionConfig());
+  const auto cfg = scene::DefaultGeneratorConfig();
+  const std::vector<scene::Scene> scenes = {scene::GenerateUniform(7, 12, cfg), scene::GenerateInterlock(4, 3, cfg),
+                                            scene::GenerateUniform(5, 3, cfg), SpreadOut5()};
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const SolveResult a = TheSolver().solve(scenes[i], 30.0, Algorithm::kAdaptive);
+    const SolveResult b = plain.solve(scenes[i], 30.0, Algorithm::kAdaptive);
+    ASSERT_NE(a.status, Status::TIMEOUT) << "scene " << i;
+    EXPECT_EQ(a.status, b.status) << "scene " << i;
+    if (!a.solved()) continue;
+    const ExecutionResult e = ExecutePlan(TheSolver().model(), scenes[i], a, motion::DefaultMotionConfig());
+    EXPECT_EQ(e.collisions, 0) << "scene " << i;
+    EXPECT_TRUE(e.all_on_plate()) << "scene " << i;
+  }
+}
+
 TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
   auto session = TheSolver().start(SpreadOut5(), 20.0, Algorithm::kAdaptive);
   session->initialize();

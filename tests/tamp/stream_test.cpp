@@ -82,5 +82,26 @@ TEST(Streams, GeneratorsAreFiniteAndSayWhenExhausted) {
   EXPECT_TRUE(test->exhausted());
 }
 
+TEST(Streams, AFallbackRunsItsCostlyCallOnlyWhenTheCheapOneGaveNothing) {
+  int costly_calls = 0;
+  auto costly = [&]() -> std::vector<std::vector<ValuePtr>> {
+    ++costly_calls;
+    return {{}};
+  };
+  auto hit = FallbackGenerator([]() -> std::vector<std::vector<ValuePtr>> { return {{}}; }, costly);
+  EXPECT_EQ(hit->Next().size(), 1u);
+  EXPECT_TRUE(hit->exhausted());
+  EXPECT_FALSE(hit->deferred());
+  EXPECT_EQ(costly_calls, 0);
+
+  auto miss = FallbackGenerator([]() -> std::vector<std::vector<ValuePtr>> { return {}; }, costly);
+  EXPECT_TRUE(miss->Next().empty());
+  EXPECT_FALSE(miss->exhausted());  // not a verdict yet: the costly try is still to come
+  EXPECT_TRUE(miss->deferred());
+  EXPECT_EQ(miss->Next().size(), 1u);
+  EXPECT_TRUE(miss->exhausted());
+  EXPECT_EQ(costly_calls, 1);
+}
+
 }  // namespace
 }  // namespace pushtamp::tamp
