@@ -54,7 +54,6 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.motion_time_limit_s = r.Positive("motion_time_limit_s");
   c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
   c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
-  c.floor_clearance_m = r.Positive("floor_clearance_m");
   return c;
 }
 
@@ -109,9 +108,6 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
   std::vector<std::string> all_blocks;
   for (const auto& b : scene_.blocks) all_blocks.push_back(b.name);
   static_filter_ = checker_->MakeFilter(all_blocks, {});
-  std::vector<std::string> no_floor = all_blocks;
-  no_floor.push_back("floor");  // sim::World's floor: the plane z = 0
-  static_no_floor_ = checker_->MakeFilter(no_floor, {});
   for (const auto& held : scene_.blocks) {
     std::vector<std::string> others;
     for (const auto& b : scene_.blocks) {
@@ -119,22 +115,7 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
     }
     held_filter_.push_back(checker_->MakeFilter(others, {}));
     held_only_.push_back(world_->MakeCollisionFilter(others, world_->robot_link_bodies(), {}));
-    others.push_back("floor");
-    held_no_floor_.push_back(checker_->MakeFilter(others, {}));
-    held_only_no_floor_.push_back(world_->MakeCollisionFilter(others, world_->robot_link_bodies(), {}));
   }
-  for (const robot::Link& link : model.tree.links()) {
-    double r = -1.0;
-    for (const robot::Shape& sh : link.collisions) {
-      double half = 0.0;
-      if (sh.kind == robot::Shape::Kind::kBox) half = sh.box_size_m.norm() / 2.0;
-      if (sh.kind == robot::Shape::Kind::kCylinder) half = std::hypot(sh.radius_m, sh.length_m / 2.0);
-      if (sh.kind == robot::Shape::Kind::kSphere) half = sh.radius_m;
-      r = std::max(r, sh.X_LS.translation().norm() + half);
-    }
-    link_radius_m_.push_back(r);
-  }
-  cube_radius_m_ = (scene_.blocks.empty() ? Eigen::Vector3d::Constant(0.05) : scene_.blocks[0].size_m).norm() / 2.0;
 
   // gripper shapes in the tool frame, kept when they reach below the obstacle height in a grasp
   const std::vector<Eigen::Isometry3d> X_WL = model.tree.LinkPoses(home_);
@@ -263,15 +244,6 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
   return {{Make(q), Make(t)}};
 }
 
-bool BinPickingStreams::AboveFloor(const Eigen::VectorXd& q, const Eigen::Isometry3d* X_TB) const {
-  const std::vector<Eigen::Isometry3d> X_WL = model_.tree.LinkPoses(q);
-  for (size_t l = 0; l < X_WL.size(); ++l) {
-    if (static_cast<int>(l) == model_.base || link_radius_m_[l] < 0) continue;  // the base stands on the floor
-    if (X_WL[l].translation().z() - link_radius_m_[l] < config_.floor_clearance_m) return false;
-  }
-  return !X_TB || (X_WL[model_.tool] * *X_TB).translation().z() - cube_radius_m_ >= config_.floor_clearance_m;
-}
-
 std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
                                                                  const ValuePtr& conf, bool direct_only) {
   motion::PlanResult r;
@@ -282,21 +254,17 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* he
   if (direct_only && held_block && arm != arm_segment_clear_.end() && !arm->second) return {};
   const int b = held_block ? held_block->block : -1;
   const sim::CollisionFilter& filter = !held_block ? static_filter_ : arm_clear ? held_only_[b] : held_filter_[b];
-  const sim::CollisionFilter& no_floor =
-      !held_block ? static_no_floor_ : arm_clear ? held_only_no_floor_[b] : held_no_floor_[b];
-  const Eigen::Isometry3d* X_TB = held_block ? &grasp->X : nullptr;
   auto plan = [&] {
     if (!direct_only) {
       r = planner_->Plan(home_, q_to, held_block ? held_filter_[b] : static_filter_);
       return;
     }
-    // the straight segment, sampled as RobotCollisionChecker::SegmentValid does; the floor only
-    // where a link comes near it
+    // the straight segment, sampled as RobotCollisionChecker::SegmentValid does (each sample once)
     const double length = (q_to - home_).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(length / motion_.validity_resolution_rad)));
     for (int i = 0; i <= steps; ++i) {
       const Eigen::VectorXd q = home_ + (q_to - home_) * (static_cast<double>(i) / steps);
-      if (!checker_->Valid(q, AboveFloor(q, X_TB) ? no_floor : filter)) return;
+      if (!checker_->Valid(q, filter)) return;
     }
     r.solved = true;
     r.path = {home_, q_to};

@@ -42,7 +42,6 @@ struct TampConfig {
   double motion_time_limit_s = 0.5;
   double trajectory_check_resolution_rad = 0.05;
   double trajectory_margin_m = 0.005;
-  double floor_clearance_m = 0.01;      // motion checks skip the floor where every link stays this far above it
 };
 
 TampConfig LoadTampConfig(const std::filesystem::path& path);
@@ -80,9 +79,6 @@ class BinPickingStreams {
     Eigen::Vector3d size_m;
   };
   std::vector<ValuePtr> PlacementsFor(int block) const;
-  // every link's bounding sphere (and the held cube's, given its grasp X_TB) above the floor by
-  // floor_clearance_m: bullet's floor plane cannot touch the robot at q
-  bool AboveFloor(const Eigen::VectorXd& q, const Eigen::Isometry3d* X_TB) const;
   std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& block, const Value& pose, const Value& grasp);
   // home -> conf (holding held_block in grasp when given); direct_only: the straight segment or nothing
   std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const ValuePtr& conf,
@@ -99,13 +95,10 @@ class BinPickingStreams {
   std::unique_ptr<motion::RobotCollisionChecker> checker_;
   std::unique_ptr<motion::MotionPlanner> planner_;
   sim::CollisionFilter static_filter_;  // every cube ignored: walls, plate, floor and self
-  sim::CollisionFilter static_no_floor_;  // the same without the floor
-  std::vector<sim::CollisionFilter> held_filter_, held_no_floor_;  // per held block: the other cubes ignored
-  std::vector<sim::CollisionFilter> held_only_, held_only_no_floor_;  // the same, only the held cube queried
+  std::vector<sim::CollisionFilter> held_filter_;  // per held block: the other cubes ignored
+  std::vector<sim::CollisionFilter> held_only_;    // the same, only the held cube queried
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
-  std::vector<double> link_radius_m_;     // per link: a sphere about its origin holding its shapes (-1: none)
-  double cube_radius_m_ = 0.0;
   std::vector<GripperShape> gripper_;
   std::vector<ValuePtr> blocks_, poses_;
   ValuePtr plate_;
