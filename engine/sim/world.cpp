@@ -305,6 +305,20 @@ void World::Step(int steps) {
 double World::time_s() const { return impl_->time_s; }
 const WorldOptions& World::options() const { return impl_->options; }
 
+double World::FastestBodySpeed() const {
+  double fastest = 0.0;
+  for (const auto& b : impl_->bodies) {
+    if (b->role != Role::kBlock && b->role != Role::kWall) continue;
+    // a point on the body's edge moves at most |v| + |omega| * half-diagonal
+    btVector3 aabb_min, aabb_max;
+    b->shapes[0]->getAabb(btTransform::getIdentity(), aabb_min, aabb_max);
+    const double radius = 0.5 * (aabb_max - aabb_min).length();
+    fastest = std::max<double>(fastest, b->body->getLinearVelocity().length() +
+                                           b->body->getAngularVelocity().length() * radius);
+  }
+  return fastest;
+}
+
 SettleResult World::Settle(double max_time_s, double speed_tolerance_mps) {
   Impl& w = *impl_;
   SettleResult r;
@@ -313,16 +327,7 @@ SettleResult World::Settle(double max_time_s, double speed_tolerance_mps) {
   while (r.simulated_s < max_time_s) {
     Step(1);
     r.simulated_s += w.options.time_step_s;
-    double fastest = 0.0;
-    for (const auto& b : w.bodies) {
-      if (b->role != Role::kBlock && b->role != Role::kWall) continue;
-      // a point on the body's edge moves at most |v| + |omega| * half-diagonal
-      btVector3 aabb_min, aabb_max;
-      b->shapes[0]->getAabb(btTransform::getIdentity(), aabb_min, aabb_max);
-      const double radius = 0.5 * (aabb_max - aabb_min).length();
-      fastest = std::max<double>(fastest, b->body->getLinearVelocity().length() +
-                                             b->body->getAngularVelocity().length() * radius);
-    }
+    const double fastest = FastestBodySpeed();
     r.max_speed_mps = fastest;
     quiet = fastest < speed_tolerance_mps ? quiet + 1 : 0;
     if (quiet >= kQuietStepsNeeded) {

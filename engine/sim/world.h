@@ -83,6 +83,8 @@ class World {
 
   // step until every block and wall moves slower than the tolerance, or max_time_s passes
   SettleResult Settle(double max_time_s = 2.0, double speed_tolerance_mps = 1e-3);
+  // the fastest any point of a block or wall moves now (|v| + |omega| * half-diagonal), m/s
+  double FastestBodySpeed() const;
 
   // write the simulated block and wall poses back into the scene
   void ReadBack(scene::Scene& scene) const;
