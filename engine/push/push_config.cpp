@@ -44,6 +44,8 @@ PushConfig LoadPushConfig(const std::filesystem::path& path) {
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.reset_scene_after_wall_hit = r.Bool("reset_scene_after_wall_hit");
   if (r.Has("scene_starts_at_rest")) c.scene_starts_at_rest = r.Bool("scene_starts_at_rest");
+  if (r.Has("retreat_check_rise_m")) c.retreat_check_rise_m = r.NonNegative("retreat_check_rise_m");
+  if (r.Has("retreat_clearance_m")) c.retreat_clearance_m = r.NonNegative("retreat_clearance_m");
   return c;
 }
 

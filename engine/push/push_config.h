@@ -38,6 +38,12 @@ struct PushConfig {
   // the scene a push starts from is at rest: its blocks and walls start asleep in bullet and
   // wake when touched (sim::WorldOptions::start_asleep)
   bool scene_starts_at_rest = true;
+  // once the hand has risen retreat_check_rise_m on the way up, the rest of the retreat is not
+  // stepped when every remaining pose keeps retreat_clearance_m from every body and no body
+  // moves fast enough to close that gap meanwhile: the robot is put at the end at once
+  // (0 clearance: always step the whole retreat)
+  double retreat_check_rise_m = 0.05;
+  double retreat_clearance_m = 0.02;
 };
 
 PushConfig LoadPushConfig(const std::filesystem::path& path);

@@ -28,6 +28,25 @@ std::string Names(const std::vector<sim::Contact>& contacts) {
 
 }  // namespace
 
+bool PushExecutor::RestOfRetreatIsClear(sim::World& world, const motion::JointTrajectory& trajectory,
+                                        double t_now_s) const {
+  const double remaining_s = trajectory.t_s.back() - t_now_s;
+  // nothing may close the clearance while the robot would still be on its way
+  if (world.FastestBodySpeed() * remaining_s >= config_.retreat_clearance_m) return false;
+  const sim::CollisionFilter clear = world.MakeCollisionFilter({}, {}, {}, config_.retreat_clearance_m);
+  const Eigen::VectorXd q_now = trajectory.At(t_now_s);
+  bool touches = false;
+  for (size_t i = 0; i < trajectory.q.size() && !touches; ++i) {
+    if (trajectory.t_s[i] > t_now_s) {
+      world.SetRobotPositions(trajectory.q[i]);
+      touches = world.RobotInCollision(clear);
+    }
+  }
+  // put the robot back where it is: the next step derives its velocity from here as before
+  world.SetRobotPositions(q_now);
+  return !touches;
+}
+
 PushExecutor::PushExecutor(const robot::RobotModel& model, perception::Observer& observer, const PushConfig& config,
                            const motion::MotionConfig& motion)
     : model_(model), observer_(observer), config_(config), motion_(motion) {}
@@ -81,7 +100,10 @@ PushPlan PushExecutor::PlanPushAtYaw(const Eigen::Vector3d& p_start_W, const Eig
   plan.transit = transit.path;
   plan.trajectory = motion::TimeParameterize(down.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps);
   plan.trajectory.Append(motion::TimeParameterize(line.q, v_max, motion_.velocity_scale, step / config_.push_speed_mps));
+  const size_t retreat_start = plan.trajectory.q.size() - 1;
   plan.trajectory.Append(motion::TimeParameterize(up.q, v_max, motion_.velocity_scale, step / config_.approach_speed_mps));
+  const size_t rise = static_cast<size_t>(std::lround(config_.retreat_check_rise_m / step));
+  plan.retreat_check_s = plan.trajectory.t_s[std::min(retreat_start + rise, plan.trajectory.q.size() - 1)];
   return plan;
 }
 
@@ -152,6 +174,13 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
   const double dt = world.options().time_step_s;
   const int steps = static_cast<int>(std::ceil(plan.trajectory.duration_s() / dt));
   for (int k = 1; k <= steps; ++k) {
+    // once up the retreat, the rest of it may touch nothing: then the robot goes to its end at once
+    if (config_.retreat_clearance_m > 0.0 && (k - 1) * dt < plan.retreat_check_s && k * dt >= plan.retreat_check_s &&
+        RestOfRetreatIsClear(world, plan.trajectory, (k - 1) * dt)) {
+      world.SetRobotPositions(plan.trajectory.q.back());
+      result.retreat_skipped_s = (steps - k + 1) * dt;
+      break;
+    }
     world.MoveRobotTo(plan.trajectory.At(k * dt));
     world.Step(1);
   }

@@ -23,6 +23,7 @@ class InverseKinematics;
 }  // namespace pushtamp::robot
 namespace pushtamp::sim {
 struct CollisionFilter;
+class World;
 }  // namespace pushtamp::sim
 
 namespace pushtamp::push {
@@ -32,6 +33,7 @@ namespace pushtamp::push {
 struct PushPlan {
   std::vector<Eigen::VectorXd> transit;
   motion::JointTrajectory trajectory;
+  double retreat_check_s = 0.0;  // when the hand has risen retreat_check_rise_m on the way up
   std::string failure;
 };
 
@@ -54,6 +56,7 @@ struct PushResult {
   std::vector<Eigen::VectorXd> transit;  // joint path from the start configuration to above the push
   motion::JointTrajectory trajectory;    // approach, push line and retreat, as executed in bullet
   double simulated_s = 0.0;
+  double retreat_skipped_s = 0.0;  // the retreat's last part, clear of everything, not stepped
 
   scene::Scene scene_after;    // the scene the next push starts from
   Eigen::VectorXd q_after;     // the robot's configuration after the push
@@ -84,6 +87,11 @@ class PushExecutor {
                          const Eigen::VectorXd& q_start, motion::RobotCollisionChecker& checker,
                          motion::MotionPlanner& planner, const robot::InverseKinematics& ik,
                          const sim::CollisionFilter& pushing) const;
+
+  // at time t_now_s of the trajectory: every remaining pose of it keeps retreat_clearance_m from
+  // every block, wall, plate and the floor, and no body moves fast enough to close that before
+  // the trajectory ends. leaves the robot at t_now_s.
+  bool RestOfRetreatIsClear(sim::World& world, const motion::JointTrajectory& trajectory, double t_now_s) const;
 
   const robot::RobotModel& model_;
   perception::Observer& observer_;

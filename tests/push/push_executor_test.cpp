@@ -67,6 +67,23 @@ TEST_F(PushTest, PushThroughTheInterlockMovesBlocks) {
   EXPECT_EQ(perception::ImageDifferenceL2(r.observation_after.bin, fresh.bin), 0.0);
 }
 
+TEST_F(PushTest, TheRetreatsClearEndIsNotSteppedAndChangesNothingThatCounts) {
+  const scene::Scene s = Interlock();
+  const PushResult fast = Push(s, {10, 2, 10, 19});
+  PushConfig every_step = DefaultPushConfig();
+  every_step.retreat_clearance_m = 0.0;
+  const PushResult slow = Push(s, {10, 2, 10, 19}, every_step);
+  ASSERT_TRUE(fast.valid_i && slow.valid_i);
+  // the hand is 2 cm clear of everything well before the top of the 12.5 cm retreat
+  EXPECT_GT(fast.retreat_skipped_s, 0.2);
+  EXPECT_EQ(slow.retreat_skipped_s, 0.0);
+  EXPECT_LT(fast.simulated_s, slow.simulated_s);
+  EXPECT_EQ(fast.valid_e, slow.valid_e);
+  EXPECT_EQ(fast.valid_c, slow.valid_c);
+  EXPECT_LE(perception::ImageDifferenceL2(fast.objects_after, slow.objects_after), fast.epsilon);
+  EXPECT_EQ(fast.q_after, slow.q_after);
+}
+
 TEST_F(PushTest, PushThroughEmptySpaceChangesNothing) {
   const scene::Scene s = Interlock();
   const PushResult r = Push(s, {0, 0, 0, 5});  // along x = 0.40, far from the lattice
