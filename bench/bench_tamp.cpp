@@ -110,21 +110,29 @@ void BM_Interlock(benchmark::State& state) {
   const auto cfg = scene::DefaultGeneratorConfig();
   TheSolver();
   for (auto _ : state) {
-    std::vector<double> failed_s;
+    std::vector<double> failed_s, failed_cpu_s;
     int solved = 0, timeouts = 0;
     for (int seed = 0; seed < count; ++seed) {
       const scene::Scene s = scene::GenerateInterlock(5, static_cast<std::uint64_t>(seed), cfg);
+      const double c0 = ThreadCpuSeconds();
       const tamp::SolveResult r = TheSolver().solve(s, limit);
+      const double cpu_s = ThreadCpuSeconds() - c0;
       solved += r.solved();
       timeouts += r.status == tamp::Status::TIMEOUT;
-      if (r.status == tamp::Status::FAILED) failed_s.push_back(r.stats.total_s);
-      std::fprintf(stderr, "interlock seed %d %s %.4f s\n", seed, tamp::ToString(r.status), r.stats.total_s);
+      if (r.status == tamp::Status::FAILED) {
+        failed_s.push_back(r.stats.total_s);
+        failed_cpu_s.push_back(cpu_s);
+      }
+      std::fprintf(stderr, "interlock seed %d %s %.4f s wall %.4f s cpu\n", seed, tamp::ToString(r.status),
+                   r.stats.total_s, cpu_s);
     }
     state.counters["scenes"] = count;
     state.counters["solved"] = solved;
     state.counters["timeouts"] = timeouts;
     state.counters["failed_median_ms"] = 1e3 * Quantile(failed_s, 0.5);
     state.counters["failed_p95_ms"] = 1e3 * Quantile(failed_s, 0.95);
+    state.counters["failed_cpu_median_ms"] = 1e3 * Quantile(failed_cpu_s, 0.5);
+    state.counters["failed_cpu_p95_ms"] = 1e3 * Quantile(failed_cpu_s, 0.95);
   }
 }
 BENCHMARK(BM_Interlock)->Name("interlock")->Iterations(1)->Unit(benchmark::kSecond);
