@@ -45,6 +45,8 @@ void Run(const RenderArgs& a) {
 
   perception::Observer observer(config);
   const perception::Observation obs = observer.Observe(scene);
+  // rgb.png and depth.png: the paper's depth camera (the binary images may come from grid cameras)
+  const render::Frame camera_frame = observer.CameraFrame(scene);
   Eigen::VectorXd q;
   if (robot) {
     const Eigen::VectorXd q_arm = Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7);
@@ -54,8 +56,8 @@ void Run(const RenderArgs& a) {
 
   fs::create_directories(a.out);
   const fs::path out(a.out);
-  perception::SaveRgbPng(out / "rgb.png", perception::RgbImage(obs.frame));
-  perception::SaveDepthPng16(out / "depth.png", perception::DepthImage(obs.frame));
+  perception::SaveRgbPng(out / "rgb.png", perception::RgbImage(camera_frame));
+  perception::SaveDepthPng16(out / "depth.png", perception::DepthImage(camera_frame));
   perception::SaveBinaryPng(out / "objects.png", obs.objects);
   perception::SaveBinaryPng(out / "bin.png", obs.bin);
   perception::SaveRgbPng(out / "view.png", perception::RgbImage(view));
