@@ -19,6 +19,7 @@ struct PlanArgs {
   std::string problem;
   std::string search = "lazy-ff";
   double time_limit_s = 30;
+  bool cpu_time = false;
   std::string plan_out;
   std::string validate;
   bool json = false;
@@ -27,6 +28,9 @@ struct PlanArgs {
 void Run(const PlanArgs& a) {
   pddl::SearchOptions options = pddl::SearchOptionsByName(a.search);
   options.time_limit_s = a.time_limit_s;
+  if (a.cpu_time) options.time_limit_clock = pddl::TimeLimitClock::kThreadCpu;
+  // a search still running after 1 s tries once to prove the task unsolvable by projection
+  options.unsolvability_check_after_s = 1.0;
   pddl::Task task;
   pddl::Domain domain = pddl::ParseDomainFile(a.domain);
   pddl::Problem problem = pddl::ParseProblemFile(a.problem, domain);
@@ -68,9 +72,11 @@ void Run(const PlanArgs& a) {
         {"evaluated", r.search.evaluated},
         {"dead_ends", r.search.dead_ends},
         {"initial_h", r.search.initial_h},
+        {"proved_unsolvable_by_projection", r.search.proved_unsolvable_by_projection},
         {"seconds", r.search.seconds}}},
       {"total_s", r.total_seconds},
   };
+  if (a.cpu_time) result["total_cpu_s"] = r.total_cpu_seconds;
   if (!a.plan_out.empty() && r.solved()) result["plan_written_to"] = a.plan_out;
   PrintResult(a.json, result, [&] {
     std::printf("%s", text.c_str());
@@ -94,10 +100,12 @@ void RegisterPlanCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan", "solve a pddl task: parse, ground, heuristic search, ipc plan");
   cmd->add_option("domain", args->domain, "domain.pddl")->required()->check(CLI::ExistingFile);
   cmd->add_option("problem", args->problem, "problem.pddl")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--search", args->search, "lazy-ff (default), lazy-add, eager-ff, eager-add, wastar, astar")
-      ->check(CLI::IsMember({"lazy-ff", "lazy-add", "eager-ff", "eager-add", "wastar", "astar"}));
+  cmd->add_option("--search", args->search,
+                  "lazy-ff (default), lazy-add, eager-ff, eager-add, wastar, astar, bfs, portfolio")
+      ->check(CLI::IsMember({"lazy-ff", "lazy-add", "eager-ff", "eager-add", "wastar", "astar", "bfs", "portfolio"}));
   cmd->add_option("--time-limit", args->time_limit_s, "search time limit in seconds (0: none)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--cpu-time", args->cpu_time, "count the time limit in cpu seconds of the planner (default: wall)");
   cmd->add_option("--plan-out", args->plan_out, "write the ipc plan to this file");
   cmd->add_option("--validate", args->validate, "validate this plan file instead of searching");
   cmd->add_flag("--json", args->json, "print one json object");
