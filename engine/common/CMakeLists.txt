@@ -3,6 +3,7 @@ add_library(pushtamp_common
   error.cpp
   json_reader.cpp
   rotation.cpp
+  step_status.cpp
 )
 target_include_directories(pushtamp_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pushtamp_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

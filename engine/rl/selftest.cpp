@@ -69,7 +69,7 @@ nlohmann::json RunSelftest(const SelftestOptions& o) {
   r["total_steps"] = config.ppo.total_steps;
   r["steps_trained"] = trainer.global_step();
   r["updates"] = trainer.updates_done();
-  r["status"] = StatusName(status);
+  r["status"] = ToString(status);
   r["solved"] = trainer.solved();
   r["solved_at_step"] = trainer.solved_at_step();
   r["solve_metric"] = config.solve.metric;

@@ -10,16 +10,6 @@
 
 namespace pushtamp::rl {
 
-const char* StatusName(Status s) {
-  switch (s) {
-    case Status::IN_PROGRESS: return "IN_PROGRESS";
-    case Status::SOLVED: return "SOLVED";
-    case Status::FAILED: return "FAILED";
-    case Status::TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
-
 Trainer::Trainer(TrainConfig config) : config_(std::move(config)) {}
 
 Trainer::~Trainer() = default;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/step_status.h"
 #include "engine/rl/config.h"
 #include "engine/rl/ppo.h"
 #include "engine/rl/policy.h"
@@ -17,8 +18,7 @@
 
 namespace pushtamp::rl {
 
-enum class Status { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
-const char* StatusName(Status s);
+using Status = StepStatus;
 
 // what one update did; one row of metrics.csv
 struct UpdateMetrics {

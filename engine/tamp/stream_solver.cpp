@@ -9,16 +9,6 @@
 
 namespace pushtamp::tamp {
 
-const char* ToString(Status s) {
-  switch (s) {
-    case Status::IN_PROGRESS: return "IN_PROGRESS";
-    case Status::SOLVED: return "SOLVED";
-    case Status::FAILED: return "FAILED";
-    case Status::TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
-
 Algorithm AlgorithmByName(const std::string& name) {
   if (name == "adaptive") return Algorithm::kAdaptive;
   if (name == "incremental") return Algorithm::kIncremental;

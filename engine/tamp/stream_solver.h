@@ -13,14 +13,15 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/common/step_status.h"
 #include "engine/pddl/ast.h"
 #include "engine/pddl/search.h"
 #include "engine/tamp/stream.h"
 
 namespace pushtamp::tamp {
 
-enum class Status { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
-const char* ToString(Status s);
+using Status = StepStatus;
+using pushtamp::ToString;
 
 enum class Algorithm { kAdaptive, kIncremental };
 Algorithm AlgorithmByName(const std::string& name);  // "adaptive" | "incremental"; throws otherwise
