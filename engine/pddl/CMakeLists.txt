@@ -4,6 +4,8 @@ add_library(pushtamp_pddl
   state_space.cpp
   heuristic.cpp
   search.cpp
+  hill_climbing.cpp
+  landmarks.cpp
   projection.cpp
   plan.cpp
   lifted_validator.cpp

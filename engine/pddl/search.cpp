@@ -7,6 +7,8 @@
 #include <time.h>
 
 #include "engine/common/error.h"
+#include "engine/pddl/hill_climbing.h"
+#include "engine/pddl/landmarks.h"
 #include "engine/pddl/projection.h"
 
 namespace pushtamp::pddl {
@@ -48,13 +50,22 @@ SearchOptions SearchOptionsByName(const std::string& name) {
     o.algorithm = SearchAlgorithm::kPortfolio;
     return o;
   }
+  if (name == "lazy-lm-ff" || name == "lazy-lm") {
+    o.landmarks = true;
+    o.landmark_count_only = name == "lazy-lm";
+    return o;
+  }
+  if (name == "ehc") {
+    o.algorithm = SearchAlgorithm::kEnforcedHillClimbing;
+    return o;
+  }
   if (name == "bfs") {
     o.algorithm = SearchAlgorithm::kBreadthFirst;
     o.preferred_operators = false;
     return o;
   }
   throw Error("unknown search '" + name +
-              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs or portfolio)");
+              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs, ehc, lazy-lm, lazy-lm-ff or portfolio)");
 }
 
 double ThreadCpuSeconds() {
@@ -279,25 +290,39 @@ struct GreedyEntry {
   int op;
 };
 
-// two queues, all successors and preferred ones, picked by lowest use count; progress boosts the second
+// queues (all successors, preferred ones; with landmarks the same two again keyed on the landmark
+// count), picked by lowest use count; progress boosts the preferred ones (odd indices)
 class Alternation {
  public:
+  explicit Alternation(int num_queues = 2) : n_(num_queues) {}
   void Push(int key, GreedyEntry e, bool preferred) {
     queues_[0].Push(key, e);
     if (preferred) queues_[1].Push(key, e);
   }
-  bool empty() const { return queues_[0].empty() && queues_[1].empty(); }
-  size_t size() const { return queues_[0].size() + queues_[1].size(); }
+  void Push(int key, int key2, GreedyEntry e, bool preferred) {
+    Push(key, e, preferred);
+    queues_[2].Push(key2, e);
+    if (preferred) queues_[3].Push(key2, e);
+  }
+  bool empty() const { return size() == 0; }
+  size_t size() const {
+    size_t n = 0;
+    for (int q = 0; q < n_; ++q) n += queues_[q].size();
+    return n;
+  }
   GreedyEntry Pop() {
-    int q = 0;
-    if (queues_[0].empty() || (!queues_[1].empty() && priority_[1] < priority_[0])) q = 1;
+    int q = -1;
+    for (int i = 0; i < n_; ++i)
+      if (!queues_[i].empty() && (q < 0 || priority_[i] < priority_[q])) q = i;
     ++priority_[q];
     return queues_[q].Pop();
   }
-  void Boost(int amount) { priority_[1] -= amount; }
+  void Boost(int amount) {
+    for (int q = 1; q < n_; q += 2) priority_[q] -= amount;
+  }
   std::vector<OpenEntry> Contents(size_t max, bool lazy) const {
     std::vector<OpenEntry> out;
-    for (int q = 0; q < 2; ++q) {
+    for (int q = 0; q < n_; ++q) {
       queues_[q].Visit(max, [&](int key, const GreedyEntry& e) {
         if (out.size() >= max) return;
         OpenEntry oe;
@@ -305,7 +330,7 @@ class Alternation {
         oe.op = lazy ? e.op : -1;
         oe.h = key;
         oe.key = key;
-        oe.preferred = q == 1;
+        oe.preferred = (q & 1) == 1;
         out.push_back(oe);
       });
     }
@@ -313,13 +338,21 @@ class Alternation {
   }
 
  private:
-  BucketQueue<GreedyEntry> queues_[2];
-  long priority_[2] = {0, 0};
+  int n_ = 2;
+  BucketQueue<GreedyEntry> queues_[4];
+  long priority_[4] = {0, 0, 0, 0};
 };
 
 class LazyGreedySearch : public SearchEngine {
  public:
-  using SearchEngine::SearchEngine;
+  LazyGreedySearch(const Task& task, const SearchOptions& options)
+      : SearchEngine(task, options), open_(options.landmarks && !options.landmark_count_only ? 4 : 2) {
+    if (options.landmarks) {
+      landmarks_ = std::make_unique<LandmarkGraph>(task, space_.TrueFacts(space_.InitialState().data()));
+      lm_words_ = landmarks_->words();
+    }
+  }
+  const LandmarkGraph* landmark_graph() const override { return landmarks_.get(); }
   size_t open_list_size() const override { return open_.size(); }
   std::vector<OpenEntry> open_list_contents(size_t max) const override {
     auto out = open_.Contents(max, true);
@@ -340,6 +373,11 @@ class LazyGreedySearch : public SearchEngine {
     current_h_ = h;
     stats_.initial_h = h;
     if (h == RelaxedHeuristic::kDeadEnd) return SearchStatus::FAILED;
+    if (landmarks_) {
+      accepted_.assign(lm_words_, 0);
+      landmarks_->AcceptInitial(s0.data(), accepted_.data());
+      current_lm_ = landmarks_->Count(s0.data(), accepted_.data());
+    }
     Expand(id, h);
     return open_.empty() ? SearchStatus::FAILED : SearchStatus::IN_PROGRESS;
   }
@@ -371,6 +409,13 @@ class LazyGreedySearch : public SearchEngine {
         node(id).closed = true;
         return SearchStatus::IN_PROGRESS;
       }
+      if (landmarks_) {
+        // the accepted landmarks along the path: the parent's, plus those reached here
+        if (accepted_.size() < static_cast<size_t>(id + 1) * lm_words_) accepted_.resize(static_cast<size_t>(id + 1) * lm_words_ * 2);
+        landmarks_->Accept(&accepted_[static_cast<size_t>(e.state) * lm_words_], scratch_.data(),
+                           &accepted_[static_cast<size_t>(id) * lm_words_]);
+        current_lm_ = landmarks_->Count(scratch_.data(), &accepted_[static_cast<size_t>(id) * lm_words_]);
+      }
       Expand(id, h);
       return SearchStatus::IN_PROGRESS;
     }
@@ -382,10 +427,27 @@ class LazyGreedySearch : public SearchEngine {
     node(id).closed = true;
     ++stats_.expanded;
     NoteProgress(h);
-    if (progress_ && options_.preferred_operators) open_.Boost(options_.boost);
+    bool lm_progress = false;
+    if (landmarks_ && (best_lm_ < 0 || current_lm_ < best_lm_)) {
+      best_lm_ = current_lm_;
+      lm_progress = true;
+    }
+    if ((progress_ || lm_progress) && options_.preferred_operators) open_.Boost(options_.boost);
     space_.ApplicableOperators(registry_.Get(id), applicable_);
     MarkPreferred();
-    for (int o : applicable_) open_.Push(h, {id, o}, options_.preferred_operators && is_preferred_[o] == stamp_);
+    if (!landmarks_) {
+      for (int o : applicable_) open_.Push(h, {id, o}, options_.preferred_operators && is_preferred_[o] == stamp_);
+      return;
+    }
+    // operators reaching a landmark not yet accepted are preferred too
+    const uint64_t* acc = &accepted_[static_cast<size_t>(id) * lm_words_];
+    for (int o : applicable_) {
+      const bool pref = options_.preferred_operators && (is_preferred_[o] == stamp_ || landmarks_->AddsUnaccepted(o, acc));
+      if (options_.landmark_count_only)
+        open_.Push(current_lm_, {id, o}, pref);
+      else
+        open_.Push(h, current_lm_, {id, o}, pref);
+    }
   }
 
   void MarkPreferred() {
@@ -397,6 +459,11 @@ class LazyGreedySearch : public SearchEngine {
   Alternation open_;
   std::vector<uint32_t> is_preferred_;
   uint32_t stamp_ = 0;
+  // landmark count (lama): the graph, accepted sets per state id, the count of the state evaluated last
+  std::unique_ptr<LandmarkGraph> landmarks_;
+  int lm_words_ = 0;
+  std::vector<uint64_t> accepted_;
+  int current_lm_ = 0, best_lm_ = -1;
 };
 
 class EagerSearch : public SearchEngine {
@@ -611,12 +678,18 @@ class BreadthFirstSearch : public SearchEngine {
 class PortfolioSearch : public SearchEngine {
  public:
   PortfolioSearch(const Task& task, const SearchOptions& options) : SearchEngine(task, options) {
-    for (const char* name : {"lazy-ff", "lazy-add", "eager-ff"}) {
+    // without axioms (plain strips-like tasks) the landmark count is informative (depot): lazy-lm
+    // replaces lazy-add, with turns as long as the other two together. with axioms, landmarks ignore
+    // the negative bodies and say little, and h_add helps instead (miconic, psr)
+    std::vector<std::pair<const char*, double>> members = {{"lazy-ff", 1}, {"lazy-add", 1}, {"eager-ff", 1}};
+    if (task.axioms.empty()) members = {{"lazy-ff", 1}, {"eager-ff", 1}, {"lazy-lm", 2}};
+    for (const auto& [name, weight] : members) {
       SearchOptions o = SearchOptionsByName(name);
       o.time_limit_s = 0;
       o.max_expansions = 0;
       o.unsolvability_check_after_s = -1;
       parts_.push_back(MakeSearch(task, o));
+      weights_.push_back(weight);
     }
   }
   size_t open_list_size() const override { return parts_[active_]->open_list_size(); }
@@ -643,7 +716,7 @@ class PortfolioSearch : public SearchEngine {
     Mirror();
     if ((++steps_ & 7) == 0) {
       const double now = ThreadCpuSeconds();
-      if (now - turn_start_s_ >= options_.portfolio_slice_s) {
+      if (now - turn_start_s_ >= weights_[active_] * options_.portfolio_slice_s) {
         active_ = (active_ + 1) % parts_.size();
         turn_start_s_ = now;
       }
@@ -683,6 +756,7 @@ class PortfolioSearch : public SearchEngine {
   }
 
   std::vector<std::unique_ptr<SearchEngine>> parts_;
+  std::vector<double> weights_;  // turn length in slices per search
   size_t active_ = 0;
   double turn_start_s_ = 0;
   uint32_t steps_ = 0;
@@ -694,6 +768,8 @@ std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& 
   if (options.algorithm == SearchAlgorithm::kLazyGreedy) return std::make_unique<LazyGreedySearch>(task, options);
   if (options.algorithm == SearchAlgorithm::kBreadthFirst) return std::make_unique<BreadthFirstSearch>(task, options);
   if (options.algorithm == SearchAlgorithm::kPortfolio) return std::make_unique<PortfolioSearch>(task, options);
+  if (options.algorithm == SearchAlgorithm::kEnforcedHillClimbing)
+    return internal::MakeEnforcedHillClimbing(task, options, true);
   return std::make_unique<EagerSearch>(task, options);
 }
 

@@ -16,6 +16,8 @@
 
 namespace pushtamp::pddl {
 
+class LandmarkGraph;
+
 enum class SearchStatus { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
 const char* ToString(SearchStatus s);
 
@@ -26,6 +28,7 @@ enum class SearchAlgorithm {
   kAStar,          // eager, f = g + h, reopens closed states
   kBreadthFirst,   // blind, with duplicate detection: exhausts the reachable states (proves unsolvability)
   kPortfolio,      // lazy-ff, lazy-add and eager-ff side by side, in turns of portfolio_slice_s cpu seconds
+  kEnforcedHillClimbing,  // ff's enforced hill-climbing over helpful operators, lazy gbfs when it gets stuck
 };
 
 // which clock a time limit reads: wall (steady) time, or the cpu time of the calling thread, which
@@ -49,10 +52,18 @@ struct SearchOptions {
   double unsolvability_check_after_s = -1;
   double unsolvability_check_budget_s = 2;
   double portfolio_slice_s = 0.2;  // portfolio: cpu seconds per turn
+  // lazy greedy only: alternate h_FF with the landmark count (lama), operators reaching an unaccepted
+  // landmark preferred too
+  bool landmarks = false;
+  // with landmarks: the open list is keyed on the landmark count alone (h_FF still gives preferred
+  // operators and dead ends)
+  bool landmark_count_only = false;
 };
 
 // "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind),
-// "portfolio" (lazy-ff, lazy-add and eager-ff in turns; the first to finish decides)
+// "portfolio" (lazy-ff, lazy-add and eager-ff in turns; the first to finish decides), "ehc" (enforced
+// hill-climbing with h_FF and helpful operators, lazy-ff once stuck), "lazy-lm-ff" (lazy-ff alternating
+// with the landmark count), "lazy-lm" (lazy greedy on the landmark count, h_FF for preferred operators)
 SearchOptions SearchOptionsByName(const std::string& name);
 
 struct SearchStatistics {
@@ -126,6 +137,10 @@ class SearchEngine {
   // the state expanded (or evaluated, for lazy search) last; -1 before initialize()
   int current_state_id() const { return current_; }
   virtual std::vector<int> current_state_facts() const;
+  // FAILED because an incomplete search got stuck, not because the task is unsolvable
+  virtual bool gave_up() const { return false; }
+  // the landmark graph of a search that counts landmarks, else null
+  virtual const LandmarkGraph* landmark_graph() const { return nullptr; }
   int current_h() const { return current_h_; }
   // operators of the relaxed plan of the state evaluated last, and its preferred operators
   const std::vector<int>& current_relaxed_plan() const { return relaxed_plan_; }
