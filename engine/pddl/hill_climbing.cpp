@@ -16,6 +16,7 @@ class EnforcedHillClimbing : public SearchEngine {
   std::vector<OpenEntry> open_list_contents(size_t max) const override {
     if (fallback_) return fallback_->open_list_contents(max);
     std::vector<OpenEntry> out;
+    // g is the depth below the breadth-first search's root
     for (size_t i = head_; i < queue_.size() && out.size() < max; ++i) {
       const Entry& e = queue_[i];
       out.push_back({e.state, -1, e.depth, e.h, static_cast<double>(e.depth), !all_operators_});
@@ -60,6 +61,7 @@ class EnforcedHillClimbing : public SearchEngine {
       o.max_expansions = 0;
       o.unsolvability_check_after_s = -1;
       fallback_ = MakeSearch(task_, o);
+      own_stats_ = stats_;
       const SearchStatus s = fallback_->initialize();
       return s == SearchStatus::IN_PROGRESS ? s : FinishFallback(s);
     }
@@ -160,7 +162,13 @@ class EnforcedHillClimbing : public SearchEngine {
     const SearchStatus s = fallback_->step();
     return s == SearchStatus::IN_PROGRESS ? Mirror(s) : FinishFallback(s);
   }
+  // the fallback's state and relaxed plan; statistics are hill-climbing's plus the fallback's
   SearchStatus Mirror(SearchStatus s) {
+    const SearchStatistics& f = fallback_->statistics();
+    stats_.expanded = own_stats_.expanded + f.expanded;
+    stats_.generated = own_stats_.generated + f.generated;
+    stats_.evaluated = own_stats_.evaluated + f.evaluated;
+    stats_.dead_ends = own_stats_.dead_ends + f.dead_ends;
     current_ = fallback_->current_state_id();
     current_h_ = fallback_->current_h();
     relaxed_plan_ = fallback_->current_relaxed_plan();
@@ -176,6 +184,7 @@ class EnforcedHillClimbing : public SearchEngine {
   bool fallback_allowed_ = true;
   bool gave_up_ = false;
   std::unique_ptr<SearchEngine> fallback_;
+  SearchStatistics own_stats_;  // hill-climbing's own, when the fallback took over
   int root_ = -1, root_h_ = 0;
   bool all_operators_ = false;
   std::vector<Entry> queue_;

@@ -155,6 +155,8 @@ TEST(PddlHillClimbing, GivesUpOnlyWithoutFallbackAndClimbs) {
   auto full = MakeSearch(t, SearchOptionsByName("ehc"));
   EXPECT_EQ(full->search(), SearchStatus::FAILED);
   EXPECT_FALSE(full->gave_up());
+  // its statistics include the fallback's: every reachable state was expanded by one or the other
+  EXPECT_GE(full->statistics().expanded, alone->statistics().expanded);
   // on gripper hill-climbing alone finds the plan, and stepping shows its breadth-first queue
   Domain gd = ParseDomainFile(Bench("gripper", "domain.pddl"));
   Problem gp = ParseProblemFile(Bench("gripper", "prob02.pddl"), gd);
