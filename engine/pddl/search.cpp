@@ -13,16 +13,6 @@
 
 namespace pushtamp::pddl {
 
-const char* ToString(SearchStatus s) {
-  switch (s) {
-    case SearchStatus::IN_PROGRESS: return "IN_PROGRESS";
-    case SearchStatus::SOLVED: return "SOLVED";
-    case SearchStatus::FAILED: return "FAILED";
-    case SearchStatus::TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
-
 SearchOptions SearchOptionsByName(const std::string& name) {
   SearchOptions o;
   if (name == "lazy-ff") return o;

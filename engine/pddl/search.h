@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "engine/common/step_status.h"
 #include "engine/pddl/heuristic.h"
 #include "engine/pddl/state_space.h"
 #include "engine/pddl/task.h"
@@ -18,8 +19,8 @@ namespace pushtamp::pddl {
 
 class LandmarkGraph;
 
-enum class SearchStatus { IN_PROGRESS, SOLVED, FAILED, TIMEOUT };
-const char* ToString(SearchStatus s);
+using SearchStatus = StepStatus;
+using pushtamp::ToString;
 
 enum class SearchAlgorithm {
   kLazyGreedy,     // lazy gbfs: successors queued with the parent's h, evaluated when popped
