@@ -90,6 +90,9 @@ SearchOptions Options() {
   // a search still running after 1 s tries a projection proof of unsolvability (2 s budget)
   const char* u = std::getenv("PUSHTAMP_PDDL_UNSOLVABILITY_CHECK_AFTER");
   o.unsolvability_check_after_s = u ? std::atof(u) : 1.0;
+  // seed of type-based exploration (lazy-ff-type, lazy-lm-type)
+  const char* seed = std::getenv("PUSHTAMP_PDDL_TYPE_SEED");
+  if (seed) o.type_seed = std::strtoull(seed, nullptr, 10);
   return o;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/pddl/hill_climbing.h"
 #include "engine/pddl/landmarks.h"
 #include "engine/pddl/projection.h"
+#include "engine/pddl/type_buckets.h"
 
 namespace pushtamp::pddl {
 
@@ -43,6 +44,12 @@ SearchOptions SearchOptionsByName(const std::string& name) {
   if (name == "lazy-lm-ff" || name == "lazy-lm") {
     o.landmarks = true;
     o.landmark_count_only = name == "lazy-lm";
+    return o;
+  }
+  if (name == "lazy-ff-type" || name == "lazy-lm-type" || name == "lazy-lm-ff-type") {
+    o.type_based = true;
+    o.landmarks = name != "lazy-ff-type";
+    o.landmark_count_only = name == "lazy-lm-type";
     return o;
   }
   if (name == "ehc") {
@@ -336,14 +343,16 @@ class Alternation {
 class LazyGreedySearch : public SearchEngine {
  public:
   LazyGreedySearch(const Task& task, const SearchOptions& options)
-      : SearchEngine(task, options), open_(options.landmarks && !options.landmark_count_only ? 4 : 2) {
+      : SearchEngine(task, options),
+        open_(options.landmarks && !options.landmark_count_only ? 4 : 2) {
+    if (options.type_based) types_ = std::make_unique<internal::TypeBuckets<GreedyEntry>>(options.type_seed);
     if (options.landmarks) {
       landmarks_ = std::make_unique<LandmarkGraph>(task, space_.TrueFacts(space_.InitialState().data()));
       lm_words_ = landmarks_->words();
     }
   }
   const LandmarkGraph* landmark_graph() const override { return landmarks_.get(); }
-  size_t open_list_size() const override { return open_.size(); }
+  size_t open_list_size() const override { return open_.size() + (types_ ? types_->size() : 0); }
   std::vector<OpenEntry> open_list_contents(size_t max) const override {
     auto out = open_.Contents(max, true);
     for (auto& e : out) e.g = nodes_[e.state].g;
@@ -373,8 +382,10 @@ class LazyGreedySearch : public SearchEngine {
   }
 
   SearchStatus DoStep() override {
-    while (!open_.empty()) {
-      GreedyEntry e = open_.Pop();
+    while (!open_.empty() || (types_ && !types_->empty())) {
+      // type-based exploration: every other pop is a random entry of a random (h, g) bucket
+      const bool random_pick = types_ && !types_->empty() && (open_.empty() || (++pops_ & 1) == 0);
+      GreedyEntry e = random_pick ? types_->Pop() : open_.Pop();
       const uint64_t* parent = registry_.Get(e.state);
       space_.ApplyEffects(parent, e.op, scratch_.data());
       ++stats_.generated;
@@ -425,6 +436,8 @@ class LazyGreedySearch : public SearchEngine {
     if ((progress_ || lm_progress) && options_.preferred_operators) open_.Boost(options_.boost);
     space_.ApplicableOperators(registry_.Get(id), applicable_);
     MarkPreferred();
+    if (types_)
+      for (int o : applicable_) types_->Push(landmarks_ ? current_lm_ : h, node(id).g, {id, o});
     if (!landmarks_) {
       for (int o : applicable_) open_.Push(h, {id, o}, options_.preferred_operators && is_preferred_[o] == stamp_);
       return;
@@ -447,6 +460,8 @@ class LazyGreedySearch : public SearchEngine {
   }
 
   Alternation open_;
+  std::unique_ptr<internal::TypeBuckets<GreedyEntry>> types_;  // type-based exploration, else null
+  uint32_t pops_ = 0;
   std::vector<uint32_t> is_preferred_;
   uint32_t stamp_ = 0;
   // landmark count (lama): the graph, accepted sets per state id, the count of the state evaluated last
@@ -672,7 +687,8 @@ class PortfolioSearch : public SearchEngine {
     // replaces lazy-add, with turns as long as the other two together. with axioms, landmarks ignore
     // the negative bodies and say little, and h_add helps instead (miconic, psr)
     std::vector<std::pair<const char*, double>> members = {{"lazy-ff", 1}, {"lazy-add", 1}, {"eager-ff", 1}};
-    if (task.axioms.empty()) members = {{"lazy-ff", 1}, {"eager-ff", 1}, {"lazy-lm", 2}};
+    // lazy-lm-ff-type (landmark alternation with type-based exploration, half turns) solves depot p12
+    if (task.axioms.empty()) members = {{"lazy-ff", 1}, {"eager-ff", 1}, {"lazy-lm", 2}, {"lazy-lm-ff-type", 0.5}};
     for (const auto& [name, weight] : members) {
       SearchOptions o = SearchOptionsByName(name);
       o.time_limit_s = 0;

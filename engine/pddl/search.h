@@ -59,12 +59,17 @@ struct SearchOptions {
   // with landmarks: the open list is keyed on the landmark count alone (h_FF still gives preferred
   // operators and dead ends)
   bool landmark_count_only = false;
+  // lazy greedy only: every other pop takes a random entry of a random (h, g) bucket (type-based
+  // exploration), seeded with type_seed
+  bool type_based = false;
+  uint64_t type_seed = 1;
 };
 
 // "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind),
 // "portfolio" (lazy-ff, lazy-add and eager-ff in turns; the first to finish decides), "ehc" (enforced
 // hill-climbing with h_FF and helpful operators, lazy-ff once stuck), "lazy-lm-ff" (lazy-ff alternating
-// with the landmark count), "lazy-lm" (lazy greedy on the landmark count, h_FF for preferred operators)
+// with the landmark count), "lazy-lm" (lazy greedy on the landmark count, h_FF for preferred operators),
+// "lazy-ff-type" and "lazy-lm-type" (lazy-ff and lazy-lm alternating with type-based exploration)
 SearchOptions SearchOptionsByName(const std::string& name);
 
 struct SearchStatistics {
