@@ -382,10 +382,14 @@ class LazyGreedySearch : public SearchEngine {
   }
 
   SearchStatus DoStep() override {
-    while (!open_.empty() || (types_ && !types_->empty())) {
-      // type-based exploration: every other pop is a random entry of a random (h, g) bucket
-      const bool random_pick = types_ && !types_->empty() && (open_.empty() || (++pops_ & 1) == 0);
-      GreedyEntry e = random_pick ? types_->Pop() : open_.Pop();
+    for (;;) {
+      GreedyEntry e;
+      if (types_) {
+        if (!PopTyped(&e)) break;
+      } else {
+        if (open_.empty()) break;
+        e = open_.Pop();
+      }
       const uint64_t* parent = registry_.Get(e.state);
       space_.ApplyEffects(parent, e.op, scratch_.data());
       ++stats_.generated;
@@ -436,8 +440,7 @@ class LazyGreedySearch : public SearchEngine {
     if ((progress_ || lm_progress) && options_.preferred_operators) open_.Boost(options_.boost);
     space_.ApplicableOperators(registry_.Get(id), applicable_);
     MarkPreferred();
-    if (types_)
-      for (int o : applicable_) types_->Push(landmarks_ ? current_lm_ : h, node(id).g, {id, o});
+    if (types_) PushTyped(id, h);
     if (!landmarks_) {
       for (int o : applicable_) open_.Push(h, {id, o}, options_.preferred_operators && is_preferred_[o] == stamp_);
       return;
@@ -451,6 +454,18 @@ class LazyGreedySearch : public SearchEngine {
       else
         open_.Push(h, current_lm_, {id, o}, pref);
     }
+  }
+
+  // type-based exploration, out of the hot path of plain lazy search: every other pop is a random
+  // entry of a random (h, g) bucket; false when both lists are empty
+  [[gnu::noinline]] bool PopTyped(GreedyEntry* e) {
+    if (open_.empty() && types_->empty()) return false;
+    const bool random_pick = !types_->empty() && (open_.empty() || (++pops_ & 1) == 0);
+    *e = random_pick ? types_->Pop() : open_.Pop();
+    return true;
+  }
+  [[gnu::noinline]] void PushTyped(int id, int h) {
+    for (int o : applicable_) types_->Push(landmarks_ ? current_lm_ : h, node(id).g, {id, o});
   }
 
   void MarkPreferred() {
