@@ -14,6 +14,7 @@
 #include "engine/pddl/parser.h"
 #include "engine/pddl/search.h"
 #include "engine/pddl/state_space.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {
@@ -24,10 +25,6 @@ Task Load(const fs::path& domain, const fs::path& problem) {
   Domain d = ParseDomainFile(domain);
   Problem p = ParseProblemFile(problem, d);
   return BuildTask(d, p);
-}
-
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
 }
 
 // every reachable state, its successors, and its unit-cost goal distance (INT_MAX: no path)

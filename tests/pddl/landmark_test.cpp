@@ -13,6 +13,7 @@
 #include "engine/pddl/planner.h"
 #include "engine/pddl/search.h"
 #include "engine/pddl/state_space.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {

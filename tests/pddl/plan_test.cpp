@@ -7,6 +7,7 @@
 #include "engine/pddl/parser.h"
 #include "engine/pddl/plan.h"
 #include "engine/pddl/planner.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {

@@ -9,15 +9,12 @@
 #include "engine/pddl/parser.h"
 #include "engine/pddl/planner.h"
 #include "engine/pddl/projection.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
-}
 
 Task Ground(const fs::path& domain, const fs::path& problem) {
   Domain d = ParseDomainFile(domain);

@@ -8,15 +8,12 @@
 #include "engine/pddl/plan.h"
 #include "engine/pddl/planner.h"
 #include "engine/pddl/search.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
-}
 
 struct Instance {
   std::string domain, problem;

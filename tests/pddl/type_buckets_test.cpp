@@ -9,15 +9,12 @@
 #include "engine/pddl/planner.h"
 #include "engine/pddl/search.h"
 #include "engine/pddl/type_buckets.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
-}
 
 std::vector<int> Drain(uint64_t seed) {
   internal::TypeBuckets<int> b(seed);
