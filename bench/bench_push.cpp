@@ -49,11 +49,31 @@ struct PushRig {
   std::mt19937_64 rng;
 };
 
+// per-push times of one benchmark run: wall and cpu, over all pushes and over the executed ones
+struct PushTimes {
+  std::vector<double> all_ms, cpu_ms, executed_ms, executed_cpu_ms;
+};
+
+// median and p95 of each as counters (the executed ones only where some executed)
+void ReportTimes(benchmark::State& state, const PushTimes& t) {
+  state.counters["pushes"] = static_cast<double>(t.all_ms.size());
+  state.counters["executed"] = static_cast<double>(t.executed_ms.size());
+  state.counters["median_ms"] = Percentile(t.all_ms, 0.5);
+  state.counters["p95_ms"] = Percentile(t.all_ms, 0.95);
+  state.counters["cpu_median_ms"] = Percentile(t.cpu_ms, 0.5);
+  state.counters["cpu_p95_ms"] = Percentile(t.cpu_ms, 0.95);
+  if (t.executed_ms.empty()) return;
+  state.counters["executed_median_ms"] = Percentile(t.executed_ms, 0.5);
+  state.counters["executed_p95_ms"] = Percentile(t.executed_ms, 0.95);
+  state.counters["executed_cpu_median_ms"] = Percentile(t.executed_cpu_ms, 0.5);
+  state.counters["executed_cpu_p95_ms"] = Percentile(t.executed_cpu_ms, 0.95);
+}
+
 // random pushes on random 8-block interlock scenes; each push timed on its own
 void BM_PushEndToEnd(benchmark::State& state) {
   PushRig rig(5);
   std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms, cpu_ms, executed_cpu_ms;
-  int valid = 0, planned = 0;
+  int valid = 0;
   for (auto _ : state) {
     for (int i = 0; i < static_cast<int>(state.range(0)); ++i) {
       const scene::Scene s = scene::GenerateInterlock(8, static_cast<std::uint64_t>(i), rig.generator);
@@ -72,23 +92,13 @@ void BM_PushEndToEnd(benchmark::State& state) {
         plan_ms.push_back(r.plan_s * 1e3);
         sim_ms.push_back(r.simulate_s * 1e3);
         observe_ms.push_back(r.observe_s * 1e3);
-        ++planned;
       }
       valid += r.valid() ? 1 : 0;
     }
   }
-  state.counters["pushes"] = static_cast<double>(all_ms.size());
-  state.counters["executed"] = planned;
+  ReportTimes(state, {all_ms, cpu_ms, executed_ms, executed_cpu_ms});
   state.counters["valid"] = valid;
-  state.counters["median_ms"] = Percentile(all_ms, 0.5);
-  state.counters["p95_ms"] = Percentile(all_ms, 0.95);
-  state.counters["cpu_median_ms"] = Percentile(cpu_ms, 0.5);
-  state.counters["cpu_p95_ms"] = Percentile(cpu_ms, 0.95);
   if (!executed_ms.empty()) {
-    state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
-    state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
-    state.counters["executed_cpu_median_ms"] = Percentile(executed_cpu_ms, 0.5);
-    state.counters["executed_cpu_p95_ms"] = Percentile(executed_cpu_ms, 0.95);
     state.counters["plan_median_ms"] = Percentile(plan_ms, 0.5);
     state.counters["physics_median_ms"] = Percentile(sim_ms, 0.5);
     state.counters["observe_median_ms"] = Percentile(observe_ms, 0.5);
@@ -127,19 +137,8 @@ void BM_PushInAnEpisode(benchmark::State& state) {
       }
     }
   }
-  state.counters["pushes"] = static_cast<double>(all_ms.size());
-  state.counters["executed"] = static_cast<double>(executed_ms.size());
+  ReportTimes(state, {all_ms, cpu_ms, executed_ms, executed_cpu_ms});
   state.counters["valid"] = valid;
-  state.counters["median_ms"] = Percentile(all_ms, 0.5);
-  state.counters["p95_ms"] = Percentile(all_ms, 0.95);
-  state.counters["cpu_median_ms"] = Percentile(cpu_ms, 0.5);
-  state.counters["cpu_p95_ms"] = Percentile(cpu_ms, 0.95);
-  if (!executed_ms.empty()) {
-    state.counters["executed_median_ms"] = Percentile(executed_ms, 0.5);
-    state.counters["executed_p95_ms"] = Percentile(executed_ms, 0.95);
-    state.counters["executed_cpu_median_ms"] = Percentile(executed_cpu_ms, 0.5);
-    state.counters["executed_cpu_p95_ms"] = Percentile(executed_cpu_ms, 0.95);
-  }
 }
 BENCHMARK(BM_PushInAnEpisode)->Iterations(1)->Unit(benchmark::kMillisecond);
 
