@@ -52,6 +52,13 @@ struct PushRig {
 // per-push times of one benchmark run: wall and cpu, over all pushes and over the executed ones
 struct PushTimes {
   std::vector<double> all_ms, cpu_ms, executed_ms, executed_cpu_ms;
+  void Add(double ms, double cpu, bool executed) {
+    all_ms.push_back(ms);
+    cpu_ms.push_back(cpu);
+    if (!executed) return;
+    executed_ms.push_back(ms);
+    executed_cpu_ms.push_back(cpu);
+  }
 };
 
 // median and p95 of each as counters (the executed ones only where some executed)
@@ -72,7 +79,8 @@ void ReportTimes(benchmark::State& state, const PushTimes& t) {
 // random pushes on random 8-block interlock scenes; each push timed on its own
 void BM_PushEndToEnd(benchmark::State& state) {
   PushRig rig(5);
-  std::vector<double> all_ms, executed_ms, plan_ms, sim_ms, observe_ms, cpu_ms, executed_cpu_ms;
+  PushTimes times;
+  std::vector<double> plan_ms, sim_ms, observe_ms;
   int valid = 0;
   for (auto _ : state) {
     for (int i = 0; i < static_cast<int>(state.range(0)); ++i) {
@@ -84,11 +92,8 @@ void BM_PushEndToEnd(benchmark::State& state) {
       const push::PushResult r = rig.executor.Execute(s, a, q);
       const double cpu = ProcessCpuMs() - cpu0;
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      all_ms.push_back(ms);
-      cpu_ms.push_back(cpu);
+      times.Add(ms, cpu, r.valid_i);
       if (r.valid_i) {
-        executed_ms.push_back(ms);
-        executed_cpu_ms.push_back(cpu);
         plan_ms.push_back(r.plan_s * 1e3);
         sim_ms.push_back(r.simulate_s * 1e3);
         observe_ms.push_back(r.observe_s * 1e3);
@@ -96,9 +101,9 @@ void BM_PushEndToEnd(benchmark::State& state) {
       valid += r.valid() ? 1 : 0;
     }
   }
-  ReportTimes(state, {all_ms, cpu_ms, executed_ms, executed_cpu_ms});
+  ReportTimes(state, times);
   state.counters["valid"] = valid;
-  if (!executed_ms.empty()) {
+  if (!times.executed_ms.empty()) {
     state.counters["plan_median_ms"] = Percentile(plan_ms, 0.5);
     state.counters["physics_median_ms"] = Percentile(sim_ms, 0.5);
     state.counters["observe_median_ms"] = Percentile(observe_ms, 0.5);
@@ -110,7 +115,7 @@ BENCHMARK(BM_PushEndToEnd)->Arg(100)->Iterations(1)->Unit(benchmark::kMillisecon
 // one's scene, robot configuration and observation (so one render per push)
 void BM_PushInAnEpisode(benchmark::State& state) {
   PushRig rig(7);
-  std::vector<double> all_ms, executed_ms, cpu_ms, executed_cpu_ms;
+  PushTimes times;
   int valid = 0;
   for (auto _ : state) {
     for (int episode = 0; episode < 10; ++episode) {
@@ -124,12 +129,7 @@ void BM_PushInAnEpisode(benchmark::State& state) {
         push::PushResult r = rig.executor.Execute(s, a, q, &obs);
         const double cpu = ProcessCpuMs() - cpu0;
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        all_ms.push_back(ms);
-        cpu_ms.push_back(cpu);
-        if (r.valid_i) {
-          executed_ms.push_back(ms);
-          executed_cpu_ms.push_back(cpu);
-        }
+        times.Add(ms, cpu, r.valid_i);
         valid += r.valid() ? 1 : 0;
         s = r.scene_after;
         q = r.q_after;
@@ -137,7 +137,7 @@ void BM_PushInAnEpisode(benchmark::State& state) {
       }
     }
   }
-  ReportTimes(state, {all_ms, cpu_ms, executed_ms, executed_cpu_ms});
+  ReportTimes(state, times);
   state.counters["valid"] = valid;
 }
 BENCHMARK(BM_PushInAnEpisode)->Iterations(1)->Unit(benchmark::kMillisecond);
