@@ -71,6 +71,7 @@ void Run(const PlanArgs& a) {
         {"generated", r.search.generated},
         {"evaluated", r.search.evaluated},
         {"dead_ends", r.search.dead_ends},
+        {"restarts", r.search.restarts},
         {"initial_h", r.search.initial_h},
         {"proved_unsolvable_by_projection", r.search.proved_unsolvable_by_projection},
         {"seconds", r.search.seconds}}},
@@ -102,10 +103,10 @@ void RegisterPlanCommand(CLI::App& app) {
   cmd->add_option("problem", args->problem, "problem.pddl")->required()->check(CLI::ExistingFile);
   cmd->add_option("--search", args->search,
                   "lazy-ff (default), lazy-add, eager-ff, eager-add, wastar, astar, bfs, lazy-lm, lazy-lm-ff, ehc, "
-                  "lazy-ff-type, lazy-lm-type, lazy-lm-ff-type, portfolio")
+                  "lazy-ff-type, lazy-lm-type, lazy-lm-ff-type, lazy-ff-restart, portfolio")
       ->check(CLI::IsMember({"lazy-ff", "lazy-add", "eager-ff", "eager-add", "wastar", "astar", "bfs", "lazy-lm",
                              "lazy-lm-ff", "ehc", "lazy-ff-type", "lazy-lm-type", "lazy-lm-ff-type",
-                             "portfolio"}));
+                             "lazy-ff-restart", "portfolio"}));
   cmd->add_option("--time-limit", args->time_limit_s, "search time limit in seconds (0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--cpu-time", args->cpu_time, "count the time limit in cpu seconds of the planner (default: wall)");

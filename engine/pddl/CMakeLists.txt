@@ -5,6 +5,7 @@ add_library(pushtamp_pddl
   heuristic.cpp
   search.cpp
   hill_climbing.cpp
+  restarts.cpp
   landmarks.cpp
   projection.cpp
   plan.cpp

@@ -19,6 +19,9 @@ struct ProjectionOptions {
   size_t max_abstract_states = 20000;  // per pattern; a bigger projection is abandoned (no proof)
   int max_unknown_effects = 8;         // branching on more unknown conditional effects abandons it
   double time_budget_s = 2.0;          // thread cpu seconds for all patterns together
+  bool refine = true;                  // tasks with axioms: counterexample-guided patterns after the others
+  int max_goal_flaws = 1;              // per goal fact: goal flaws (other goals unreached) it may grow by
+  double refine_budget_s = 0.5;        // thread cpu seconds for those, within time_budget_s
 };
 
 struct UnsolvabilityProof {
@@ -26,6 +29,8 @@ struct UnsolvabilityProof {
   std::vector<int> pattern;    // the facts of the projection that proved it
   size_t abstract_states = 0;  // its reachable states
   int patterns_tried = 0;
+  int refinements = 0;      // patterns grown from a flaw of an abstract plan
+  bool found_plan = false;  // an abstract plan was a plan of the task: it is solvable, no proof exists
   double seconds = 0;  // thread cpu
 };
 

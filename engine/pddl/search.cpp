@@ -10,6 +10,7 @@
 #include "engine/pddl/hill_climbing.h"
 #include "engine/pddl/landmarks.h"
 #include "engine/pddl/projection.h"
+#include "engine/pddl/restarts.h"
 #include "engine/pddl/type_buckets.h"
 
 namespace pushtamp::pddl {
@@ -52,6 +53,10 @@ SearchOptions SearchOptionsByName(const std::string& name) {
     o.landmark_count_only = name == "lazy-lm-type";
     return o;
   }
+  if (name == "lazy-ff-restart") {
+    o.restart_after_expansions = 1000;
+    return o;
+  }
   if (name == "ehc") {
     o.algorithm = SearchAlgorithm::kEnforcedHillClimbing;
     return o;
@@ -62,7 +67,7 @@ SearchOptions SearchOptionsByName(const std::string& name) {
     return o;
   }
   throw Error("unknown search '" + name +
-              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs, ehc, lazy-lm, lazy-lm-ff or portfolio)");
+              "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs, ehc, lazy-lm, lazy-lm-ff, lazy-ff-type, lazy-lm-type, lazy-lm-ff-type, lazy-ff-restart or portfolio)");
 }
 
 double ThreadCpuSeconds() {
@@ -701,7 +706,7 @@ class PortfolioSearch : public SearchEngine {
     // without axioms (plain strips-like tasks) the landmark count is informative (depot): lazy-lm
     // replaces lazy-add, with turns as long as the other two together. with axioms, landmarks ignore
     // the negative bodies and say little, and h_add helps instead (miconic, psr)
-    std::vector<std::pair<const char*, double>> members = {{"lazy-ff", 1}, {"lazy-add", 1}, {"eager-ff", 1}};
+    std::vector<std::pair<const char*, double>> members = {{"lazy-ff-restart", 1}, {"lazy-add", 1}};
     // lazy-lm-ff-type (landmark alternation with type-based exploration, half turns) solves depot p12
     if (task.axioms.empty()) members = {{"lazy-ff", 1}, {"eager-ff", 1}, {"lazy-lm", 2}, {"lazy-lm-ff-type", 0.5}};
     for (const auto& [name, weight] : members) {
@@ -786,7 +791,10 @@ class PortfolioSearch : public SearchEngine {
 }  // namespace
 
 std::unique_ptr<SearchEngine> MakeSearch(const Task& task, const SearchOptions& options) {
-  if (options.algorithm == SearchAlgorithm::kLazyGreedy) return std::make_unique<LazyGreedySearch>(task, options);
+  if (options.algorithm == SearchAlgorithm::kLazyGreedy) {
+    if (options.restart_after_expansions > 0) return internal::MakeRestartingSearch(task, options);
+    return std::make_unique<LazyGreedySearch>(task, options);
+  }
   if (options.algorithm == SearchAlgorithm::kBreadthFirst) return std::make_unique<BreadthFirstSearch>(task, options);
   if (options.algorithm == SearchAlgorithm::kPortfolio) return std::make_unique<PortfolioSearch>(task, options);
   if (options.algorithm == SearchAlgorithm::kEnforcedHillClimbing)

@@ -63,13 +63,20 @@ struct SearchOptions {
   // exploration), seeded with type_seed
   bool type_based = false;
   uint64_t type_seed = 1;
+  // lazy greedy only: start over with the operators in a new random order (seeded with restart_seed)
+  // after this many expansions without a better h, each budget restart_growth times the last; 0: never
+  // (restarts.h)
+  size_t restart_after_expansions = 0;
+  double restart_growth = 1.5;
+  uint64_t restart_seed = 1;
 };
 
 // "lazy-ff", "eager-ff", "lazy-add", "eager-add", "wastar" (w=5, h_FF), "astar" (h_max), "bfs" (blind),
 // "portfolio" (lazy-ff, lazy-add and eager-ff in turns; the first to finish decides), "ehc" (enforced
 // hill-climbing with h_FF and helpful operators, lazy-ff once stuck), "lazy-lm-ff" (lazy-ff alternating
 // with the landmark count), "lazy-lm" (lazy greedy on the landmark count, h_FF for preferred operators),
-// "lazy-ff-type" and "lazy-lm-type" (lazy-ff and lazy-lm alternating with type-based exploration)
+// "lazy-ff-type" and "lazy-lm-type" (lazy-ff and lazy-lm alternating with type-based exploration),
+// "lazy-ff-restart" (lazy-ff that starts over in a new operator order when it stagnates)
 SearchOptions SearchOptionsByName(const std::string& name);
 
 struct SearchStatistics {
@@ -78,6 +85,7 @@ struct SearchStatistics {
   size_t evaluated = 0;
   size_t reopened = 0;
   size_t dead_ends = 0;
+  size_t restarts = 0;  // runs started over (restarting search)
   int initial_h = -1;
   int best_h = -1;
   bool proved_unsolvable_by_projection = false;  // FAILED because a projection has no plan

@@ -1,5 +1,6 @@
 // unsolvability proofs by projection: they find the miconic tasks whose two passengers board together
-// and then block each other, and they never claim a solvable task is unsolvable.
+// and then block each other, grow patterns from abstract plans that fail on the real task until a
+// stranded passenger shows (exact conditions), and never claim a solvable task is unsolvable.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,10 +46,45 @@ TEST(PddlProjection, ProvesBlockingPassengersUnsolvable) {
   }
 }
 
+TEST(PddlProjection, GrowsPatternsFromFlawsUntilAStrandedPassengerShows) {
+  // q needs an attendant of its own group on board at every stop; a1 may not be at q's floor and leaves
+  // early, a2 goes down only (the file says why there is no plan). bounds alone never see it: the unknown
+  // attendant b of the other group may always ride along
+  const fs::path domain = Bench("miconic-fulladl", "domain.pddl");
+  Task t = Ground(domain, AssetPath("pddl/test/miconic-stranded-attendant.pddl"));
+  ProjectionOptions bounds_only;
+  bounds_only.refine = false;
+  EXPECT_FALSE(ProveUnsolvableByProjection(t, bounds_only).proved);
+  UnsolvabilityProof p = ProveUnsolvableByProjection(t);
+  ASSERT_TRUE(p.proved);
+  EXPECT_GT(p.refinements, 0);
+  for (const char* fact : {"(boarded q)", "(boarded a1)", "(boarded a2)"}) EXPECT_TRUE(InPattern(t, p, fact)) << fact;
+  EXPECT_FALSE(InPattern(t, p, "(boarded b)"));
+  // the same passengers with a1 allowed at f6: the abstract plan turns out to be a real plan
+  Task free = Ground(domain, AssetPath("pddl/test/miconic-free-attendant.pddl"));
+  UnsolvabilityProof q = ProveUnsolvableByProjection(free);
+  EXPECT_FALSE(q.proved);
+  EXPECT_TRUE(q.found_plan);
+  EXPECT_TRUE(SolveFiles(domain, AssetPath("pddl/test/miconic-free-attendant.pddl")).solved());
+}
+
+TEST(PddlProjection, ProvesTheStrandedNeverAloneTaskOfTheBenchmarks) {
+  // miconic-fulladl f21-4: p15 (never alone, group A) can ride only with p6 or p10, the group's
+  // attendants; p10 may not stop at p15's floor and leaves before it, p6 goes down only
+  Task t = Ground(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", "f21-4.pddl"));
+  ProjectionOptions o;  // budgets far above the ~0.1 cpu s it needs, so that load cannot fail it
+  o.time_budget_s = 10;
+  o.refine_budget_s = 5;
+  UnsolvabilityProof p = ProveUnsolvableByProjection(t, o);
+  ASSERT_TRUE(p.proved) << p.patterns_tried << " patterns, " << p.refinements << " refinements, " << p.seconds << " s";
+  for (const char* fact : {"(boarded p15)", "(boarded p6)", "(boarded p10)"}) EXPECT_TRUE(InPattern(t, p, fact)) << fact;
+}
+
 TEST(PddlProjection, NeverProvesASolvableTaskUnsolvable) {
   // each has a plan (found by the planner and checked by the validators elsewhere)
   const std::vector<std::pair<std::string, std::string>> solvable = {
       {"miconic-fulladl", "f5-0.pddl"},  {"miconic-fulladl", "f10-0.pddl"}, {"miconic-fulladl", "f17-3.pddl"},
+      {"miconic-fulladl", "f28-1.pddl"},
       {"psr-middle", "p05-s34-n3-l2-f50.pddl"}, {"depot", "p02.pddl"},      {"blocks", "probBLOCKS-8-0.pddl"},
       {"gripper", "prob04.pddl"},        {"logistics00", "probLOGISTICS-8-0.pddl"}};
   ProjectionOptions o;

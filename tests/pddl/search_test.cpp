@@ -51,7 +51,8 @@ TEST_P(PddlSearchSubset, SolvesWithValidPlans) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, PddlSearchSubset,
                          ::testing::Values("lazy-ff", "lazy-add", "eager-ff", "wastar", "astar", "portfolio", "lazy-lm",
-                                           "lazy-lm-ff", "ehc", "lazy-ff-type", "lazy-lm-type", "lazy-lm-ff-type"));
+                                           "lazy-lm-ff", "ehc", "lazy-ff-type", "lazy-lm-type", "lazy-lm-ff-type",
+                                           "lazy-ff-restart"));
 
 TEST(PddlSearch, AStarWithHmaxIsOptimal) {
   // known optimal lengths: gripper prob01 11 steps, blocks 4-0 6 steps

@@ -1,0 +1,21 @@
+; the solvable twin of miconic-stranded-attendant.pddl: a1 may stop at f6, so it can take q there.
+(define (problem free-attendant)
+  (:domain miconic)
+  (:objects q a1 a2 b - passenger
+            f0 f1 f2 f3 f4 f5 f6 f7 f8 f9 - floor)
+  (:init
+    (never_alone q) (conflict_A q) (origin q f2) (destin q f6)
+    (attendant a1) (conflict_A a1) (origin a1 f8) (destin a1 f4)
+    (attendant a2) (conflict_A a2) (going_down a2) (origin a2 f7) (destin a2 f5)
+    (attendant b) (conflict_B b) (origin b f1) (destin b f9)
+    (above f0 f1) (above f0 f2) (above f0 f3) (above f0 f4) (above f0 f5) (above f0 f6) (above f0 f7) (above f0 f8) (above f0 f9)
+    (above f1 f2) (above f1 f3) (above f1 f4) (above f1 f5) (above f1 f6) (above f1 f7) (above f1 f8) (above f1 f9)
+    (above f2 f3) (above f2 f4) (above f2 f5) (above f2 f6) (above f2 f7) (above f2 f8) (above f2 f9)
+    (above f3 f4) (above f3 f5) (above f3 f6) (above f3 f7) (above f3 f8) (above f3 f9)
+    (above f4 f5) (above f4 f6) (above f4 f7) (above f4 f8) (above f4 f9)
+    (above f5 f6) (above f5 f7) (above f5 f8) (above f5 f9)
+    (above f6 f7) (above f6 f8) (above f6 f9)
+    (above f7 f8) (above f7 f9)
+    (above f8 f9)
+    (lift-at f0))
+  (:goal (forall (?p - passenger) (served ?p))))
