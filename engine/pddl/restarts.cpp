@@ -40,7 +40,7 @@ class RestartingSearch : public SearchEngine {
     }
     if (static_cast<double>(rs.expanded - last_progress_) <= budget_) return SearchStatus::IN_PROGRESS;
     // stagnated: start over with a new operator order and a bigger budget
-    done_ = Sum(done_, rs);
+    AddCounts(done_, rs);
     ++restarts_;
     budget_ *= options_.restart_growth;
     std::shuffle(order_.begin(), order_.end(), rng_);
@@ -74,19 +74,10 @@ class RestartingSearch : public SearchEngine {
     }
     return s;
   }
-  static SearchStatistics Sum(const SearchStatistics& a, const SearchStatistics& b) {
-    SearchStatistics s = a;
-    s.expanded += b.expanded;
-    s.generated += b.generated;
-    s.evaluated += b.evaluated;
-    s.reopened += b.reopened;
-    s.dead_ends += b.dead_ends;
-    if (b.best_h >= 0 && (s.best_h < 0 || b.best_h < s.best_h)) s.best_h = b.best_h;
-    return s;
-  }
   // statistics of the finished runs plus the current one; the state and relaxed plan of the current one
   void Mirror() {
-    SearchStatistics sum = Sum(done_, run_->statistics());
+    SearchStatistics sum = done_;
+    AddCounts(sum, run_->statistics());
     sum.initial_h = restarts_ == 0 ? run_->statistics().initial_h : stats_.initial_h;
     sum.restarts = restarts_;
     sum.proved_unsolvable_by_projection = stats_.proved_unsolvable_by_projection;

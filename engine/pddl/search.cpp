@@ -70,6 +70,16 @@ SearchOptions SearchOptionsByName(const std::string& name) {
               "' (expected lazy-ff, lazy-add, eager-ff, eager-add, wastar, astar, bfs, ehc, lazy-lm, lazy-lm-ff, lazy-ff-type, lazy-lm-type, lazy-lm-ff-type, lazy-ff-restart or portfolio)");
 }
 
+void AddCounts(SearchStatistics& sum, const SearchStatistics& part) {
+  sum.expanded += part.expanded;
+  sum.generated += part.generated;
+  sum.evaluated += part.evaluated;
+  sum.reopened += part.reopened;
+  sum.dead_ends += part.dead_ends;
+  sum.restarts += part.restarts;
+  if (part.best_h >= 0 && (sum.best_h < 0 || part.best_h < sum.best_h)) sum.best_h = part.best_h;
+}
+
 double ThreadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -767,15 +777,7 @@ class PortfolioSearch : public SearchEngine {
     sum.initial_h = parts_[0]->statistics().initial_h;
     sum.proved_unsolvable_by_projection = stats_.proved_unsolvable_by_projection;
     sum.projection_seconds = stats_.projection_seconds;
-    for (const auto& p : parts_) {
-      const SearchStatistics& ps = p->statistics();
-      sum.expanded += ps.expanded;
-      sum.generated += ps.generated;
-      sum.evaluated += ps.evaluated;
-      sum.reopened += ps.reopened;
-      sum.dead_ends += ps.dead_ends;
-      if (ps.best_h >= 0 && (sum.best_h < 0 || ps.best_h < sum.best_h)) sum.best_h = ps.best_h;
-    }
+    for (const auto& p : parts_) AddCounts(sum, p->statistics());
     sum.seconds = stats_.seconds;
     sum.cpu_seconds = stats_.cpu_seconds;
     stats_ = sum;

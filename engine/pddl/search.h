@@ -94,6 +94,10 @@ struct SearchStatistics {
   double cpu_seconds = 0;  // thread cpu when the limit is on that clock (else 0), set when the search ends
 };
 
+// adds part's counters (expanded, generated, evaluated, reopened, dead ends, restarts) to sum and keeps
+// the lower best h: statistics of a search made of several
+void AddCounts(SearchStatistics& sum, const SearchStatistics& part);
+
 // interned packed states with per-state search bookkeeping. states are hashed and compared on the
 // bits of key_mask only (the basic facts: derived facts follow from them), so a successor can be looked
 // up before its axioms are evaluated; an empty mask means every bit
