@@ -713,12 +713,13 @@ class BreadthFirstSearch : public SearchEngine {
 class PortfolioSearch : public SearchEngine {
  public:
   PortfolioSearch(const Task& task, const SearchOptions& options) : SearchEngine(task, options) {
-    // without axioms (plain strips-like tasks) the landmark count is informative (depot): lazy-lm
-    // replaces lazy-add, with turns as long as the other two together. with axioms, landmarks ignore
-    // the negative bodies and say little, and h_add helps instead (miconic, psr)
+    // with axioms (miconic, psr): lazy-ff-restart and lazy-add. landmarks ignore the negative bodies and
+    // say little there; h_add and restarts get out of the dead-end regions lazy-ff walks into.
+    // without axioms (plain strips-like tasks, depot) the landmark count is informative: lazy-ff-restart,
+    // lazy-lm, and lazy-lm-ff-type (landmark alternation with type-based exploration, half turns, solves
+    // depot p12). chosen from single-search sweeps (docs/benchmarks/pddl.md)
     std::vector<std::pair<const char*, double>> members = {{"lazy-ff-restart", 1}, {"lazy-add", 1}};
-    // lazy-lm-ff-type (landmark alternation with type-based exploration, half turns) solves depot p12
-    if (task.axioms.empty()) members = {{"lazy-ff", 1}, {"eager-ff", 1}, {"lazy-lm", 2}, {"lazy-lm-ff-type", 0.5}};
+    if (task.axioms.empty()) members = {{"lazy-ff-restart", 1}, {"lazy-lm", 1}, {"lazy-lm-ff-type", 0.5}};
     for (const auto& [name, weight] : members) {
       SearchOptions o = SearchOptionsByName(name);
       o.time_limit_s = 0;
