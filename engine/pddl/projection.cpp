@@ -192,7 +192,6 @@ class Projection {
       const Operator& op = task_.operators[ops[i]];
       Bounds(c, basic_);
       if (!Possible(op.pre_pos, op.pre_neg)) {
-        Bounds(states[i], mask_);
         Partial p{states[i], mask_};
         int budget = kExistsBudget;
         flaw.kind = Flaw::Kind::kPrecondition;
@@ -228,7 +227,6 @@ class Projection {
     // a goal flaw: the facts a completion reaching the goal sets otherwise than the real final state
     // (only the first of them: a goal over many objects would pull in all at once)
     flaw.kind = Flaw::Kind::kGoal;
-    Bounds(states.back(), mask_);
     Partial p{states.back(), mask_};
     int budget = kExistsBudget;
     if (!Exists(task_.goal_pos, task_.goal_neg, p, c, budget)) return flaw;
