@@ -13,6 +13,12 @@ namespace internal {
 namespace {
 
 bool Bit(const std::vector<uint64_t>& v, int f) { return (v[f >> 6] >> (f & 63)) & 1u; }
+// appends the ids of the bits set in both a and b
+void AppendSetBits(const std::vector<uint64_t>& a, const std::vector<uint64_t>& b, std::vector<int>& out) {
+  for (size_t w = 0; w < a.size(); ++w)
+    for (uint64_t bits = a[w] & b[w]; bits; bits &= bits - 1)
+      out.push_back(static_cast<int>(w * 64 + __builtin_ctzll(bits)));
+}
 void SetBit(std::vector<uint64_t>& v, int f) { v[f >> 6] |= uint64_t{1} << (f & 63); }
 void ClearBit(std::vector<uint64_t>& v, int f) { v[f >> 6] &= ~(uint64_t{1} << (f & 63)); }
 
@@ -179,14 +185,14 @@ class Projection {
     Path(&ops, &states);
     std::vector<uint64_t> c(words_, 0), next(words_, 0);
     for (int f : task_.initial_facts) SetBit(c, f);
-    auto outside = [&](const std::vector<uint64_t>& bits) {
-      for (size_t w = 0; w < words_; ++w) {
-        uint64_t b = bits[w] & ~mask_[w] & basic_[w];
-        while (b) {
-          out.push_back(static_cast<int>(w * 64 + __builtin_ctzll(b)));
-          b &= b - 1;
-        }
-      }
+    std::vector<uint64_t> free_basic(words_);  // basic facts outside the pattern
+    for (size_t w = 0; w < words_; ++w) free_basic[w] = ~mask_[w] & basic_[w];
+    auto outside = [&](const std::vector<uint64_t>& bits) { AppendSetBits(bits, free_basic, out); };
+    // the facts whose values in completion p differ from the real state c
+    auto outside_differences = [&](const Partial& p) {
+      std::vector<uint64_t> differs(words_);
+      for (size_t w = 0; w < words_; ++w) differs[w] = p.known[w] & (p.values[w] ^ c[w]);
+      outside(differs);
     };
     for (size_t i = 0; i < ops.size(); ++i) {
       const Operator& op = task_.operators[ops[i]];
@@ -195,10 +201,7 @@ class Projection {
         Partial p{states[i], mask_};
         int budget = kExistsBudget;
         flaw.kind = Flaw::Kind::kPrecondition;
-        if (!Exists(op.pre_pos, op.pre_neg, p, c, budget)) return flaw;  // cannot happen: the search saw it
-        std::vector<uint64_t> differs(words_);
-        for (size_t w = 0; w < words_; ++w) differs[w] = p.known[w] & (p.values[w] ^ c[w]);
-        outside(differs);
+        if (Exists(op.pre_pos, op.pre_neg, p, c, budget)) outside_differences(p);  // else: cannot happen
         return flaw;
       }
       ApplyExact(op, c, next);
@@ -230,9 +233,7 @@ class Projection {
     Partial p{states.back(), mask_};
     int budget = kExistsBudget;
     if (!Exists(task_.goal_pos, task_.goal_neg, p, c, budget)) return flaw;
-    std::vector<uint64_t> differs(words_);
-    for (size_t w = 0; w < words_; ++w) differs[w] = p.known[w] & (p.values[w] ^ c[w]);
-    outside(differs);
+    outside_differences(p);
     if (out.size() > 1) out.erase(out.begin() + 1, out.end());
     return flaw;
   }
@@ -355,14 +356,9 @@ class Projection {
       if (Bit(upper_, f) && !Bit(lower_, f)) add(f);
     for (int f : neg)
       if (Bit(upper_, f) && !Bit(lower_, f)) add(f);
+    for (size_t w = 0; w < words_; ++w) cone[w] &= ~known[w];
     std::vector<int> out;
-    for (size_t w = 0; w < words_; ++w) {
-      uint64_t b = cone[w] & ~known[w] & basic_[w];
-      while (b) {
-        out.push_back(static_cast<int>(w * 64 + __builtin_ctzll(b)));
-        b &= b - 1;
-      }
-    }
+    AppendSetBits(cone, basic_, out);
     return out;
   }
 

@@ -53,7 +53,11 @@ class RestartingSearch : public SearchEngine {
   SearchStatus StartRun() {
     run_.reset();
     run_task_ = std::make_unique<Task>(task_);
-    for (size_t i = 0; i < order_.size(); ++i) run_task_->operators[i] = task_.operators[order_[i]];
+    // permute the copy's operators in place (moved, not copied a second time)
+    std::vector<Operator> ops = std::move(run_task_->operators);
+    run_task_->operators.clear();
+    run_task_->operators.reserve(ops.size());
+    for (int o : order_) run_task_->operators.push_back(std::move(ops[o]));
     run_task_->BuildIndex();
     SearchOptions o = options_;
     o.restart_after_expansions = 0;

@@ -2,6 +2,8 @@
 // its plans and stepping views are in the task's own operator ids, and the first run is plain lazy-ff.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "engine/pddl/parser.h"
 #include "engine/pddl/plan.h"
 #include "engine/pddl/planner.h"
@@ -50,8 +52,15 @@ TEST(PddlRestarts, SteppingShowsTheCurrentRunInTaskIds) {
       ASSERT_GE(e.op, 0);
       ASSERT_LT(e.op, static_cast<int>(t.operators.size()));
     }
-    // the relaxed plan's operators are applicable somewhere: at least they are operators of the task
     for (int op : engine->current_relaxed_plan()) ASSERT_LT(op, static_cast<int>(t.operators.size()));
+    // the preferred operators' preconditions hold in the state shown: the ids are mapped back, not the
+    // run's own (a permuted id names some other operator, almost never applicable there)
+    const std::vector<int> facts = engine->current_state_facts();
+    auto holds = [&](int f) { return std::find(facts.begin(), facts.end(), f) != facts.end(); };
+    for (int op : engine->current_preferred()) {
+      for (int f : t.operators[op].pre_pos) ASSERT_TRUE(holds(f)) << t.operators[op].name << " needs " << t.facts[f].name;
+      for (int f : t.operators[op].pre_neg) ASSERT_FALSE(holds(f)) << t.operators[op].name << " needs not " << t.facts[f].name;
+    }
   }
   EXPECT_GT(restarts_seen, 0u);
   EXPECT_FALSE(engine->current_state_facts().empty());
