@@ -3,6 +3,7 @@ add_subdirectory(common)   # errors, asset lookup, geometry helpers
 add_subdirectory(scene)    # bin, walls, blocks, plate; json; generators
 add_subdirectory(robot)    # urdf kinematic tree, fk, jacobian, ik
 add_subdirectory(sim)      # bullet world built from a scene and a robot
+add_subdirectory(plot)     # line and error-bar charts as png (plplot)
 add_subdirectory(render)   # opengl 3.3 core renderer, headless egl, cameras, meshes
 add_subdirectory(perception) # depth -> binary object and bin images (opencv)
 add_subdirectory(motion)   # ompl planning, collision checking, cartesian lines, trajectories
@@ -10,3 +11,4 @@ add_subdirectory(push)     # the push action on a grid, executed in bullet, with
 add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch); uses only common
 add_subdirectory(pddl)     # pddl parser, grounding, axioms, heuristic search; uses only common
 add_subdirectory(tamp)     # pddlstream-style solver for bin picking; uses pddl and motion
+add_subdirectory(pusher)   # the pusher: push env (solver reward), learned / random / heuristic pushers, episodes

@@ -21,13 +21,19 @@ struct DatasetArgs {
   unsigned long long first_seed = 0;
   double time_limit_s = 0;
   bool keep_solvable = false;
+  std::string region;
   bool json = false;
 };
 
 void Run(const DatasetArgs& a) {
   const tamp::Solver solver;
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
-  const scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
+  scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
+  if (!a.region.empty()) {
+    const std::vector<double> r = ParseNumberList(a.region, "--region");
+    if (r.size() != 2 || r[0] <= 0 || r[1] <= 0) throw Error("--region: expected two positive sizes X,Y in metres");
+    gen.centre_region_m = {r[0], r[1]};
+  }
   std::ofstream out(a.out);
   if (!out) throw FileError(a.out, "cannot write the dataset");
   int unsolvable = 0, solved = 0, timeouts = 0;
@@ -82,6 +88,7 @@ void RegisterDatasetCommand(CLI::App& app) {
       ->check(CLI::IsMember({"uniform", "interlock"}));
   cmd->add_option("--first-seed", args->first_seed, "seed of the first scene; the others follow");
   cmd->add_option("--time-limit", args->time_limit_s, "seconds per scene (default: tamp.json)")->check(CLI::PositiveNumber);
+  cmd->add_option("--region", args->region, "generator centre region X,Y in metres (default scene_defaults.json)");
   cmd->add_flag("--keep-solvable", args->keep_solvable, "write every scene, not only the unsolvable ones");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });

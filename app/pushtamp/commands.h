@@ -14,5 +14,7 @@ void RegisterRlCommand(CLI::App& app);
 void RegisterPlanCommand(CLI::App& app);
 void RegisterSolveCommand(CLI::App& app);
 void RegisterDatasetCommand(CLI::App& app);
+void RegisterTrainPusherCommand(CLI::App& app);
+void RegisterEvalPusherCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

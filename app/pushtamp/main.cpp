@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterPlanCommand(app);
   pushtamp::app::RegisterSolveCommand(app);
   pushtamp::app::RegisterDatasetCommand(app);
+  pushtamp::app::RegisterTrainPusherCommand(app);
+  pushtamp::app::RegisterEvalPusherCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 #include "engine/render/gl.h"
@@ -131,6 +133,38 @@ EglPlatform ParseEglPlatform(const std::string& word) {
   throw Error("unknown egl platform '" + word + "' (expected auto, device or surfaceless)");
 }
 
+namespace {
+
+// egl displays are per-platform singletons that several contexts share, and eglTerminate ends
+// every context on one: count the users and terminate with the last
+std::mutex& DisplayMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::map<EGLDisplay, int>& DisplayUsers() {
+  static std::map<EGLDisplay, int> users;
+  return users;
+}
+
+bool InitializeDisplay(EGLDisplay display, EGLint* major, EGLint* minor) {
+  std::lock_guard<std::mutex> lock(DisplayMutex());
+  if (!eglInitialize(display, major, minor)) return false;
+  ++DisplayUsers()[display];
+  return true;
+}
+
+void ReleaseDisplay(EGLDisplay display) {
+  std::lock_guard<std::mutex> lock(DisplayMutex());
+  auto it = DisplayUsers().find(display);
+  if (it == DisplayUsers().end()) return;
+  if (--it->second > 0) return;
+  DisplayUsers().erase(it);
+  eglTerminate(display);
+}
+
+}  // namespace
+
 std::unique_ptr<EglContext> EglContext::Create(const EglOptions& options) {
   EglPlatform platform = options.platform;
   if (platform == EglPlatform::kAuto) {
@@ -163,14 +197,14 @@ std::unique_ptr<EglContext> EglContext::Create(const EglOptions& options) {
       continue;
     }
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(opened.display, &major, &minor)) {
+    if (!InitializeDisplay(opened.display, &major, &minor)) {
       fail("eglInitialize failed: " + EglErrorName(eglGetError()));
       continue;
     }
-    // from here on a failure must terminate the display it initialised
+    // from here on a failure must release the display it initialised
     auto fail_terminate = [&](const std::string& reason) {
       fail(reason);
-      eglTerminate(opened.display);
+      ReleaseDisplay(opened.display);
     };
     if (!eglBindAPI(EGL_OPENGL_API)) {
       fail_terminate("eglBindAPI(EGL_OPENGL_API) failed: " + EglErrorName(eglGetError()));
@@ -242,7 +276,7 @@ EglContext::~EglContext() {
   }
   if (surface_) eglDestroySurface(display, static_cast<EGLSurface>(surface_));
   if (context_) eglDestroyContext(display, static_cast<EGLContext>(context_));
-  eglTerminate(display);
+  ReleaseDisplay(display);
 }
 
 void EglContext::MakeCurrent() {

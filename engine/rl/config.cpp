@@ -1,5 +1,7 @@
 #include "engine/rl/config.h"
 
+#include <map>
+#include <mutex>
 #include <set>
 
 #include "engine/common/error.h"
@@ -154,6 +156,20 @@ TrainConfig ParseTrainConfig(const nlohmann::json& j, const std::string& source)
 
 TrainConfig LoadTrainConfig(const std::string& path) { return ParseTrainConfig(ParseJsonFile(path), path); }
 
+namespace {
+
+std::map<std::string, EnvMaker>& EnvMakers() {
+  static std::map<std::string, EnvMaker> makers;
+  return makers;
+}
+
+std::mutex& EnvMakersMutex() {
+  static std::mutex m;
+  return m;
+}
+
+}  // namespace
+
 EnvFactory MakeEnvFactory(const std::string& env_name, const nlohmann::json& params, const std::string& source) {
   JsonReader r(params, "env", source);
   if (env_name == "cartpole") {
@@ -177,7 +193,21 @@ EnvFactory MakeEnvFactory(const std::string& env_name, const nlohmann::json& par
     p.mask_start = Flag(r, "mask_start", p.mask_start);
     return [p] { return std::make_unique<GridPush>(p); };
   }
-  throw FieldError(source, "env.name", "unknown environment '" + env_name + "' (expected cartpole or gridpush)");
+  EnvMaker maker;
+  std::string known = "cartpole, gridpush";
+  {
+    std::lock_guard<std::mutex> lock(EnvMakersMutex());
+    const auto it = EnvMakers().find(env_name);
+    if (it != EnvMakers().end()) maker = it->second;
+    for (const auto& entry : EnvMakers()) known += ", " + entry.first;
+  }
+  if (maker) return maker(params, source);
+  throw FieldError(source, "env.name", "unknown environment '" + env_name + "' (expected one of: " + known + ")");
+}
+
+void RegisterEnvMaker(const std::string& env_name, EnvMaker maker) {
+  std::lock_guard<std::mutex> lock(EnvMakersMutex());
+  EnvMakers()[env_name] = std::move(maker);
 }
 
 }  // namespace pushtamp::rl

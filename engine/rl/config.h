@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -79,5 +80,10 @@ TrainConfig ParseTrainConfig(const nlohmann::json& j, const std::string& source)
 
 // a factory for the config's environment; throws Error for an unknown name or bad parameters
 EnvFactory MakeEnvFactory(const std::string& env_name, const nlohmann::json& params, const std::string& source);
+
+// environments defined by modules above rl (the pusher's "push") register a maker by name;
+// MakeEnvFactory then knows them. the maker validates params and throws Error naming source.
+using EnvMaker = std::function<EnvFactory(const nlohmann::json& params, const std::string& source)>;
+void RegisterEnvMaker(const std::string& env_name, EnvMaker maker);
 
 }  // namespace pushtamp::rl

@@ -1,6 +1,8 @@
 // the policy networks: the only translation unit besides ppo.cpp that includes libtorch
 #include "engine/rl/policy.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -263,6 +265,13 @@ std::string Policy::describe() const {
   return j.dump();
 }
 
-void SetTorchThreads(int n) { torch::set_num_threads(std::max(1, n)); }
+void SetTorchThreads(int n) {
+  torch::set_num_threads(std::max(1, n));
+  // debian's libtorch calls the system blas (libblas.so.3). where that is openblas, its own thread
+  // pool would run beside torch's and oversubscribe the cores (3 vs 13 pusher steps/s measured on
+  // 2 cores): give it the same count. absent (reference blas), nothing to do.
+  using SetThreads = void (*)(int);
+  if (auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(std::max(1, n));
+}
 
 }  // namespace pushtamp::rl

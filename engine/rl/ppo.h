@@ -70,5 +70,8 @@ struct NamedTensor {
 std::vector<NamedTensor> LoadExportedWeights(const std::filesystem::path& path, std::string* architecture = nullptr);
 // copies exported weights into a policy of the same architecture (throws Error on a mismatch)
 void ImportPolicyWeights(Policy& policy, const std::filesystem::path& path);
+// a policy rebuilt from an exported archive alone: the network its architecture json names,
+// with its weights (throws Error naming the file when it is unreadable or not an export)
+std::unique_ptr<Policy> LoadExportedPolicy(const std::filesystem::path& path);
 
 }  // namespace pushtamp::rl

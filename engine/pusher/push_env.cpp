@@ -1,0 +1,187 @@
+#include "engine/pusher/push_env.h"
+
+#include <set>
+#include <sstream>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+#include "engine/rl/config.h"
+#include "engine/scene/scene_json.h"
+
+namespace pushtamp::pusher {
+
+namespace {
+
+// a start scene is drawn at most this many times over before the dataset counts as all solvable
+constexpr int kMaxStartDraws = 1000;
+
+std::string ConfigOr(const std::string& path, const char* asset) {
+  return path.empty() ? AssetPath(asset).string() : path;
+}
+
+}  // namespace
+
+PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source) {
+  if (!params.is_object()) throw FieldError(source, "env", "expected an object");
+  const std::set<std::string> allowed = {"name",          "datasets",       "tau_s",         "max_pushes",
+                                         "invalid_reward", "solved_reward", "skip_solvable_starts",
+                                         "push_config",   "motion_config",  "camera_config", "tamp_config"};
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    if (!allowed.count(it.key())) throw FieldError(source, "env." + it.key(), "unknown field");
+  }
+  const JsonReader r(params, "env", source);
+  PushEnvConfig c;
+  const nlohmann::json& datasets = r.Array("datasets");
+  for (size_t i = 0; i < datasets.size(); ++i) {
+    if (!datasets[i].is_string()) throw FieldError(source, "env.datasets[" + std::to_string(i) + "]", "expected a path");
+    std::filesystem::path p = datasets[i].get<std::string>();
+    // relative paths are relative to the config file
+    if (p.is_relative()) p = std::filesystem::path(source).parent_path() / p;
+    c.datasets.push_back(p.lexically_normal().string());
+  }
+  if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
+  if (r.Has("tau_s")) c.reward.tau_s = r.Positive("tau_s");
+  if (r.Has("max_pushes")) {
+    const long long n = r.Integer("max_pushes");
+    if (n < 1) throw FieldError(source, "env.max_pushes", "must be >= 1");
+    c.max_pushes = static_cast<int>(n);
+  }
+  if (r.Has("invalid_reward")) c.reward.invalid_reward = static_cast<float>(r.Number("invalid_reward"));
+  if (r.Has("solved_reward")) c.reward.solved_reward = static_cast<float>(r.Number("solved_reward"));
+  if (r.Has("skip_solvable_starts")) c.skip_solvable_starts = r.Bool("skip_solvable_starts");
+  if (r.Has("push_config")) c.push_config = r.String("push_config");
+  if (r.Has("motion_config")) c.motion_config = r.String("motion_config");
+  if (r.Has("camera_config")) c.camera_config = r.String("camera_config");
+  if (r.Has("tamp_config")) c.tamp_config = r.String("tamp_config");
+  return c;
+}
+
+std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& config) {
+  auto s = std::make_shared<PushEnvShared>();
+  s->config = config;
+  s->model = std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault());
+  s->scenes = LoadSceneDatasets(config.datasets);
+  s->push = push::LoadPushConfig(ConfigOr(config.push_config, "config/push.json"));
+  s->motion = motion::LoadMotionConfig(ConfigOr(config.motion_config, "config/motion.json"));
+  s->observation = perception::LoadObservationConfig(ConfigOr(config.camera_config, "config/camera.json"));
+  s->tamp = tamp::LoadTampConfig(ConfigOr(config.tamp_config, "config/tamp.json"));
+  s->files = std::make_shared<const tamp::BinPickingFiles>(tamp::BinPickingFiles::LoadDefault());
+  // the policy sees a 1 x rows x cols image of the push grid's bin
+  return s;
+}
+
+PushEnv::PushEnv(std::shared_ptr<const PushEnvShared> shared)
+    : shared_(std::move(shared)), solver_(*shared_->model, *shared_->files, shared_->tamp, shared_->motion) {
+  oracle_ = std::make_unique<PushOracle>(shared_->model, shared_->push, shared_->motion, shared_->observation, solver_,
+                                         shared_->config.reward);
+  set_scene(shared_->scenes.front().scene);
+}
+
+PushEnv::~PushEnv() = default;
+
+rl::ObsSpec PushEnv::obs_spec() const {
+  return {{1, shared_->observation.rows, shared_->observation.cols}};
+}
+
+rl::ActionSpec PushEnv::action_spec() const {
+  const push::PushGrid& g = shared_->push.grid;
+  return {{g.cells_x, g.cells_y, g.cells_x, g.cells_y}};
+}
+
+void PushEnv::seed(uint64_t seed) {
+  rng_.seed(seed);
+  reset();
+}
+
+void PushEnv::set_scene(const scene::Scene& scene) {
+  scene_ = scene;
+  observation_ = oracle_->Observe(scene_);
+}
+
+void PushEnv::reset() {
+  const std::vector<DatasetScene>& scenes = shared_->scenes;
+  for (int draw = 0; draw < kMaxStartDraws; ++draw) {
+    std::uniform_int_distribution<size_t> pick(0, scenes.size() - 1);
+    const DatasetScene& d = scenes[pick(rng_)];
+    if (shared_->config.skip_solvable_starts && oracle_->Solve(d.scene).solved()) {
+      ++skipped_starts_;
+      continue;
+    }
+    start_ = &d;
+    pushes_ = 0;
+    last_ = PushOutcome{};
+    set_scene(d.scene);
+    return;
+  }
+  throw Error("push env: " + std::to_string(kMaxStartDraws) +
+              " start scenes drawn in a row were all solvable; the datasets hold no unsolvable scene for this solver");
+}
+
+void PushEnv::reset_to(const scene::Scene& scene) {
+  start_ = nullptr;
+  pushes_ = 0;
+  last_ = PushOutcome{};
+  set_scene(scene);
+}
+
+rl::StepResult PushEnv::step(const int* action) {
+  const push::PushAction a{action[0], action[1], action[2], action[3]};
+  last_ = oracle_->Push(scene_, a, &observation_);
+  ++pushes_;
+  // after a wall hit the executor has put the scene back; either way scene_after is where we are
+  scene_ = last_.push.scene_after;
+  observation_ = last_.push.observation_after;
+  rl::StepResult r;
+  r.reward = last_.reward;
+  r.terminated = last_.solvable;
+  r.success = last_.solvable;
+  r.truncated = !r.terminated && pushes_ >= shared_->config.max_pushes;
+  return r;
+}
+
+void PushEnv::observe(float* out) const { ObjectsToFloats(observation_.objects, out); }
+
+std::string PushEnv::save_state() const {
+  nlohmann::json j;
+  std::ostringstream rng;
+  rng << rng_;
+  j["rng"] = rng.str();
+  j["pushes"] = pushes_;
+  j["skipped_starts"] = skipped_starts_;
+  j["scene"] = scene::ToJson(scene_);
+  j["start"] = start_ ? static_cast<int64_t>(start_ - shared_->scenes.data()) : -1;
+  return j.dump();
+}
+
+void PushEnv::load_state(const std::string& state) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(state);
+    std::istringstream rng(j.at("rng").get<std::string>());
+    rng >> rng_;
+    if (!rng) throw Error("push env state: bad generator state");
+    const int64_t start = j.at("start").get<int64_t>();
+    if (start >= static_cast<int64_t>(shared_->scenes.size())) throw Error("push env state: start scene out of range");
+    start_ = start < 0 ? nullptr : &shared_->scenes[static_cast<size_t>(start)];
+    set_scene(scene::FromJson(j.at("scene"), "push env state"));
+    pushes_ = j.at("pushes").get<int>();
+    skipped_starts_ = j.at("skipped_starts").get<int>();
+    last_ = PushOutcome{};
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("push env state is corrupt: ") + e.what());
+  }
+}
+
+void RegisterPushEnv() {
+  rl::RegisterEnvMaker("push", [](const nlohmann::json& params, const std::string& source) -> rl::EnvFactory {
+    const PushEnvConfig config = ParsePushEnvConfig(params, source);
+    // the datasets and configs are read once per factory and shared by its environments
+    auto shared = std::make_shared<std::shared_ptr<const PushEnvShared>>();
+    return [config, shared]() -> std::unique_ptr<rl::Env> {
+      if (!*shared) *shared = PushEnvShared::Load(config);
+      return std::make_unique<PushEnv>(*shared);
+    };
+  });
+}
+
+}  // namespace pushtamp::pusher

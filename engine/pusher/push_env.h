@@ -1,0 +1,91 @@
+#pragma once
+
+// the pusher's mdp (paper sec. iii-b, iii-d): observation = the 1 x 100 x 100 binary object image,
+// action = MultiDiscrete [21, 31, 21, 31] (start and end cell of engine/push's grid), reward =
+// -2 for an invalid push (the solver is not asked), +10 and the episode ends when the solver then
+// solves the scene within tau_s, 0 otherwise; truncated after max_pushes.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/pusher/push_oracle.h"
+#include "engine/pusher/scene_dataset.h"
+#include "engine/rl/env.h"
+
+namespace pushtamp::pusher {
+
+struct PushEnvConfig {
+  std::vector<std::string> datasets;  // json lines of unsolvable start scenes (pushtamp dataset)
+  RewardConfig reward;
+  int max_pushes = 10;
+  // a start scene is solved first and skipped when the solver solves it (paper fig. 4): the
+  // dataset may have been made by another solver version
+  bool skip_solvable_starts = true;
+  std::string push_config, motion_config, camera_config, tamp_config;  // "" = assets/config defaults
+};
+
+// reads the env block of a training config (the fields above, plus "name"); errors name source
+PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source);
+
+// everything the environments of one run share, loaded once
+struct PushEnvShared {
+  PushEnvConfig config;
+  std::shared_ptr<const robot::RobotModel> model;
+  std::vector<DatasetScene> scenes;
+  push::PushConfig push;
+  motion::MotionConfig motion;
+  perception::ObservationConfig observation;
+  tamp::TampConfig tamp;
+  std::shared_ptr<const tamp::BinPickingFiles> files;
+  static std::shared_ptr<const PushEnvShared> Load(const PushEnvConfig& config);
+};
+
+class PushEnv : public rl::Env {
+ public:
+  explicit PushEnv(std::shared_ptr<const PushEnvShared> shared);
+  ~PushEnv() override;
+
+  std::string name() const override { return "push"; }
+  rl::ObsSpec obs_spec() const override;
+  rl::ActionSpec action_spec() const override;
+  void seed(uint64_t seed) override;
+  void reset() override;
+  // throws pushtamp::Error for an action outside the grid
+  rl::StepResult step(const int* action) override;
+  void observe(float* out) const override;
+  std::string save_state() const override;
+  void load_state(const std::string& state) override;
+
+  // start an episode from this scene (tests, the workstation); the generator is left as it is
+  void reset_to(const scene::Scene& scene);
+
+  const scene::Scene& scene() const { return scene_; }
+  int pushes() const { return pushes_; }
+  const PushOutcome& last_outcome() const { return last_; }
+  // start scenes drawn but skipped because the solver solved them
+  int skipped_starts() const { return skipped_starts_; }
+  const DatasetScene* start() const { return start_; }
+
+ private:
+  void set_scene(const scene::Scene& scene);
+
+  std::shared_ptr<const PushEnvShared> shared_;
+  tamp::Solver solver_;
+  std::unique_ptr<PushOracle> oracle_;
+  std::mt19937_64 rng_;
+  scene::Scene scene_;
+  const DatasetScene* start_ = nullptr;
+  perception::Observation observation_;
+  int pushes_ = 0;
+  int skipped_starts_ = 0;
+  PushOutcome last_;
+};
+
+// registers "push" with rl::MakeEnvFactory (call once before loading a pusher training config)
+void RegisterPushEnv();
+
+}  // namespace pushtamp::pusher

@@ -1,0 +1,80 @@
+#include "engine/pusher/push_oracle.h"
+
+#include "engine/common/error.h"
+#include "engine/render/egl_context.h"
+
+namespace pushtamp::pusher {
+
+namespace {
+
+// makes the oracle's context current for one call and leaves none current afterwards
+class CurrentContext {
+ public:
+  explicit CurrentContext(render::EglContext& context) : context_(context) { context_.MakeCurrent(); }
+  ~CurrentContext() { context_.ReleaseCurrent(); }
+  CurrentContext(const CurrentContext&) = delete;
+  CurrentContext& operator=(const CurrentContext&) = delete;
+
+ private:
+  render::EglContext& context_;
+};
+
+}  // namespace
+
+PushOracle::PushOracle(std::shared_ptr<const robot::RobotModel> model, const push::PushConfig& push,
+                       const motion::MotionConfig& motion, const perception::ObservationConfig& observation,
+                       const tamp::Solver& solver, RewardConfig reward)
+    : model_(std::move(model)), context_(render::EglContext::Create()), solver_(solver), reward_(reward) {
+  if (reward_.tau_s <= 0) throw Error("push oracle: tau_s must be > 0");
+  observer_ = std::make_unique<perception::Observer>(observation);
+  executor_ = std::make_unique<push::PushExecutor>(*model_, *observer_, push, motion);
+  context_->ReleaseCurrent();
+}
+
+PushOracle::~PushOracle() {
+  // the observer's gl objects go with the context they were made in
+  context_->MakeCurrent();
+  executor_.reset();
+  observer_.reset();
+  context_->ReleaseCurrent();
+}
+
+Eigen::VectorXd PushOracle::Home(const scene::Scene& scene) const {
+  return model_->FullPositions(Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
+}
+
+perception::Observation PushOracle::Observe(const scene::Scene& scene) {
+  const CurrentContext current(*context_);
+  return observer_->Observe(scene);
+}
+
+tamp::SolveResult PushOracle::Solve(const scene::Scene& scene) const { return solver_.solve(scene, reward_.tau_s); }
+
+PushOutcome PushOracle::Push(const scene::Scene& scene, const push::PushAction& action,
+                             const perception::Observation* before) {
+  PushOutcome out;
+  {
+    const CurrentContext current(*context_);
+    out.push = executor_->Execute(scene, action, Home(scene), before);
+  }
+  if (!out.push.valid()) {
+    out.reward = reward_.invalid_reward;
+    return out;
+  }
+  // a valid push: the solver judges the scene it left (eq. 3)
+  out.solve = Solve(out.push.scene_after);
+  out.solver_called = true;
+  out.solvable = out.solve.solved();
+  out.reward = out.solvable ? reward_.solved_reward : 0.0F;
+  return out;
+}
+
+void ObjectsToFloats(const cv::Mat& objects, float* out) {
+  if (objects.type() != CV_8U) throw Error("object image: expected CV_8U");
+  for (int r = 0; r < objects.rows; ++r) {
+    const uint8_t* row = objects.ptr<uint8_t>(r);
+    for (int c = 0; c < objects.cols; ++c) *out++ = row[c] ? 1.0F : 0.0F;
+  }
+}
+
+}  // namespace pushtamp::pusher

@@ -1,0 +1,76 @@
+#pragma once
+
+// one push judged as the paper's reward (eqs. 1-3, 7): execute it in bullet, check validity,
+// and ask the tamp solver whether the scene it leaves is solvable within tau_s
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "engine/motion/motion_config.h"
+#include "engine/perception/observer.h"
+#include "engine/push/push_config.h"
+#include "engine/push/push_executor.h"
+#include "engine/robot/robot_model.h"
+#include "engine/scene/scene.h"
+#include "engine/tamp/solver.h"
+
+namespace pushtamp::render {
+class EglContext;
+}
+
+namespace pushtamp::pusher {
+
+struct RewardConfig {
+  double tau_s = 1.0;            // the solver's tolerant time (eq. 3); caps the solve, TIMEOUT = not solvable
+  float invalid_reward = -2.0F;  // r_v for an invalid push (eq. 2)
+  float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
+};
+
+// what one push did and earned
+struct PushOutcome {
+  push::PushResult push;
+  bool solver_called = false;     // only after a valid push
+  tamp::SolveResult solve;        // the solver's result on the scene after a valid push
+  bool solvable = false;          // the solver solved the scene after the push
+  float reward = 0.0F;            // r_v + r_s
+};
+
+// owns its own headless gl context (made current only inside each call, so the oracle can move
+// between threads, one at a time), an observer, a push executor and a solver.
+class PushOracle {
+ public:
+  PushOracle(std::shared_ptr<const robot::RobotModel> model, const push::PushConfig& push,
+             const motion::MotionConfig& motion, const perception::ObservationConfig& observation,
+             const tamp::Solver& solver, RewardConfig reward);
+  ~PushOracle();
+  PushOracle(const PushOracle&) = delete;
+  PushOracle& operator=(const PushOracle&) = delete;
+
+  // the robot's home: the scene's start configuration (every push starts and ends there)
+  Eigen::VectorXd Home(const scene::Scene& scene) const;
+  perception::Observation Observe(const scene::Scene& scene);
+  tamp::SolveResult Solve(const scene::Scene& scene) const;
+  // the push from home; `before` may pass the observation of `scene`
+  PushOutcome Push(const scene::Scene& scene, const push::PushAction& action,
+                   const perception::Observation* before = nullptr);
+
+  const RewardConfig& reward() const { return reward_; }
+  const push::PushConfig& push_config() const { return executor_->config(); }
+  const robot::RobotModel& model() const { return *model_; }
+  const tamp::Solver& solver() const { return solver_; }
+
+ private:
+  std::shared_ptr<const robot::RobotModel> model_;
+  std::unique_ptr<render::EglContext> context_;
+  std::unique_ptr<perception::Observer> observer_;
+  std::unique_ptr<push::PushExecutor> executor_;
+  const tamp::Solver& solver_;
+  RewardConfig reward_;
+};
+
+// the object image as the policy's input: 1 x rows x cols floats, 0 or 1
+void ObjectsToFloats(const cv::Mat& objects, float* out);
+
+}  // namespace pushtamp::pusher

@@ -1,0 +1,193 @@
+#include "engine/pusher/training.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/plot/plot.h"
+#include "engine/pusher/push_env.h"
+#include "engine/rl/metrics.h"
+#include "engine/rl/trainer.h"
+
+namespace pushtamp::pusher {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// the rows of metrics.csv as columns by header name
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> lines;
+  int Column(const std::string& name, const std::string& file) const {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    throw FileError(file, "no column '" + name + "'");
+  }
+};
+
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+// complete rows only: a line cut by a kill (too few cells, or no number) is dropped
+Csv ReadCsv(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw FileError(path.string(), "cannot read the metrics");
+  Csv csv;
+  std::string line;
+  if (!std::getline(in, line)) throw FileError(path.string(), "empty metrics file");
+  csv.header = Split(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = Split(line);
+    if (cells.size() != csv.header.size()) continue;
+    std::vector<double> row;
+    try {
+      for (const std::string& c : cells) row.push_back(std::stod(c));
+    } catch (const std::exception&) {
+      continue;
+    }
+    csv.rows.push_back(std::move(row));
+    csv.lines.push_back(line);
+  }
+  return csv;
+}
+
+// a resumed run keeps only the rows of the updates its checkpoint holds
+void TrimMetrics(const fs::path& path, int64_t updates) {
+  if (!fs::exists(path)) return;
+  const Csv csv = ReadCsv(path);
+  const int update = csv.Column("update", path.string());
+  std::ostringstream text;
+  text << rl::MetricsCsv::header() << '\n';
+  for (size_t i = 0; i < csv.rows.size(); ++i) {
+    if (csv.rows[i][static_cast<size_t>(update)] <= static_cast<double>(updates)) text << csv.lines[i] << '\n';
+  }
+  WriteTextFileAtomic(path, text.str());
+}
+
+}  // namespace
+
+void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double invalid_reward, double solved_reward,
+                      const std::string& title) {
+  const Csv csv = ReadCsv(metrics_csv);
+  const int step = csv.Column("global_step", metrics_csv.string());
+  const int ret = csv.Column("mean_return", metrics_csv.string());
+  const int success = csv.Column("success_rate", metrics_csv.string());
+  const int window = csv.Column("window_episodes", metrics_csv.string());
+  plot::Series returns{"mean episode return", {}, {}, {}, {}, plot::Colour::kBlue};
+  plot::Series invalid{"invalid pushes per episode", {}, {}, {}, {}, plot::Colour::kRed};
+  plot::Series solvable{"made solvable", {}, {}, {}, {}, plot::Colour::kGreen};
+  for (const std::vector<double>& r : csv.rows) {
+    if (r[static_cast<size_t>(window)] < 1) continue;
+    const double x = r[static_cast<size_t>(step)];
+    returns.x.push_back(x);
+    returns.y.push_back(r[static_cast<size_t>(ret)]);
+    // rewards are only invalid_reward, 0 and solved_reward, so the window's mean return gives
+    // its invalid pushes per episode exactly: return = invalid_reward * n_invalid + solved_reward * success
+    invalid.x.push_back(x);
+    invalid.y.push_back((r[static_cast<size_t>(ret)] - solved_reward * r[static_cast<size_t>(success)]) / invalid_reward);
+    solvable.x.push_back(x);
+    solvable.y.push_back(r[static_cast<size_t>(success)]);
+  }
+  plot::Panel a{title + ": mean episode return", "environment steps", "return (window)", {returns}};
+  plot::Panel b{"invalid pushes per episode", "environment steps", "invalid pushes (window)", {invalid}};
+  plot::Panel c{"made solvable", "environment steps", "fraction of episodes (window)", {solvable}};
+  a.legend = b.legend = c.legend = false;
+  c.y_lo = 0;
+  c.y_hi = 1.02;
+  plot::SavePng(png, {a, b, c}, 1, 900, 1100);
+}
+
+nlohmann::json TrainPusher(const TrainingOptions& o) {
+  RegisterPushEnv();
+  const fs::path config_path = o.config.empty() ? AssetPath("config/pusher.json") : o.config;
+  rl::TrainConfig config = rl::LoadTrainConfig(config_path.string());
+  if (config.env_name != "push") {
+    throw FileError(config_path.string(), "env.name is '" + config.env_name + "'; train-pusher trains the 'push' env");
+  }
+  if (o.seed) config.seed = *o.seed;
+  if (o.steps) {
+    if (*o.steps < config.batch_size()) {
+      throw Error("train-pusher: --steps " + std::to_string(*o.steps) + " is less than one rollout (" +
+                  std::to_string(config.batch_size()) + " steps)");
+    }
+    config.ppo.total_steps = *o.steps;
+  }
+  const PushEnvConfig env = ParsePushEnvConfig(config.env_params, config_path.string());
+  if (o.out_dir.empty()) throw Error("train-pusher: --out is required");
+  fs::create_directories(o.out_dir);
+  const fs::path checkpoint = o.out_dir / "checkpoint.pt", metrics = o.out_dir / "metrics.csv",
+                 curves = o.out_dir / "curves.png", policy = o.out_dir / "policy.pt";
+
+  rl::Trainer trainer(config);
+  trainer.initialize();
+  const bool resumed = o.resume && fs::exists(checkpoint);
+  if (resumed) {
+    trainer.load_checkpoint(checkpoint);
+    TrimMetrics(metrics, trainer.updates_done());
+  }
+  rl::MetricsCsv csv(metrics, resumed);
+  const int64_t start_step = trainer.global_step();
+  rl::ProgressBar bar(o.progress_out ? *o.progress_out : std::cerr, config.ppo.total_steps - start_step,
+                      o.progress && o.progress_out);
+  const auto t0 = std::chrono::steady_clock::now();
+  rl::Status status = rl::Status::IN_PROGRESS;
+  int64_t updates_here = 0;
+  while (trainer.updates_done() < config.num_updates()) {
+    status = trainer.step();
+    const rl::UpdateMetrics& m = trainer.history().back();
+    csv.write(m);
+    trainer.save_checkpoint(checkpoint);
+    ++updates_here;
+    const double invalid = (m.mean_return - env.reward.solved_reward * m.success_rate) / env.reward.invalid_reward;
+    std::ostringstream info;
+    info << std::fixed << std::setprecision(2) << "return " << m.mean_return << " | solvable " << m.success_rate
+         << " | invalid " << invalid << " | " << std::setprecision(1) << m.steps_per_s << " steps/s";
+    bar.update(m.global_step - start_step, info.str());
+    if (status != rl::Status::IN_PROGRESS) break;
+    if (o.stop_after_updates && updates_here >= *o.stop_after_updates) break;
+  }
+  bar.finish();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  trainer.export_policy(policy);
+  PlotPusherCurves(metrics, curves, env.reward.invalid_reward, env.reward.solved_reward,
+                   "pusher ppo, seed " + std::to_string(config.seed));
+
+  const rl::UpdateMetrics last = trainer.history().empty() ? rl::UpdateMetrics{} : trainer.history().back();
+  nlohmann::json r;
+  r["config"] = config_path.string();
+  r["seed"] = config.seed;
+  r["total_steps"] = config.ppo.total_steps;
+  r["steps_trained"] = trainer.global_step();
+  r["updates"] = trainer.updates_done();
+  r["finished"] = trainer.global_step() >= config.num_updates() * config.batch_size();
+  r["resumed_from_step"] = resumed ? start_step : 0;
+  r["status"] = ToString(status);
+  r["window_episodes"] = last.window_episodes;
+  r["window_mean_return"] = last.mean_return;
+  r["window_made_solvable"] = last.success_rate;
+  r["window_invalid_pushes_per_episode"] =
+      (last.mean_return - env.reward.solved_reward * last.success_rate) / env.reward.invalid_reward;
+  r["window_mean_pushes"] = last.mean_length;
+  r["wall_s"] = wall_s;
+  r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
+  r["policy_parameters"] = trainer.policy().num_parameters();
+  r["files"] = {{"metrics", metrics.string()},
+                {"curves", curves.string()},
+                {"checkpoint", checkpoint.string()},
+                {"policy", policy.string()}};
+  return r;
+}
+
+}  // namespace pushtamp::pusher
