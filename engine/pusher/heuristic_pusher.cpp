@@ -264,9 +264,11 @@ std::vector<PushProposal> HeuristicPusher::Propose(const cv::Mat& objects, int k
   return out;
 }
 
-push::PushAction HeuristicPusher::Choose(const cv::Mat& objects, std::mt19937_64&) {
-  const std::vector<PushProposal> best = Propose(objects, 1);
-  if (!best.empty()) return best.front().action;
+push::PushAction HeuristicPusher::Choose(const cv::Mat& objects, std::mt19937_64&,
+                                         const std::vector<push::PushAction>& avoid) {
+  for (const PushProposal& p : Propose(objects, static_cast<int>(avoid.size()) + 1)) {
+    if (std::find(avoid.begin(), avoid.end(), p.action) == avoid.end()) return p.action;
+  }
   // nothing to push: a push of zero length at the grid's centre (it moves nothing)
   const push::PushGrid& g = geometry_.push_grid;
   return {g.cells_x / 2, g.cells_y / 2, g.cells_x / 2, g.cells_y / 2};

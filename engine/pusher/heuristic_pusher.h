@@ -28,7 +28,8 @@ class HeuristicPusher : public Pusher {
   std::string name() const override { return "heuristic"; }
   std::vector<PushProposal> Propose(const cv::Mat& objects, int k) override;
   // deterministic: the best proposal (or a push through the bin centre when there is none)
-  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng) override;
+  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng,
+                          const std::vector<push::PushAction>& avoid = {}) override;
 
  private:
   PusherGeometry geometry_;

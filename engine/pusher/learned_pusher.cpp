@@ -88,11 +88,23 @@ std::vector<PushProposal> LearnedPusher::Propose(const cv::Mat& objects, int k) 
   return all;
 }
 
-push::PushAction LearnedPusher::Choose(const cv::Mat& objects, std::mt19937_64& rng) {
-  const std::vector<float> in = Input(objects);
-  int a[4];
-  policy_->act(in.data(), nullptr, 1, rng, !sample_, a, nullptr, nullptr);
-  return {a[0], a[1], a[2], a[3]};
+push::PushAction LearnedPusher::Choose(const cv::Mat& objects, std::mt19937_64& rng,
+                                       const std::vector<push::PushAction>& avoid) {
+  auto avoided = [&](const push::PushAction& a) { return std::find(avoid.begin(), avoid.end(), a) != avoid.end(); };
+  if (sample_) {
+    // draws until one is new (a few hundred at most; then the most likely new one)
+    const std::vector<float> in = Input(objects);
+    for (int draw = 0; draw < 256; ++draw) {
+      int a[4];
+      policy_->act(in.data(), nullptr, 1, rng, false, a, nullptr, nullptr);
+      const push::PushAction action{a[0], a[1], a[2], a[3]};
+      if (!avoided(action)) return action;
+    }
+  }
+  for (const PushProposal& p : Propose(objects, static_cast<int>(avoid.size()) + 1)) {
+    if (!avoided(p.action)) return p.action;
+  }
+  throw Error("learned pusher: no push left to propose");
 }
 
 }  // namespace pushtamp::pusher

@@ -20,7 +20,8 @@ class LearnedPusher : public Pusher {
   ~LearnedPusher() override;
   std::string name() const override { return "learned"; }
   std::vector<PushProposal> Propose(const cv::Mat& objects, int k) override;
-  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng) override;
+  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng,
+                          const std::vector<push::PushAction>& avoid = {}) override;
 
   const rl::Policy& policy() const { return *policy_; }
   const std::string& path() const { return path_; }

@@ -12,6 +12,7 @@ PushEpisode::PushEpisode(PushOracle& oracle, Pusher& pusher, int max_pushes, uin
 StepStatus PushEpisode::initialize(const scene::Scene& scene) {
   scene_ = scene;
   pushes_.clear();
+  tried_on_this_image_.clear();
   observation_ = oracle_.Observe(scene_);
   last_solve_ = oracle_.Solve(scene_);
   solvable_at_start_ = last_solve_.solved();
@@ -25,7 +26,7 @@ StepStatus PushEpisode::initialize(const scene::Scene& scene) {
 StepStatus PushEpisode::step() {
   if (!initialized_) throw Error("push episode: step() before initialize()");
   if (status_ != StepStatus::IN_PROGRESS) return status_;
-  const push::PushAction action = pusher_.Choose(observation_.objects, rng_);
+  const push::PushAction action = pusher_.Choose(observation_.objects, rng_, tried_on_this_image_);
   const PushOutcome out = oracle_.Push(scene_, action, &observation_);
   EpisodePush p;
   p.action = action;
@@ -46,6 +47,13 @@ StepStatus PushEpisode::step() {
   p.solve_s = out.solve.stats.total_s;
   pushes_.push_back(std::move(p));
   scene_ = out.push.scene_after;
+  // a push that left the image as it was is not tried again on it
+  const bool image_changed = cv::countNonZero(observation_.objects != out.push.observation_after.objects) > 0;
+  if (image_changed) {
+    tried_on_this_image_.clear();
+  } else {
+    tried_on_this_image_.push_back(action);
+  }
   observation_ = out.push.observation_after;
   if (out.solver_called) last_solve_ = out.solve;
   if (out.solvable) return status_ = StepStatus::SOLVED;

@@ -55,6 +55,7 @@ class PushEpisode {
   scene::Scene scene_;
   perception::Observation observation_;
   std::vector<EpisodePush> pushes_;
+  std::vector<push::PushAction> tried_on_this_image_;
   tamp::SolveResult last_solve_;
 };
 

@@ -31,8 +31,11 @@ class Pusher {
   virtual std::string name() const = 0;
   // the k best pushes for this object image (CV_8U 0 / 1), best first, distinct
   virtual std::vector<PushProposal> Propose(const cv::Mat& objects, int k) = 0;
-  // the push to execute now (the best one, or drawn from rng where the pusher samples)
-  virtual push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng) = 0;
+  // the push to execute now (the best one, or drawn from rng where the pusher samples), other than
+  // those in `avoid` (pushes already tried on this same image: an invalid push leaves the image as
+  // it was, and a deterministic pusher would repeat it forever)
+  virtual push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng,
+                                  const std::vector<push::PushAction>& avoid = {}) = 0;
 };
 
 // the geometry a pusher needs: which world rectangle the image covers, and the push grid

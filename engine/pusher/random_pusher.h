@@ -10,7 +10,8 @@ class RandomPusher : public Pusher {
   explicit RandomPusher(const push::PushGrid& grid, uint64_t seed = 1) : grid_(grid), rng_(seed) {}
   std::string name() const override { return "random"; }
   std::vector<PushProposal> Propose(const cv::Mat& objects, int k) override;
-  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng) override;
+  push::PushAction Choose(const cv::Mat& objects, std::mt19937_64& rng,
+                          const std::vector<push::PushAction>& avoid = {}) override;
 
  private:
   push::PushGrid grid_;

@@ -1,0 +1,10 @@
+pushtamp_add_test(test_pusher
+  SOURCES
+    evaluation_test.cpp
+    heuristic_pusher_test.cpp
+    learned_pusher_test.cpp
+    push_env_test.cpp
+    push_episode_test.cpp
+    scene_dataset_test.cpp
+    training_test.cpp
+  LIBS pushtamp_pusher)

@@ -1,0 +1,151 @@
+#include "engine/pusher/push_env.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/common/error.h"
+#include "tests/pusher/pusher_fixture.h"
+
+namespace pushtamp::pusher {
+namespace {
+
+namespace fs = std::filesystem;
+
+// the separating push for Interlock2x2: from behind block_0 along +x, so the row block_0 /
+// block_1 slides 6 cm past block_3 / block_2 and block_1 comes clear of block_2
+constexpr int kSeparate[4] = {2, 12, 9, 12};
+// through empty space near the grid's corner: moves nothing
+constexpr int kEmpty[4] = {0, 0, 0, 5};
+
+class PushEnvTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const fs::path dir = testing_support::ProcessTempDir("pushtamp_push_env_test_");
+    PushEnvConfig c;
+    c.datasets = {testing::WriteDataset(dir / "interlock.jsonl", {testing::Interlock2x2(), testing::Interlock2x2(0.4)}).string()};
+    c.max_pushes = 3;
+    shared_ = PushEnvShared::Load(c);
+  }
+  static void TearDownTestSuite() { shared_.reset(); }
+  static std::shared_ptr<const PushEnvShared> shared_;
+};
+std::shared_ptr<const PushEnvShared> PushEnvTest::shared_;
+
+TEST_F(PushEnvTest, ShapesAreThePapers) {
+  PushEnv env(shared_);
+  EXPECT_EQ(env.obs_spec().shape, (std::vector<int64_t>{1, 100, 100}));
+  EXPECT_EQ(env.action_spec().nvec, (std::vector<int>{21, 31, 21, 31}));
+}
+
+TEST_F(PushEnvTest, TheInterlockIsUnsolvableBeforeAnyPush) {
+  const tamp::Solver solver(*shared_->model, *shared_->files, shared_->tamp, shared_->motion);
+  EXPECT_EQ(solver.solve(testing::Interlock2x2(), 1.0).status, tamp::Status::FAILED);
+}
+
+TEST_F(PushEnvTest, PushThroughEmptySpaceCostsTwoAndDoesNotAskTheSolver) {
+  PushEnv env(shared_);
+  env.reset_to(testing::Interlock2x2());
+  const rl::StepResult r = env.step(kEmpty);
+  EXPECT_FLOAT_EQ(r.reward, -2.0F);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(env.last_outcome().solver_called);
+  EXPECT_FALSE(env.last_outcome().push.valid_e);
+  EXPECT_EQ(env.pushes(), 1);
+}
+
+TEST_F(PushEnvTest, PushIntoAWallCostsTwoAndPutsTheSceneBack) {
+  PushEnv env(shared_);
+  const scene::Scene s = testing::OneBlock(0.45, 0.0);
+  env.reset_to(s);
+  const int action[4] = {10, 15, 0, 15};  // the block 8 cm towards the x_min wall, 2 cm from it
+  const rl::StepResult r = env.step(action);
+  const PushOutcome& out = env.last_outcome();
+  EXPECT_TRUE(out.push.valid_i) << out.push.reason_i;
+  EXPECT_FALSE(out.push.valid_c);
+  EXPECT_TRUE(out.push.scene_reset);
+  EXPECT_FALSE(out.solver_called);
+  EXPECT_FLOAT_EQ(r.reward, -2.0F);
+  EXPECT_NEAR((env.scene().blocks[0].p_WB - s.blocks[0].p_WB).norm(), 0.0, 1e-9);
+}
+
+TEST_F(PushEnvTest, SeparatingPushEarnsTenAndEndsTheEpisode) {
+  PushEnv env(shared_);
+  env.reset_to(testing::Interlock2x2());
+  const rl::StepResult r = env.step(kSeparate);
+  const PushOutcome& out = env.last_outcome();
+  ASSERT_TRUE(out.push.valid()) << out.push.reason_i << out.push.reason_e << out.push.reason_c;
+  EXPECT_TRUE(out.solver_called);
+  EXPECT_TRUE(out.solvable);
+  EXPECT_FLOAT_EQ(r.reward, 10.0F);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.truncated);
+}
+
+TEST_F(PushEnvTest, MaxPushesTruncates) {
+  PushEnv env(shared_);
+  env.reset_to(testing::Interlock2x2());
+  for (int i = 1; i <= 3; ++i) {
+    const rl::StepResult r = env.step(kEmpty);
+    EXPECT_FALSE(r.terminated);
+    EXPECT_EQ(r.truncated, i == 3) << "push " << i;
+  }
+}
+
+TEST_F(PushEnvTest, SameSeedAndActionsGiveTheSameTrajectory) {
+  PushEnv a(shared_), b(shared_);
+  a.seed(7);
+  b.seed(7);
+  const int actions[3][4] = {{10, 5, 10, 20}, {3, 12, 9, 12}, {kSeparate[0], kSeparate[1], kSeparate[2], kSeparate[3]}};
+  std::vector<float> oa(10000), ob(10000);
+  for (const auto& action : actions) {
+    const rl::StepResult ra = a.step(action), rb = b.step(action);
+    EXPECT_EQ(ra.reward, rb.reward);
+    EXPECT_EQ(ra.terminated, rb.terminated);
+    a.observe(oa.data());
+    b.observe(ob.data());
+    EXPECT_EQ(oa, ob);
+    EXPECT_EQ(scene::ToJson(a.scene()).dump(), scene::ToJson(b.scene()).dump());
+  }
+}
+
+TEST_F(PushEnvTest, SavedStateResumesTheSameEpisode) {
+  PushEnv a(shared_), b(shared_);
+  a.seed(11);
+  a.step(kEmpty);
+  b.seed(99);
+  b.load_state(a.save_state());
+  EXPECT_EQ(b.pushes(), 1);
+  const rl::StepResult ra = a.step(kSeparate), rb = b.step(kSeparate);
+  EXPECT_EQ(ra.reward, rb.reward);
+  a.reset();
+  b.reset();
+  EXPECT_EQ(scene::ToJson(a.scene()).dump(), scene::ToJson(b.scene()).dump());
+}
+
+TEST_F(PushEnvTest, ActionOutsideTheGridIsAnError) {
+  PushEnv env(shared_);
+  const int bad[4] = {21, 0, 0, 0};
+  EXPECT_THROW(env.step(bad), Error);
+}
+
+TEST(PushEnvConfig, UnknownFieldAndEmptyDatasetsAreErrors) {
+  EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", {"a.jsonl"}}, {"tau", 1}}, "c.json"), Error);
+  EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", nlohmann::json::array()}}, "c.json"), Error);
+  EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", {"a.jsonl"}}, {"max_pushes", 0}}, "c.json"), Error);
+  const PushEnvConfig c = ParsePushEnvConfig({{"name", "push"}, {"datasets", {"d/a.jsonl"}}, {"tau_s", 0.5}}, "cfg/c.json");
+  EXPECT_EQ(c.datasets, std::vector<std::string>{"cfg/d/a.jsonl"});
+  EXPECT_DOUBLE_EQ(c.reward.tau_s, 0.5);
+}
+
+TEST(PushEnvConfig, DatasetOfOnlySolvableScenesIsReportedOnReset) {
+  const fs::path dir = testing_support::ProcessTempDir("pushtamp_push_env_test_");
+  PushEnvConfig c;
+  c.datasets = {testing::WriteDataset(dir / "solvable.jsonl", {testing::OneBlock(0.5, 0.0)}).string()};
+  PushEnv env(PushEnvShared::Load(c));
+  EXPECT_THROW(env.seed(1), Error);
+  EXPECT_GT(env.skipped_starts(), 0);
+}
+
+}  // namespace
+}  // namespace pushtamp::pusher
