@@ -13,10 +13,11 @@ add_executable(pushtamp
   pushtamp/cmd_dataset.cpp
   pushtamp/cmd_train_pusher.cpp
   pushtamp/cmd_eval_pusher.cpp
+  pushtamp/cmd_hybrid.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push
-  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher
+  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher pushtamp_hybrid
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # the workstation (ui/): a glfw window, or --headless with scripted inputs and screenshots

@@ -12,3 +12,4 @@ add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch); uses only
 add_subdirectory(pddl)     # pddl parser, grounding, axioms, heuristic search; uses only common
 add_subdirectory(tamp)     # pddlstream-style solver for bin picking; uses pddl and motion
 add_subdirectory(pusher)   # the pusher: push env (solver reward), learned / random / heuristic pushers, episodes
+add_subdirectory(hybrid)   # the hybrid planner: solve, push until solvable, execute the plan in bullet

@@ -16,5 +16,6 @@ void RegisterSolveCommand(CLI::App& app);
 void RegisterDatasetCommand(CLI::App& app);
 void RegisterTrainPusherCommand(CLI::App& app);
 void RegisterEvalPusherCommand(CLI::App& app);
+void RegisterHybridCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterDatasetCommand(app);
   pushtamp::app::RegisterTrainPusherCommand(app);
   pushtamp::app::RegisterEvalPusherCommand(app);
+  pushtamp::app::RegisterHybridCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -12,7 +12,7 @@ PushEpisode::PushEpisode(PushOracle& oracle, Pusher& pusher, int max_pushes, uin
 StepStatus PushEpisode::initialize(const scene::Scene& scene) {
   scene_ = scene;
   pushes_.clear();
-  tried_on_this_image_.clear();
+  tried_.Clear();
   observation_ = oracle_.Observe(scene_);
   last_solve_ = oracle_.Solve(scene_);
   solvable_at_start_ = last_solve_.solved();
@@ -26,39 +26,36 @@ StepStatus PushEpisode::initialize(const scene::Scene& scene) {
 StepStatus PushEpisode::step() {
   if (!initialized_) throw Error("push episode: step() before initialize()");
   if (status_ != StepStatus::IN_PROGRESS) return status_;
-  const push::PushAction action = pusher_.Choose(observation_.objects, rng_, tried_on_this_image_);
+  const push::PushAction action = pusher_.Choose(observation_.objects, rng_, tried_.avoid());
   const PushOutcome out = oracle_.Push(scene_, action, &observation_);
-  EpisodePush p;
-  p.action = action;
-  p.valid = out.push.valid();
-  p.valid_i = out.push.valid_i;
-  p.valid_e = out.push.valid_e;
-  p.valid_c = out.push.valid_c;
-  p.reason = !out.push.reason_i.empty() ? out.push.reason_i
-             : !out.push.reason_e.empty() ? out.push.reason_e
-                                          : out.push.reason_c;
-  p.scene_reset = out.push.scene_reset;
+  EpisodePush p = RecordPush(out.push);
   p.solver_called = out.solver_called;
   p.solve_status = out.solve.status;
   p.reward = out.reward;
-  p.objects_before = out.push.objects_before;
-  p.objects_after = out.push.objects_after;
-  p.push_s = out.push.plan_s + out.push.simulate_s + out.push.observe_s;
   p.solve_s = out.solve.stats.total_s;
   pushes_.push_back(std::move(p));
   scene_ = out.push.scene_after;
-  // a push that left the image as it was is not tried again on it
-  const bool image_changed = cv::countNonZero(observation_.objects != out.push.observation_after.objects) > 0;
-  if (image_changed) {
-    tried_on_this_image_.clear();
-  } else {
-    tried_on_this_image_.push_back(action);
-  }
+  tried_.Record(action, out.push.valid());
   observation_ = out.push.observation_after;
   if (out.solver_called) last_solve_ = out.solve;
   if (out.solvable) return status_ = StepStatus::SOLVED;
   if (static_cast<int>(pushes_.size()) >= max_pushes_) return status_ = StepStatus::FAILED;
   return status_ = StepStatus::IN_PROGRESS;
+}
+
+EpisodePush RecordPush(const push::PushResult& push) {
+  EpisodePush p;
+  p.action = push.action;
+  p.valid = push.valid();
+  p.valid_i = push.valid_i;
+  p.valid_e = push.valid_e;
+  p.valid_c = push.valid_c;
+  p.reason = !push.reason_i.empty() ? push.reason_i : !push.reason_e.empty() ? push.reason_e : push.reason_c;
+  p.scene_reset = push.scene_reset;
+  p.objects_before = push.objects_before;
+  p.objects_after = push.objects_after;
+  p.push_s = push.plan_s + push.simulate_s + push.observe_s;
+  return p;
 }
 
 StepStatus PushEpisode::run() {

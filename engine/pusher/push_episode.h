@@ -25,6 +25,27 @@ struct EpisodePush {
   double push_s = 0.0, solve_s = 0.0;     // wall clock, for reports only
 };
 
+// the pushes to keep a pusher from: those found invalid since the last valid push. an invalid push
+// leaves the scene as it was (or puts it back), so a deterministic pusher would repeat it forever
+class TriedPushes {
+ public:
+  void Record(const push::PushAction& action, bool valid) {
+    if (valid) {
+      invalid_since_valid_.clear();
+    } else {
+      invalid_since_valid_.push_back(action);
+    }
+  }
+  void Clear() { invalid_since_valid_.clear(); }
+  const std::vector<push::PushAction>& avoid() const { return invalid_since_valid_; }
+
+ private:
+  std::vector<push::PushAction> invalid_since_valid_;
+};
+
+// the flags, reason, images and times of an executed push (the solver's fields left unset)
+EpisodePush RecordPush(const push::PushResult& push);
+
 class PushEpisode {
  public:
   PushEpisode(PushOracle& oracle, Pusher& pusher, int max_pushes, uint64_t seed);
@@ -55,7 +76,7 @@ class PushEpisode {
   scene::Scene scene_;
   perception::Observation observation_;
   std::vector<EpisodePush> pushes_;
-  std::vector<push::PushAction> tried_on_this_image_;
+  TriedPushes tried_;
   tamp::SolveResult last_solve_;
 };
 

@@ -1,6 +1,7 @@
 #include "engine/pusher/push_oracle.h"
 
 #include "engine/common/error.h"
+#include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
 
 namespace pushtamp::pusher {
@@ -24,7 +25,7 @@ class CurrentContext {
 PushOracle::PushOracle(std::shared_ptr<const robot::RobotModel> model, const push::PushConfig& push,
                        const motion::MotionConfig& motion, const perception::ObservationConfig& observation,
                        const tamp::Solver& solver, RewardConfig reward)
-    : model_(std::move(model)), context_(render::EglContext::Create()), solver_(solver), reward_(reward) {
+    : model_(std::move(model)), context_(render::EglContext::Create()), solver_(solver), motion_(motion), reward_(reward) {
   if (reward_.tau_s <= 0) throw Error("push oracle: tau_s must be > 0");
   observer_ = std::make_unique<perception::Observer>(observation);
   executor_ = std::make_unique<push::PushExecutor>(*model_, *observer_, push, motion);
@@ -48,15 +49,23 @@ perception::Observation PushOracle::Observe(const scene::Scene& scene) {
   return observer_->Observe(scene);
 }
 
+cv::Mat PushOracle::View(const scene::Scene& scene) {
+  const CurrentContext current(*context_);
+  return perception::RgbImage(observer_->View(scene));
+}
+
 tamp::SolveResult PushOracle::Solve(const scene::Scene& scene) const { return solver_.solve(scene, reward_.tau_s); }
+
+push::PushResult PushOracle::Execute(const scene::Scene& scene, const push::PushAction& action,
+                                     const perception::Observation* before) {
+  const CurrentContext current(*context_);
+  return executor_->Execute(scene, action, Home(scene), before);
+}
 
 PushOutcome PushOracle::Push(const scene::Scene& scene, const push::PushAction& action,
                              const perception::Observation* before) {
   PushOutcome out;
-  {
-    const CurrentContext current(*context_);
-    out.push = executor_->Execute(scene, action, Home(scene), before);
-  }
+  out.push = Execute(scene, action, before);
   if (!out.push.valid()) {
     out.reward = reward_.invalid_reward;
     return out;

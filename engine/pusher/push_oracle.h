@@ -51,8 +51,14 @@ class PushOracle {
   // the robot's home: the scene's start configuration (every push starts and ends there)
   Eigen::VectorXd Home(const scene::Scene& scene) const;
   perception::Observation Observe(const scene::Scene& scene);
+  // the perspective overview of the whole scene, bin and plate (CV_8UC3, rgb)
+  cv::Mat View(const scene::Scene& scene);
   tamp::SolveResult Solve(const scene::Scene& scene) const;
-  // the push from home; `before` may pass the observation of `scene`
+  // the push from home, executed and judged valid or not, without asking the solver
+  push::PushResult Execute(const scene::Scene& scene, const push::PushAction& action,
+                           const perception::Observation* before = nullptr);
+  // the push from home and its reward: Execute, then the solver after a valid push.
+  // `before` may pass the observation of `scene`
   PushOutcome Push(const scene::Scene& scene, const push::PushAction& action,
                    const perception::Observation* before = nullptr);
 
@@ -60,6 +66,7 @@ class PushOracle {
   const push::PushConfig& push_config() const { return executor_->config(); }
   const robot::RobotModel& model() const { return *model_; }
   const tamp::Solver& solver() const { return solver_; }
+  const motion::MotionConfig& motion() const { return motion_; }
 
  private:
   std::shared_ptr<const robot::RobotModel> model_;
@@ -67,6 +74,7 @@ class PushOracle {
   std::unique_ptr<perception::Observer> observer_;
   std::unique_ptr<push::PushExecutor> executor_;
   const tamp::Solver& solver_;
+  motion::MotionConfig motion_;
   RewardConfig reward_;
 };
 

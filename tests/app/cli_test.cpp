@@ -153,16 +153,19 @@ TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
   fs::remove(out);
 }
 
-TEST(Cli, DemoRunsOnTheDefaultScene) {
-  const CliRun r = Cli("demo --json");
+TEST(Cli, DemoRunsTheHybridLoopToEveryCubeOnThePlate) {
+  const fs::path out = testing_support::ProcessTempDir("pushtamp_cli_demo_") / "demo";
+  const CliRun r = Cli("demo --json --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_TRUE(j["settle"]["settled"].get<bool>());
-  EXPECT_EQ(j["initial_penetrations_over_1mm"], 0);
-  EXPECT_LT(j["max_block_move_m"].get<double>(), 1e-3);
-  // the default scene is an interlock: no pick order works until something is pushed
-  EXPECT_EQ(j["solver"]["status"], "FAILED");
-  EXPECT_TRUE(j["solver"]["plan"].empty());
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  // the default scene is an interlock: the solver alone cannot pick it, the pusher must push first
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_GE(j["pushes"].get<int>(), 1);
+  EXPECT_EQ(j["blocks_on_plate"], j["blocks"]);
+  EXPECT_EQ(j["blocks"], 5);
+  EXPECT_EQ(j["collisions"], 0);
+  EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
+  EXPECT_TRUE(fs::exists(out / "final_scene.json"));
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ TEST(PushEpisode, SeparatingPushSolvesAndKeepsThePlan) {
   EXPECT_FLOAT_EQ(episode.episode_return(), 8.0F);
   EXPECT_TRUE(episode.last_solve().solved());
   EXPECT_EQ(episode.last_solve().steps.size(), 8u);  // a pick and a place per block
-  // the second choice was told to avoid the first push (it left the image as it was)
+  // the second choice was told to avoid the first push (it was invalid)
   EXPECT_EQ(pusher.avoided, (std::vector<size_t>{0, 1}));
 }
 

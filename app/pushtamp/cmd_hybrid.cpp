@@ -1,0 +1,68 @@
+// pushtamp hybrid: the hybrid planner on one scene (solve, push until solvable, execute in bullet)
+#include <cstdio>
+
+#include "app/pushtamp/cli_output.h"
+#include "app/pushtamp/commands.h"
+#include "engine/hybrid/hybrid_world.h"
+#include "engine/hybrid/report.h"
+#include "engine/scene/scene_json.h"
+
+namespace pushtamp::app {
+
+namespace {
+
+struct HybridArgs {
+  std::string scene, pusher = "learned", policy, out;
+  double budget_s = 20.0;
+  int max_pushes = 10;
+  unsigned long long seed = 1;
+  bool sample = false, json = false;
+};
+
+void Run(const HybridArgs& a) {
+  const scene::Scene scene = scene::LoadScene(a.scene);
+  pusher::PusherOptions options;
+  options.kind = a.pusher;
+  options.policy = a.policy;
+  options.sample = a.sample;
+  std::unique_ptr<pusher::Pusher> pusher =
+      a.pusher == "none" ? nullptr : pusher::MakePusher(options, pusher::PusherGeometry::Default());
+  hybrid::HybridWorld world = hybrid::HybridWorld::Default();
+  hybrid::HybridConfig config;
+  config.budget_s = a.budget_s;
+  config.max_pushes = a.max_pushes;
+  hybrid::HybridPlanner planner(*world.oracle, pusher.get(), config, a.seed);
+  planner.initialize(scene);
+  const cv::Mat start = planner.observation().objects.clone();
+  planner.search();
+  nlohmann::json r = hybrid::HybridJson(planner, a.pusher);
+  r["scene"] = a.scene;
+  if (!a.out.empty()) r["files"] = hybrid::WriteHybridFiles(a.out, planner, *world.oracle, start, a.scene + ": " + a.pusher);
+  PrintResult(a.json, r, [&] {
+    std::printf("%s: %s after %d push(es) (%d invalid), %d of %d cubes on the plate, %.2f s: %s\n", a.scene.c_str(),
+                r["success"].get<bool>() ? "SUCCESS" : "NO SUCCESS", r["pushes"].get<int>(), r["invalid_pushes"].get<int>(),
+                r["blocks_on_plate"].get<int>(), r["blocks"].get<int>(), r["seconds"].get<double>(), planner.outcome().c_str());
+    if (!a.out.empty()) std::printf("contact sheet: %s\n", r["files"]["contact_sheet"].get<std::string>().c_str());
+  });
+  if (!r["success"].get<bool>()) throw ExitStatus{1};
+}
+
+}  // namespace
+
+void RegisterHybridCommand(CLI::App& app) {
+  auto args = std::make_shared<HybridArgs>();
+  CLI::App* cmd = app.add_subcommand("hybrid", "the hybrid planner on one scene: push until solvable, then pick and place in bullet");
+  cmd->add_option("scene", args->scene, "scene json")->required();
+  cmd->add_option("--pusher", args->pusher, "learned (default), random, heuristic, or none (the solver alone)")
+      ->check(CLI::IsMember({"learned", "random", "heuristic", "none"}));
+  cmd->add_option("--policy", args->policy, "policy file for the learned pusher (default assets/models/pusher-5cubes.pt)");
+  cmd->add_flag("--sample", args->sample, "learned: draw each push from the policy");
+  cmd->add_option("--budget", args->budget_s, "seconds for everything (solves, pushes, execution)")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-pushes", args->max_pushes, "most pushes")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "seed of the pusher's draws");
+  cmd->add_option("--out", args->out, "write push images, the final scene and a contact sheet here");
+  cmd->add_flag("--json", args->json, "print one json object");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace pushtamp::app

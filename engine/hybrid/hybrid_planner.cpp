@@ -1,0 +1,124 @@
+#include "engine/hybrid/hybrid_planner.h"
+
+#include "engine/common/error.h"
+
+namespace pushtamp::hybrid {
+
+const char* ToString(Stage stage) {
+  switch (stage) {
+    case Stage::kSolve: return "solve";
+    case Stage::kPropose: return "propose";
+    case Stage::kPush: return "push";
+    case Stage::kExecute: return "execute";
+    case Stage::kDone: return "done";
+  }
+  return "?";
+}
+
+HybridPlanner::HybridPlanner(pusher::PushOracle& oracle, pusher::Pusher* pusher, HybridConfig config, uint64_t seed)
+    : oracle_(oracle), pusher_(pusher), config_(config), rng_(seed) {
+  if (config_.max_pushes < 0) throw Error("hybrid planner: max_pushes must be >= 0");
+  if (!(config_.budget_s > 0)) throw Error("hybrid planner: the budget must be > 0 s");
+}
+
+double HybridPlanner::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
+  start_ = std::chrono::steady_clock::now();
+  scene_ = scene;
+  pushes_.clear();
+  tried_.Clear();
+  proposals_.clear();
+  chosen_.reset();
+  execution_.reset();
+  last_solve_ = tamp::SolveResult{};
+  solves_ = 0;
+  outcome_.clear();
+  observation_ = oracle_.Observe(scene_);
+  initialized_ = true;
+  stage_ = Stage::kSolve;
+  return status_ = StepStatus::IN_PROGRESS;
+}
+
+StepStatus HybridPlanner::Finish(StepStatus status, std::string why) {
+  stage_ = Stage::kDone;
+  outcome_ = std::move(why);
+  return status_ = status;
+}
+
+StepStatus HybridPlanner::step() {
+  if (!initialized_) throw Error("hybrid planner: step() before initialize()");
+  if (status_ != StepStatus::IN_PROGRESS) return status_;
+  if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out before the " + std::string(ToString(stage_)));
+  switch (stage_) {
+    case Stage::kSolve: {
+      last_solve_ = oracle_.solver().solve(scene_, remaining_s());
+      ++solves_;
+      if (last_solve_.solved()) {
+        stage_ = config_.execute ? Stage::kExecute : Stage::kDone;
+        if (!config_.execute) return Finish(StepStatus::SOLVED, "a plan was found (not executed)");
+        return status_;
+      }
+      if (last_solve_.status == StepStatus::TIMEOUT) return Finish(StepStatus::TIMEOUT, "the solver ran out of budget");
+      if (!pusher_) return Finish(StepStatus::FAILED, "the solver found no plan and there is no pusher");
+      if (static_cast<int>(pushes_.size()) >= config_.max_pushes) {
+        return Finish(StepStatus::FAILED, std::to_string(pushes_.size()) + " pushes and still unsolvable");
+      }
+      stage_ = Stage::kPropose;
+      return status_;
+    }
+    case Stage::kPropose: {
+      proposals_ = pusher_->Propose(observation_.objects, config_.proposals);
+      chosen_ = pusher_->Choose(observation_.objects, rng_, tried_.avoid());
+      stage_ = Stage::kPush;
+      return status_;
+    }
+    case Stage::kPush: {
+      const push::PushResult r = oracle_.Execute(scene_, *chosen_, &observation_);
+      pushes_.push_back(pusher::RecordPush(r));
+      tried_.Record(*chosen_, r.valid());
+      scene_ = r.scene_after;
+      observation_ = r.observation_after;
+      chosen_.reset();
+      // an invalid push changed nothing the solver has not seen (or the scene was put back)
+      if (r.valid()) {
+        pushes_.back().solver_called = true;
+        stage_ = Stage::kSolve;
+      } else if (static_cast<int>(pushes_.size()) >= config_.max_pushes) {
+        return Finish(StepStatus::FAILED, std::to_string(pushes_.size()) + " pushes and still unsolvable");
+      } else {
+        stage_ = Stage::kPropose;
+      }
+      return status_;
+    }
+    case Stage::kExecute: {
+      execution_ = tamp::ExecutePlan(oracle_.model(), scene_, last_solve_, oracle_.motion());
+      scene_ = execution_->scene_after;
+      if (execution_->all_on_plate() && execution_->collisions == 0) {
+        return Finish(StepStatus::SOLVED, "every cube on the plate");
+      }
+      return Finish(StepStatus::FAILED, "the plan's execution left " +
+                                            std::to_string(scene_.blocks.size() - execution_->blocks_on_plate) +
+                                            " cube(s) off the plate, " + std::to_string(execution_->collisions) +
+                                            " colliding sample(s)");
+    }
+    case Stage::kDone: return status_;
+  }
+  return status_;
+}
+
+StepStatus HybridPlanner::search() {
+  while (step() == StepStatus::IN_PROGRESS) {
+  }
+  return status_;
+}
+
+int HybridPlanner::invalid_pushes() const {
+  int n = 0;
+  for (const pusher::EpisodePush& p : pushes_) n += p.valid ? 0 : 1;
+  return n;
+}
+
+}  // namespace pushtamp::hybrid

@@ -1,0 +1,84 @@
+#pragma once
+
+// the paper's hybrid planner (fig. 2) as a stepping object: solve; while the scene is unsolvable,
+// pushes remain and the budget lasts, ask a pusher for a push, execute it in bullet, observe and
+// solve again; then execute the pick-and-place plan in bullet. SOLVED only when the simulator
+// shows every cube on the plate after execution.
+#include <chrono>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/common/step_status.h"
+#include "engine/pusher/push_episode.h"
+#include "engine/pusher/push_oracle.h"
+#include "engine/pusher/pusher.h"
+#include "engine/tamp/solver.h"
+
+namespace pushtamp::hybrid {
+
+struct HybridConfig {
+  int max_pushes = 10;
+  double budget_s = 20.0;  // wall clock for everything: solves, pushes, execution (a cap: TIMEOUT)
+  int proposals = 5;       // how many of the pusher's proposals are kept for display
+  bool execute = true;     // run the final plan in bullet (false: SOLVED when a plan is found)
+};
+
+// what the next step() does
+enum class Stage { kSolve, kPropose, kPush, kExecute, kDone };
+const char* ToString(Stage stage);
+
+class HybridPlanner {
+ public:
+  // pusher may be null: the solver alone (it then gets the whole budget for its one solve)
+  HybridPlanner(pusher::PushOracle& oracle, pusher::Pusher* pusher, HybridConfig config, uint64_t seed);
+
+  StepStatus initialize(const scene::Scene& scene);
+  // one stage: a solve, a proposal, a push, or the plan's execution
+  StepStatus step();
+  // step() until not IN_PROGRESS
+  StepStatus search();
+
+  StepStatus status() const { return status_; }
+  Stage stage() const { return stage_; }
+  const scene::Scene& scene() const { return scene_; }
+  const perception::Observation& observation() const { return observation_; }
+  const std::vector<pusher::EpisodePush>& pushes() const { return pushes_; }
+  int invalid_pushes() const;
+  const std::vector<pusher::PushProposal>& proposals() const { return proposals_; }
+  const std::optional<push::PushAction>& chosen() const { return chosen_; }
+  // the solver's last result (the plan once solvable) and how many times it was asked
+  const tamp::SolveResult& last_solve() const { return last_solve_; }
+  int solves() const { return solves_; }
+  const std::optional<tamp::ExecutionResult>& execution() const { return execution_; }
+  int blocks_on_plate() const { return execution_ ? execution_->blocks_on_plate : 0; }
+  double elapsed_s() const;
+  // why it ended, readable ("every cube on the plate", "10 pushes and still unsolvable", ...)
+  const std::string& outcome() const { return outcome_; }
+
+ private:
+  StepStatus Finish(StepStatus status, std::string why);
+  double remaining_s() const { return config_.budget_s - elapsed_s(); }
+
+  pusher::PushOracle& oracle_;
+  pusher::Pusher* pusher_;
+  HybridConfig config_;
+  std::mt19937_64 rng_;
+  StepStatus status_ = StepStatus::FAILED;
+  Stage stage_ = Stage::kDone;
+  bool initialized_ = false;
+  scene::Scene scene_;
+  perception::Observation observation_;
+  std::vector<pusher::EpisodePush> pushes_;
+  pusher::TriedPushes tried_;
+  std::vector<pusher::PushProposal> proposals_;
+  std::optional<push::PushAction> chosen_;
+  tamp::SolveResult last_solve_;
+  int solves_ = 0;
+  std::optional<tamp::ExecutionResult> execution_;
+  std::string outcome_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace pushtamp::hybrid

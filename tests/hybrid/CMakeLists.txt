@@ -1,0 +1,1 @@
+pushtamp_add_test(test_hybrid SOURCES contact_sheet_test.cpp hybrid_planner_test.cpp LIBS pushtamp_hybrid)
