@@ -14,6 +14,7 @@ add_executable(pushtamp
   pushtamp/cmd_train_pusher.cpp
   pushtamp/cmd_eval_pusher.cpp
   pushtamp/cmd_hybrid.cpp
+  pushtamp/cmd_evaluate.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push

@@ -17,5 +17,6 @@ void RegisterDatasetCommand(CLI::App& app);
 void RegisterTrainPusherCommand(CLI::App& app);
 void RegisterEvalPusherCommand(CLI::App& app);
 void RegisterHybridCommand(CLI::App& app);
+void RegisterEvaluateCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

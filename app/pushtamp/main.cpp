@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterTrainPusherCommand(app);
   pushtamp::app::RegisterEvalPusherCommand(app);
   pushtamp::app::RegisterHybridCommand(app);
+  pushtamp::app::RegisterEvaluateCommand(app);
 
   try {
     app.parse(argc, argv);

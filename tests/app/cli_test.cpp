@@ -154,7 +154,7 @@ TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
 }
 
 TEST(Cli, DemoRunsTheHybridLoopToEveryCubeOnThePlate) {
-  const fs::path out = testing_support::ProcessTempDir("pushtamp_cli_demo_") / "demo";
+  const fs::path out = pushtamp::testing_support::ProcessTempDir("pushtamp_cli_demo_") / "demo";
   const CliRun r = Cli("demo --json --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));

@@ -1,0 +1,91 @@
+// pushtamp evaluate: the paper's fig. 9 on our system (solver alone vs the hybrid with each pusher)
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "app/pushtamp/cli_output.h"
+#include "app/pushtamp/commands.h"
+#include "engine/common/error.h"
+#include "engine/hybrid/evaluation.h"
+
+namespace pushtamp::app {
+
+namespace {
+
+struct EvaluateArgs {
+  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out;
+  int scenes = 100, jobs = 1, max_pushes = 10;
+  double budget_s = 20.0;
+  unsigned long long seed = 0;
+  bool json = false, no_progress = false;
+};
+
+std::vector<std::string> Words(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  std::string w;
+  while (std::getline(s, w, ',')) {
+    if (!w.empty()) out.push_back(w);
+  }
+  return out;
+}
+
+void Run(const EvaluateArgs& a) {
+  hybrid::EvaluateOptions o;
+  o.blocks.clear();
+  for (double b : ParseNumberList(a.blocks, "--blocks")) {
+    if (b != std::floor(b)) throw Error("--blocks: expected whole numbers, got " + std::to_string(b));
+    o.blocks.push_back(static_cast<int>(b));
+  }
+  o.methods = Words(a.methods);
+  o.scenes = a.scenes;
+  o.policy = a.policy;
+  o.budget_s = a.budget_s;
+  o.max_pushes = a.max_pushes;
+  o.seed = a.seed;
+  o.jobs = a.jobs;
+  o.out_dir = a.out;
+  o.progress = !a.no_progress;
+  o.progress_out = &std::cerr;
+  const nlohmann::json r = hybrid::Evaluate(o);
+  const nlohmann::json printed = {{"success", r["success"]},          {"success_95ci", r["success_95ci"]},
+                                  {"regions_m", r["regions_m"]},      {"scenes", r["scenes"]},
+                                  {"seconds", r["seconds"]},          {"paper_fig9", r["paper_fig9"]},
+                                  {"files", r["files"]},              {"longest_run_s", r["longest_run_s"]},
+                                  {"mean_pushes_when_successful", r["mean_pushes_when_successful"]}};
+  PrintResult(a.json, printed, [&] {
+    std::printf("success ratio, %d scenes per count (every cube on the plate in bullet):\n", a.scenes);
+    std::printf("%-10s", "cubes");
+    for (int b : o.blocks) std::printf("%8d", b);
+    std::printf("\n");
+    for (const std::string& m : o.methods) {
+      std::printf("%-10s", m.c_str());
+      for (int b : o.blocks) std::printf("%8.2f", r["success"][m][std::to_string(b)].get<double>());
+      std::printf("\n");
+    }
+    std::printf("%-10s", "region m");
+    for (int b : o.blocks) std::printf("%8.2f", r["regions_m"][std::to_string(b)].get<double>());
+    std::printf("\n%.1f s; %s\n", r["seconds"].get<double>(), r["files"]["plot"].get<std::string>().c_str());
+  });
+}
+
+}  // namespace
+
+void RegisterEvaluateCommand(CLI::App& app) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "fig. 9: the solver alone against the hybrid planner with each pusher");
+  cmd->add_option("--blocks", args->blocks, "cube counts, e.g. 4,5,6,7,8");
+  cmd->add_option("--scenes", args->scenes, "scenes per count")->check(CLI::PositiveNumber);
+  cmd->add_option("--methods", args->methods, "solver, learned, random, heuristic (comma separated)");
+  cmd->add_option("--policy", args->policy, "policy file for the learned pusher (default the shipped model)");
+  cmd->add_option("--budget", args->budget_s, "seconds per scene for everything")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-pushes", args->max_pushes, "most pushes per scene")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", args->seed, "seed of the scenes");
+  cmd->add_option("--jobs", args->jobs, "worker processes")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
+  cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
+  cmd->add_flag("--json", args->json, "print one json object");
+  cmd->callback([args] { Run(*args); });
+}
+
+}  // namespace pushtamp::app

@@ -1,0 +1,384 @@
+#include "engine/hybrid/evaluation.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/hybrid/hybrid_planner.h"
+#include "engine/hybrid/hybrid_world.h"
+#include "engine/plot/plot.h"
+#include "engine/rl/metrics.h"
+#include "engine/scene/scene_generators.h"
+#include "engine/sim/world.h"
+
+namespace pushtamp::hybrid {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::set<std::string> kMethods = {"solver", "learned", "random", "heuristic"};
+
+struct Item {
+  int cubes = 0;
+  int index = 0;
+  uint64_t seed = 0;
+  double region_m = 0;
+  std::string method;
+  std::string key() const { return std::to_string(cubes) + "," + std::to_string(seed) + "," + method; }
+};
+
+std::string RowLine(const EvaluateRow& r) {
+  std::ostringstream s;
+  s << r.seed << ',' << r.cubes << ',' << r.method << ',' << (r.success ? 1 : 0) << ',' << r.pushes << ','
+    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << std::fixed << std::setprecision(3)
+    << r.seconds;
+  return s.str();
+}
+
+const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,seconds";
+
+// complete rows of every shard; a line cut by a kill is skipped
+std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
+  std::map<std::string, EvaluateRow> rows;
+  if (!fs::exists(dir)) return rows;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".csv") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      std::vector<std::string> c;
+      std::stringstream s(line);
+      std::string cell;
+      while (std::getline(s, cell, ',')) c.push_back(cell);
+      if (c.size() != 9 || !kMethods.count(c[2])) continue;
+      try {
+        EvaluateRow r;
+        r.seed = std::stoull(c[0]);
+        r.cubes = std::stoi(c[1]);
+        r.method = c[2];
+        r.success = c[3] == "1";
+        r.pushes = std::stoi(c[4]);
+        r.invalid_pushes = std::stoi(c[5]);
+        r.blocks_on_plate = std::stoi(c[6]);
+        r.status = c[7];
+        r.seconds = std::stod(c[8]);
+        rows[std::to_string(r.cubes) + "," + std::to_string(r.seed) + "," + r.method] = r;
+      } catch (const std::exception&) {
+        continue;
+      }
+    }
+  }
+  return rows;
+}
+
+// the scene of an item: uniform cubes in the centred square, settled in physics
+scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridWorld& world) {
+  scene::GeneratorConfig g = scene::DefaultGeneratorConfig();
+  g.centre_region_m = {item.region_m, item.region_m};
+  scene::Scene s = scene::GenerateUniform(item.cubes, item.seed, g);
+  sim::World sim(s, &world.model->tree);
+  sim.SetRobotPositions(world.oracle->Home(s));
+  sim.Settle(o.settle_s);
+  sim.ReadBack(s);
+  return s;
+}
+
+// runs the items given to worker k of n, appending each result to its shard
+void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done, const EvaluateOptions& o, int k, int n) {
+  const fs::path shard = o.out_dir / "shards" / ("worker-" + std::to_string(k) + ".csv");
+  // a line cut by a kill gets its end, so the next row starts on a line of its own
+  if (fs::exists(shard) && fs::file_size(shard) > 0) {
+    std::ifstream in(shard, std::ios::binary);
+    in.seekg(-1, std::ios::end);
+    char last = 0;
+    in.get(last);
+    if (last != '\n') std::ofstream(shard, std::ios::app) << '\n';
+  }
+  std::ofstream out(shard, std::ios::app);
+  if (!out) throw FileError(shard.string(), "cannot append results");
+  HybridWorld world = HybridWorld::Default();
+  const pusher::PusherGeometry geometry = pusher::PusherGeometry::Default();
+  std::map<std::string, std::unique_ptr<pusher::Pusher>> pushers;
+  for (const std::string& m : o.methods) {
+    if (m == "solver") continue;
+    pusher::PusherOptions p;
+    p.kind = m;
+    p.policy = o.policy;
+    pushers[m] = pusher::MakePusher(p, geometry);
+  }
+  HybridConfig config;
+  config.budget_s = o.budget_s;
+  config.max_pushes = o.max_pushes;
+  for (size_t i = static_cast<size_t>(k); i < items.size(); i += static_cast<size_t>(n)) {
+    const Item& item = items[i];
+    if (done.count(item.key())) continue;
+    const scene::Scene s = MakeScene(item, o, world);
+    pusher::Pusher* pusher = item.method == "solver" ? nullptr : pushers.at(item.method).get();
+    HybridPlanner planner(*world.oracle, pusher, config, item.seed);
+    planner.initialize(s);
+    planner.search();
+    EvaluateRow r;
+    r.seed = item.seed;
+    r.cubes = item.cubes;
+    r.method = item.method;
+    r.success = planner.status() == StepStatus::SOLVED;
+    r.pushes = static_cast<int>(planner.pushes().size());
+    r.invalid_pushes = planner.invalid_pushes();
+    r.blocks_on_plate = planner.blocks_on_plate();
+    r.status = ToString(planner.status());
+    r.seconds = planner.elapsed_s();
+    out << RowLine(r) << '\n';
+    out.flush();
+    if (!out) throw FileError(shard.string(), "write failed");
+  }
+}
+
+struct Interval {
+  double p = 0, lo = 0, hi = 0;
+};
+
+// wilson score interval, 95 %
+Interval Wilson(int successes, int n) {
+  if (n == 0) return {};
+  const double z = 1.959963984540054, p = static_cast<double>(successes) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n)) / (1 + z2n);
+  return {p, std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+plot::Colour MethodColour(const std::string& m) {
+  if (m == "solver") return plot::Colour::kOrange;
+  if (m == "learned") return plot::Colour::kBlue;
+  if (m == "random") return plot::Colour::kPurple;
+  return plot::Colour::kGreen;
+}
+
+}  // namespace
+
+const std::map<int, std::pair<int, int>>& AuthorsFig9() {
+  static const std::map<int, std::pair<int, int>> fig9 = {{4, {97, 100}}, {5, {96, 100}}, {6, {77, 98}}, {7, {31, 72}}, {8, {12, 39}}};
+  return fig9;
+}
+
+uint64_t SceneSeed(uint64_t seed, int cubes, int index) {
+  return seed * 1000000ULL + static_cast<uint64_t>(cubes) * 10000ULL + static_cast<uint64_t>(index);
+}
+
+double RegionFor(int cubes, const std::vector<uint64_t>& seeds, double start_region_m) {
+  for (int step = 0; step <= 30; ++step) {
+    const double side = start_region_m + 0.01 * step;
+    scene::GeneratorConfig g = scene::DefaultGeneratorConfig();
+    g.centre_region_m = {side, side};
+    bool all = true;
+    for (uint64_t s : seeds) {
+      try {
+        scene::GenerateUniform(cubes, s, g);
+      } catch (const Error&) {
+        all = false;
+        break;
+      }
+    }
+    if (all) return side;
+  }
+  throw Error("evaluate: no centred square up to " + std::to_string(start_region_m + 0.3) + " m holds " +
+              std::to_string(cubes) + " cubes");
+}
+
+nlohmann::json Evaluate(const EvaluateOptions& o) {
+  if (o.blocks.empty()) throw Error("evaluate: --blocks is empty");
+  for (int b : o.blocks) {
+    if (b < 1 || b > 8) throw Error("evaluate: --blocks " + std::to_string(b) + " is outside 1..8");
+  }
+  if (o.scenes < 1) throw Error("evaluate: --scenes must be >= 1");
+  if (o.jobs < 1) throw Error("evaluate: --jobs must be >= 1");
+  if (o.methods.empty()) throw Error("evaluate: --methods is empty");
+  for (const std::string& m : o.methods) {
+    if (!kMethods.count(m)) throw Error("evaluate: unknown method '" + m + "' (expected solver, learned, random, heuristic)");
+  }
+  if (o.out_dir.empty()) throw Error("evaluate: --out is required");
+  // a bad policy fails now, not in every worker. with worker processes only its presence is
+  // checked here: loading it would start torch's thread pool, which a fork does not survive
+  for (const std::string& m : o.methods) {
+    if (m != "learned") continue;
+    const std::string path = o.policy.empty() ? pusher::DefaultPolicyPath() : o.policy;
+    if (!fs::exists(path)) throw FileError(path, "no such policy file (--policy)");
+    if (o.jobs == 1) {
+      pusher::PusherOptions p;
+      p.policy = path;
+      pusher::MakePusher(p, pusher::PusherGeometry::Default());
+    }
+  }
+
+  // the scenes: per count a region and the seeds, the same for every method
+  std::vector<Item> items;
+  nlohmann::json regions = nlohmann::json::object();
+  for (int cubes : o.blocks) {
+    std::vector<uint64_t> seeds;
+    for (int i = 0; i < o.scenes; ++i) seeds.push_back(SceneSeed(o.seed, cubes, i));
+    const double region = RegionFor(cubes, seeds, o.start_region_m);
+    regions[std::to_string(cubes)] = region;
+    for (int i = 0; i < o.scenes; ++i) {
+      for (const std::string& m : o.methods) items.push_back({cubes, i, seeds[static_cast<size_t>(i)], region, m});
+    }
+  }
+  const fs::path shards = o.out_dir / "shards";
+  fs::create_directories(shards);
+  std::set<std::string> done;
+  for (const auto& [key, row] : ReadShards(shards)) done.insert(key);
+  int already = 0;
+  for (const Item& item : items) already += done.count(item.key()) ? 1 : 0;
+
+  std::ostream& progress = o.progress_out ? *o.progress_out : std::cerr;
+  if (o.progress && o.progress_out) {
+    progress << "evaluate: " << items.size() << " runs (" << already << " done before), regions:";
+    for (const auto& [cubes, side] : regions.items()) progress << ' ' << cubes << " cubes " << side.get<double>() << " m";
+    progress << '\n';
+  }
+  rl::ProgressBar bar(progress, static_cast<int64_t>(items.size()) - already, o.progress && o.progress_out);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.jobs == 1) {
+    RunWorker(items, done, o, 0, 1);
+  } else {
+    // worker processes, forked before this process has made any gl context or torch thread
+    std::vector<pid_t> children;
+    for (int k = 0; k < o.jobs; ++k) {
+      const pid_t pid = fork();
+      if (pid < 0) throw Error("evaluate: fork failed");
+      if (pid == 0) {
+        int code = 0;
+        try {
+          RunWorker(items, done, o, k, o.jobs);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "evaluate worker %d: %s\n", k, e.what());
+          code = 1;
+        }
+        std::fflush(nullptr);
+        _exit(code);
+      }
+      children.push_back(pid);
+    }
+    // the progress bar from the shards while the workers run
+    size_t running = children.size();
+    bool failed = false;
+    while (running > 0) {
+      for (pid_t& pid : children) {
+        if (pid <= 0) continue;
+        int status = 0;
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+          failed |= !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+          pid = 0;
+          --running;
+        }
+      }
+      int finished = 0;
+      for (const auto& [key, row] : ReadShards(shards)) finished += done.count(key) ? 0 : 1;
+      bar.update(finished, "runs");
+      if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    if (failed) throw Error("evaluate: a worker failed (its message is above); rerun the same command to resume");
+  }
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // the merged table, in a fixed order whatever the workers did
+  const std::map<std::string, EvaluateRow> all = ReadShards(shards);
+  std::vector<EvaluateRow> rows;
+  for (const Item& item : items) {
+    const auto it = all.find(item.key());
+    if (it == all.end()) throw Error("evaluate: no result for " + item.key() + "; rerun the same command to resume");
+    rows.push_back(it->second);
+  }
+  std::ostringstream csv;
+  csv << kHeader << '\n';
+  for (const EvaluateRow& r : rows) csv << RowLine(r) << '\n';
+  WriteTextFileAtomic(o.out_dir / "results.csv", csv.str());
+
+  nlohmann::json success = nlohmann::json::object(), intervals = nlohmann::json::object(),
+                 pushes = nlohmann::json::object();
+  std::vector<plot::Series> series;
+  int mi = 0;
+  for (const std::string& m : o.methods) {
+    plot::Series s;
+    s.label = m == "solver" ? "solver alone (ours)" : "solver + " + m + " pusher (ours)";
+    s.colour = MethodColour(m);
+    s.markers = true;
+    for (int cubes : o.blocks) {
+      int n = 0, ok = 0, push_sum = 0;
+      for (const EvaluateRow& r : rows) {
+        if (r.cubes != cubes || r.method != m) continue;
+        ++n;
+        ok += r.success ? 1 : 0;
+        push_sum += r.success ? r.pushes : 0;
+      }
+      const Interval w = Wilson(ok, n);
+      success[m][std::to_string(cubes)] = w.p;
+      intervals[m][std::to_string(cubes)] = {w.lo, w.hi};
+      pushes[m][std::to_string(cubes)] = ok > 0 ? static_cast<double>(push_sum) / ok : 0.0;
+      s.x.push_back(cubes + 0.06 * (mi - (static_cast<double>(o.methods.size()) - 1) / 2));
+      s.y.push_back(w.p);
+      s.y_low.push_back(w.lo);
+      s.y_high.push_back(w.hi);
+    }
+    series.push_back(s);
+    ++mi;
+  }
+  plot::Series paper_solver{"solver alone (paper)", {}, {}, {}, {}, plot::Colour::kGrey};
+  plot::Series paper_hybrid{"solver + pusher (paper)", {}, {}, {}, {}, plot::Colour::kBlack};
+  for (const auto& [cubes, fig] : AuthorsFig9()) {
+    paper_solver.x.push_back(cubes);
+    paper_solver.y.push_back(fig.first / 100.0);
+    paper_hybrid.x.push_back(cubes);
+    paper_hybrid.y.push_back(fig.second / 100.0);
+  }
+  paper_solver.dashed = paper_hybrid.dashed = true;
+  series.push_back(paper_solver);
+  series.push_back(paper_hybrid);
+  plot::Panel panel{"success ratio (" + std::to_string(o.scenes) + " scenes per count, 95 % wilson intervals)",
+                    "cubes in the bin", "success ratio (every cube on the plate)", series};
+  panel.x_lo = *std::min_element(o.blocks.begin(), o.blocks.end()) - 0.4;
+  panel.x_hi = *std::max_element(o.blocks.begin(), o.blocks.end()) + 0.4;
+  panel.y_lo = 0;
+  panel.y_hi = 1.05;
+  plot::SavePng(o.out_dir / "success.png", {panel}, 1, 900, 600);
+
+  nlohmann::json summary;
+  summary["success"] = success;
+  summary["success_95ci"] = intervals;
+  summary["mean_pushes_when_successful"] = pushes;
+  summary["regions_m"] = regions;
+  summary["scenes"] = o.scenes;
+  summary["blocks"] = o.blocks;
+  summary["methods"] = o.methods;
+  summary["budget_s"] = o.budget_s;
+  summary["max_pushes"] = o.max_pushes;
+  summary["seed"] = o.seed;
+  summary["runs"] = rows.size();
+  summary["runs_before_resume"] = already;
+  summary["seconds"] = seconds;
+  summary["jobs"] = o.jobs;
+  double max_run_s = 0;
+  for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
+  summary["longest_run_s"] = max_run_s;
+  nlohmann::json paper = nlohmann::json::object();
+  for (const auto& [cubes, fig] : AuthorsFig9()) paper[std::to_string(cubes)] = {{"solver", fig.first / 100.0}, {"hybrid", fig.second / 100.0}};
+  summary["paper_fig9"] = paper;
+  summary["files"] = {{"results", (o.out_dir / "results.csv").string()},
+                      {"summary", (o.out_dir / "summary.json").string()},
+                      {"plot", (o.out_dir / "success.png").string()}};
+  WriteTextFileAtomic(o.out_dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace pushtamp::hybrid

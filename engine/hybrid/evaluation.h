@@ -1,0 +1,59 @@
+#pragma once
+
+// the paper's fig. 9 on our system (pushtamp evaluate): random cluttered scenes per cube count,
+// the solver alone against the hybrid planner with each pusher, every method on the same scenes,
+// success = every cube on the plate in bullet. work is spread over worker processes; each
+// finished (scene, method) is appended to its worker's shard at once, so a killed run resumes
+// where it stopped, losing only the scenes in flight.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace pushtamp::hybrid {
+
+struct EvaluateOptions {
+  std::vector<int> blocks = {4, 5, 6, 7, 8};
+  int scenes = 100;
+  std::vector<std::string> methods = {"solver", "learned", "random", "heuristic"};
+  std::string policy;        // "" = the shipped model
+  double budget_s = 20.0;
+  int max_pushes = 10;
+  uint64_t seed = 0;
+  int jobs = 1;              // worker processes
+  double start_region_m = 0.10;  // the authors' centred square; grown by 0.01 where it cannot hold the cubes
+  double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
+  std::filesystem::path out_dir;
+  bool progress = true;
+  std::ostream* progress_out = nullptr;
+};
+
+// one row of results.csv
+struct EvaluateRow {
+  uint64_t seed = 0;
+  int cubes = 0;
+  std::string method;
+  bool success = false;
+  int pushes = 0, invalid_pushes = 0, blocks_on_plate = 0;
+  std::string status;
+  double seconds = 0.0;
+};
+
+// the smallest centred square (start_region_m, +0.01, ...) in which the uniform generator places
+// `cubes` cubes for every one of the seeds
+double RegionFor(int cubes, const std::vector<uint64_t>& seeds, double start_region_m);
+
+// the scene seed of scene i of a count
+uint64_t SceneSeed(uint64_t seed, int cubes, int index);
+
+// throws pushtamp::Error for bad options (naming them); returns the summary json
+nlohmann::json Evaluate(const EvaluateOptions& options);
+
+// the authors' fig. 9 (successes out of 100), for the plot and the summary
+const std::map<int, std::pair<int, int>>& AuthorsFig9();
+
+}  // namespace pushtamp::hybrid
