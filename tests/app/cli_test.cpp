@@ -1,4 +1,7 @@
 #include <array>
+#include <map>
+#include <sstream>
+#include <vector>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -166,6 +169,75 @@ TEST(Cli, DemoRunsTheHybridLoopToEveryCubeOnThePlate) {
   EXPECT_EQ(j["collisions"], 0);
   EXPECT_TRUE(fs::exists(out / "contact_sheet.png"));
   EXPECT_TRUE(fs::exists(out / "final_scene.json"));
+}
+
+TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
+  const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_cli_evaluate_");
+  const std::string args = " --blocks 4,5 --scenes 3 --methods solver,heuristic,random --jobs 2 --no-progress --json";
+  fs::remove_all(dir / "whole");
+  fs::remove_all(dir / "killed");
+  const CliRun whole = Cli("evaluate --out " + (dir / "whole").string() + args);
+  ASSERT_EQ(whole.code, 0) << whole.out;
+  const nlohmann::json j = nlohmann::json::parse(whole.out.substr(whole.out.find('{')));
+  // the csv, the summary and the printed object agree
+  std::ifstream csv(dir / "whole" / "results.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::map<std::string, int> ok, n;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::vector<std::string> c;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) c.push_back(cell);
+    ASSERT_EQ(c.size(), 9u) << line;
+    ok[c[2] + "/" + c[1]] += c[3] == "1" ? 1 : 0;
+    ++n[c[2] + "/" + c[1]];
+  }
+  EXPECT_EQ(rows, 18);
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "whole" / "summary.json"));
+  for (const auto& [key, count] : n) {
+    const std::string method = key.substr(0, key.find('/')), cubes = key.substr(key.find('/') + 1);
+    EXPECT_DOUBLE_EQ(summary["success"][method][cubes].get<double>(), static_cast<double>(ok[key]) / count) << key;
+    EXPECT_DOUBLE_EQ(j["success"][method][cubes].get<double>(), static_cast<double>(ok[key]) / count) << key;
+  }
+  EXPECT_GT(fs::file_size(dir / "whole" / "success.png"), 1000u);
+
+  // killed with its workers part way, then run again: the same table
+  const std::string killed = std::string(PUSHTAMP_CLI) + " evaluate --out " + (dir / "killed").string() + args;
+  pushtamp::testing_support::RunShell("setsid " + killed + " > /dev/null 2>&1 & p=$!; sleep 3; kill -9 -- -$p; sleep 0.5");
+  const CliRun resumed = Cli("evaluate --out " + (dir / "killed").string() + args);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  // the kill came before the end: the second run had work left (it says how much was done before)
+  const nlohmann::json after = nlohmann::json::parse(std::ifstream(dir / "killed" / "summary.json"));
+  EXPECT_LT(after["runs_before_resume"].get<int>(), 18);
+  // seconds differ between runs: compare every column but the last
+  auto table = [&](const fs::path& p) {
+    std::vector<std::string> out;
+    std::stringstream s(text(p));
+    std::string l;
+    while (std::getline(s, l)) out.push_back(l.substr(0, l.rfind(',')));
+    return out;
+  };
+  EXPECT_EQ(table(dir / "whole" / "results.csv"), table(dir / "killed" / "results.csv"));
+}
+
+TEST(Cli, EvaluateRefusesBadInput) {
+  const std::string out = " --out " + (pushtamp::testing_support::ProcessTempDir("pushtamp_cli_evaluate_") / "bad").string();
+  const CliRun method = Cli("evaluate --methods solver,clever --scenes 1" + out);
+  EXPECT_NE(method.code, 0);
+  EXPECT_NE(method.out.find("unknown method 'clever'"), std::string::npos) << method.out;
+  const CliRun zero = Cli("evaluate --blocks 0 --scenes 1" + out);
+  EXPECT_NE(zero.code, 0);
+  EXPECT_NE(zero.out.find("--blocks 0"), std::string::npos) << zero.out;
+  const CliRun policy = Cli("evaluate --methods learned --policy /nonexistent/p.pt --scenes 1" + out);
+  EXPECT_NE(policy.code, 0);
+  EXPECT_NE(policy.out.find("/nonexistent/p.pt"), std::string::npos) << policy.out;
 }
 
 }  // namespace
