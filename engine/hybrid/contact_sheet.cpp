@@ -43,13 +43,20 @@ cv::Mat ContactSheet(const cv::Mat& start_objects, const std::vector<pusher::Epi
                      const perception::GridSpec& grid, const push::PushGrid& push_grid, const cv::Mat& final_view,
                      const std::string& title, int per_row) {
   // the start, then the observation after each push with that push drawn on it
+  // each panel shows the push made from it: "start, push 1 valid", "after 1 (unsolvable), push 2 invalid", ...
+  auto next = [&](size_t i) {
+    if (i >= pushes.size()) return std::string();
+    return ", push " + std::to_string(i + 1) + (pushes[i].valid ? " valid" : " invalid");
+  };
   std::vector<cv::Mat> panels;
-  panels.push_back(PushPanel(start_objects, grid, push_grid, pushes.empty() ? nullptr : &pushes.front(), "start"));
+  panels.push_back(PushPanel(start_objects, grid, push_grid, pushes.empty() ? nullptr : &pushes.front(), "start" + next(0)));
   for (size_t i = 0; i < pushes.size(); ++i) {
     const pusher::EpisodePush& p = pushes[i];
-    const std::string caption = "after push " + std::to_string(i + 1) + (p.valid ? ": valid" : ": invalid") +
-                                (p.solver_called ? (p.solve_status == StepStatus::SOLVED ? ", solvable" : ", unsolvable") : "");
-    panels.push_back(PushPanel(p.objects_after, grid, push_grid, i + 1 < pushes.size() ? &pushes[i + 1] : nullptr, caption));
+    const std::string verdict = !p.solver_called                         ? ""
+                                : p.solve_status == StepStatus::SOLVED ? " (solvable)"
+                                                                       : " (unsolvable)";
+    panels.push_back(PushPanel(p.objects_after, grid, push_grid, i + 1 < pushes.size() ? &pushes[i + 1] : nullptr,
+                               "after " + std::to_string(i + 1) + verdict + next(i + 1)));
   }
   per_row = std::max(1, per_row);
   const int w = panels.front().cols, h = panels.front().rows, gap = 6;

@@ -56,6 +56,11 @@ StepStatus HybridPlanner::step() {
     case Stage::kSolve: {
       last_solve_ = oracle_.solver().solve(scene_, remaining_s());
       ++solves_;
+      // the verdict on the scene the last push left
+      if (!pushes_.empty() && pushes_.back().solver_called) {
+        pushes_.back().solve_status = last_solve_.status;
+        pushes_.back().solve_s = last_solve_.stats.total_s;
+      }
       if (last_solve_.solved()) {
         stage_ = config_.execute ? Stage::kExecute : Stage::kDone;
         if (!config_.execute) return Finish(StepStatus::SOLVED, "a plan was found (not executed)");
