@@ -206,7 +206,10 @@ TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
 
   // killed with its workers part way, then run again: the same table
   const std::string killed = std::string(PUSHTAMP_CLI) + " evaluate --out " + (dir / "killed").string() + args;
-  pushtamp::testing_support::RunShell("setsid " + killed + " > /dev/null 2>&1 & p=$!; sleep 3; kill -9 -- -$p; sleep 0.5");
+  const std::string shards = (dir / "killed" / "shards").string();
+  pushtamp::testing_support::RunShell("setsid " + killed + " > /dev/null 2>&1 & p=$!; for i in $(seq 3000); do " +
+                                      "[ \"$(cat " + shards + "/*.csv 2>/dev/null | wc -l)\" -ge 4 ] && break; sleep 0.02; done; " +
+                                      "kill -9 -$p; sleep 0.5");
   const CliRun resumed = Cli("evaluate --out " + (dir / "killed").string() + args);
   ASSERT_EQ(resumed.code, 0) << resumed.out;
   auto text = [](const fs::path& p) {
@@ -215,6 +218,7 @@ TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
   };
   // the kill came before the end: the second run had work left (it says how much was done before)
   const nlohmann::json after = nlohmann::json::parse(std::ifstream(dir / "killed" / "summary.json"));
+  EXPECT_GE(after["runs_before_resume"].get<int>(), 4);
   EXPECT_LT(after["runs_before_resume"].get<int>(), 18);
   // seconds differ between runs: compare every column but the last
   auto table = [&](const fs::path& p) {
@@ -238,6 +242,57 @@ TEST(Cli, EvaluateRefusesBadInput) {
   const CliRun policy = Cli("evaluate --methods learned --policy /nonexistent/p.pt --scenes 1" + out);
   EXPECT_NE(policy.code, 0);
   EXPECT_NE(policy.out.find("/nonexistent/p.pt"), std::string::npos) << policy.out;
+}
+
+// a tiny pusher training (narrow cnn, short rollouts) over two interlock scenes
+fs::path TinyPusherConfig(const fs::path& dir) {
+  fs::create_directories(dir);
+  const CliRun data = Cli("dataset --generator interlock --blocks 4 --count 2 --out " + (dir / "d.jsonl").string());
+  EXPECT_EQ(data.code, 0) << data.out;
+  const nlohmann::json config = {
+      {"seed", 3},
+      {"env_threads", 2},
+      {"torch_threads", 1},
+      {"env", {{"name", "push"}, {"datasets", {(dir / "d.jsonl").string()}}, {"max_pushes", 3}}},
+      {"policy",
+       {{"type", "cnn"},
+        {"activation", "relu"},
+        {"convs", {{{"out_channels", 4}, {"kernel", 8}, {"stride", 4}}, {{"out_channels", 4}, {"kernel", 4}, {"stride", 2}},
+                   {{"out_channels", 4}, {"kernel", 3}, {"stride", 1}}}},
+        {"cnn_hidden", 32}}},
+      {"ppo", {{"num_envs", 2}, {"num_steps", 4}, {"total_steps", 400}, {"num_minibatches", 2}, {"update_epochs", 2}}},
+      {"solve", {{"metric", "success"}, {"threshold", 0.9}, {"window", 10}}}};
+  std::ofstream(dir / "config.json") << config.dump(2);
+  return dir / "config.json";
+}
+
+TEST(Cli, TrainPusherKilledAndResumedEndsWithTheUninterruptedPolicy) {
+  const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_cli_train_");
+  fs::remove_all(dir / "whole");
+  fs::remove_all(dir / "killed");
+  const fs::path config = TinyPusherConfig(dir);
+  const std::string args = " --config " + config.string() + " --no-progress --json";
+  const CliRun whole = Cli("train-pusher --out " + (dir / "whole").string() + args);
+  ASSERT_EQ(whole.code, 0) << whole.out;
+  // killed (SIGKILL, the whole process group) once its metrics hold 5 updates, then resumed until done
+  const std::string run = std::string(PUSHTAMP_CLI) + " train-pusher --out " + (dir / "killed").string() + args;
+  const std::string metrics = (dir / "killed" / "metrics.csv").string();
+  pushtamp::testing_support::RunShell("setsid " + run + " > /dev/null 2>&1 & p=$!; for i in $(seq 2000); do " +
+                                      "[ \"$(cat " + metrics + " 2>/dev/null | wc -l)\" -ge 6 ] && break; sleep 0.02; done; " +
+                                      "kill -9 -$p; sleep 0.5");
+  const CliRun resumed = Cli("train-pusher --resume --out " + (dir / "killed").string() + args);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  const nlohmann::json j = nlohmann::json::parse(resumed.out.substr(resumed.out.find('{')));
+  EXPECT_EQ(j["steps_trained"], 400);
+  // the kill came before the end (the resumed run says where its checkpoint stood)
+  EXPECT_GT(j["resumed_from_step"].get<int>(), 0);
+  EXPECT_LT(j["resumed_from_step"].get<int>(), 400);
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  // the same weights: the torchscript archives are byte for byte the same
+  EXPECT_EQ(bytes(dir / "whole" / "policy.pt"), bytes(dir / "killed" / "policy.pt"));
 }
 
 }  // namespace
