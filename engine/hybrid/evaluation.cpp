@@ -351,7 +351,8 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   panel.x_hi = *std::max_element(o.blocks.begin(), o.blocks.end()) + 0.4;
   panel.y_lo = 0;
   panel.y_hi = 1.05;
-  plot::SavePng(o.out_dir / "success.png", {panel}, 1, 900, 600);
+  panel.legend_outside = true;
+  plot::SavePng(o.out_dir / "success.png", {panel}, 1, 1200, 600);
 
   nlohmann::json summary;
   summary["success"] = success;

@@ -61,7 +61,11 @@ void SavePng(const std::filesystem::path& path, const std::vector<Panel>& panels
     pls->init();
     for (const Panel& panel : panels) {
       pls->adv(0);
-      pls->vsta();
+      if (panel.legend_outside) {
+        pls->vpor(0.09, 0.62, 0.12, 0.9);
+      } else {
+        pls->vsta();
+      }
       double x_lo, x_hi, y_lo, y_hi;
       Fit(panel, &x_lo, &x_hi, &y_lo, &y_hi);
       pls->col0(1);
@@ -107,9 +111,11 @@ void SavePng(const std::filesystem::path& path, const std::vector<Panel>& panels
       if (panel.legend && !texts.empty()) {
         PLFLT w, h;
         pls->col0(1);
-        pls->legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_INSIDE | PL_POSITION_BOTTOM |
-                    PL_POSITION_RIGHT, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, static_cast<PLINT>(texts.size()), opts.data(),
-                    1.0, 0.8, 2.0, 1.0, text_colours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr,
+        const PLINT position = panel.legend_outside ? PL_POSITION_OUTSIDE | PL_POSITION_RIGHT
+                                                    : PL_POSITION_INSIDE | PL_POSITION_BOTTOM | PL_POSITION_RIGHT;
+        pls->legend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, position, 0.02, 0.0, 0.08, 0, 1, 1, 0, 0,
+                    static_cast<PLINT>(texts.size()), opts.data(),
+                    1.0, 0.8, 2.0, 0.0, text_colours.data(), texts.data(), nullptr, nullptr, nullptr, nullptr,
                     line_colours.data(), line_styles.data(), line_widths.data(), symbol_colours.data(),
                     symbol_scales.data(), symbol_numbers.data(), symbols.data());
       }

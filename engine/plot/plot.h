@@ -26,6 +26,7 @@ struct Panel {
   // axis ranges; lo == hi means "fit the data"
   double x_lo = 0, x_hi = 0, y_lo = 0, y_hi = 0;
   bool legend = true;
+  bool legend_outside = false;  // to the right of the axes (the axes then take 62 % of the width)
 };
 
 // panels laid out in `columns` columns, written atomically (temp file, then rename).
