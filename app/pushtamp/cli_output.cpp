@@ -35,4 +35,10 @@ std::vector<double> ParseNumberList(const std::string& text, const std::string& 
   return values;
 }
 
+Eigen::Vector2d ParseRegion(const std::string& text, const std::string& option) {
+  const std::vector<double> r = ParseNumberList(text, option);
+  if (r.size() != 2 || r[0] <= 0 || r[1] <= 0) throw Error(option + ": expected two positive sizes X,Y in metres");
+  return {r[0], r[1]};
+}
+
 }  // namespace pushtamp::app

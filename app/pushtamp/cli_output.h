@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+
 #include <functional>
 #include <string>
 
@@ -17,5 +19,8 @@ struct ExitStatus {
 
 // parse a comma- or space-separated list of numbers, e.g. "0,0,0,-0.5,0,0.5,0"
 std::vector<double> ParseNumberList(const std::string& text, const std::string& what);
+
+// "X,Y": a generator's centre region in metres, both positive (throws Error naming the option)
+Eigen::Vector2d ParseRegion(const std::string& text, const std::string& option);
 
 }  // namespace pushtamp::app

@@ -29,11 +29,7 @@ void Run(const DatasetArgs& a) {
   const tamp::Solver solver;
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
-  if (!a.region.empty()) {
-    const std::vector<double> r = ParseNumberList(a.region, "--region");
-    if (r.size() != 2 || r[0] <= 0 || r[1] <= 0) throw Error("--region: expected two positive sizes X,Y in metres");
-    gen.centre_region_m = {r[0], r[1]};
-  }
+  if (!a.region.empty()) gen.centre_region_m = ParseRegion(a.region, "--region");
   std::ofstream out(a.out);
   if (!out) throw FileError(a.out, "cannot write the dataset");
   int unsolvable = 0, solved = 0, timeouts = 0;

@@ -34,11 +34,7 @@ void Run(const EvalArgs& a) {
   o.out_dir = a.out;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
-  if (!a.region.empty()) {
-    const std::vector<double> r = ParseNumberList(a.region, "--region");
-    if (r.size() != 2 || r[0] <= 0 || r[1] <= 0) throw Error("--region: expected two positive sizes X,Y in metres");
-    o.region_m = {r[0], r[1]};
-  }
+  if (!a.region.empty()) o.region_m = ParseRegion(a.region, "--region");
   const nlohmann::json r = pusher::EvaluatePusher(o);
   PrintResult(a.json, r, [&] {
     std::printf("%s pusher on %d unsolvable %s scenes of %d blocks (seeds from %llu, %d solvable ones skipped):\n",

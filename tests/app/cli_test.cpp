@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.h"
+#include "tests/support/tiny_pusher_config.h"
 
 namespace {
 
@@ -249,19 +250,8 @@ fs::path TinyPusherConfig(const fs::path& dir) {
   fs::create_directories(dir);
   const CliRun data = Cli("dataset --generator interlock --blocks 4 --count 2 --out " + (dir / "d.jsonl").string());
   EXPECT_EQ(data.code, 0) << data.out;
-  const nlohmann::json config = {
-      {"seed", 3},
-      {"env_threads", 2},
-      {"torch_threads", 1},
-      {"env", {{"name", "push"}, {"datasets", {(dir / "d.jsonl").string()}}, {"max_pushes", 3}}},
-      {"policy",
-       {{"type", "cnn"},
-        {"activation", "relu"},
-        {"convs", {{{"out_channels", 4}, {"kernel", 8}, {"stride", 4}}, {{"out_channels", 4}, {"kernel", 4}, {"stride", 2}},
-                   {{"out_channels", 4}, {"kernel", 3}, {"stride", 1}}}},
-        {"cnn_hidden", 32}}},
-      {"ppo", {{"num_envs", 2}, {"num_steps", 4}, {"total_steps", 400}, {"num_minibatches", 2}, {"update_epochs", 2}}},
-      {"solve", {{"metric", "success"}, {"threshold", 0.9}, {"window", 10}}}};
+  const nlohmann::json config =
+      pushtamp::testing_support::TinyPusherTrainConfig({(dir / "d.jsonl").string()}, 2, 4, 400);
   std::ofstream(dir / "config.json") << config.dump(2);
   return dir / "config.json";
 }

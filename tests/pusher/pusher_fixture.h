@@ -12,6 +12,7 @@
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "tests/support/test_support.h"
+#include "tests/support/tiny_pusher_config.h"
 
 namespace pushtamp::pusher::testing {
 
@@ -64,22 +65,9 @@ inline std::filesystem::path WriteDataset(const std::filesystem::path& path, con
   return path;
 }
 
-// a small training config over these datasets: a narrow cnn, short rollouts
+// a small training config over these datasets: a narrow cnn, short rollouts, two updates
 inline nlohmann::json TinyTrainConfig(const std::vector<std::string>& datasets, int num_envs = 2, int num_steps = 5) {
-  return {{"seed", 3},
-          {"env_threads", 2},
-          {"torch_threads", 1},
-          {"env", {{"name", "push"}, {"datasets", datasets}, {"tau_s", 1.0}, {"max_pushes", 3}}},
-          {"policy",
-           {{"type", "cnn"},
-            {"activation", "relu"},
-            {"convs", {{{"out_channels", 4}, {"kernel", 8}, {"stride", 4}}, {{"out_channels", 4}, {"kernel", 4}, {"stride", 2}},
-                       {{"out_channels", 4}, {"kernel", 3}, {"stride", 1}}}},
-            {"cnn_hidden", 32}}},
-          {"ppo",
-           {{"num_envs", num_envs}, {"num_steps", num_steps}, {"total_steps", 2 * num_envs * num_steps},
-            {"learning_rate", 0.001}, {"num_minibatches", 2}, {"update_epochs", 2}, {"ent_coef", 0.01}}},
-          {"solve", {{"metric", "success"}, {"threshold", 0.9}, {"window", 10}, {"stop_when_solved", false}}}};
+  return testing_support::TinyPusherTrainConfig(datasets, num_envs, num_steps, 2 * num_envs * num_steps);
 }
 
 }  // namespace pushtamp::pusher::testing
