@@ -11,6 +11,7 @@ add_executable(pushtamp
   pushtamp/cmd_plan.cpp
   pushtamp/cmd_solve.cpp
   pushtamp/cmd_dataset.cpp
+  pushtamp/cmd_check_verdicts.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push

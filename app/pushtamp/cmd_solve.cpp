@@ -18,18 +18,24 @@ struct SolveArgs {
   std::string algorithm;    // "": tamp.json's
   std::string plan_out;
   bool execute = false;
+  bool reference = false;
   bool json = false;
 };
 
 void Run(const SolveArgs& a) {
   const scene::Scene s = scene::LoadScene(a.scene);
-  const tamp::Solver solver;
+  const tamp::Solver default_solver;
+  // the reference solver: the same solver with tamp-reference.json's richer samplers (slow)
+  const tamp::Solver solver = a.reference ? tamp::Solver(default_solver.model(), tamp::BinPickingFiles::LoadDefault(),
+                                                         tamp::ReferenceTampConfig(), motion::DefaultMotionConfig())
+                                          : default_solver;
   const tamp::Algorithm algorithm = a.algorithm.empty() ? solver.default_algorithm() : tamp::AlgorithmByName(a.algorithm);
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   const tamp::SolveResult r = solver.solve(s, limit, algorithm);
   nlohmann::json result = tamp::ToJson(r, false);
   result["scene"] = a.scene;
   result["time_limit_s"] = limit;
+  result["config"] = a.reference ? "tamp-reference.json" : "tamp.json";
   if (!a.plan_out.empty() && r.solved()) {
     WriteTextFileAtomic(a.plan_out, tamp::ToJson(r, true).dump(1) + "\n");
     result["plan_written_to"] = a.plan_out;
@@ -65,6 +71,8 @@ void RegisterSolveCommand(CLI::App& app) {
       ->check(CLI::IsMember({"adaptive", "incremental"}));
   cmd->add_option("--plan-out", args->plan_out, "write the plan with its trajectories as json");
   cmd->add_flag("--execute", args->execute, "execute the plan in bullet and report where the blocks end");
+  cmd->add_flag("--reference", args->reference,
+                "the reference solver (assets/config/tamp-reference.json: richer samplers, slow)");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });
 }

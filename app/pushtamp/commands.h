@@ -14,5 +14,6 @@ void RegisterRlCommand(CLI::App& app);
 void RegisterPlanCommand(CLI::App& app);
 void RegisterSolveCommand(CLI::App& app);
 void RegisterDatasetCommand(CLI::App& app);
+void RegisterCheckVerdictsCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterPlanCommand(app);
   pushtamp::app::RegisterSolveCommand(app);
   pushtamp::app::RegisterDatasetCommand(app);
+  pushtamp::app::RegisterCheckVerdictsCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -28,6 +28,10 @@ MotionConfig LoadMotionConfig(const std::filesystem::path& path) {
   }
   c.planner_range_rad = r.NonNegative("planner_range_rad");
   c.time_limit_s = r.Positive("time_limit_s");
+  if (r.Has("max_validity_checks")) {
+    c.max_validity_checks = r.Integer("max_validity_checks");
+    if (c.max_validity_checks < 0) throw FieldError(source, "max_validity_checks", "must be >= 0");
+  }
   c.validity_resolution_rad = r.Positive("validity_resolution_rad");
   c.simplify = r.Bool("simplify");
   c.seed = static_cast<std::uint32_t>(r.Integer("seed"));

@@ -140,7 +140,11 @@ PlanResult MotionPlanner::Plan(const Eigen::VectorXd& q_from, const Eigen::Vecto
     return q;
   };
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([&](const ob::State* s) { return checker_.Valid(to_full(s), filter); });
+  long long budget_checks = 0;
+  setup.setStateValidityChecker([&](const ob::State* s) {
+    ++budget_checks;
+    return checker_.Valid(to_full(s), filter);
+  });
   setup.getSpaceInformation()->setStateValidityCheckingResolution(config_.validity_resolution_rad /
                                                                   space->getMaximumExtent());
   ob::ScopedState<> start(space), goal(space);
@@ -150,10 +154,24 @@ PlanResult MotionPlanner::Plan(const Eigen::VectorXd& q_from, const Eigen::Vecto
   }
   setup.setStartAndGoalStates(start, goal);
   setup.setPlanner(MakePlanner(config_.planner, setup.getSpaceInformation(), config_.planner_range_rad));
-  const ob::PlannerStatus status = setup.solve(config_.time_limit_s);
+  // stop on the check budget (deterministic) or the time cap, whichever comes first
+  const long long max_checks = config_.max_validity_checks;
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(config_.time_limit_s));
+  bool capped = false;
+  const ob::PlannerTerminationCondition ptc([&] {
+    if (max_checks > 0 && budget_checks >= max_checks) return true;
+    if (std::chrono::steady_clock::now() >= deadline) capped = true;
+    return capped;
+  });
+  const ob::PlannerStatus status = setup.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    return finish(false, std::string("no path within ") + std::to_string(config_.time_limit_s) + " s (" +
-                             status.asString() + ")");
+    result.hit_time_limit = capped;
+    if (capped) {
+      return finish(false, std::string("no path within the time cap of ") + std::to_string(config_.time_limit_s) +
+                               " s (" + status.asString() + ")");
+    }
+    return finish(false, "no path within " + std::to_string(max_checks) + " validity checks (" + status.asString() + ")");
   }
   og::PathGeometric path = setup.getSolutionPath();
   if (config_.simplify) {

@@ -17,12 +17,14 @@ struct PlanResult {
   std::string status;                 // "direct", "planned" or why it failed
   double planning_time_s = 0.0;
   long long collision_checks = 0;
+  bool hit_time_limit = false;        // ompl was stopped by the time cap, not by its budget or a path
 };
 
 // joint-space motion planning for the arm with ompl. the arm's positions are planned, the
 // others (fingers) held at the start's values. a straight joint-space segment that is valid is
-// returned as it is; otherwise the configured ompl planner runs with a seeded sampler, so the
-// same inputs and seed give the same path. paths are simplified (shortcuts, seeded).
+// returned as it is; otherwise the configured ompl planner runs with a seeded sampler until it
+// finds a path, spends MotionConfig::max_validity_checks, or reaches the time cap; with a budget,
+// the same inputs and seed give the same path at any load. paths are simplified (shortcuts, seeded).
 class MotionPlanner {
  public:
   MotionPlanner(RobotCollisionChecker& checker, const MotionConfig& config);
@@ -33,6 +35,8 @@ class MotionPlanner {
   PlanResult Plan(const Eigen::VectorXd& q_from, const Eigen::VectorXd& q_to, const sim::CollisionFilter& filter);
 
   const MotionConfig& config() const { return config_; }
+  // the time cap of the next plans (MotionConfig::time_limit_s)
+  void set_time_limit_s(double s) { config_.time_limit_s = s; }
 
  private:
   RobotCollisionChecker& checker_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
@@ -45,19 +46,38 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.obstacle_height_m = r.Positive("obstacle_height_m");
   c.placement_pitch_m = r.Numbers("placement_pitch_m", 2);
   if ((c.placement_pitch_m.array() <= 0).any()) throw FieldError(source, "placement_pitch_m", "must be positive");
+  c.placement_all_slots = r.Bool("placement_all_slots");
   c.placement_drop_m = r.NonNegative("placement_drop_m");
+  auto numbers = [&](const std::string& key) {
+    const nlohmann::json& a = r.Array(key);
+    if (a.empty()) throw FieldError(source, key, "expected at least one number");
+    std::vector<double> out;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_number()) throw FieldError(source, key + "[" + std::to_string(i) + "]", "expected a number");
+      out.push_back(a[i].get<double>());
+    }
+    return out;
+  };
+  c.grasp_offsets_m = numbers("grasp_offsets_m");
+  c.grasp_yaw_offsets_rad = numbers("grasp_yaw_offsets_rad");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));
+  c.ik_solutions = static_cast<int>(r.Integer("ik_solutions"));
+  if (c.ik_solutions < 1) throw FieldError(source, "ik_solutions", "must be >= 1");
+  c.ik_distinct_rad = r.Positive("ik_distinct_rad");
   c.cartesian_step_m = r.Positive("cartesian_step_m");
   c.motion_resolution_rad = r.Positive("motion_resolution_rad");
-  c.motion_time_limit_s = r.Positive("motion_time_limit_s");
+  c.motion_max_checks = r.Integer("motion_max_checks");
+  if (c.motion_max_checks < 1) throw FieldError(source, "motion_max_checks", "must be >= 1");
+  c.motion_avoid_cubes = r.Bool("motion_avoid_cubes");
   c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
   c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
   return c;
 }
 
 TampConfig DefaultTampConfig() { return LoadTampConfig(AssetPath("config/tamp.json")); }
+TampConfig ReferenceTampConfig() { return LoadTampConfig(AssetPath("config/tamp-reference.json")); }
 
 AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algorithm, double time_limit_s) {
   AlgorithmOptions o;
@@ -99,7 +119,7 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
   finger_m_ = edge / 2.0 + config.finger_margin_m;
   home_ = model.FullPositions(Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), finger_m_);
   motion_.validity_resolution_rad = config.motion_resolution_rad;
-  motion_.time_limit_s = config.motion_time_limit_s;
+  motion_.max_validity_checks = config.motion_max_checks;
 
   world_ = std::make_unique<sim::World>(scene_, &model.tree);
   world_->SetRobotPositions(home_);
@@ -108,6 +128,7 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
   std::vector<std::string> all_blocks;
   for (const auto& b : scene_.blocks) all_blocks.push_back(b.name);
   static_filter_ = checker_->MakeFilter(all_blocks, {});
+  cubes_filter_ = checker_->MakeFilter({}, {});
   for (const auto& held : scene_.blocks) {
     std::vector<std::string> others;
     for (const auto& b : scene_.blocks) {
@@ -163,14 +184,20 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
 BinPickingStreams::~BinPickingStreams() = default;
 
 std::vector<Eigen::Isometry3d> BinPickingStreams::TopGrasps() const {
+  // centred grasps first (both face axes, both hand yaws), then each offset and yaw offset
   std::vector<Eigen::Isometry3d> out;
-  for (int k = 0; k < 4; ++k) {
-    Eigen::Isometry3d X_BT = Eigen::Isometry3d::Identity();
-    X_BT.linear() = (Eigen::AngleAxisd(k * M_PI / 2.0, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
-    X_BT.translation() = Eigen::Vector3d(0, 0, config_.tcp_above_centre_m);
-    out.push_back(X_BT.inverse());
+  for (double yaw : config_.grasp_yaw_offsets_rad) {
+    for (double offset : config_.grasp_offsets_m) {
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Isometry3d X_BT = Eigen::Isometry3d::Identity();
+        X_BT.linear() = (Eigen::AngleAxisd(k * M_PI / 2.0 + yaw, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+                            .toRotationMatrix();
+        // the tool's x axis lies along the faces the fingers squeeze
+        X_BT.translation() = Eigen::Vector3d(0, 0, config_.tcp_above_centre_m) + offset * X_BT.linear().col(0);
+        out.push_back(X_BT.inverse());
+      }
+    }
   }
   return out;
 }
@@ -199,9 +226,16 @@ std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
     return a.squaredNorm() < b.squaredNorm();
   });
   const int n = static_cast<int>(scene_.blocks.size());
+  std::vector<size_t> order;
+  for (size_t s = block; s < slots.size(); s += n) order.push_back(s);
+  if (config_.placement_all_slots) {
+    for (size_t s = 0; s < slots.size(); ++s) {
+      if (static_cast<int>(s % n) != block) order.push_back(s);
+    }
+  }
   std::vector<ValuePtr> out;
   const double z = plate.p_WB.z() + plate.size_m.z() / 2.0 + scene_.blocks[block].size_m.z() / 2.0 + config_.placement_drop_m;
-  for (size_t s = block; s < slots.size(); s += n) {
+  for (size_t s : order) {
     Value p;
     p.kind = Value::Kind::kPose;
     p.name = scene_.blocks[block].name;
@@ -213,24 +247,47 @@ std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
   return out;
 }
 
-std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Value& block, const Value& pose,
-                                                                        const Value& grasp) {
+std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Value& pose, const Value& grasp, int k,
+                                                                        std::vector<Eigen::VectorXd>& earlier) {
   // fingers against the walls first: cheap
   for (const scene::Box& f : FingerBoxes(pose.X, grasp.X)) {
     for (const scene::Box& w : scene_.walls) {
       if (scene::FootprintsOverlap(f, w, config_.finger_clearance_m)) return {};
     }
   }
-  (void)block;
   const Eigen::Isometry3d X_WT = pose.X * grasp.X.inverse();
   Eigen::Isometry3d X_WT_above = X_WT;
   X_WT_above.translation().z() += config_.approach_height_m;
   robot::IkOptions o;
   o.max_attempts = config_.ik_attempts;
   o.seed = config_.ik_seed;
-  const robot::IkResult r = ik_.Solve(X_WT_above, home_, o);
-  if (!r.success) return {};
-  Eigen::VectorXd q_above = r.q;
+  Eigen::VectorXd q_above;
+  if (k == 0) {
+    // the first solution: seeded at home, restarts as the ik seeds them
+    const robot::IkResult r = ik_.Solve(X_WT_above, home_, o);
+    if (!r.success) return {};
+    q_above = r.q;
+  } else {
+    // another branch: single attempts from seeded random starts, the first distinct one kept
+    std::mt19937_64 rng(config_.ik_seed * 1000003ull + static_cast<unsigned long long>(k));
+    const Eigen::VectorXd lo = model_.tree.LowerLimits(), hi = model_.tree.UpperLimits();
+    o.max_attempts = 1;
+    for (int attempt = 0; attempt < config_.ik_attempts && q_above.size() == 0; ++attempt) {
+      Eigen::VectorXd start = home_;
+      for (int j : model_.arm) start[j] = lo[j] + (hi[j] - lo[j]) * std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      const robot::IkResult r = ik_.Solve(X_WT_above, start, o);
+      if (!r.success) continue;
+      bool distinct = true;
+      for (const Eigen::VectorXd& e : earlier) {
+        double d = 0;
+        for (int j : model_.arm) d = std::max(d, std::abs(r.q[j] - e[j]));
+        distinct &= d > config_.ik_distinct_rad;
+      }
+      if (distinct) q_above = r.q;
+    }
+    if (q_above.size() == 0) return {};
+  }
+  earlier.push_back(q_above);
   q_above[model_.finger] = finger_m_;
   const motion::CartesianPath line = motion::PlanCartesianLine(model_, ik_, q_above, X_WT, config_.cartesian_step_m,
                                                                motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
@@ -245,9 +302,10 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
 }
 
 std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* held_block, const Value* grasp,
-                                                                 const ValuePtr& conf, bool direct_only) {
+                                                                 const ValuePtr& conf, MotionTry how) {
   motion::PlanResult r;
   const Eigen::VectorXd& q_to = conf->q;
+  const bool direct_only = how == MotionTry::kStraight;
   // holding: where the arm alone is known to clear the segment, only the held cube is checked
   auto arm = arm_segment_clear_.find(conf);
   const bool arm_clear = held_block && arm != arm_segment_clear_.end() && arm->second;
@@ -256,7 +314,14 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* he
   const sim::CollisionFilter& filter = !held_block ? static_filter_ : arm_clear ? held_only_[b] : held_filter_[b];
   auto plan = [&] {
     if (!direct_only) {
-      r = planner_->Plan(home_, q_to, held_block ? held_filter_[b] : static_filter_);
+      // capped by the solve's deadline: a plan cut there ends the solve as TIMEOUT
+      const double left = std::chrono::duration<double>(deadline_ - std::chrono::steady_clock::now()).count();
+      planner_->set_time_limit_s(std::clamp(left, 1e-3, 1e6));
+      const sim::CollisionFilter& f =
+          how == MotionTry::kOmplAroundCubes ? cubes_filter_ : held_block ? held_filter_[b] : static_filter_;
+      r = planner_->Plan(home_, q_to, f);
+      // around the cubes: a straight segment is what the first try gave already
+      if (how == MotionTry::kOmplAroundCubes && r.status == "direct") r.solved = false;
       return;
     }
     // the straight segment, sampled as RobotCollisionChecker::SegmentValid does (each sample once)
@@ -293,6 +358,71 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::PlanMotion(const Value* he
     m.X = grasp->X;
   }
   return {{Make(m)}};
+}
+
+namespace {
+
+// the motion tries of one instance, one per call: the straight segment; ompl with the cubes
+// ignored where the straight segment failed; ompl around the cubes (if enabled). every call after
+// the first is a costly fallback, deferred (Generator::deferred) until the planner needs it
+class MotionTries : public Generator {
+ public:
+  using Fn = std::function<std::vector<std::vector<ValuePtr>>()>;
+  MotionTries(Fn straight, Fn ompl, Fn around_cubes)
+      : straight_(std::move(straight)), ompl_(std::move(ompl)), around_(std::move(around_cubes)) {}
+  std::vector<std::vector<ValuePtr>> Next() override {
+    Advance();
+    std::vector<std::vector<ValuePtr>> out;
+    switch (next_) {
+      case 0: out = straight_(); break;
+      case 1: out = ompl_(); break;
+      case 2: out = around_(); break;
+      default: return {};
+    }
+    found_ |= !out.empty();
+    ++next_;
+    Advance();
+    return out;
+  }
+  bool exhausted() const override { return next_ > 2; }
+  bool deferred() const override { return next_ > 0 && next_ <= 2; }
+
+ private:
+  // skip the tries that cannot add anything
+  void Advance() {
+    if (next_ == 1 && found_) ++next_;
+    if (next_ == 2 && !around_) ++next_;
+  }
+  Fn straight_, ompl_, around_;
+  int next_ = 0;
+  bool found_ = false;
+};
+
+// the ik solutions of one (pose, grasp), one per call
+class IkTries : public Generator {
+ public:
+  IkTries(std::function<std::vector<std::vector<ValuePtr>>(int, std::vector<Eigen::VectorXd>&)> fn, int count)
+      : fn_(std::move(fn)), count_(count) {}
+  std::vector<std::vector<ValuePtr>> Next() override {
+    if (k_ >= count_) return {};
+    return fn_(k_++, earlier_);
+  }
+  bool exhausted() const override { return k_ >= count_; }
+
+ private:
+  std::function<std::vector<std::vector<ValuePtr>>(int, std::vector<Eigen::VectorXd>&)> fn_;
+  int count_, k_ = 0;
+  std::vector<Eigen::VectorXd> earlier_;
+};
+
+}  // namespace
+
+std::unique_ptr<Generator> BinPickingStreams::MotionGenerator(ValuePtr held_block, ValuePtr grasp, ValuePtr conf) {
+  auto run = [=, this](MotionTry how) { return PlanMotion(held_block.get(), grasp.get(), conf, how); };
+  MotionTries::Fn around;
+  if (config_.motion_avoid_cubes) around = [run] { return run(MotionTry::kOmplAroundCubes); };
+  return std::make_unique<MotionTries>([run] { return run(MotionTry::kStraight); },
+                                       [run] { return run(MotionTry::kOmpl); }, std::move(around));
 }
 
 void BinPickingStreams::Sweep(const Value& traj) const {
@@ -357,21 +487,20 @@ StreamRegistry BinPickingStreams::Registry() {
                          return ListGenerator(std::move(items), 4);
                        },
                        1};
-  r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) {
-                               return OnceGenerator([this, in] { return InverseKinematics(*in[0], *in[1], *in[2]); });
+  r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) -> std::unique_ptr<Generator> {
+                               return std::make_unique<IkTries>(
+                                   [this, in](int k, std::vector<Eigen::VectorXd>& earlier) {
+                                     return InverseKinematics(*in[1], *in[2], k, earlier);
+                                   },
+                                   config_.ik_solutions);
                              },
                              2};
   // the straight joint-space segment first; ompl only when the planner finds nothing without it
-  r["plan-free-motion"] = {[this](const std::vector<ValuePtr>& in) {
-                             return FallbackGenerator([this, in] { return PlanMotion(nullptr, nullptr, in[0], true); },
-                                                      [this, in] { return PlanMotion(nullptr, nullptr, in[0], false); });
-                           },
+  r["plan-free-motion"] = {[this](const std::vector<ValuePtr>& in) { return MotionGenerator(nullptr, nullptr, in[0]); },
                            3};
-  // inputs (?b ?p ?g ?q ?t)
+  // inputs (?b ?p ?g ?q ?t); the values outlive the generator (the solver keeps its objects)
   r["plan-holding-motion"] = {[this](const std::vector<ValuePtr>& in) {
-                                return FallbackGenerator(
-                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), in[3], true); },
-                                    [this, in] { return PlanMotion(in[0].get(), in[2].get(), in[3], false); });
+                                return MotionGenerator(in[0], in[2], in[3]);
                               },
                               3};
   // inputs (?b ?p ?g ?b2 ?p2)

@@ -2,6 +2,7 @@
 
 // the bin-picking streams (assets/pddl/bin_picking/stream.pddl) bound to geometry: placements on the
 // plate, top grasps, ik with a straight approach, ompl motions from home, and collision tests.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -34,18 +35,34 @@ struct TampConfig {
   double finger_clearance_m = 0.002;    // finger footprints keep this far from other cubes and walls
   double obstacle_height_m = 0.05;      // gripper shapes lower than this in a grasp are footprint-checked
   Eigen::Vector2d placement_pitch_m{0.075, 0.10};  // plate slots (x, y): wide enough in y for the fingers
+  // false: block i of n takes slots i, i + n, ...; true: those first, then every other slot
+  bool placement_all_slots = false;
   double placement_drop_m = 0.001;      // placed cubes are released this high above the plate
+  // top grasps: k * 90 deg (+ each yaw offset) about the cube's z, the tool moved along the face
+  // it does not squeeze by each offset; the first entries of both lists come first
+  std::vector<double> grasp_offsets_m{0.0};
+  std::vector<double> grasp_yaw_offsets_rad{0.0};
   int ik_attempts = 20;
   unsigned ik_seed = 1;
+  // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from
+  // seeded random starts, kept when some joint differs by more than ik_distinct_rad from each earlier one
+  int ik_solutions = 1;
+  double ik_distinct_rad = 0.3;
   double cartesian_step_m = 0.02;
   double motion_resolution_rad = 0.05;
-  double motion_time_limit_s = 0.5;
+  // ompl fallback: stops after this many validity checks (deterministic); the solve's time limit
+  // is only a cap on it, and a solve that reaches the cap ends TIMEOUT
+  long long motion_max_checks = 4000;
+  // after the straight segment and ompl with the cubes ignored: ompl with every other cube at its
+  // initial pose as an obstacle (a motion that a cube blocks is routed around it)
+  bool motion_avoid_cubes = false;
   double trajectory_check_resolution_rad = 0.05;
   double trajectory_margin_m = 0.005;
 };
 
 TampConfig LoadTampConfig(const std::filesystem::path& path);
-TampConfig DefaultTampConfig();  // assets/config/tamp.json
+TampConfig DefaultTampConfig();    // assets/config/tamp.json
+TampConfig ReferenceTampConfig();  // assets/config/tamp-reference.json: richer samplers, slow
 AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algorithm, double time_limit_s);
 
 // a box in world (for footprint tests)
@@ -69,6 +86,8 @@ class BinPickingStreams {
   std::vector<scene::Box> FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
   // the top grasps of a cube at yaw k * pi / 2, k = 0..3 (both face axes, both hand yaws): X_TB
   std::vector<Eigen::Isometry3d> TopGrasps() const;
+  // the solve's deadline: an ompl fallback is capped by it (the solver then reports TIMEOUT)
+  void set_deadline(std::chrono::steady_clock::time_point t) { deadline_ = t; }
   // robot (and held block) world aabbs along a path, and a cube at X_WB against them
   void Sweep(const Value& traj) const;
   bool TrajectoryClears(const Value& traj, const Eigen::Isometry3d& X_WB) const;
@@ -79,10 +98,15 @@ class BinPickingStreams {
     Eigen::Vector3d size_m;
   };
   std::vector<ValuePtr> PlacementsFor(int block) const;
-  std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& block, const Value& pose, const Value& grasp);
-  // home -> conf (holding held_block in grasp when given); direct_only: the straight segment or nothing
+  // the k-th ik solution of (pose, grasp) with its approach, or nothing; earlier: the solutions so far
+  std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& pose, const Value& grasp, int k,
+                                                       std::vector<Eigen::VectorXd>& earlier);
+  enum class MotionTry { kStraight, kOmpl, kOmplAroundCubes };
+  // home -> conf (holding held_block in grasp when given): the straight segment (cubes ignored),
+  // ompl with the cubes ignored, or ompl with the other cubes as obstacles (nothing when that is straight)
   std::vector<std::vector<ValuePtr>> PlanMotion(const Value* held_block, const Value* grasp, const ValuePtr& conf,
-                                                bool direct_only);
+                                                MotionTry how);
+  std::unique_ptr<Generator> MotionGenerator(ValuePtr held_block, ValuePtr grasp, ValuePtr conf);
 
   const robot::RobotModel& model_;
   scene::Scene scene_;
@@ -97,11 +121,13 @@ class BinPickingStreams {
   sim::CollisionFilter static_filter_;  // every cube ignored: walls, plate, floor and self
   std::vector<sim::CollisionFilter> held_filter_;  // per held block: the other cubes ignored
   std::vector<sim::CollisionFilter> held_only_;    // the same, only the held cube queried
+  sim::CollisionFilter cubes_filter_;              // every cube an obstacle (a held one is attached)
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
   std::vector<GripperShape> gripper_;
   std::vector<ValuePtr> blocks_, poses_;
   ValuePtr plate_;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
 
 }  // namespace pushtamp::tamp

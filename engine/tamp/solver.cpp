@@ -25,9 +25,19 @@ BinPickingFiles BinPickingFiles::LoadDefault() {
 SolveSession::SolveSession(const robot::RobotModel& model, const BinPickingFiles& files, const TampConfig& config,
                            const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm,
                            double time_limit_s)
-    : streams_(model, scene, config, motion), registry_(streams_.Registry()), algorithm_(algorithm) {
+    : streams_(model, scene, config, motion), registry_(streams_.Registry()), algorithm_(algorithm),
+      time_limit_s_(time_limit_s) {
   solver_ = std::make_unique<StreamSolver>(files.domain, files.streams, registry_, streams_.Problem(),
                                            MakeAlgorithmOptions(config, algorithm, time_limit_s));
+}
+
+Status SolveSession::initialize() {
+  const auto now = std::chrono::steady_clock::now();
+  if (time_limit_s_ > 0) {
+    streams_.set_deadline(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double>(time_limit_s_)));
+  }
+  return solver_->initialize();
 }
 
 SolveResult SolveSession::result() const {
@@ -185,7 +195,8 @@ nlohmann::json StatsJson(const Statistics& s) {
           {"calls_by_stream", by},            {"complexity_limit", s.complexity_limit},
           {"instances", s.instances},         {"real_facts", s.real_facts},
           {"last_problem_facts", s.last_problem_facts}, {"search_s", s.search_s},
-          {"sample_s", s.sample_s},           {"total_s", s.total_s}};
+          {"sample_s", s.sample_s},           {"total_s", s.total_s},
+          {"search_work", s.search_work},     {"sample_work", s.sample_work}};
 }
 
 nlohmann::json ToJson(const SolveResult& r, bool with_paths) {

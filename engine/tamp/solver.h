@@ -56,7 +56,8 @@ class SolveSession {
  public:
   SolveSession(const robot::RobotModel& model, const BinPickingFiles& files, const TampConfig& config,
                const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm, double time_limit_s);
-  Status initialize() { return solver_->initialize(); }
+  // starts the clock; an ompl fallback is capped by the solve's deadline
+  Status initialize();
   Status step() { return solver_->step(); }
   const StreamSolver& solver() const { return *solver_; }
   SolveResult result() const;
@@ -66,6 +67,7 @@ class SolveSession {
   StreamRegistry registry_;
   std::unique_ptr<StreamSolver> solver_;
   Algorithm algorithm_;
+  double time_limit_s_ = 0;
 };
 
 class Solver {

@@ -71,6 +71,9 @@ class Generator {
 struct StreamImpl {
   std::function<std::unique_ptr<Generator>(const std::vector<ValuePtr>& inputs)> make;
   int cost_class = 1;  // order within a stream plan: 0 tests, 1 samplers, 2 ik, 3 motion planning
+  // the work of one call in the solver's deterministic units (StreamSolver: sampling is weighed
+  // against search by work, not by time); < 0: by cost class (tests and samplers 1, ik and motions 100)
+  double work = -1.0;
 };
 using StreamRegistry = std::map<std::string, StreamImpl>;
 

@@ -78,7 +78,9 @@ StreamSolver::StreamSolver(const pddl::Domain& domain, const StreamFile& streams
   CheckStreams(streams, domain);
   CheckBindings(streams, registry);
   for (const StreamDecl& s : streams.streams) {
-    cost_class_.push_back(registry.at(s.name).cost_class);
+    const StreamImpl& impl = registry.at(s.name);
+    cost_class_.push_back(impl.cost_class);
+    work_.push_back(impl.work >= 0 ? impl.work : impl.cost_class >= 2 ? 100.0 : 1.0);
     for (const auto& a : s.certified) certified_predicates_.insert(a.predicate);
     eager_.push_back(std::find(options.eager_streams.begin(), options.eager_streams.end(), s.name) !=
                      options.eager_streams.end());
@@ -240,6 +242,7 @@ int StreamSolver::Evaluate(int instance) {
     inst.gen = registry_.at(decl.name).make(values);
   }
   const std::vector<std::vector<ValuePtr>> outs = inst.gen->Next();
+  stream_work_ += work_[inst.stream];
   ++inst.calls;
   ++stats_.stream_calls;
   ++stats_.calls_by_stream[decl.name];
@@ -437,12 +440,15 @@ bool StreamSolver::Plan(std::vector<GAction>* out) {
   stats_.last_problem_facts = static_cast<int>(problem.init.size());
   ++stats_.searches;
   pddl::Task task = pddl::BuildTask(plan_domain_, problem);
+  stats_.search_work += static_cast<double>(task.operators.size());
   if (task.goal_impossible) return false;
   pddl::SearchOptions so = options_.search;
   const double left = options_.time_limit_s - Elapsed();
   so.time_limit_s = std::max(1e-3, left);
   auto search = pddl::MakeSearch(task, so);
-  if (search->search() != pddl::SearchStatus::SOLVED) return false;
+  const pddl::SearchStatus found = search->search();
+  stats_.search_work += static_cast<double>(search->statistics().evaluated);
+  if (found != pddl::SearchStatus::SOLVED) return false;
   out->clear();
   for (int op : search->plan()) {
     const pddl::Operator& o = task.operators[op];
@@ -787,16 +793,23 @@ Status StreamSolver::AdaptiveStep() {
   // fresh bindings share time with search; bindings that want another call of a stream wait
   // until planning has nothing new to try
   const bool fresh = !queue_.empty() && queue_.top().visits == 0;
-  const bool sample = !queue_.empty() && (!can_search || (fresh && stats_.sample_s <= options_.search_sample_ratio * stats_.search_s));
+  // eager evaluations during instantiation count as search work: what the split weighs is the
+  // sampling of bindings against the rest
+  const bool sample = !queue_.empty() &&
+                      (!can_search || (fresh && stats_.sample_work <= options_.search_sample_ratio * stats_.search_work));
   if (sample) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double w0 = stream_work_;
     const Status s = ProcessBinding();
+    stats_.sample_work += stream_work_ - w0;
     stats_.sample_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   }
   if (!can_search) return Status::FAILED;  // nothing to sample and nothing new to plan with
   const auto t0 = std::chrono::steady_clock::now();
+  const double w0 = stream_work_;
   const bool pruned = Instantiate(complexity_);
+  stats_.search_work += stream_work_ - w0;  // eager evaluations
   new_facts_ = false;  // what the instantiation found, this search has
   std::vector<GAction> actions;
   const bool found = Plan(&actions);

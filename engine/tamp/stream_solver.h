@@ -30,7 +30,10 @@ const char* ToString(Algorithm a);
 struct AlgorithmOptions {
   Algorithm algorithm = Algorithm::kAdaptive;
   double time_limit_s = 20.0;
-  double search_sample_ratio = 1.0;  // adaptive: search again once sampling took this many times the search time
+  // adaptive: search again once sampling did this many times the work of searching; work is
+  // counted, not timed (StreamImpl::work per stream call, one unit per grounded operator and per
+  // evaluated search state), so the order of searches and samples is the same at any load
+  double search_sample_ratio = 1.0;
   int initial_complexity = 0;        // adaptive: the first complexity limit
   std::vector<std::string> eager_streams;  // evaluated as soon as their inputs are real (cheap tests)
   // adaptive: a test whose certified fact the domain only reads negated, next to the test's domain
@@ -53,6 +56,7 @@ struct Statistics {
   int real_facts = 0;
   int last_problem_facts = 0;  // init facts of the last pddl problem
   double search_s = 0, sample_s = 0, total_s = 0;
+  double search_work = 0, sample_work = 0;  // what the search/sample split weighs (AlgorithmOptions)
 };
 
 // an object known to the solver: a real value, or an optimistic placeholder for a stream output
@@ -199,6 +203,7 @@ class StreamSolver {
   std::set<std::string> certified_predicates_, fluent_predicates_;
   std::vector<bool> eager_;
   std::vector<int> cost_class_;                       // per stream, from the registry
+  std::vector<double> work_;                          // per stream: the work of one call
   std::vector<std::vector<size_t>> negated_joined_at_;  // DomainSizes at a negated test's last join
   std::vector<bool> negated_;                         // per stream
   std::unordered_map<std::string, Negated> negated_by_predicate_;
@@ -221,6 +226,7 @@ class StreamSolver {
   std::priority_queue<Binding, std::vector<Binding>, BindingLess> queue_;
   long long binding_order_ = 0;
   Binding last_binding_;
+  double stream_work_ = 0;  // work of every stream call so far
   int complexity_ = 0;
   bool include_deferred_ = false;  // deferred instances (Generator::deferred) count from now on
   bool deferred_skipped_ = false;  // the last instantiation left one out

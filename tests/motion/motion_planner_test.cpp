@@ -1,5 +1,8 @@
 #include "engine/motion/motion_planner.h"
 
+#include <atomic>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "tests/motion/motion_fixture.h"
@@ -83,6 +86,42 @@ TEST(MotionPlanner, SameSeedSamePath) {
   ASSERT_TRUE(a.solved && b.solved);
   ASSERT_EQ(a.path.size(), b.path.size());
   for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+}
+
+TEST(MotionPlanner, ACheckBudgetStopsOmplTheSameWayWithTheOtherCoreBusy) {
+  MotionFixture f;
+  const Eigen::VectorXd outside = f.Reach({0.50, -0.32, 0.04}, M_PI / 2);
+  const Eigen::VectorXd inside = f.Reach({0.42, -0.12, 0.04}, M_PI / 2);
+  MotionConfig config = f.config;
+  config.time_limit_s = 1e6;  // only a cap: the budget decides
+  config.max_validity_checks = 20000;
+  MotionConfig tiny = config;
+  tiny.max_validity_checks = 1;
+  MotionPlanner planner(f.checker, config), starved(f.checker, tiny);
+  const PlanResult quiet = planner.Plan(outside, inside), quiet_starved = starved.Plan(outside, inside);
+  std::atomic<bool> stop{false};
+  std::thread busy([&] {
+    volatile long long n = 0;
+    while (!stop.load(std::memory_order_relaxed)) n = n + 1;
+  });
+  const PlanResult loaded = planner.Plan(outside, inside), loaded_starved = starved.Plan(outside, inside);
+  stop = true;
+  busy.join();
+  ASSERT_TRUE(quiet.solved && loaded.solved) << quiet.status << " / " << loaded.status;
+  ASSERT_EQ(quiet.path.size(), loaded.path.size());
+  for (size_t i = 0; i < quiet.path.size(); ++i) EXPECT_EQ(quiet.path[i], loaded.path[i]);
+  // one check is not enough, and the answer says so (not the time cap)
+  EXPECT_FALSE(quiet_starved.solved);
+  EXPECT_FALSE(loaded_starved.solved);
+  EXPECT_FALSE(quiet_starved.hit_time_limit);
+  EXPECT_NE(quiet_starved.status.find("validity checks"), std::string::npos) << quiet_starved.status;
+  // a cap that ends the search first is reported as such
+  MotionConfig capped = config;
+  capped.time_limit_s = 1e-9;
+  MotionPlanner cut(f.checker, capped);
+  const PlanResult c = cut.Plan(outside, inside);
+  EXPECT_FALSE(c.solved);
+  EXPECT_TRUE(c.hit_time_limit) << c.status;
 }
 
 TEST(MotionPlanner, CollidingGoalFailsWithAReason) {

@@ -1,6 +1,8 @@
 #include "engine/tamp/solver.h"
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
@@ -90,14 +92,19 @@ TEST(Solver, AnOrderOnlySolvableSceneIsSolvedInThatOrder) {
 
 TEST(Solver, PlansForRandomScenesExecuteWithoutCollisions) {
   const auto cfg = scene::DefaultGeneratorConfig();
+  int solved = 0;
   for (std::uint64_t seed : {3u, 7u, 11u}) {
     const scene::Scene s = scene::GenerateUniform(5, seed, cfg);
     const SolveResult r = TheSolver().solve(s, 20.0, Algorithm::kAdaptive);
+    ASSERT_NE(r.status, Status::TIMEOUT) << "seed " << seed;
     if (!r.solved()) continue;
+    ++solved;
     const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
     for (const auto& p : e.problems) ADD_FAILURE() << "seed " << seed << ": " << p;
     EXPECT_EQ(e.blocks_on_plate, 5) << "seed " << seed;
   }
+  // all three are solvable (docs/tamp.md): a solver that solves none would otherwise pass
+  EXPECT_EQ(solved, 3);
 }
 
 TEST(Solver, ASceneWithoutBlocksIsSolvedByTheEmptyPlan) {
@@ -137,16 +144,20 @@ TEST(Solver, NegatedTestsGiveTheVerdictsOfThePositiveCFreeFacts) {
   const auto cfg = scene::DefaultGeneratorConfig();
   const std::vector<scene::Scene> scenes = {scene::GenerateUniform(7, 12, cfg), scene::GenerateInterlock(4, 3, cfg),
                                             scene::GenerateUniform(5, 3, cfg), SpreadOut5()};
+  int solved = 0;
   for (size_t i = 0; i < scenes.size(); ++i) {
     const SolveResult a = TheSolver().solve(scenes[i], 30.0, Algorithm::kAdaptive);
     const SolveResult b = plain.solve(scenes[i], 30.0, Algorithm::kAdaptive);
     ASSERT_NE(a.status, Status::TIMEOUT) << "scene " << i;
     EXPECT_EQ(a.status, b.status) << "scene " << i;
     if (!a.solved()) continue;
+    ++solved;
     const ExecutionResult e = ExecutePlan(TheSolver().model(), scenes[i], a, motion::DefaultMotionConfig());
     EXPECT_EQ(e.collisions, 0) << "scene " << i;
     EXPECT_TRUE(e.all_on_plate()) << "scene " << i;
   }
+  // the two unsolvable ones (uniform 7 seed 12, the interlock) and the two solvable ones
+  EXPECT_EQ(solved, 2);
 }
 
 TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
@@ -162,6 +173,60 @@ TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
   EXPECT_TRUE(saw_plan);
   EXPECT_TRUE(saw_streams);
   EXPECT_FALSE(session->result().pddl_plan.empty());
+}
+
+// the plan as far as execution sees it: actions, poses, grasps and every path sample
+void ExpectSamePlan(const SolveResult& a, const SolveResult& b, const std::string& what) {
+  ASSERT_EQ(a.status, b.status) << what;
+  EXPECT_EQ(a.pddl_plan, b.pddl_plan) << what;
+  EXPECT_EQ(a.stats.searches, b.stats.searches) << what;
+  EXPECT_EQ(a.stats.stream_calls, b.stats.stream_calls) << what;
+  ASSERT_EQ(a.steps.size(), b.steps.size()) << what;
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    const PlanStep &x = a.steps[i], &y = b.steps[i];
+    EXPECT_TRUE(x.X_WB.isApprox(y.X_WB, 0.0) && x.X_TB.isApprox(y.X_TB, 0.0)) << what << " step " << i;
+    auto same = [](const std::vector<Eigen::VectorXd>& p, const std::vector<Eigen::VectorXd>& q) {
+      if (p.size() != q.size()) return false;
+      for (size_t k = 0; k < p.size(); ++k) {
+        if (p[k] != q[k]) return false;
+      }
+      return true;
+    };
+    EXPECT_TRUE(same(x.to, y.to) && same(x.approach, y.approach) && same(x.back, y.back)) << what << " step " << i;
+  }
+}
+
+TEST(Solver, TheSameSceneGivesTheSameVerdictAndPlanWithTheOtherCoreBusy) {
+  // the reference configuration runs ompl (around the cubes too) on a dense scene: its stopping
+  // rule is a budget of validity checks, and the search/sample split weighs work, not time
+  const Solver reference(TheSolver().model(), BinPickingFiles::LoadDefault(), ReferenceTampConfig(),
+                         motion::DefaultMotionConfig());
+  auto cfg = scene::DefaultGeneratorConfig();
+  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
+  const std::vector<std::pair<const Solver*, scene::Scene>> cases = {
+      {&TheSolver(), SpreadOut5()},
+      {&TheSolver(), scene::GenerateUniform(5, 0, cfg)},
+      {&TheSolver(), scene::GenerateInterlock(5, 3, scene::DefaultGeneratorConfig())},
+      {&reference, scene::GenerateUniform(5, 0, cfg)}};
+  std::vector<SolveResult> quiet;
+  for (const auto& [solver, s] : cases) quiet.push_back(solver->solve(s, 60.0));
+  std::atomic<bool> stop{false};
+  std::atomic<long long> spins{0};
+  std::thread busy([&] {
+    while (!stop.load(std::memory_order_relaxed)) spins.fetch_add(1, std::memory_order_relaxed);
+  });
+  std::vector<SolveResult> loaded;
+  for (const auto& [solver, s] : cases) loaded.push_back(solver->solve(s, 60.0));
+  stop = true;
+  busy.join();
+  EXPECT_GT(spins.load(), 0);
+  // the verdicts themselves (docs/tamp.md, the disagreement table: uniform 5 seed 0 in a 0.17 m
+  // square is one the default solver misses)
+  const std::vector<Status> expected = {Status::SOLVED, Status::FAILED, Status::FAILED, Status::SOLVED};
+  for (size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(quiet[i].status, expected[i]) << "case " << i;
+    ExpectSamePlan(quiet[i], loaded[i], "case " + std::to_string(i));
+  }
 }
 
 }  // namespace
