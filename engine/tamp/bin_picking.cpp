@@ -398,6 +398,26 @@ class MotionTries : public Generator {
   bool found_ = false;
 };
 
+// a list in two calls: the first `first` items, then the rest
+class Batches : public Generator {
+ public:
+  Batches(std::vector<std::vector<ValuePtr>> items, size_t first) : items_(std::move(items)), first_(first) {}
+  std::vector<std::vector<ValuePtr>> Next() override {
+    const size_t end = calls_++ == 0 ? std::min(first_, items_.size()) : items_.size();
+    std::vector<std::vector<ValuePtr>> out(items_.begin() + static_cast<long>(next_), items_.begin() + static_cast<long>(end));
+    next_ = end;
+    return out;
+  }
+  bool exhausted() const override { return next_ >= items_.size(); }
+  // the rest only where the planner finds no plan with the first ones
+  bool deferred() const override { return calls_ == 1 && !exhausted(); }
+
+ private:
+  std::vector<std::vector<ValuePtr>> items_;
+  size_t first_, next_ = 0;
+  int calls_ = 0;
+};
+
 // the ik solutions of one (pose, grasp), one per call
 class IkTries : public Generator {
  public:
@@ -484,9 +504,11 @@ StreamRegistry BinPickingStreams::Registry() {
                            g.finger_m = finger_m_;
                            items.push_back({Make(g)});
                          }
-                         return ListGenerator(std::move(items), 4);
+                         // the four centred grasps first, then every other one at once (their approach
+                         // tests are eager: a blocked cube is known blocked after two calls)
+                         return std::make_unique<Batches>(std::move(items), 4);
                        },
-                       1};
+                       0};  // with the tests: a new grasp is tested before placements are sampled for it
   r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) -> std::unique_ptr<Generator> {
                                return std::make_unique<IkTries>(
                                    [this, in](int k, std::vector<Eigen::VectorXd>& earlier) {

@@ -128,9 +128,40 @@ TEST(Cli, SolveSolvesASpreadSceneAndRejectsAnInterlock) {
   for (const auto& f : {spread, lock, plan}) fs::remove(f);
 }
 
+TEST(Cli, CheckVerdictsComparesBothSolversAndResumesItsFile) {
+  const fs::path out = Temp("verdicts.jsonl");
+  fs::remove(out);
+  const std::string cmd = "check-verdicts --blocks 3,4 --scenes 2 --seed 0 --json --out " + out.string();
+  const CliRun r = Cli(cmd);
+  ASSERT_EQ(r.code, 0) << r.out;
+  // stdout after the progress bar (stderr, merged here)
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  ASSERT_EQ(j["counts"].size(), 2u);
+  for (const auto& c : j["counts"]) {
+    int d = 0, ref = 0;
+    for (const auto& [k, v] : c["default"].items()) d += v.get<int>();
+    for (const auto& [k, v] : c["reference"].items()) ref += v.get<int>();
+    EXPECT_EQ(d, 2);
+    EXPECT_EQ(ref, 2);
+    EXPECT_EQ(c["false_solvable_default"], 0) << c.dump();
+    EXPECT_EQ(c["false_solvable_reference"], 0) << c.dump();
+    EXPECT_GE(c["region_m"].get<double>(), 0.15);
+  }
+  EXPECT_EQ(j["resumed_scenes"], 0);
+  // the same run again reads every scene back from its file
+  const CliRun again = Cli(cmd);
+  ASSERT_EQ(again.code, 0) << again.out;
+  const nlohmann::json k = nlohmann::json::parse(again.out.substr(again.out.find('{')));
+  EXPECT_EQ(k["resumed_scenes"], 4);
+  EXPECT_EQ(k["counts"], j["counts"]);
+  fs::remove(out);
+}
+
 TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
   const fs::path out = Temp("dataset.jsonl");
-  const CliRun r = Cli("dataset --blocks 8 --count 6 --out " + out.string());
+  // seeds 68-71 of eight uniform cubes: 69 is unsolvable (every sampler exhausted), the others
+  // are solved (since the grasp offsets, 98 of seeds 0-99 are; docs/tamp.md)
+  const CliRun r = Cli("dataset --blocks 8 --count 4 --first-seed 68 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(out);
   std::string line;
@@ -147,9 +178,9 @@ TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
     fs::remove(scene);
     ++lines;
   }
-  // eight random blocks in the centre region jam often: some of six seeds must be kept
+  // some kept, some left out
   EXPECT_GE(lines, 1);
-  EXPECT_LE(lines, 6);
+  EXPECT_LE(lines, 3);
   fs::remove(out);
 }
 

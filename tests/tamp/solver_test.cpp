@@ -130,8 +130,9 @@ TEST(Solver, AdaptiveAndIncrementalAgreeOnRandomScenes) {
     solved += a.solved();
   }
   EXPECT_GT(solved, 0);
-  // and on an unsolvable one: uniform 7 blocks, seed 12 (docs/benchmarks/tamp.md)
-  const scene::Scene s = scene::GenerateUniform(7, 12, cfg);
+  // and on an unsolvable one: a five-cube interlock (uniform 7 blocks seed 12, unsolvable with
+  // centred grasps only, is solved since the grasp offsets)
+  const scene::Scene s = scene::GenerateInterlock(5, 3, cfg);
   EXPECT_EQ(TheSolver().solve(s, 30.0, Algorithm::kAdaptive).status, Status::FAILED);
   EXPECT_EQ(TheSolver().solve(s, 30.0, Algorithm::kIncremental).status, Status::FAILED);
 }
@@ -156,8 +157,9 @@ TEST(Solver, NegatedTestsGiveTheVerdictsOfThePositiveCFreeFacts) {
     EXPECT_EQ(e.collisions, 0) << "scene " << i;
     EXPECT_TRUE(e.all_on_plate()) << "scene " << i;
   }
-  // the two unsolvable ones (uniform 7 seed 12, the interlock) and the two solvable ones
-  EXPECT_EQ(solved, 2);
+  // uniform 7 seed 12 (solvable only with a grasp offset), uniform 5 seed 3 and the spread-out
+  // scene are solved; the interlock is not
+  EXPECT_EQ(solved, 3);
 }
 
 TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
@@ -173,6 +175,29 @@ TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
   EXPECT_TRUE(saw_plan);
   EXPECT_TRUE(saw_streams);
   EXPECT_FALSE(session->result().pddl_plan.empty());
+}
+
+TEST(Solver, ASceneSolvableOnlyWithAGraspOffsetIsSolved) {
+  // uniform, 5 cubes, seed 0, footprints in a 0.17 m square (check-verdicts found it: the old
+  // centred-only grasps gave FAILED, the reference solved it)
+  auto cfg = scene::DefaultGeneratorConfig();
+  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
+  const scene::Scene s = scene::GenerateUniform(5, 0, cfg);
+  const SolveResult r = TheSolver().solve(s, 20.0);
+  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
+  for (const auto& p : e.problems) ADD_FAILURE() << p;
+  EXPECT_EQ(e.collisions, 0);
+  EXPECT_EQ(e.blocks_on_plate, 5);
+  // some pick holds its cube off-centre (the tool's origin is not above the cube's centre)
+  int off_centre = 0;
+  for (const PlanStep& step : r.steps) off_centre += step.X_TB.inverse().translation().head<2>().norm() > 1e-6;
+  EXPECT_GT(off_centre, 0);
+  // and without the offsets the samplers are exhausted: the offsets are what solve it
+  TampConfig centred = DefaultTampConfig();
+  centred.grasp_offsets_m = {0.0};
+  const Solver old(TheSolver().model(), BinPickingFiles::LoadDefault(), centred, motion::DefaultMotionConfig());
+  EXPECT_EQ(old.solve(s, 20.0).status, Status::FAILED);
 }
 
 // the plan as far as execution sees it: actions, poses, grasps and every path sample
@@ -220,9 +245,8 @@ TEST(Solver, TheSameSceneGivesTheSameVerdictAndPlanWithTheOtherCoreBusy) {
   stop = true;
   busy.join();
   EXPECT_GT(spins.load(), 0);
-  // the verdicts themselves (docs/tamp.md, the disagreement table: uniform 5 seed 0 in a 0.17 m
-  // square is one the default solver misses)
-  const std::vector<Status> expected = {Status::SOLVED, Status::FAILED, Status::FAILED, Status::SOLVED};
+  // the verdicts themselves (uniform 5 seed 0 in a 0.17 m square needs a grasp offset, below)
+  const std::vector<Status> expected = {Status::SOLVED, Status::SOLVED, Status::FAILED, Status::SOLVED};
   for (size_t i = 0; i < cases.size(); ++i) {
     EXPECT_EQ(quiet[i].status, expected[i]) << "case " << i;
     ExpectSamePlan(quiet[i], loaded[i], "case " + std::to_string(i));
