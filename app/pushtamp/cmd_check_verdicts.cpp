@@ -1,6 +1,7 @@
 // pushtamp check-verdicts: the default solver against the reference solver (tamp-reference.json)
 // on the same random scenes; every SOLVED plan of either is executed in bullet (issue 15)
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -67,7 +68,10 @@ Verdict VerdictFrom(const nlohmann::json& j) {
 // the smallest square region, from region_m up in steps, in which every scene of the count can
 // be generated (non-overlapping placement is infeasible for many cubes in a small square)
 double RegionFor(int blocks, const CheckArgs& a, const scene::GeneratorConfig& base) {
-  for (double r = a.region_m; r < 0.26 + 1e-9; r += a.region_step_m) {
+  for (int step = 0;; ++step) {
+    // in whole millimetres, so the side printed and stored is the side used
+    const double r = std::round((a.region_m + step * a.region_step_m) * 1000.0) / 1000.0;
+    if (r > 0.26 + 1e-9) break;
     scene::GeneratorConfig g = base;
     g.centre_region_m = Eigen::Vector2d(r, r);
     bool all = true;

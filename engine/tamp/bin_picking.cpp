@@ -398,24 +398,28 @@ class MotionTries : public Generator {
   bool found_ = false;
 };
 
-// a list in two calls: the first `first` items, then the rest
+// a list in batches: items [0, ends[0]), [ends[0], ends[1]), ..., then the rest; every batch after
+// the first deferred
 class Batches : public Generator {
  public:
-  Batches(std::vector<std::vector<ValuePtr>> items, size_t first) : items_(std::move(items)), first_(first) {}
+  Batches(std::vector<std::vector<ValuePtr>> items, std::vector<size_t> ends) : items_(std::move(items)), ends_(std::move(ends)) {
+    ends_.push_back(items_.size());
+  }
   std::vector<std::vector<ValuePtr>> Next() override {
-    const size_t end = calls_++ == 0 ? std::min(first_, items_.size()) : items_.size();
+    if (exhausted()) return {};
+    const size_t end = std::min(ends_[std::min(calls_++, ends_.size() - 1)], items_.size());
     std::vector<std::vector<ValuePtr>> out(items_.begin() + static_cast<long>(next_), items_.begin() + static_cast<long>(end));
-    next_ = end;
+    next_ = std::max(next_, end);
     return out;
   }
   bool exhausted() const override { return next_ >= items_.size(); }
-  // the rest only where the planner finds no plan with the first ones
-  bool deferred() const override { return calls_ == 1 && !exhausted(); }
+  // the later batches only where the planner finds no plan with the earlier ones
+  bool deferred() const override { return calls_ > 0 && !exhausted(); }
 
  private:
   std::vector<std::vector<ValuePtr>> items_;
-  size_t first_, next_ = 0;
-  int calls_ = 0;
+  std::vector<size_t> ends_;
+  size_t next_ = 0, calls_ = 0;
 };
 
 // the ik solutions of one (pose, grasp), one per call
@@ -504,9 +508,11 @@ StreamRegistry BinPickingStreams::Registry() {
                            g.finger_m = finger_m_;
                            items.push_back({Make(g)});
                          }
-                         // the four centred grasps first, then every other one at once (their approach
-                         // tests are eager: a blocked cube is known blocked after two calls)
-                         return std::make_unique<Batches>(std::move(items), 4);
+                         // the four centred grasps, then the other offsets, then the other yaws, each
+                         // batch at once (their approach tests are eager: a blocked cube is known
+                         // blocked after three calls)
+                         const size_t per_yaw = 4 * config_.grasp_offsets_m.size();
+                         return std::make_unique<Batches>(std::move(items), std::vector<size_t>{4, per_yaw});
                        },
                        0};  // with the tests: a new grasp is tested before placements are sampled for it
   r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) -> std::unique_ptr<Generator> {
