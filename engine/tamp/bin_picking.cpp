@@ -48,6 +48,7 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   if ((c.placement_pitch_m.array() <= 0).any()) throw FieldError(source, "placement_pitch_m", "must be positive");
   c.placement_all_slots = r.Bool("placement_all_slots");
   c.placement_drop_m = r.NonNegative("placement_drop_m");
+  c.placement_margin_m = r.NonNegative("placement_margin_m");
   auto numbers = [&](const std::string& key) {
     const nlohmann::json& a = r.Array(key);
     if (a.empty()) throw FieldError(source, key, "expected at least one number");
@@ -216,10 +217,15 @@ std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
   const double px = config_.placement_pitch_m.x(), py = config_.placement_pitch_m.y();
   const int nx = std::max(1, static_cast<int>(std::floor((plate.size_m.x() - edge) / px + 1e-9)) + 1);
   const int ny = std::max(1, static_cast<int>(std::floor((plate.size_m.y() - edge) / py + 1e-9)) + 1);
+  // footprints keep placement_margin_m inside the plate's edge (a cube released flush with the
+  // edge can settle a few millimetres over it)
+  const double hx = std::max(0.0, (plate.size_m.x() - edge) / 2.0 - config_.placement_margin_m);
+  const double hy = std::max(0.0, (plate.size_m.y() - edge) / 2.0 - config_.placement_margin_m);
   std::vector<Eigen::Vector2d> slots;
   for (int ix = 0; ix < nx; ++ix) {
     for (int iy = 0; iy < ny; ++iy) {
-      slots.emplace_back(plate.p_WB.x() + (ix - (nx - 1) / 2.0) * px, plate.p_WB.y() + (iy - (ny - 1) / 2.0) * py);
+      slots.emplace_back(plate.p_WB.x() + std::clamp((ix - (nx - 1) / 2.0) * px, -hx, hx),
+                         plate.p_WB.y() + std::clamp((iy - (ny - 1) / 2.0) * py, -hy, hy));
     }
   }
   std::stable_sort(slots.begin(), slots.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

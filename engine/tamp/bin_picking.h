@@ -38,6 +38,7 @@ struct TampConfig {
   // false: block i of n takes slots i, i + n, ...; true: those first, then every other slot
   bool placement_all_slots = false;
   double placement_drop_m = 0.001;      // placed cubes are released this high above the plate
+  double placement_margin_m = 0.005;    // placed footprints stay this far inside the plate's edge
   // top grasps: k * 90 deg (+ each yaw offset) about the cube's z, the tool moved along the face
   // it does not squeeze by each offset; the first entries of both lists come first
   std::vector<double> grasp_offsets_m{0.0};
