@@ -18,5 +18,6 @@ void RegisterTrainPusherCommand(CLI::App& app);
 void RegisterEvalPusherCommand(CLI::App& app);
 void RegisterHybridCommand(CLI::App& app);
 void RegisterEvaluateCommand(CLI::App& app);
+void RegisterCheckVerdictsCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

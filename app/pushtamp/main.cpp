@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterEvalPusherCommand(app);
   pushtamp::app::RegisterHybridCommand(app);
   pushtamp::app::RegisterEvaluateCommand(app);
+  pushtamp::app::RegisterCheckVerdictsCommand(app);
 
   try {
     app.parse(argc, argv);
