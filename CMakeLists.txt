@@ -12,10 +12,18 @@ endif()
 option(PUSHTAMP_BUILD_TESTS "build the gtest suites" ON)
 option(PUSHTAMP_BUILD_BENCH "build the google benchmarks" ON)
 option(PUSHTAMP_SANITIZE "build with address and undefined-behaviour sanitizers" OFF)
+option(PUSHTAMP_FUZZ "tests/fuzz as libfuzzer binaries (clang; scripts/fuzz builds build-fuzz/)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(PUSHTAMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PUSHTAMP_FUZZ)
+  # coverage for libfuzzer and the sanitizers in everything built; -fsanitize=fuzzer (the main)
+  # only on the fuzz targets (tests/fuzz/CMakeLists.txt)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -29,7 +29,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace pushtamp::pddl;
 
-fs::path BenchDir() { return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks"; }
+// PUSHTAMP_IPC_DIR, else ../shared/pddl-benchmarks beside the checkout
+fs::path BenchDir() {
+  if (const char* env = std::getenv("PUSHTAMP_IPC_DIR"); env && *env) return env;
+  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks";
+}
 
 // "p2" before "p10"
 bool NaturalLess(const std::string& a, const std::string& b) {

@@ -2,14 +2,10 @@
 # one gtest executable per engine/ui module; ctest sees every TEST as its own case
 function(pushtamp_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  # while a module is being written its test files may not exist yet: skip it locally, fail in ci
+  # a listed source that does not exist is an error everywhere: a test never drops out silently
   foreach(src IN LISTS T_SOURCES)
     if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
-      if(DEFINED ENV{CI})
-        message(FATAL_ERROR "${name}: missing test source ${src}")
-      endif()
-      message(WARNING "${name}: skipped, missing test source ${src}")
-      return()
+      message(FATAL_ERROR "${name}: missing test source ${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     endif()
   endforeach()
   add_executable(${name} ${T_SOURCES})
@@ -33,3 +29,4 @@ add_subdirectory(rl)
 add_subdirectory(pddl)
 add_subdirectory(tamp)
 add_subdirectory(ui)
+add_subdirectory(fuzz)

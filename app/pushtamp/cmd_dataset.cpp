@@ -1,10 +1,21 @@
-// pushtamp dataset: random scenes, the unsolvable ones kept (paper, fig. 4), as json lines
+// pushtamp dataset: random scenes, the unsolvable ones kept (paper, fig. 4), as json lines.
+// crash-safe: killed at any moment, a rerun with the same arguments resumes and writes the same file.
+#include <sys/prctl.h>
+#include <sys/wait.h>
+
+#include <csignal>
+#include <unistd.h>
+
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "app/pushtamp/cli_output.h"
 #include "app/pushtamp/commands.h"
+#include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/common/json_reader.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/tamp/solver.h"
@@ -24,49 +35,179 @@ struct DatasetArgs {
   bool json = false;
 };
 
+// the arguments that decide the file's content: a resume needs the same ones
+nlohmann::json Fingerprint(const DatasetArgs& a, double limit) {
+  return {{"blocks", a.blocks},       {"count", a.count},   {"generator", a.generator},
+          {"first_seed", a.first_seed}, {"time_limit_s", limit}, {"keep_solvable", a.keep_solvable}};
+}
+
+// a run's progress: the scenes done, the counters and the length of the partial file that holds
+// their lines. written atomically after each scene, so a kill loses at most the scene in flight.
+struct Progress {
+  int next = 0;
+  std::uintmax_t bytes = 0;
+  int unsolvable = 0, solved = 0, timeouts = 0;
+  double solver_s = 0;
+};
+
+void SaveProgress(const std::filesystem::path& path, const nlohmann::json& fingerprint, const Progress& p) {
+  const nlohmann::json j = {{"arguments", fingerprint}, {"next", p.next},         {"bytes", p.bytes},
+                            {"unsolvable", p.unsolvable}, {"solved", p.solved}, {"timeouts", p.timeouts},
+                            {"solver_s", p.solver_s}};
+  WriteTextFileAtomic(path, j.dump(2) + "\n");
+}
+
+Progress LoadProgress(const std::filesystem::path& path, const nlohmann::json& fingerprint) {
+  const nlohmann::json j = ParseJsonFile(path.string());
+  const JsonReader r(j, "", path.string());
+  if (r.Get("arguments") != fingerprint) {
+    throw FileError(path.string(), "an interrupted dataset run with other arguments (" + r.Get("arguments").dump() +
+                                       "); rerun it with those, or delete this file and its .partial to start over");
+  }
+  Progress p;
+  p.next = static_cast<int>(r.Integer("next"));
+  p.bytes = static_cast<std::uintmax_t>(r.Integer("bytes"));
+  p.unsolvable = static_cast<int>(r.Integer("unsolvable"));
+  p.solved = static_cast<int>(r.Integer("solved"));
+  p.timeouts = static_cast<int>(r.Integer("timeouts"));
+  p.solver_s = r.Number("solver_s");
+  return p;
+}
+
+// the stats of a line without wall times: a line depends on the seed and arguments only, so a
+// resumed run writes the same file as an uninterrupted one (the times are in the summary)
+nlohmann::json LineStats(const tamp::Statistics& stats) {
+  nlohmann::json j = tamp::StatsJson(stats);
+  for (const char* timing : {"search_s", "sample_s", "total_s"}) j.erase(timing);
+  return j;
+}
+
+// solves one scene in a forked child and returns status and statistics. the solver's result
+// depends on process-wide state that earlier solves leave behind (the motion planner's random
+// generators are seeded from a global sequence), so in one process scene k of a resumed run would
+// differ from scene k of an uninterrupted one; every child starts from the same parent state.
+struct SceneResult {
+  tamp::Status status = tamp::Status::FAILED;
+  nlohmann::json stats;  // LineStats: no wall times
+  double total_s = 0;
+};
+
+SceneResult SolveInChild(const tamp::Solver& solver, const scene::Scene& s, double limit) {
+  int fds[2];
+  if (pipe(fds) != 0) throw Error("dataset: pipe failed");
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw Error("dataset: fork failed");
+  if (pid == 0) {
+    // a killed dataset run takes its solver with it
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() == 1) _exit(4);
+    close(fds[0]);
+    int code = 0;
+    try {
+      const tamp::SolveResult r = solver.solve(s, limit);
+      const nlohmann::json j = {
+          {"status", static_cast<int>(r.status)}, {"stats", LineStats(r.stats)}, {"total_s", r.stats.total_s}};
+      const std::string text = j.dump();
+      for (size_t done = 0; done < text.size();) {
+        const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
+        if (n <= 0) _exit(3);
+        done += static_cast<size_t>(n);
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "\ndataset: %s\n", e.what());
+      code = 2;
+    }
+    close(fds[1]);
+    _exit(code);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error("dataset: the solver's process failed on the scene of seed " + std::to_string(s.provenance.seed));
+  }
+  const nlohmann::json j = nlohmann::json::parse(text);
+  SceneResult r;
+  r.status = static_cast<tamp::Status>(j.at("status").get<int>());
+  r.stats = j.at("stats");
+  r.total_s = j.at("total_s").get<double>();
+  return r;
+}
+
 void Run(const DatasetArgs& a) {
+  namespace fs = std::filesystem;
   const tamp::Solver solver;
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   const scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
-  std::ofstream out(a.out);
-  if (!out) throw FileError(a.out, "cannot write the dataset");
-  int unsolvable = 0, solved = 0, timeouts = 0;
-  double total_s = 0;
-  for (int i = 0; i < a.count; ++i) {
+  // lines go to OUT.partial, progress to OUT.progress; OUT appears (renamed) only when complete.
+  // a rerun with the same arguments continues after the last scene the progress file names.
+  const fs::path out_path = a.out, partial = a.out + ".partial", progress_path = a.out + ".progress";
+  const nlohmann::json fingerprint = Fingerprint(a, limit);
+  Progress p;
+  if (fs::exists(progress_path)) {
+    p = LoadProgress(progress_path, fingerprint);
+    if (!fs::exists(partial) || fs::file_size(partial) < p.bytes) {
+      throw FileError(partial.string(), "shorter than " + progress_path.string() + " says (" + std::to_string(p.bytes) +
+                                            " bytes); delete both to start over");
+    }
+    // a line written after the last saved progress belongs to a scene that is redone
+    fs::resize_file(partial, p.bytes);
+    std::fprintf(stderr, "resuming %s at scene %d of %d\n", a.out.c_str(), p.next + 1, a.count);
+  } else {
+    std::ofstream(partial, std::ios::trunc);
+    SaveProgress(progress_path, fingerprint, p);
+  }
+  std::ofstream out(partial, std::ios::app | std::ios::binary);
+  if (!out) throw FileError(partial.string(), "cannot write the dataset");
+  for (int i = p.next; i < a.count; ++i) {
     const unsigned long long seed = a.first_seed + static_cast<unsigned long long>(i);
     const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
-    const tamp::SolveResult r = solver.solve(s, limit);
-    total_s += r.stats.total_s;
-    if (r.solved()) {
-      ++solved;
+    const SceneResult r = SolveInChild(solver, s, limit);
+    const bool solved = r.status == tamp::Status::SOLVED;
+    p.solver_s += r.total_s;
+    if (solved) {
+      ++p.solved;
     } else {
-      ++unsolvable;
-      timeouts += r.status == tamp::Status::TIMEOUT;
+      ++p.unsolvable;
+      p.timeouts += r.status == tamp::Status::TIMEOUT;
     }
-    if (!r.solved() || a.keep_solvable) {
+    if (!solved || a.keep_solvable) {
       nlohmann::json line = {{"seed", seed},
                              {"generator", a.generator},
                              {"blocks", a.blocks},
                              {"status", tamp::ToString(r.status)},
                              {"time_limit_s", limit},
-                             {"stats", tamp::StatsJson(r.stats)},
+                             {"stats", r.stats},
                              {"scene", scene::ToJson(s)}};
       out << line.dump() << "\n";
       out.flush();
+      if (!out) throw FileError(partial.string(), "write failed");
+      p.bytes = fs::file_size(partial);
     }
+    p.next = i + 1;
+    SaveProgress(progress_path, fingerprint, p);
     // progress bar on stderr
     const int width = 30, done = (i + 1) * width / a.count;
     std::fprintf(stderr, "\r[%s%s] %d/%d  unsolvable %d  solved %d", std::string(done, '#').c_str(),
-                 std::string(width - done, '.').c_str(), i + 1, a.count, unsolvable, solved);
+                 std::string(width - done, '.').c_str(), i + 1, a.count, p.unsolvable, p.solved);
     std::fflush(stderr);
   }
+  out.close();
+  // complete: the dataset replaces OUT in one rename, then the progress file goes
+  fs::rename(partial, out_path);
+  fs::remove(progress_path);
   std::fprintf(stderr, "\n");
-  nlohmann::json result = {{"out", a.out},           {"count", a.count},       {"blocks", a.blocks},
-                           {"generator", a.generator}, {"unsolvable", unsolvable}, {"of_which_timeouts", timeouts},
-                           {"solved", solved},       {"time_limit_s", limit},  {"solver_s", total_s}};
+  nlohmann::json result = {{"out", a.out},           {"count", a.count},         {"blocks", a.blocks},
+                           {"generator", a.generator}, {"unsolvable", p.unsolvable}, {"of_which_timeouts", p.timeouts},
+                           {"solved", p.solved},     {"time_limit_s", limit},    {"solver_s", p.solver_s}};
   PrintResult(a.json, result, [&] {
-    std::printf("%d of %d scenes unsolvable (%d by the time limit), written to %s; solver time %.1f s\n", unsolvable,
-                a.count, timeouts, a.out.c_str(), total_s);
+    std::printf("%d of %d scenes unsolvable (%d by the time limit), written to %s; solver time %.1f s\n",
+                p.unsolvable, a.count, p.timeouts, a.out.c_str(), p.solver_s);
   });
 }
 
@@ -77,7 +218,8 @@ void RegisterDatasetCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("dataset", "random scenes the tamp solver cannot solve, as json lines");
   cmd->add_option("--blocks", args->blocks, "blocks per scene")->check(CLI::Range(1, 8));
   cmd->add_option("--count", args->count, "scenes to generate")->check(CLI::PositiveNumber);
-  cmd->add_option("--out", args->out, "json lines file")->required();
+  cmd->add_option("--out", args->out, "json lines file (OUT.partial and OUT.progress while it runs; a rerun resumes)")
+      ->required();
   cmd->add_option("--generator", args->generator, "uniform (default) or interlock")
       ->check(CLI::IsMember({"uniform", "interlock"}));
   cmd->add_option("--first-seed", args->first_seed, "seed of the first scene; the others follow");

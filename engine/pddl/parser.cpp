@@ -141,7 +141,8 @@ bool IsWordChar(char c) {
   return std::string_view("_-?:@.=+*/<>!#$%&^~[]{}|'`,\"\\").find(c) != std::string_view::npos;
 }
 
-// tokenise and build the tree; reports unbalanced parentheses and stray characters
+// tokenise and build the tree; reports unbalanced parentheses and stray characters. a word is a
+// run of word characters; '?' only ever starts one, ';' starts a comment anywhere
 SExpr ReadTree(const std::string& text, const std::string& file) {
   std::vector<SExpr> stack;
   std::vector<SExpr> top;
@@ -201,7 +202,10 @@ SExpr ReadTree(const std::string& text, const std::string& file) {
     w.line = line;
     w.column = column;
     size_t start = i;
-    while (i < text.size() && IsWordChar(text[i])) advance(text[i]);
+    // a name ends at '?' (names are letters, digits, '-' and '_'): "aircraft?a" is "aircraft" "?a",
+    // as fast downward and val read it; ';' and the parentheses end every word
+    advance(text[i]);
+    while (i < text.size() && IsWordChar(text[i]) && text[i] != '?') advance(text[i]);
     w.word = Lower(text.substr(start, i - start));
     if (stack.empty()) {
       throw ParseError(file, w.line, w.column, "expected '(' to start a definition, found '" + w.word + "'");

@@ -23,7 +23,7 @@ CliRun Cli(const std::string& args) {
   return {run.exit_code(), run.output};
 }
 
-fs::path Temp(const std::string& name) { return fs::temp_directory_path() / ("pushtamp_cli_" + name); }
+fs::path Temp(const std::string& name) { return ::pushtamp::testing_support::TestTempDir() / ("pushtamp_cli_" + name); }
 
 TEST(Cli, HelpListsTheSubcommands) {
   const CliRun r = Cli("--help");

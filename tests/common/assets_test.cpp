@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp {
 namespace {
@@ -24,7 +25,7 @@ TEST(Assets, MissingAssetNamesThePath) {
 TEST(Assets, DefaultAssetsExist) { EXPECT_TRUE(fs::exists(AssetPath("robots/panda/panda.urdf"))); }
 
 TEST(Assets, AtomicWriteReplacesAndFailedWriteKeepsOldFile) {
-  const fs::path dir = fs::temp_directory_path() / "pushtamp_atomic";
+  const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_atomic";
   fs::create_directories(dir);
   const fs::path file = dir / "a.txt";
   WriteTextFileAtomic(file, "first");

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp {
 namespace {
@@ -39,7 +40,7 @@ TEST(JsonReader, RangeChecks) {
 }
 
 TEST(JsonReader, SyntaxErrorNamesLine) {
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_bad.json";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_bad.json";
   std::ofstream(path) << "{\n  \"a\": 1,\n  \"b\": ]\n}\n";
   const std::string message = ErrorOf([&] { ParseJsonFile(path.string()); });
   EXPECT_NE(message.find(path.string() + ":3:"), std::string::npos) << message;

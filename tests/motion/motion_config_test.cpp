@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::motion {
 namespace {
@@ -17,7 +18,7 @@ TEST(MotionConfig, DefaultsLoad) {
 }
 
 TEST(MotionConfig, UnknownPlannerIsNamed) {
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_motion_bad.json";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_motion_bad.json";
   std::ofstream(path) << R"({"planner": "Teleport"})";
   try {
     LoadMotionConfig(path);

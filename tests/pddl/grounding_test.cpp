@@ -29,7 +29,8 @@ int Op(const Task& t, const std::string& name) {
 }
 
 TEST(PddlGrounding, GripperCountsAndStaticPruning) {
-  Task t = Ground("gripper", "prob01.pddl");
+  Domain d = ParseDomainFile(TestTask("gripper-domain.pddl"));
+  Task t = BuildTask(d, ParseProblemFile(TestTask("gripper-4balls.pddl"), d));
   // 4 balls, 2 rooms, 2 grippers: move 2x2, pick and drop 4x2x2 each
   EXPECT_EQ(t.operators.size(), 36u);
   // at-robby 2, at 4x2, free 2, carry 4x2
@@ -48,6 +49,7 @@ TEST(PddlGrounding, GripperCountsAndStaticPruning) {
 }
 
 TEST(PddlGrounding, ReachabilityPrunesLogisticsAcrossCities) {
+  PUSHTAMP_NEEDS_IPC();
   Task t = Ground("logistics00", "probLOGISTICS-4-0.pddl");
   // trucks only drive within their city: in-city is static
   for (const auto& op : t.operators) {
@@ -63,6 +65,7 @@ TEST(PddlGrounding, ReachabilityPrunesLogisticsAcrossCities) {
 }
 
 TEST(PddlGrounding, MiconicConditionalEffectsAreExact) {
+  PUSHTAMP_NEEDS_IPC();
   // f1-0: one passenger p0 from f1 to f0, lift at f0
   Task t = Ground("miconic-fulladl", "f1-0.pddl");
   StateSpace space(t);
@@ -94,6 +97,7 @@ TEST(PddlGrounding, MiconicConditionalEffectsAreExact) {
 }
 
 TEST(PddlGrounding, PsrAxiomsGiveDerivedFactsInTheInitialState) {
+  PUSHTAMP_NEEDS_IPC();
   Task t = Ground("psr-middle", "p01-s17-n2-l2-f30.pddl");
   EXPECT_GT(t.axioms.size(), 100u);
   StateSpace space(t);
@@ -111,7 +115,7 @@ TEST(PddlGrounding, PsrAxiomsGiveDerivedFactsInTheInitialState) {
 }
 
 TEST(PddlGrounding, ProblemBuiltInMemoryGrounds) {
-  Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
+  Domain d = ParseDomainFile(TestTask("gripper-domain.pddl"));
   Problem p;
   p.name = "one-ball";
   p.domain_name = d.name;
@@ -134,8 +138,8 @@ TEST(PddlGrounding, ProblemBuiltInMemoryGrounds) {
 }
 
 TEST(PddlGrounding, UnreachableGoalIsDetected) {
-  Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
-  Problem p = ParseProblemFile(Bench("gripper", "prob01.pddl"), d);
+  Domain d = ParseDomainFile(TestTask("gripper-domain.pddl"));
+  Problem p = ParseProblemFile(TestTask("gripper-4balls.pddl"), d);
   p.goal = Condition::MakeAtom("at", {"rooma", "ball1"});  // ill-typed: never reachable
   Task t = BuildTask(d, p);
   EXPECT_TRUE(t.goal_impossible);

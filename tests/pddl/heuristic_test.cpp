@@ -113,6 +113,7 @@ void CheckSoundness(const Task& t, size_t max_states, bool solvable) {
 }
 
 TEST(PddlHeuristic, SoundOnMiconicStateSpaces) {
+  PUSHTAMP_NEEDS_IPC();
   // quantified preconditions and goal, conditional effects, derived predicates, negation
   for (const char* p : {"f3-0.pddl", "f3-2.pddl", "f4-1.pddl", "f5-3.pddl"}) {
     SCOPED_TRACE(p);
@@ -123,6 +124,7 @@ TEST(PddlHeuristic, SoundOnMiconicStateSpaces) {
 }
 
 TEST(PddlHeuristic, SoundOnPsrStateSpace) {
+  PUSHTAMP_NEEDS_IPC();
   // recursive derived predicates and a forall over derived facts in every precondition
   CheckSoundness(Load(Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p01-s17-n2-l2-f30.pddl")), 20000,
                  true);

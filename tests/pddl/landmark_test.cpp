@@ -20,9 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
-}
 fs::path Tiny(const std::string& file) { return fs::path(PUSHTAMP_TEST_DATA_DIR) / "tasks" / file; }
 
 Task TinyLogistics() {
@@ -97,6 +94,7 @@ TEST(PddlLandmarks, TinyLogisticsCountAlongPlans) {
 }
 
 TEST(PddlLandmarks, EveryLandmarkHoldsOnEveryPlanFound) {
+  PUSHTAMP_NEEDS_IPC();
   struct In {
     const char* domain;
     const char* problem;
@@ -128,6 +126,7 @@ TEST(PddlLandmarks, EveryLandmarkHoldsOnEveryPlanFound) {
 }
 
 TEST(PddlLandmarks, LandmarkSearchesExposeTheGraphAndExhaustUnsolvableTasks) {
+  PUSHTAMP_NEEDS_IPC();
   Task t = TinyLogistics();
   auto engine = MakeSearch(t, SearchOptionsByName("lazy-lm"));
   ASSERT_EQ(engine->initialize(), SearchStatus::IN_PROGRESS);
@@ -146,6 +145,7 @@ TEST(PddlLandmarks, LandmarkSearchesExposeTheGraphAndExhaustUnsolvableTasks) {
 }
 
 TEST(PddlHillClimbing, GivesUpOnlyWithoutFallbackAndClimbs) {
+  PUSHTAMP_NEEDS_IPC();
   Domain d = ParseDomainFile(Bench("miconic-fulladl", "domain.pddl"));
   Problem p = ParseProblemFile(Bench("miconic-fulladl", "f24-1.pddl"), d);
   Task t = BuildTask(d, p);

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "engine/pddl/parser.h"
+#include "engine/pddl/planner.h"
+#include "tests/pddl/benchmark_path.h"
 
 namespace pushtamp::pddl {
 namespace {
@@ -13,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path Malformed(const std::string& name) { return fs::path(PUSHTAMP_TEST_DATA_DIR) / "malformed" / name; }
-fs::path Benchmarks() { return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks"; }
+fs::path Benchmarks() { return testing_support::IpcDir(); }
 
 TEST(PddlParser, BaseDomainAndProblemParse) {
   Domain d = ParseDomainFile(Malformed("base-domain.pddl"));
@@ -43,6 +45,7 @@ TEST(PddlParser, BaseDomainAndProblemParse) {
 }
 
 TEST(PddlParser, NamesAreCaseInsensitive) {
+  PUSHTAMP_NEEDS_IPC();
   // depot's problems say (:domain Depot) for (domain depot)
   Domain d = ParseDomainFile(Benchmarks() / "depot" / "domain.pddl");
   Problem p = ParseProblemFile(Benchmarks() / "depot" / "p01.pddl", d);
@@ -50,6 +53,7 @@ TEST(PddlParser, NamesAreCaseInsensitive) {
 }
 
 TEST(PddlParser, DerivedPredicatesAndQuantifiers) {
+  PUSHTAMP_NEEDS_IPC();
   Domain d = ParseDomainFile(Benchmarks() / "psr-middle" / "domain.pddl");
   ASSERT_EQ(d.derived.size(), 4u);
   EXPECT_EQ(d.derived[0].predicate, "upstream");
@@ -63,6 +67,7 @@ TEST(PddlParser, DerivedPredicatesAndQuantifiers) {
 }
 
 TEST(PddlParser, EveryBenchmarkFileParses) {
+  PUSHTAMP_NEEDS_IPC();
   int problems = 0;
   for (const auto& dir : fs::directory_iterator(Benchmarks())) {
     if (!dir.is_directory()) continue;
@@ -78,6 +83,7 @@ TEST(PddlParser, EveryBenchmarkFileParses) {
 }
 
 TEST(PddlParser, OriginalMiconicDomainIsRejectedPrecisely) {
+  PUSHTAMP_NEEDS_IPC();
   // orig-domain.pddl uses predicates as types ("?p - conflict_a"), which pddl does not allow
   try {
     ParseDomainFile(Benchmarks() / "miconic-fulladl" / "orig-domain.pddl");
@@ -159,6 +165,86 @@ INSTANTIATE_TEST_SUITE_P(
         if (ch == '-') ch = '_';
       return n;
     });
+
+// tokens as the grammar defines them: a name is letters, digits, '-' and '_', so '?' starts a
+// variable and ';' a comment wherever they stand (fast downward and val read it so)
+fs::path Tokens(const std::string& name) { return fs::path(PUSHTAMP_TEST_DATA_DIR) / "tokens" / name; }
+
+TEST(PddlTokens, QuestionMarkAfterANameStartsAVariable) {
+  // "(aircraft?a)": the predicate aircraft of ?a, not an unknown predicate 'aircraft?a'
+  const Domain d = ParseDomainFile(Tokens("airport-glued-domain.pddl"));
+  ASSERT_EQ(d.actions.size(), 1u);
+  const Condition& pre = d.actions[0].precondition;
+  ASSERT_EQ(pre.kind, Condition::Kind::kAnd);
+  ASSERT_EQ(pre.children.size(), 4u);
+  EXPECT_EQ(pre.children[0].atom.predicate, "aircraft");
+  EXPECT_EQ(pre.children[0].atom.args, std::vector<std::string>{"?a"});
+  EXPECT_EQ(pre.children[1].atom.predicate, "place");
+  EXPECT_EQ(pre.children[1].atom.args, std::vector<std::string>{"?from"});
+}
+
+TEST(PddlTokens, VariablesBackToBackAreTwoVariables) {
+  // ":parameters(?a?from ?to)" and "(at?a?from)"
+  const Domain d = ParseDomainFile(Tokens("airport-glued-domain.pddl"));
+  const Action& move = d.actions[0];
+  ASSERT_EQ(move.parameters.size(), 3u);
+  EXPECT_EQ(move.parameters[0].name, "?a");
+  EXPECT_EQ(move.parameters[1].name, "?from");
+  EXPECT_EQ(move.parameters[2].name, "?to");
+  EXPECT_EQ(move.precondition.children[3].atom.predicate, "at");
+  EXPECT_EQ(move.precondition.children[3].atom.args, (std::vector<std::string>{"?a", "?from"}));
+  ASSERT_EQ(move.effect.children.size(), 3u);
+  EXPECT_EQ(move.effect.children[0].atom.args, (std::vector<std::string>{"?a", "?to"}));
+}
+
+TEST(PddlTokens, GluedTaskSolvesLikeASpacedOne) {
+  // the problem glues a quantified variable too: "(at?x p2)"
+  const Domain d = ParseDomainFile(Tokens("airport-glued-domain.pddl"));
+  const Problem p = ParseProblemFile(Tokens("airport-glued-problem.pddl"), d);
+  ASSERT_EQ(p.goal.kind, Condition::Kind::kExists);
+  Task t;
+  const PlanResult r = Solve(d, p, SearchOptionsByName("astar"), &t);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.steps, std::vector<std::string>{"(move a1 p1 p2)"});
+}
+
+TEST(PddlTokens, SemicolonStartsACommentAnywhere) {
+  // after a name, after ')' and after a variable, with no space before it
+  const Domain d = ParseDomainFile(Tokens("comment-glued-domain.pddl"));
+  EXPECT_EQ(d.name, "comment-glued");
+  ASSERT_EQ(d.predicates.size(), 2u);
+  EXPECT_EQ(d.predicates[1].name, "off");
+  ASSERT_EQ(d.predicates[1].parameters.size(), 1u);
+  EXPECT_EQ(d.predicates[1].parameters[0].name, "?x");
+  ASSERT_EQ(d.actions.size(), 1u);
+  EXPECT_EQ(d.actions[0].name, "flip");
+}
+
+TEST(PddlTokens, ErrorsNameTheNameWithoutTheGluedVariable) {
+  // "(holding?x)" with no predicate holding: the message names 'holding' at its own column
+  const fs::path path = Tokens("unknown-glued-domain.pddl");
+  try {
+    ParseDomainFile(path);
+    FAIL() << "parsed without error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown predicate 'holding'"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_EQ(e.column(), 20);
+  }
+}
+
+TEST(PddlTokens, QuestionMarkAloneIsNotAVariable) {
+  // "??y" is '?' then '?y': the lone '?' has no name
+  const fs::path path = Tokens("lone-question-mark-domain.pddl");
+  try {
+    ParseDomainFile(path);
+    FAIL() << "parsed without error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a variable name after '?'"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.column(), 21);
+  }
+}
 
 TEST(PddlParser, ProblemBuiltInMemoryIsChecked) {
   Domain d = ParseDomainFile(Malformed("base-domain.pddl"));

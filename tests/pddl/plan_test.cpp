@@ -14,9 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Bench(const std::string& domain, const std::string& file) {
-  return fs::path(PUSHTAMP_SHARED_DIR) / "pddl-benchmarks" / domain / file;
-}
 std::vector<std::string> PlanFile(const std::string& name) {
   return ParsePlanText(ReadTextFile(fs::path(PUSHTAMP_TEST_DATA_DIR) / "plans" / name));
 }
@@ -24,8 +21,8 @@ std::vector<std::string> PlanFile(const std::string& name) {
 class PddlPlan : public ::testing::Test {
  protected:
   void SetUp() override {
-    Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
-    Problem p = ParseProblemFile(Bench("gripper", "prob01.pddl"), d);
+    Domain d = ParseDomainFile(TestTask("gripper-domain.pddl"));
+    Problem p = ParseProblemFile(TestTask("gripper-4balls.pddl"), d);
     task_ = BuildTask(d, p);
   }
   Task task_;
@@ -107,26 +104,12 @@ TEST(PddlPlanCosts, AStarFindsTheCheapestNotTheShortestRoute) {
 namespace pushtamp::pddl {
 namespace {
 
+struct LiftedCase {
+  fs::path domain, problem;
+};
+
 // the lifted replay shares no code with grounding: plans found on the grounded task must hold there
-TEST(PddlLiftedValidation, PlansFoundOnTheGroundedTaskHoldOnTheLiftedDomain) {
-  struct Case {
-    fs::path domain, problem;
-  };
-  fs::path test = fs::path(PUSHTAMP_TEST_DATA_DIR) / "malformed";
-  std::vector<Case> cases = {
-      {Bench("gripper", "domain.pddl"), Bench("gripper", "prob02.pddl")},
-      {Bench("blocks", "domain.pddl"), Bench("blocks", "probBLOCKS-6-1.pddl")},
-      {Bench("logistics00", "domain.pddl"), Bench("logistics00", "probLOGISTICS-5-1.pddl")},
-      {Bench("depot", "domain.pddl"), Bench("depot", "p02.pddl")},
-      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p01-s17-n2-l2-f30.pddl")},
-      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p03-s28-n2-l5-f10.pddl")},
-      {AssetPath("pddl/test/tamp-domain.pddl"), AssetPath("pddl/test/tamp-two.pddl")},
-      {AssetPath("pddl/test/roads-domain.pddl"), AssetPath("pddl/test/roads-problem.pddl")},
-      {AssetPath("pddl/test/ring-domain.pddl"), AssetPath("pddl/test/ring-problem.pddl")},
-  };
-  for (const char* f : {"f3-2.pddl", "f5-3.pddl", "f8-1.pddl", "f12-0.pddl"}) {
-    cases.push_back({Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", f)});
-  }
+void ExpectGroundedPlansHoldLifted(const std::vector<LiftedCase>& cases) {
   for (const auto& c : cases) {
     Domain d = ParseDomainFile(c.domain);
     Problem p = ParseProblemFile(c.problem, d);
@@ -139,9 +122,35 @@ TEST(PddlLiftedValidation, PlansFoundOnTheGroundedTaskHoldOnTheLiftedDomain) {
   }
 }
 
+TEST(PddlLiftedValidation, PlansFoundOnTheGroundedTaskHoldOnTheLiftedDomain) {
+  ExpectGroundedPlansHoldLifted({
+      {TestTask("gripper-domain.pddl"), TestTask("gripper-4balls.pddl")},
+      {TestTask("logistics-tiny-domain.pddl"), TestTask("logistics-tiny-problem.pddl")},
+      {AssetPath("pddl/test/tamp-domain.pddl"), AssetPath("pddl/test/tamp-two.pddl")},
+      {AssetPath("pddl/test/roads-domain.pddl"), AssetPath("pddl/test/roads-problem.pddl")},
+      {AssetPath("pddl/test/ring-domain.pddl"), AssetPath("pddl/test/ring-problem.pddl")},
+  });
+}
+
+TEST(PddlLiftedValidation, PlansFoundOnIpcTasksHoldOnTheLiftedDomain) {
+  PUSHTAMP_NEEDS_IPC();
+  std::vector<LiftedCase> cases = {
+      {Bench("gripper", "domain.pddl"), Bench("gripper", "prob02.pddl")},
+      {Bench("blocks", "domain.pddl"), Bench("blocks", "probBLOCKS-6-1.pddl")},
+      {Bench("logistics00", "domain.pddl"), Bench("logistics00", "probLOGISTICS-5-1.pddl")},
+      {Bench("depot", "domain.pddl"), Bench("depot", "p02.pddl")},
+      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p01-s17-n2-l2-f30.pddl")},
+      {Bench("psr-middle", "domain.pddl"), Bench("psr-middle", "p03-s28-n2-l5-f10.pddl")},
+  };
+  for (const char* f : {"f3-2.pddl", "f5-3.pddl", "f8-1.pddl", "f12-0.pddl"}) {
+    cases.push_back({Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", f)});
+  }
+  ExpectGroundedPlansHoldLifted(cases);
+}
+
 TEST(PddlLiftedValidation, RejectsWhatTheGroundedValidatorRejects) {
-  Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
-  Problem p = ParseProblemFile(Bench("gripper", "prob01.pddl"), d);
+  Domain d = ParseDomainFile(TestTask("gripper-domain.pddl"));
+  Problem p = ParseProblemFile(TestTask("gripper-4balls.pddl"), d);
   ValidationResult wrong = ValidatePlanLifted(d, p, PlanFile("gripper-prob01-wrong-step.plan"));
   EXPECT_FALSE(wrong.valid);
   EXPECT_EQ(wrong.failed_step, 2);

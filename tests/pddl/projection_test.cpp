@@ -27,6 +27,7 @@ bool InPattern(const Task& t, const UnsolvabilityProof& p, const std::string& fa
 }
 
 TEST(PddlProjection, ProvesBlockingPassengersUnsolvable) {
+  PUSHTAMP_NEEDS_IPC();
   // f16-4: p1 (down to a floor below, no access to p7's destination) and p7 (going up only) both wait
   // on the same floor, so one stop boards both and neither can ever get off. f17-1 is the same with
   // p7 (going down only) and p9 (no access to p7's destination)
@@ -47,6 +48,7 @@ TEST(PddlProjection, ProvesBlockingPassengersUnsolvable) {
 }
 
 TEST(PddlProjection, GrowsPatternsFromFlawsUntilAStrandedPassengerShows) {
+  PUSHTAMP_NEEDS_IPC();
   // q needs an attendant of its own group on board at every stop; a1 may not be at q's floor and leaves
   // early, a2 goes down only (the file says why there is no plan). bounds alone never see it: the unknown
   // attendant b of the other group may always ride along
@@ -69,6 +71,7 @@ TEST(PddlProjection, GrowsPatternsFromFlawsUntilAStrandedPassengerShows) {
 }
 
 TEST(PddlProjection, ProvesTheStrandedNeverAloneTaskOfTheBenchmarks) {
+  PUSHTAMP_NEEDS_IPC();
   // miconic-fulladl f21-4: p15 (never alone, group A) can ride only with p6 or p10, the group's
   // attendants; p10 may not stop at p15's floor and leaves before it, p6 goes down only
   Task t = Ground(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", "f21-4.pddl"));
@@ -81,6 +84,7 @@ TEST(PddlProjection, ProvesTheStrandedNeverAloneTaskOfTheBenchmarks) {
 }
 
 TEST(PddlProjection, NeverProvesASolvableTaskUnsolvable) {
+  PUSHTAMP_NEEDS_IPC();
   // each has a plan (found by the planner and checked by the validators elsewhere)
   const std::vector<std::pair<std::string, std::string>> solvable = {
       {"miconic-fulladl", "f5-0.pddl"},  {"miconic-fulladl", "f10-0.pddl"}, {"miconic-fulladl", "f17-3.pddl"},
@@ -98,6 +102,7 @@ TEST(PddlProjection, NeverProvesASolvableTaskUnsolvable) {
 }
 
 TEST(PddlProjection, SearchRunsTheCheckWhenAsked) {
+  PUSHTAMP_NEEDS_IPC();
   SearchOptions o = SearchOptionsByName("lazy-ff");
   o.unsolvability_check_after_s = 0;
   PlanResult r = SolveFiles(Bench("miconic-fulladl", "domain.pddl"), Bench("miconic-fulladl", "f16-4.pddl"), o);

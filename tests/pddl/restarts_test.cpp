@@ -19,6 +19,7 @@ Task Ground(const std::string& domain, const std::string& problem) {
 }
 
 TEST(PddlRestarts, StartsOverWhereLazyGreedyIsStuck) {
+  PUSHTAMP_NEEDS_IPC();
   // f25-3: lazy-ff walks into a region of dead ends and does not come out in 30 s; a few runs in other
   // operator orders reach the goal (about 8200 expansions in all with the default budgets)
   Task t = Ground("miconic-fulladl", "f25-3.pddl");
@@ -39,6 +40,7 @@ TEST(PddlRestarts, StartsOverWhereLazyGreedyIsStuck) {
 }
 
 TEST(PddlRestarts, SteppingShowsTheCurrentRunInTaskIds) {
+  PUSHTAMP_NEEDS_IPC();
   Task t = Ground("miconic-fulladl", "f25-3.pddl");
   SearchOptions o = SearchOptionsByName("lazy-ff-restart");
   o.restart_after_expansions = 50;  // restart often
@@ -68,6 +70,7 @@ TEST(PddlRestarts, SteppingShowsTheCurrentRunInTaskIds) {
 }
 
 TEST(PddlRestarts, FirstRunIsPlainLazyGreedy) {
+  PUSHTAMP_NEEDS_IPC();
   // a task lazy-ff solves without stagnating: the same plan, the same expansions, no restart
   Task t = Ground("logistics00", "probLOGISTICS-8-0.pddl");
   auto plain = MakeSearch(t, SearchOptionsByName("lazy-ff"));
@@ -80,6 +83,7 @@ TEST(PddlRestarts, FirstRunIsPlainLazyGreedy) {
 }
 
 TEST(PddlRestarts, ExhaustedRunProvesUnsolvable) {
+  PUSHTAMP_NEEDS_IPC();
   // miconic f21-3 has 42 reachable states: the first run exhausts them
   Task t = Ground("miconic-fulladl", "f21-3.pddl");
   auto engine = MakeSearch(t, SearchOptionsByName("lazy-ff-restart"));

@@ -29,6 +29,7 @@ const std::vector<Instance> kSubset = {
 class PddlSearchSubset : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PddlSearchSubset, SolvesWithValidPlans) {
+  PUSHTAMP_NEEDS_IPC();
   SearchOptions o = SearchOptionsByName(GetParam());
   o.time_limit_s = 20;
   for (const auto& in : kSubset) {
@@ -55,6 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Engines, PddlSearchSubset,
                                            "lazy-ff-restart"));
 
 TEST(PddlSearch, AStarWithHmaxIsOptimal) {
+  PUSHTAMP_NEEDS_IPC();
   // known optimal lengths: gripper prob01 11 steps, blocks 4-0 6 steps
   SearchOptions o = SearchOptionsByName("astar");
   PlanResult g = SolveFiles(Bench("gripper", "domain.pddl"), Bench("gripper", "prob01.pddl"), o);
@@ -70,6 +72,7 @@ TEST(PddlSearch, AStarWithHmaxIsOptimal) {
 }
 
 TEST(PddlSearch, SteppingExposesOpenListStateAndRelaxedPlan) {
+  PUSHTAMP_NEEDS_IPC();
   Domain d = ParseDomainFile(Bench("gripper", "domain.pddl"));
   Problem p = ParseProblemFile(Bench("gripper", "prob02.pddl"), d);
   Task t = BuildTask(d, p);
@@ -103,6 +106,7 @@ TEST(PddlSearch, SteppingExposesOpenListStateAndRelaxedPlan) {
 }
 
 TEST(PddlSearch, EagerOpenListShowsKeys) {
+  PUSHTAMP_NEEDS_IPC();
   Domain d = ParseDomainFile(Bench("blocks", "domain.pddl"));
   Problem p = ParseProblemFile(Bench("blocks", "probBLOCKS-5-0.pddl"), d);
   Task t = BuildTask(d, p);
@@ -116,6 +120,7 @@ TEST(PddlSearch, EagerOpenListShowsKeys) {
 }
 
 TEST(PddlSearch, ExpansionLimitStopsWithTimeout) {
+  PUSHTAMP_NEEDS_IPC();
   SearchOptions o = SearchOptionsByName("lazy-ff");
   o.max_expansions = 3;
   PlanResult r = SolveFiles(Bench("depot", "domain.pddl"), Bench("depot", "p03.pddl"), o);
@@ -124,6 +129,7 @@ TEST(PddlSearch, ExpansionLimitStopsWithTimeout) {
 }
 
 TEST(PddlSearch, UnsolvableTasksFail) {
+  PUSHTAMP_NEEDS_IPC();
   // these miconic tasks are unsolvable (conflicting passengers; checked by an independent brute-force
   // search over the lifted semantics): f24-1 has 53 reachable states, f21-3 is a relaxed dead end at once
   for (const char* problem : {"f24-1.pddl", "f21-3.pddl"}) {
@@ -136,6 +142,7 @@ TEST(PddlSearch, UnsolvableTasksFail) {
 }
 
 TEST(PddlSearch, BreadthFirstIsOptimalAndExhaustsUnsolvableTasks) {
+  PUSHTAMP_NEEDS_IPC();
   // unit costs: breadth-first plans are shortest (gripper prob01: 11 steps)
   PlanResult r = SolveFiles(Bench("gripper", "domain.pddl"), Bench("gripper", "prob01.pddl"), SearchOptionsByName("bfs"));
   ASSERT_TRUE(r.solved());
@@ -149,6 +156,7 @@ TEST(PddlSearch, BreadthFirstIsOptimalAndExhaustsUnsolvableTasks) {
 }
 
 TEST(PddlSearch, CpuClockLimitStopsWithTimeout) {
+  PUSHTAMP_NEEDS_IPC();
   SearchOptions o = SearchOptionsByName("lazy-ff");
   o.time_limit_clock = TimeLimitClock::kThreadCpu;
   o.time_limit_s = 0.05;

@@ -40,6 +40,7 @@ TEST(PddlTypeBuckets, EveryEntryOnceInASeededOrder) {
 }
 
 TEST(PddlTypeBuckets, TypeBasedSearchesAreDeterministic) {
+  PUSHTAMP_NEEDS_IPC();
   for (const char* search : {"lazy-ff-type", "lazy-lm-type", "lazy-lm-ff-type"}) {
     SearchOptions o = SearchOptionsByName(search);
     o.time_limit_s = 20;

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::perception {
 namespace {
@@ -27,7 +28,7 @@ TEST(ImageDifference, IsTheSquareRootOfTheNumberOfDifferingPixels) {
 }
 
 TEST(Png, BinaryDepthAndRgbRoundTrip) {
-  const fs::path dir = fs::temp_directory_path() / "pushtamp_png_test";
+  const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_png_test";
   fs::create_directories(dir);
   cv::Mat binary = cv::Mat::zeros(20, 30, CV_8U);
   binary(cv::Rect(5, 5, 10, 3)) = 1;
@@ -67,8 +68,8 @@ TEST(Png, UnwritablePathOrWrongTypeNamesTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/objects.png"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(SaveDepthPng16("/tmp/x.png", binary), Error);
-  EXPECT_THROW(SaveRgbPng("/tmp/x.png", binary), Error);
+  EXPECT_THROW(SaveDepthPng16(::pushtamp::testing_support::TestTempDir() / "x.png", binary), Error);
+  EXPECT_THROW(SaveRgbPng(::pushtamp::testing_support::TestTempDir() / "x.png", binary), Error);
   EXPECT_THROW(LoadBinaryPng("/nonexistent/golden.png"), Error);
 }
 

@@ -9,6 +9,7 @@
 #include "engine/perception/images.h"
 #include "engine/scene/scene_generators.h"
 #include "tests/render/gl_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::perception {
 namespace {
@@ -129,7 +130,7 @@ TEST_P(ObserverTest, BodyIdsNameWhatEachPixelShows) {
 }
 
 TEST_P(ObserverTest, ConfigErrorsNameTheField) {
-  const auto dir = std::filesystem::temp_directory_path() / "pushtamp_observer_test";
+  const auto dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_observer_test";
   std::filesystem::create_directories(dir);
   nlohmann::json j = nlohmann::json::parse(ReadTextFile(AssetPath("config/camera.json")));
   j["observation"]["size_px"] = {100, 0};

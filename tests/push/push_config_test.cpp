@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::push {
 namespace {
@@ -21,7 +22,7 @@ TEST(PushConfig, DefaultGridIsThePapers) {
 }
 
 TEST(PushConfig, BadFieldIsNamed) {
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_push_bad.json";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_push_bad.json";
   std::ofstream(path) << R"({"grid": {"origin_xy_m": [0.4, -0.15], "cell_m": 0.01, "cells": [21.5, 31]}})";
   try {
     LoadPushConfig(path);

@@ -29,7 +29,7 @@ const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/golden/scene.
 
 TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
   if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
-  const fs::path out = fs::temp_directory_path() / "pushtamp_cli_no_gl";
+  const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_no_gl";
   const ShellRun run = RunShell("env -u DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json " + Cli() +
                            " render " + kScene + " --out " + out.string());
   ASSERT_TRUE(WIFEXITED(run.status)) << "killed by a signal: " << run.output;
@@ -40,7 +40,7 @@ TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
 
 TEST(RenderCli, WritesTheFivePngsAndJson) {
   if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
-  const fs::path out = fs::temp_directory_path() / "pushtamp_cli_render";
+  const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_render";
   fs::remove_all(out);
   const ShellRun run = RunShell("env -u DISPLAY " + Cli() + " render " + kScene + " --out " + out.string() +
                            " --size 64 --json");

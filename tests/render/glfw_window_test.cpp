@@ -1,7 +1,9 @@
 // the same renderer drawing into a glfw window's default framebuffer (the workstation's path).
-// needs a display: skipped when none is set; run it headless with
-//   xvfb-run -a ./build-render/tests/render/test_render --gtest_filter='GlfwWindow*'
+// needs a display: scripts/test runs GlfwWindow.* under xvfb-run; by hand
+//   xvfb-run -a ./build/tests/render/test_render --gtest_filter='GlfwWindow*'
+// without a display it does not run and says so (with CI set it fails).
 #include <cstdlib>
+#include <string>
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
@@ -28,7 +30,11 @@ std::vector<DrawItem> Items(Renderer& r) {
 }
 
 TEST(GlfwWindow, RendererDrawsIntoAWindowLikeIntoAnFbo) {
-  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) GTEST_SKIP() << "no display";
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    const char* ci = std::getenv("CI");
+    if (ci && (std::string(ci) == "1" || std::string(ci) == "true")) FAIL() << "no display in ci: run under xvfb-run";
+    GTEST_SKIP() << "NOT RUN: no display (scripts/test runs GlfwWindow.* under xvfb-run)";
+  }
   const int W = 96, H = 64;
   const Camera camera = Camera::Perspective(W, H, 1.0, 0.05, 2.0, LookAt({0.8, -0.3, 0.4}, {0.5, 0.0, 0.0}, {0, 0, 1}));
   // offscreen reference
@@ -49,7 +55,8 @@ TEST(GlfwWindow, RendererDrawsIntoAWindowLikeIntoAnFbo) {
   if (!window) {
     glfwTerminate();
     testing::SharedContext();
-    GTEST_SKIP() << "no gl 3.3 core window on this display";
+    const char* display = std::getenv("DISPLAY");
+    FAIL() << "no gl 3.3 core window on display " << (display ? display : "(wayland)");
   }
   glfwMakeContextCurrent(window);
   std::vector<std::uint8_t> rgb(static_cast<size_t>(W) * H * 3);

@@ -14,6 +14,7 @@
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "tests/render/gl_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::render {
 namespace {
@@ -29,7 +30,7 @@ bool UpdateGoldens() {
 
 // where a failing run leaves its actual images for a look
 fs::path ActualDir() {
-  const fs::path dir = fs::temp_directory_path() / "pushtamp_golden_actual";
+  const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_golden_actual";
   fs::create_directories(dir);
   return dir;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::render {
 namespace {
@@ -59,7 +60,7 @@ TEST(Mesh, CylinderAndSphereAreClosedAndOutward) {
 }
 
 TEST(Mesh, AssimpLoadsAnObjFileWithScale) {
-  const auto dir = std::filesystem::temp_directory_path() / "pushtamp_mesh_test";
+  const auto dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_mesh_test";
   std::filesystem::create_directories(dir);
   const auto path = dir / "tet.obj";
   {
@@ -82,7 +83,7 @@ TEST(Mesh, MissingOrBrokenMeshFileNamesTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/arm.stl"), std::string::npos);
   }
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_mesh_test_broken.stl";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_mesh_test_broken.stl";
   {
     std::ofstream out(path);
     out << "solid x\n this is not an stl\n";

@@ -14,6 +14,7 @@
 #include "engine/scene/scene_generators.h"
 #include "engine/sim/world.h"
 #include "tests/render/gl_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::render {
 namespace {
@@ -210,7 +211,7 @@ namespace {
 
 TEST(Renderer, MeshVisualsLoadThroughAssimpOncePerFileAndScale) {
   Renderer& r = testing::SharedRenderer();
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_renderer_tet.obj";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_renderer_tet.obj";
   {
     std::ofstream out(path);
     out << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";

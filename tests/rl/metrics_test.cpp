@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::rl {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Metrics, CsvHasAHeaderAndOneRowPerUpdateAndAppendsOnResume) {
-  const fs::path p = fs::temp_directory_path() / "pushtamp_rl_metrics_test.csv";
+  const fs::path p = ::pushtamp::testing_support::TestTempDir() / "pushtamp_rl_metrics_test.csv";
   UpdateMetrics m;
   m.update = 1;
   m.global_step = 256;
@@ -57,7 +58,7 @@ TEST(Metrics, NiceTicksAreRoundAndCoverTheRange) {
 }
 
 TEST(Metrics, LearningCurveIsAPngOfTheRequestedSize) {
-  const fs::path p = fs::temp_directory_path() / "pushtamp_rl_curve_test.png";
+  const fs::path p = ::pushtamp::testing_support::TestTempDir() / "pushtamp_rl_curve_test.png";
   fs::remove(p);
   PlotOptions o;
   o.title = "test";

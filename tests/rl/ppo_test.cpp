@@ -9,6 +9,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/rl/trainer.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::rl {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pushtamp_rl_test_" + name);
+  const fs::path d = ::pushtamp::testing_support::TestTempDir() / ("pushtamp_rl_test_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -67,13 +68,50 @@ TEST(Ppo, UpdateFavoursTheAdvantagedAction) {
   const UpdateStats s = updater.update(b, 0, 10, rng);
   const float after = policy.probabilities(obs, nullptr)[0];
   EXPECT_GT(after, before + 0.05F);
-  EXPECT_GE(s.approx_kl, 0.0);
-  EXPECT_GE(s.clip_fraction, 0.0);
+  // the policy moved away from pi_old during the epochs, so the measured kl is positive
+  EXPECT_GT(s.approx_kl, 1e-5);
   EXPECT_LE(s.clip_fraction, 1.0);
   EXPECT_EQ(s.epochs, 4);
   EXPECT_DOUBLE_EQ(s.learning_rate, 0.01);
   // the clipped surrogate stops pushing once the ratio leaves 1 +- clip: ratio of action 0 ends near 1.2
   EXPECT_LT(after / before, 1.2F + 0.15F);
+}
+
+// with a zero learning rate the network stays put, so every minibatch sees the same ratios to
+// pi_old: action 0's old probability is the current one / 1.5 (ratio 1.5, outside 1 +- 0.2),
+// action 1's is the current one (ratio 1). half the samples are each: approx_kl is
+// 0.5 * ((1.5 - 1) - ln 1.5) and the clip fraction 0.5, exactly, whatever the shuffle.
+TEST(Ppo, StatsMeasureTheRatioToTheOldPolicy) {
+  PolicyConfig pc;
+  pc.mlp_hidden = {8};
+  Policy policy(pc, {{4}}, {{2}}, 1);
+  PpoConfig c;
+  c.num_envs = 8;
+  c.num_steps = 8;
+  c.num_minibatches = 2;
+  c.update_epochs = 3;
+  c.learning_rate = 0.0;
+  c.anneal_lr = false;
+  c.clip_coef = 0.2;
+  c.anneal_clip = false;
+  c.target_kl = 0.0;
+  PpoUpdater updater(policy, c);
+  const float obs[4] = {0, 0, 0, 0};
+  const std::vector<float> p = policy.probabilities(obs, nullptr);
+  RolloutBuffer b = Bandit();
+  for (int i = 0; i < b.size(); ++i) b.logprobs[i] = i % 2 == 0 ? std::log(p[0] / 1.5F) : std::log(p[1]);
+  const std::vector<float> weights = policy.flat_parameters();
+  std::mt19937_64 rng(0);
+  const UpdateStats s = updater.update(b, 0, 1, rng);
+  EXPECT_EQ(policy.flat_parameters(), weights);
+  EXPECT_EQ(s.epochs, 3);
+  EXPECT_NEAR(s.approx_kl, 0.5 * (0.5 - std::log(1.5)), 1e-5);
+  EXPECT_NEAR(s.clip_fraction, 0.5, 1e-9);
+  // the same ratios inside the clip range: nothing is clipped, the kl is smaller
+  for (int i = 0; i < b.size(); i += 2) b.logprobs[i] = std::log(p[0] / 1.1F);
+  const UpdateStats t = updater.update(b, 0, 1, rng);
+  EXPECT_NEAR(t.approx_kl, 0.5 * (0.1 - std::log(1.1)), 1e-5);
+  EXPECT_EQ(t.clip_fraction, 0.0);
 }
 
 TEST(Ppo, LearningRateAndClipAnnealLinearly) {
@@ -263,16 +301,18 @@ TEST(Export, WeightsLoadThroughTheTorchScriptLoaderByName) {
 }
 
 // python check of docs/rl.md: rebuilds the network from the documented architecture, loads
-// the export with torch.jit.load, and compares probabilities. skipped where python3 lacks torch.
+// the export with torch.jit.load, and compares probabilities. python3-torch comes from scripts/setup
+// (debian's build of the same torch 1.13 as libtorch-dev); /usr/bin/python3 first, as a python
+// of a version manager (pyenv) on the path does not see debian's packages.
 TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
   std::string python;
-  for (const char* candidate : {"python3", "/usr/bin/python3"}) {
+  for (const char* candidate : {"/usr/bin/python3", "python3"}) {
     if (std::system((std::string(candidate) + " -c 'import torch' > /dev/null 2>&1").c_str()) == 0) {
       python = candidate;
       break;
     }
   }
-  if (python.empty()) GTEST_SKIP() << "no python3 with torch (debian: python3-torch)";
+  ASSERT_FALSE(python.empty()) << "no python3 with torch: scripts/setup installs debian's python3-torch";
   const fs::path dir = TempDir("python");
   std::string cmd = python + " " + std::string(PUSHTAMP_TEST_DATA_DIR) + "/rebuild_policy.py";
   for (const std::string env : {"gridpush", "cartpole"}) {

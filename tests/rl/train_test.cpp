@@ -7,6 +7,7 @@
 
 #include "engine/common/error.h"
 #include "engine/rl/selftest.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::rl {
 namespace {
@@ -43,7 +44,7 @@ int CountLines(const std::filesystem::path& p) {
 
 TEST(Selftest, WritesItsFilesAndResumesFromTheCheckpoint) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "pushtamp_rl_selftest_resume";
+  const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_rl_selftest_resume";
   fs::remove_all(dir);
   SelftestOptions o;
   o.env = "cartpole";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::robot {
 namespace {
@@ -21,7 +22,7 @@ TEST(RobotModel, DefaultIsThePanda) {
 }
 
 TEST(RobotModel, UnknownLinkInConfigIsNamed) {
-  const auto path = std::filesystem::temp_directory_path() / "pushtamp_robot_bad.json";
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_robot_bad.json";
   std::ofstream(path) << R"({"urdf": "robots/panda/panda.urdf", "base_link": "panda_link0", "tool_link": "nope"})";
   try {
     RobotModel::Load(path);

@@ -8,6 +8,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/scene/scene_generators.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::scene {
 namespace {
@@ -38,8 +39,8 @@ TEST(SceneJson, RoundTripIsExact) {
 }
 
 TEST(SceneJson, FileRoundTripIsByteIdentical) {
-  const fs::path a = fs::temp_directory_path() / "pushtamp_rt_a.json";
-  const fs::path b = fs::temp_directory_path() / "pushtamp_rt_b.json";
+  const fs::path a = ::pushtamp::testing_support::TestTempDir() / "pushtamp_rt_a.json";
+  const fs::path b = ::pushtamp::testing_support::TestTempDir() / "pushtamp_rt_b.json";
   SaveScene(Sample(), a);
   SaveScene(LoadScene(a), b);
   EXPECT_EQ(ReadTextFile(a), ReadTextFile(b));
@@ -92,7 +93,7 @@ TEST(SceneJson, NonUnitQuaternionAndDuplicateNamesAreRejected) {
 }
 
 TEST(SceneJson, SyntaxErrorNamesFileAndLine) {
-  const fs::path p = fs::temp_directory_path() / "pushtamp_syntax.json";
+  const fs::path p = ::pushtamp::testing_support::TestTempDir() / "pushtamp_syntax.json";
   std::ofstream(p) << "{\n \"schema_version\": 1,\n \"bin\": {,\n}\n";
   try {
     LoadScene(p);
@@ -113,7 +114,7 @@ TEST(SceneJson, MissingFileIsNamed) {
 }
 
 TEST(SceneJson, InvalidSceneIsNotSavedAndOldFileSurvives) {
-  const fs::path p = fs::temp_directory_path() / "pushtamp_keep.json";
+  const fs::path p = ::pushtamp::testing_support::TestTempDir() / "pushtamp_keep.json";
   SaveScene(Sample(), p);
   const std::string before = ReadTextFile(p);
   Scene bad = Sample();

@@ -2,13 +2,18 @@
 
 // helpers shared by the test suites: running a command, a temp folder per test process
 
+#include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <system_error>
+
+#include <gtest/gtest.h>
 
 namespace pushtamp::testing_support {
 
@@ -30,9 +35,29 @@ inline ShellRun RunShell(const std::string& command) {
   return run;
 }
 
-// a folder of this process's own, so parallel test runs do not share files
+// a fresh folder of this test process's own (mkdtemp under $TMPDIR), so concurrent runs of the
+// suite, of two checkouts or of two users never share a file. removed at exit when every test of
+// the process passed; kept for a look otherwise.
+inline const std::filesystem::path& TestTempDir() {
+  struct Dir {
+    std::filesystem::path path;
+    Dir() {
+      std::string pattern = (std::filesystem::temp_directory_path() / "pushtamp_test_XXXXXX").string();
+      if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+      path = pattern;
+    }
+    ~Dir() {
+      std::error_code ec;
+      if (::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
+}
+
+// a named folder inside TestTempDir()
 inline std::filesystem::path ProcessTempDir(const std::string& prefix) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / (prefix + std::to_string(getpid()));
+  const std::filesystem::path d = TestTempDir() / prefix;
   std::filesystem::create_directories(d);
   return d;
 }

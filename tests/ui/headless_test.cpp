@@ -147,30 +147,36 @@ TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
   const cv::Rect crop(static_cast<int>(grid.x0), static_cast<int>(grid.y0), static_cast<int>(grid.x1 - grid.x0),
                       static_cast<int>(grid.y1 - grid.y0));
   const cv::Mat region = shot(crop).clone();
+  // with PUSHTAMP_UPDATE_GOLDENS=1 the golden is rewritten instead of compared (never with itself),
+  // and the test ends as skipped so that such a run is not taken for a passed comparison
   const char* update = std::getenv("PUSHTAMP_UPDATE_GOLDENS");
-  if (update && std::string(update) == "1") {
+  const bool rewrite_golden = update && std::string(update) == "1";
+  if (rewrite_golden) {
     fs::create_directories(kGolden.parent_path());
     perception::SaveRgbPng(kGolden, region);
+  } else {
+    ASSERT_TRUE(fs::exists(kGolden)) << "no golden; run with PUSHTAMP_UPDATE_GOLDENS=1";
+    const cv::Mat golden = perception::LoadRgbPng(kGolden);
+    ASSERT_EQ(golden.size(), region.size());
+    // compared at a quarter of the resolution (area averages), so a rasteriser that puts a
+    // one-pixel grid line one pixel over still passes; the arrow itself is checked above
+    cv::Mat small_golden, small_region, diff;
+    cv::resize(golden, small_golden, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    cv::resize(region, small_region, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+    cv::absdiff(small_golden, small_region, diff);
+    diff = diff.reshape(1);
+    EXPECT_LT(cv::mean(diff)[0], 4.0);
+    EXPECT_LT(cv::countNonZero(diff > 50), static_cast<int>(0.02 * diff.total()));
   }
-  ASSERT_TRUE(fs::exists(kGolden)) << "no golden; run with PUSHTAMP_UPDATE_GOLDENS=1";
-  const cv::Mat golden = perception::LoadRgbPng(kGolden);
-  ASSERT_EQ(golden.size(), region.size());
-  // compared at a quarter of the resolution (area averages), so a rasteriser that puts a
-  // one-pixel grid line one pixel over still passes; the arrow itself is checked above
-  cv::Mat small_golden, small_region, diff;
-  cv::resize(golden, small_golden, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
-  cv::resize(region, small_region, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
-  cv::absdiff(small_golden, small_region, diff);
-  diff = diff.reshape(1);
-  EXPECT_LT(cv::mean(diff)[0], 4.0);
-  EXPECT_LT(cv::countNonZero(diff > 50), static_cast<int>(0.02 * diff.total()));
 
-  if (!s.studio->push_backend().available()) {
-    // the button is disabled and the script says why
-    const std::string e = PlayError(R"({"steps": [{"do": "execute_push"}]})");
-    EXPECT_NE(e.find("push.execute' is disabled"), std::string::npos) << e;
-    GTEST_SKIP() << s.studio->push_backend().status();
-  }
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSH
+  // built without engine/push: the button is disabled and the script says why
+  ASSERT_FALSE(s.studio->push_backend().available());
+  const std::string e = PlayError(R"({"steps": [{"do": "execute_push"}]})");
+  EXPECT_NE(e.find("push.execute' is disabled"), std::string::npos) << e;
+  return;
+#endif
+  ASSERT_TRUE(s.studio->push_backend().available()) << s.studio->push_backend().status();
   const scene::Scene before = s.studio->scene();
   Play(R"({"steps": [{"do": "execute_push"}, {"do": "frames", "count": 2}]})");
   ASSERT_EQ(s.studio->num_pushes(), 1);
@@ -192,6 +198,7 @@ TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
   for (size_t i = 0; i < before.blocks.size(); ++i) {
     EXPECT_TRUE(s.studio->scene().blocks[i].p_WB.isApprox(before.blocks[i].p_WB, 1e-12));
   }
+  if (rewrite_golden) GTEST_SKIP() << "wrote " << kGolden << "; not compared (PUSHTAMP_UPDATE_GOLDENS=1)";
 }
 
 TEST(HeadlessStudio, ClickingABlockInThe3dViewSelectsIt) {
@@ -363,17 +370,22 @@ TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
 namespace pushtamp::ui {
 namespace {
 
-// the real solver (engine/tamp) through the panel, when it is built in: the solve finishes
-// while frames keep coming, and a solved plan alternates pick and place with trajectories
-TEST(HeadlessStudio, PlanPanelRunsTheTampSolverWhenBuiltIn) {
+// the real solver (engine/tamp) through the panel: the solve finishes while frames keep coming,
+// and the plan of a scene it solves (uniform, 4 blocks, seed 1: solved by the cli too) alternates
+// pick and place with trajectories. no plan is a failure.
+TEST(HeadlessStudio, PlanPanelRunsTheTampSolver) {
   Shared& s = Get();
-  if (!s.studio->plan_backend().available()) GTEST_SKIP() << s.studio->plan_backend().status();
+#ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
+  ASSERT_FALSE(s.studio->plan_backend().available());
+  return;
+#endif
+  ASSERT_TRUE(s.studio->plan_backend().available()) << s.studio->plan_backend().status();
   const int frames = s.driver->frames();
   Play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
            {"do": "click", "widget": "plan.solve"}, {"do": "wait_plan", "timeout_s": 90}]})");
   EXPECT_FALSE(s.studio->solving());
   EXPECT_GT(s.driver->frames(), frames + 5);
-  if (s.studio->plan().actions.empty()) GTEST_SKIP() << "solver found no plan: " << s.studio->plan().summary;
+  ASSERT_FALSE(s.studio->plan().actions.empty()) << "solver found no plan: " << s.studio->plan().summary;
   const Plan& plan = s.studio->plan();
   EXPECT_EQ(plan.actions.size(), 8u);
   for (size_t i = 0; i < plan.actions.size(); ++i) {

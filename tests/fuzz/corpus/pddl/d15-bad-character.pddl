@@ -1,0 +1,2 @@
+(define (domain broken)
+  (:predicates (clear ?x) (café ?x)))

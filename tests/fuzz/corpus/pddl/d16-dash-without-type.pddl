@@ -1,0 +1,4 @@
+(define (domain broken)
+  (:requirements :typing)
+  (:types block -)
+  (:predicates (clear ?x)))
