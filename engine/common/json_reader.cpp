@@ -89,6 +89,9 @@ json ParseJsonFile(const std::string& path) {
     const size_t offset = std::min<size_t>(e.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
     throw FileError(path, std::string("invalid json: ") + e.what(), line);
+  } catch (const json::exception& e) {
+    // the parser's other complaints, e.g. a number too large for a double (out_of_range.406)
+    throw FileError(path, std::string("invalid json: ") + e.what());
   }
 }
 

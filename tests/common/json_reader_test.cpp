@@ -39,6 +39,16 @@ TEST(JsonReader, RangeChecks) {
   EXPECT_EQ(r.NonNegative("zero"), 0.0);
 }
 
+// found by fuzzing (tests/fuzz/regressions/scene): an out-of-range number escaped as nlohmann's
+// out_of_range instead of an error naming the file
+TEST(JsonReader, NumberTooLargeIsAnErrorNamingTheFile) {
+  const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_overflow.json";
+  std::ofstream(path) << "{\"a\": -0.03e242036}\n";
+  const std::string message = ErrorOf([&] { ParseJsonFile(path.string()); });
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("number overflow"), std::string::npos) << message;
+}
+
 TEST(JsonReader, SyntaxErrorNamesLine) {
   const auto path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_bad.json";
   std::ofstream(path) << "{\n  \"a\": 1,\n  \"b\": ]\n}\n";
