@@ -82,83 +82,161 @@ nlohmann::json LineStats(const tamp::Statistics& stats) {
   return j;
 }
 
-// solves one scene in a forked child and returns status and statistics. the solver's result
-// depends on process-wide state that earlier solves leave behind (the motion planner's random
-// generators are seeded from a global sequence), so in one process scene k of a resumed run would
-// differ from scene k of an uninterrupted one; every child starts from the same parent state.
 struct SceneResult {
   tamp::Status status = tamp::Status::FAILED;
   nlohmann::json stats;  // LineStats: no wall times
   double total_s = 0;
 };
 
-SceneResult SolveInChild(const tamp::Solver& solver, const scene::Scene& s, double limit) {
-  int fds[2];
-  if (pipe(fds) != 0) throw Error("dataset: pipe failed");
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) throw Error("dataset: fork failed");
-  if (pid == 0) {
-    // a killed dataset run takes its solver with it
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() == 1) _exit(4);
-    close(fds[0]);
-    int code = 0;
-    try {
-      const tamp::SolveResult r = solver.solve(s, limit);
-      const nlohmann::json j = {
-          {"status", static_cast<int>(r.status)}, {"stats", LineStats(r.stats)}, {"total_s", r.stats.total_s}};
-      const std::string text = j.dump();
-      for (size_t done = 0; done < text.size();) {
-        const ssize_t n = write(fds[1], text.data() + done, text.size() - done);
-        if (n <= 0) _exit(3);
-        done += static_cast<size_t>(n);
-      }
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "\ndataset: %s\n", e.what());
-      code = 2;
+// every scene is solved in a process forked from one fork server, which is started before the run
+// reads its progress and then allocates nothing. the solver's result depends on the process's
+// state: on what earlier solves left behind (the motion planner's random generators are seeded
+// from a global sequence) and on the heap's layout (orders of objects by address). solved in the
+// run's own process, scene k of a resumed run differed from scene k of an uninterrupted one; a
+// worker forked from the server starts from the same state in every run.
+class SceneWorkers {
+ public:
+  SceneWorkers(const tamp::Solver& solver, const DatasetArgs& a, const scene::GeneratorConfig& gen, double limit) {
+    int request[2], reply[2];
+    if (pipe(request) != 0 || pipe(reply) != 0) throw Error("dataset: pipe failed");
+    std::fflush(nullptr);
+    server_ = fork();
+    if (server_ < 0) throw Error("dataset: fork failed");
+    if (server_ == 0) {
+      close(request[1]);
+      close(reply[0]);
+      Serve(request[0], reply[1], solver, a, gen, limit);
     }
-    close(fds[1]);
-    _exit(code);
+    close(request[0]);
+    close(reply[1]);
+    to_server_ = request[1];
+    from_server_ = reply[0];
   }
-  close(fds[1]);
-  std::string text;
-  char buf[4096];
-  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw Error("dataset: the solver's process failed on the scene of seed " + std::to_string(s.provenance.seed));
+  ~SceneWorkers() {
+    close(to_server_);
+    close(from_server_);
+    int status = 0;
+    waitpid(server_, &status, 0);
   }
-  const nlohmann::json j = nlohmann::json::parse(text);
-  SceneResult r;
-  r.status = static_cast<tamp::Status>(j.at("status").get<int>());
-  r.stats = j.at("stats");
-  r.total_s = j.at("total_s").get<double>();
-  return r;
-}
+
+  SceneResult Solve(unsigned long long seed) {
+    if (!WriteAll(to_server_, &seed, sizeof seed)) throw Error("dataset: the scene server is gone");
+    std::uint64_t size = 0;
+    if (!ReadAll(from_server_, &size, sizeof size)) throw Error("dataset: the scene server is gone");
+    if (size == 0) throw Error("dataset: the solver's process failed on the scene of seed " + std::to_string(seed));
+    std::string text(size, '\0');
+    if (!ReadAll(from_server_, text.data(), size)) throw Error("dataset: the scene server is gone");
+    const nlohmann::json j = nlohmann::json::parse(text);
+    SceneResult r;
+    r.status = static_cast<tamp::Status>(j.at("status").get<int>());
+    r.stats = j.at("stats");
+    r.total_s = j.at("total_s").get<double>();
+    return r;
+  }
+
+ private:
+  static bool WriteAll(int fd, const void* data, size_t size) {
+    const char* p = static_cast<const char*>(data);
+    while (size > 0) {
+      const ssize_t n = write(fd, p, size);
+      if (n <= 0) return false;
+      p += n;
+      size -= static_cast<size_t>(n);
+    }
+    return true;
+  }
+  static bool ReadAll(int fd, void* data, size_t size) {
+    char* p = static_cast<char*>(data);
+    while (size > 0) {
+      const ssize_t n = read(fd, p, size);
+      if (n <= 0) return false;
+      p += n;
+      size -= static_cast<size_t>(n);
+    }
+    return true;
+  }
+
+  // the server: no heap allocation here, so every worker starts from the same heap
+  [[noreturn]] static void Serve(int in, int out, const tamp::Solver& solver, const DatasetArgs& a,
+                                 const scene::GeneratorConfig& gen, double limit) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    unsigned long long seed = 0;
+    while (ReadAll(in, &seed, sizeof seed)) {
+      const pid_t worker = fork();
+      if (worker == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        int code = 0;
+        try {
+          const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
+          const tamp::SolveResult r = solver.solve(s, limit);
+          const nlohmann::json j = {
+              {"status", static_cast<int>(r.status)}, {"stats", LineStats(r.stats)}, {"total_s", r.stats.total_s}};
+          const std::string text = j.dump();
+          const std::uint64_t size = text.size();
+          if (!WriteAll(out, &size, sizeof size) || !WriteAll(out, text.data(), text.size())) code = 3;
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "\ndataset: %s\n", e.what());
+          code = 2;
+        }
+        _exit(code);
+      }
+      int status = 0;
+      if (worker < 0 || waitpid(worker, &status, 0) != worker || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        const std::uint64_t failed = 0;
+        WriteAll(out, &failed, sizeof failed);
+      }
+    }
+    _exit(0);
+  }
+
+  pid_t server_ = -1;
+  int to_server_ = -1, from_server_ = -1;
+};
 
 void Run(const DatasetArgs& a) {
   namespace fs = std::filesystem;
   const tamp::Solver solver;
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   const scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
+  SceneWorkers workers(solver, a, gen, limit);
   // lines go to OUT.partial, progress to OUT.progress; OUT appears (renamed) only when complete.
   // a rerun with the same arguments continues after the last scene the progress file names.
   const fs::path out_path = a.out, partial = a.out + ".partial", progress_path = a.out + ".progress";
   const nlohmann::json fingerprint = Fingerprint(a, limit);
   Progress p;
+  // the summary, also for a run that had completed but for removing its progress file
+  auto report = [&] {
+    nlohmann::json result = {{"out", a.out},           {"count", a.count},         {"blocks", a.blocks},
+                             {"generator", a.generator}, {"unsolvable", p.unsolvable}, {"of_which_timeouts", p.timeouts},
+                             {"solved", p.solved},     {"time_limit_s", limit},    {"solver_s", p.solver_s}};
+    PrintResult(a.json, result, [&] {
+      std::printf("%d of %d scenes unsolvable (%d by the time limit), written to %s; solver time %.1f s\n",
+                  p.unsolvable, a.count, p.timeouts, a.out.c_str(), p.solver_s);
+    });
+  };
+  bool fresh = true;
   if (fs::exists(progress_path)) {
     p = LoadProgress(progress_path, fingerprint);
-    if (!fs::exists(partial) || fs::file_size(partial) < p.bytes) {
-      throw FileError(partial.string(), "shorter than " + progress_path.string() + " says (" + std::to_string(p.bytes) +
-                                            " bytes); delete both to start over");
+    if (p.next >= a.count && !fs::exists(partial)) {
+      // killed between the final rename and the removal of the progress file: complete
+      if (fs::exists(out_path)) {
+        fs::remove(progress_path);
+        report();
+        return;
+      }
+      p = Progress{};  // complete, but the dataset was deleted since: start over
+    } else {
+      fresh = false;
+      if (!fs::exists(partial) || fs::file_size(partial) < p.bytes) {
+        throw FileError(partial.string(), "shorter than " + progress_path.string() + " says (" +
+                                              std::to_string(p.bytes) + " bytes); delete both to start over");
+      }
+      // a line written after the last saved progress belongs to a scene that is redone
+      fs::resize_file(partial, p.bytes);
+      std::fprintf(stderr, "resuming %s at scene %d of %d\n", a.out.c_str(), p.next + 1, a.count);
     }
-    // a line written after the last saved progress belongs to a scene that is redone
-    fs::resize_file(partial, p.bytes);
-    std::fprintf(stderr, "resuming %s at scene %d of %d\n", a.out.c_str(), p.next + 1, a.count);
-  } else {
+  }
+  if (fresh) {
     std::ofstream(partial, std::ios::trunc);
     SaveProgress(progress_path, fingerprint, p);
   }
@@ -167,7 +245,7 @@ void Run(const DatasetArgs& a) {
   for (int i = p.next; i < a.count; ++i) {
     const unsigned long long seed = a.first_seed + static_cast<unsigned long long>(i);
     const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
-    const SceneResult r = SolveInChild(solver, s, limit);
+    const SceneResult r = workers.Solve(seed);
     const bool solved = r.status == tamp::Status::SOLVED;
     p.solver_s += r.total_s;
     if (solved) {
@@ -202,13 +280,7 @@ void Run(const DatasetArgs& a) {
   fs::rename(partial, out_path);
   fs::remove(progress_path);
   std::fprintf(stderr, "\n");
-  nlohmann::json result = {{"out", a.out},           {"count", a.count},         {"blocks", a.blocks},
-                           {"generator", a.generator}, {"unsolvable", p.unsolvable}, {"of_which_timeouts", p.timeouts},
-                           {"solved", p.solved},     {"time_limit_s", limit},    {"solver_s", p.solver_s}};
-  PrintResult(a.json, result, [&] {
-    std::printf("%d of %d scenes unsolvable (%d by the time limit), written to %s; solver time %.1f s\n",
-                p.unsolvable, a.count, p.timeouts, a.out.c_str(), p.solver_s);
-  });
+  report();
 }
 
 }  // namespace

@@ -79,7 +79,10 @@ int Saved(const fs::path& out) {
 class DatasetResume : public ::testing::Test {
  protected:
   void SetUp() override {
+    // a clean folder for each test (and each --gtest_repeat)
     dir_ = pushtamp::testing_support::ProcessTempDir("dataset_resume");
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
     log_ = dir_ / "cli.log";
   }
   fs::path dir_, log_;
@@ -102,42 +105,49 @@ TEST_F(DatasetResume, KilledAtRandomMomentsEndsWithTheUninterruptedFile) {
   const unsigned seed = env ? static_cast<unsigned>(std::stoul(env)) : std::random_device{}();
   std::printf("kill times seed %u (PUSHTAMP_TEST_SEED=%u repeats them); uninterrupted run %.2f s\n", seed, seed, run_s);
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> moment(0.0, run_s);
   const fs::path out = dir_ / "killed.jsonl";
-  // kills that landed in a run (killed), and those after which saved scenes were resumed (resumed)
-  int killed = 0, resumed = 0, saved = -1, exit_status = -1;
+  // kills that landed in a run (killed), and those after which saved scenes were resumed (resumed);
+  // a run that ends before its kill (the machine got faster) is checked and started over
+  int killed = 0, resumed = 0, completed = 0, saved = -1, exit_status = -1;
+  double window_s = run_s;
   for (int attempt = 0;; ++attempt) {
+    const auto start = std::chrono::steady_clock::now();
     const pid_t pid = Spawn(Args(out, count), log_);
     // enough resumes seen, or too many tries on a slow machine: this run goes to the end
     if (resumed >= 6 || attempt >= 40) {
       exit_status = WaitFor(pid);
       break;
     }
-    std::this_thread::sleep_for(std::chrono::duration<double>(moment(rng)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(std::uniform_real_distribution<double>(0.0, window_s)(rng)));
     kill(pid, SIGKILL);
     const int status = WaitFor(pid);
-    if (!WIFSIGNALED(status)) {
-      exit_status = status;  // it finished before the kill
-      break;
-    }
-    // killed after its final rename, on its way out: the run was complete
-    if (fs::exists(out) && !fs::exists(out.string() + ".progress")) {
-      exit_status = 0;
-      break;
+    // it finished before the kill, or was killed after its final rename: complete (a progress
+    // file left by a kill right after the rename is removed by the next run)
+    if (!WIFSIGNALED(status) || fs::exists(out)) {
+      if (!WIFSIGNALED(status)) {
+        EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << Read(log_);
+      }
+      // compared as a whole, not printed: the file is some 150 kB
+      EXPECT_TRUE(Read(out) == expected) << "a run that ended on its own after " << killed << " kills differs";
+      window_s = std::min(window_s, 0.9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      fs::remove(out);
+      saved = -1;
+      ++completed;
+      continue;
     }
     ++killed;
-    // progress never goes back and is never torn; the dataset appears only when complete
+    // progress never goes back and is never torn
     const int now = Saved(out);
     EXPECT_NE(now, -2) << "torn progress file after kill " << killed;
     EXPECT_GE(now, saved) << "progress went back after kill " << killed;
-    EXPECT_FALSE(fs::exists(out)) << "the dataset appeared before the run was complete";
     saved = std::max(saved, now);
     resumed += now >= 1 && now < count;
   }
-  std::printf("%d kills inside a run, %d of them after saved scenes\n", killed, resumed);
+  std::printf("%d kills inside a run, %d of them after saved scenes; %d runs ended before their kill\n", killed,
+              resumed, completed);
   ASSERT_TRUE(WIFEXITED(exit_status) && WEXITSTATUS(exit_status) == 0) << Read(log_);
   EXPECT_GE(resumed, 3) << "too few kills landed after saved scenes to test resuming";
-  EXPECT_EQ(Read(out), expected) << "after " << killed << " kills";
+  EXPECT_TRUE(Read(out) == expected) << "the file after " << killed << " kills differs from the uninterrupted one";
   EXPECT_FALSE(fs::exists(out.string() + ".progress"));
   EXPECT_FALSE(fs::exists(out.string() + ".partial"));
   // a resume announces itself

@@ -28,7 +28,7 @@ std::string Cli() {
 const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/golden/scene.json";
 
 TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
-  if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
+  ASSERT_FALSE(Cli().empty()) << "pushtamp cli not built (the top-level CMakeLists.txt always adds it)";
   const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_no_gl";
   const ShellRun run = RunShell("env -u DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json " + Cli() +
                            " render " + kScene + " --out " + out.string());
@@ -39,7 +39,7 @@ TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
 }
 
 TEST(RenderCli, WritesTheFivePngsAndJson) {
-  if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
+  ASSERT_FALSE(Cli().empty()) << "pushtamp cli not built (the top-level CMakeLists.txt always adds it)";
   const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_render";
   fs::remove_all(out);
   const ShellRun run = RunShell("env -u DISPLAY " + Cli() + " render " + kScene + " --out " + out.string() +

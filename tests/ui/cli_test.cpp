@@ -36,7 +36,7 @@ std::string Studio() {
 
 #define REQUIRE_STUDIO()                                            \
   const std::string studio = Studio();                              \
-  if (studio.empty()) GTEST_SKIP() << "pushtamp-studio not built"
+  ASSERT_FALSE(studio.empty()) << "pushtamp-studio not built (tests/ui/CMakeLists.txt builds it first)"
 
 const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 
@@ -92,7 +92,7 @@ TEST(StudioCli, ScriptWithUnknownActionFailsBeforeAnyGl) {
 // ci: the windowed app under a virtual x server renders at least 30 frames
 TEST(StudioCli, WindowUnderXvfbRendersThirtyFrames) {
   REQUIRE_STUDIO();
-  if (RunShell("command -v xvfb-run").status != 0) GTEST_SKIP() << "xvfb-run not installed (scripts/setup installs it)";
+  ASSERT_EQ(RunShell("command -v xvfb-run").status, 0) << "xvfb-run not installed (scripts/setup installs it)";
   const fs::path shot = TempDir() / "pushtamp_studio_cli_window.png";
   fs::remove(shot);
   const ShellRun r = RunShell("xvfb-run -a -s '-screen 0 1280x720x24' " + studio +
