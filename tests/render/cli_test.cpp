@@ -28,8 +28,8 @@ std::string Cli() {
 const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/golden/scene.json";
 
 TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
-  if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
-  const fs::path out = fs::temp_directory_path() / "pushtamp_cli_no_gl";
+  ASSERT_FALSE(Cli().empty()) << "pushtamp cli not built (the top-level CMakeLists.txt always adds it)";
+  const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_no_gl";
   const ShellRun run = RunShell("env -u DISPLAY __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json " + Cli() +
                            " render " + kScene + " --out " + out.string());
   ASSERT_TRUE(WIFEXITED(run.status)) << "killed by a signal: " << run.output;
@@ -39,8 +39,8 @@ TEST(RenderCli, WithoutAnyEglVendorItFailsCleanly) {
 }
 
 TEST(RenderCli, WritesTheFivePngsAndJson) {
-  if (Cli().empty()) GTEST_SKIP() << "pushtamp cli not built";
-  const fs::path out = fs::temp_directory_path() / "pushtamp_cli_render";
+  ASSERT_FALSE(Cli().empty()) << "pushtamp cli not built (the top-level CMakeLists.txt always adds it)";
+  const fs::path out = ::pushtamp::testing_support::TestTempDir() / "pushtamp_cli_render";
   fs::remove_all(out);
   const ShellRun run = RunShell("env -u DISPLAY " + Cli() + " render " + kScene + " --out " + out.string() +
                            " --size 64 --json");
