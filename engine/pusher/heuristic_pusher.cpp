@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 
 #include <Eigen/Core>
 #include <opencv2/imgproc.hpp>
@@ -36,9 +35,10 @@ struct FineRaster {
   }
 };
 
-std::string Format(const char* fmt, double a, double b, double c) {
+std::string Why(const Eigen::Vector2d& centroid_W, double moved_m, double clearance_m) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  std::snprintf(buf, sizeof buf, "piece at (%.3f, %.3f) moved %.0f mm, clearance then %.0f mm", centroid_W.x(),
+                centroid_W.y(), moved_m * 1e3, clearance_m * 1e3);
   return buf;
 }
 
@@ -239,9 +239,7 @@ std::vector<PushProposal> HeuristicPusher::Propose(const cv::Mat& objects, int k
           proposal.action = {si, sj, ei, ej};
           proposal.score = 10.0 * std::min(clearance, 0.04) - 0.5 * moved + (piece.troubled ? 1.0 : 0.0) +
                            0.05 * std::max(0.0, uq.dot(away[pi]));
-          proposal.why = Format("piece at (%.3f, %.3f) moved %.0f mm", piece.centroid_W.x(), piece.centroid_W.y(),
-                                moved * 1e3) +
-                         Format(", clearance then %.0f mm", clearance * 1e3, 0, 0);
+          proposal.why = Why(piece.centroid_W, moved, clearance);
           if (piece.troubled) proposal.why += piece.merged ? " (touching blocks)" : " (jammed or near a wall)";
           candidates.push_back(proposal);
         }

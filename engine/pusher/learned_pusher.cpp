@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <numeric>
 
 #include "engine/common/error.h"
 #include "engine/pusher/push_oracle.h"

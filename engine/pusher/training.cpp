@@ -76,6 +76,12 @@ void TrimMetrics(const fs::path& path, int64_t updates) {
   WriteTextFileAtomic(path, text.str());
 }
 
+// rewards are only invalid_reward, 0 and solved_reward, so a window's mean return gives its invalid
+// pushes per episode exactly: return = invalid_reward * n_invalid + solved_reward * success
+double InvalidPushesPerEpisode(double mean_return, double success_rate, double invalid_reward, double solved_reward) {
+  return (mean_return - solved_reward * success_rate) / invalid_reward;
+}
+
 }  // namespace
 
 void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double invalid_reward, double solved_reward,
@@ -93,10 +99,9 @@ void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double i
     const double x = r[static_cast<size_t>(step)];
     returns.x.push_back(x);
     returns.y.push_back(r[static_cast<size_t>(ret)]);
-    // rewards are only invalid_reward, 0 and solved_reward, so the window's mean return gives
-    // its invalid pushes per episode exactly: return = invalid_reward * n_invalid + solved_reward * success
     invalid.x.push_back(x);
-    invalid.y.push_back((r[static_cast<size_t>(ret)] - solved_reward * r[static_cast<size_t>(success)]) / invalid_reward);
+    invalid.y.push_back(InvalidPushesPerEpisode(r[static_cast<size_t>(ret)], r[static_cast<size_t>(success)],
+                                                invalid_reward, solved_reward));
     solvable.x.push_back(x);
     solvable.y.push_back(r[static_cast<size_t>(success)]);
   }
@@ -150,7 +155,8 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
     csv.write(m);
     trainer.save_checkpoint(checkpoint);
     ++updates_here;
-    const double invalid = (m.mean_return - env.reward.solved_reward * m.success_rate) / env.reward.invalid_reward;
+    const double invalid =
+        InvalidPushesPerEpisode(m.mean_return, m.success_rate, env.reward.invalid_reward, env.reward.solved_reward);
     std::ostringstream info;
     info << std::fixed << std::setprecision(2) << "return " << m.mean_return << " | solvable " << m.success_rate
          << " | invalid " << invalid << " | " << std::setprecision(1) << m.steps_per_s << " steps/s";
@@ -178,7 +184,7 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   r["window_mean_return"] = last.mean_return;
   r["window_made_solvable"] = last.success_rate;
   r["window_invalid_pushes_per_episode"] =
-      (last.mean_return - env.reward.solved_reward * last.success_rate) / env.reward.invalid_reward;
+      InvalidPushesPerEpisode(last.mean_return, last.success_rate, env.reward.invalid_reward, env.reward.solved_reward);
   r["window_mean_pushes"] = last.mean_length;
   r["wall_s"] = wall_s;
   r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
