@@ -1,5 +1,6 @@
 # engine modules, in dependency order: each may use only those listed above it
-add_subdirectory(common)   # errors, asset lookup, geometry helpers
+add_subdirectory(common)   # errors, asset lookup, geometry helpers, png files
+add_subdirectory(distributed) # one process or mpirun's ranks: gather, all-ok, broadcast; uses only common
 add_subdirectory(scene)    # bin, walls, blocks, plate; json; generators
 add_subdirectory(robot)    # urdf kinematic tree, fk, jacobian, ik
 add_subdirectory(sim)      # bullet world built from a scene and a robot

@@ -17,6 +17,7 @@ function(pushtamp_add_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(distributed)
 add_subdirectory(scene)
 add_subdirectory(robot)
 add_subdirectory(sim)

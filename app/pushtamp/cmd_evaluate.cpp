@@ -48,6 +48,8 @@ void Run(const EvaluateArgs& a) {
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
   const nlohmann::json r = hybrid::Evaluate(o);
+  // under mpirun only rank 0 has the results (and prints them)
+  if (!r.value("root", true)) return;
   const nlohmann::json printed = {{"success", r["success"]},          {"success_95ci", r["success_95ci"]},
                                   {"regions_m", r["regions_m"]},      {"scenes", r["scenes"]},
                                   {"seconds", r["seconds"]},          {"paper_fig9", r["paper_fig9"]},
@@ -81,7 +83,7 @@ void RegisterEvaluateCommand(CLI::App& app) {
   cmd->add_option("--budget", args->budget_s, "seconds per scene for everything")->check(CLI::PositiveNumber);
   cmd->add_option("--max-pushes", args->max_pushes, "most pushes per scene")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "seed of the scenes");
-  cmd->add_option("--jobs", args->jobs, "worker processes")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", args->jobs, "worker processes (under mpirun: 1 per rank, use -np)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   cmd->add_flag("--json", args->json, "print one json object");

@@ -2,4 +2,4 @@
 # the contact sheet of a run
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(pushtamp_hybrid contact_sheet.cpp evaluation.cpp hybrid_planner.cpp hybrid_world.cpp report.cpp)
-target_link_libraries(pushtamp_hybrid PUBLIC pushtamp_pusher PRIVATE opencv_imgproc)
+target_link_libraries(pushtamp_hybrid PUBLIC pushtamp_pusher PRIVATE pushtamp_distributed opencv_imgproc)

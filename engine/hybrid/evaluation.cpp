@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <set>
@@ -15,6 +16,7 @@
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/distributed/group.h"
 #include "engine/hybrid/hybrid_planner.h"
 #include "engine/hybrid/hybrid_world.h"
 #include "engine/plot/plot.h"
@@ -95,8 +97,10 @@ scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridW
   return s;
 }
 
-// runs the items given to worker k of n, appending each result to its shard
-void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done, const EvaluateOptions& o, int k, int n) {
+// runs the items given to worker k of n, appending each result to its shard; after_row (if set)
+// is told how many rows this worker has written
+void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done, const EvaluateOptions& o, int k, int n,
+               const std::function<void(int)>& after_row = {}) {
   const fs::path shard = o.out_dir / "shards" / ("worker-" + std::to_string(k) + ".csv");
   // a line cut by a kill gets its end, so the next row starts on a line of its own
   if (fs::exists(shard) && fs::file_size(shard) > 0) {
@@ -121,6 +125,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   HybridConfig config;
   config.budget_s = o.budget_s;
   config.max_pushes = o.max_pushes;
+  int written = 0;
   for (size_t i = static_cast<size_t>(k); i < items.size(); i += static_cast<size_t>(n)) {
     const Item& item = items[i];
     if (done.count(item.key())) continue;
@@ -142,6 +147,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     out << RowLine(r) << '\n';
     out.flush();
     if (!out) throw FileError(shard.string(), "write failed");
+    if (after_row) after_row(++written);
   }
 }
 
@@ -208,6 +214,10 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
     if (!kMethods.count(m)) throw Error("evaluate: unknown method '" + m + "' (expected solver, learned, random, heuristic)");
   }
   if (o.out_dir.empty()) throw Error("evaluate: --out is required");
+  const distributed::Group& group = distributed::Group::World();
+  if (group.size() > 1 && o.jobs != 1) {
+    throw Error("evaluate: under mpirun every rank is one worker: leave --jobs at 1 and choose the ranks with -np");
+  }
   // a bad policy fails now, not in every worker. with worker processes only its presence is
   // checked here: loading it would start torch's thread pool, which a fork does not survive
   for (const std::string& m : o.methods) {
@@ -241,15 +251,45 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   for (const Item& item : items) already += done.count(item.key()) ? 1 : 0;
 
   std::ostream& progress = o.progress_out ? *o.progress_out : std::cerr;
-  if (o.progress && o.progress_out) {
+  if (o.progress && o.progress_out && group.is_root()) {
     progress << "evaluate: " << items.size() << " runs (" << already << " done before), regions:";
     for (const auto& [cubes, side] : regions.items()) progress << ' ' << cubes << " cubes " << side.get<double>() << " m";
     progress << '\n';
   }
-  rl::ProgressBar bar(progress, static_cast<int64_t>(items.size()) - already, o.progress && o.progress_out);
+  const int64_t bar_total = static_cast<int64_t>(items.size()) - already;
+  rl::ProgressBar bar(progress, bar_total, o.progress && o.progress_out && group.is_root());
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.jobs == 1) {
-    RunWorker(items, done, o, 0, 1);
+  if (group.size() > 1) {
+    // mpirun's ranks: rank r takes items r, r + n, ... (as worker r of n would), then rank 0
+    // gathers every rank's shard. a failure on one rank stops them all, after the others finished
+    // their share (which stays in their shards for the rerun)
+    const int ranks = group.size();
+    bool ok = true;
+    try {
+      RunWorker(items, done, o, group.rank(), group.size(), [&](int written) {
+        if (group.is_root()) bar.update(std::min<int64_t>(static_cast<int64_t>(written) * ranks, bar_total), "runs (rank 0 x ranks)");
+      });
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "evaluate rank %d: %s\n", group.rank(), e.what());
+      ok = false;
+    }
+    if (!group.AllOk(ok)) {
+      throw Error("evaluate: a rank failed (its message is above); rerun the same command to resume");
+    }
+    const fs::path mine = shards / ("worker-" + std::to_string(group.rank()) + ".csv");
+    std::string text;
+    if (fs::exists(mine)) {
+      std::ifstream in(mine, std::ios::binary);
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::vector<std::string> gathered = group.GatherToRoot(text);
+    if (!group.is_root()) return nlohmann::json{{"rank", group.rank()}, {"root", false}};
+    // on rank 0's disk (the ranks may not share one); the same rows twice are the same row
+    for (size_t r = 1; r < gathered.size(); ++r) {
+      WriteTextFileAtomic(shards / ("gathered-rank-" + std::to_string(r) + ".csv"), gathered[r]);
+    }
+  } else if (o.jobs == 1) {
+    RunWorker(items, done, o, 0, 1, [&](int written) { bar.update(written, "runs"); });
   } else {
     // worker processes, forked before this process has made any gl context or torch thread
     std::vector<pid_t> children;
@@ -369,6 +409,8 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   summary["runs_before_resume"] = already;
   summary["seconds"] = seconds;
   summary["jobs"] = o.jobs;
+  summary["ranks"] = group.size();
+  summary["root"] = true;
   double max_run_s = 0;
   for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
   summary["longest_run_s"] = max_run_s;

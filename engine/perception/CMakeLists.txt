@@ -1,9 +1,9 @@
 # depth -> height -> binary observations (opencv), and the observer that renders them
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 add_library(pushtamp_perception
   images.cpp
   observation.cpp
   observer.cpp
 )
 target_include_directories(pushtamp_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(pushtamp_perception PUBLIC pushtamp_render pushtamp_scene ${OpenCV_LIBS})
+target_link_libraries(pushtamp_perception PUBLIC pushtamp_render pushtamp_scene opencv_core opencv_imgproc)

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/common/error.h"
+#include "engine/common/png.h"
 
 namespace pushtamp::perception {
 
@@ -19,14 +19,8 @@ void CheckFrame(const render::Frame& frame, size_t have, size_t per_pixel, const
   }
 }
 
-void Write(const std::filesystem::path& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path.string(), image);
-  } catch (const cv::Exception& e) {
-    throw FileError(path.string(), std::string("cannot write png: ") + e.what());
-  }
-  if (!ok) throw FileError(path.string(), "cannot write png");
+void Write(const std::filesystem::path& path, const cv::Mat& image, PngFormat format) {
+  WritePng(path, image.cols, image.rows, format, image.data, static_cast<int64_t>(image.step));
 }
 
 }  // namespace
@@ -57,9 +51,7 @@ double ImageDifferenceL2(const cv::Mat& a, const cv::Mat& b) {
 
 void SaveRgbPng(const std::filesystem::path& path, const cv::Mat& rgb) {
   if (rgb.type() != CV_8UC3) throw FileError(path.string(), "rgb png needs an 8-bit 3-channel image");
-  cv::Mat bgr;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  Write(path, bgr);
+  Write(path, rgb, PngFormat::kRgb8);
 }
 
 void SaveDepthPng16(const std::filesystem::path& path, const cv::Mat& depth_m) {
@@ -73,30 +65,27 @@ void SaveDepthPng16(const std::filesystem::path& path, const cv::Mat& depth_m) {
       out[c] = static_cast<std::uint16_t>(std::min(v, 65535.0));
     }
   }
-  Write(path, mm);
+  Write(path, mm, PngFormat::kGray16);
 }
 
 void SaveBinaryPng(const std::filesystem::path& path, const cv::Mat& binary) {
   if (binary.type() != CV_8U) throw FileError(path.string(), "binary png needs a CV_8U image of 0 / 1");
   cv::Mat out;
   binary.convertTo(out, CV_8U, 255.0);
-  Write(path, out);
+  Write(path, out, PngFormat::kGray8);
 }
 
 cv::Mat LoadBinaryPng(const std::filesystem::path& path) {
-  cv::Mat image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (image.empty()) throw FileError(path.string(), "cannot read png");
+  PngImage png = ReadPng(path, PngFormat::kGray8);
+  cv::Mat image(png.height_px, png.width_px, CV_8U, png.bytes.data());
   cv::Mat binary = image > 0;  // 0 / 255
   binary /= 255;
   return binary;
 }
 
 cv::Mat LoadRgbPng(const std::filesystem::path& path) {
-  cv::Mat bgr = cv::imread(path.string(), cv::IMREAD_COLOR);
-  if (bgr.empty()) throw FileError(path.string(), "cannot read png");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return rgb;
+  PngImage png = ReadPng(path, PngFormat::kRgb8);
+  return cv::Mat(png.height_px, png.width_px, CV_8UC3, png.bytes.data()).clone();
 }
 
 }  // namespace pushtamp::perception

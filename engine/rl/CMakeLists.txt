@@ -1,8 +1,23 @@
-# ppo with mlp and cnn policies. libtorch is confined to policy.cpp and ppo.cpp (and linked
-# privately); the environments, rollout buffer and trainer compile without it.
+# ppo with mlp and cnn policies. libtorch lives only in the torch plugin (engine/rl/torch/,
+# libpushtamp_rl_torch.so), which pushtamp_rl loads with dlopen the first time a policy is made or
+# read: programs that never use a network do not load libtorch at start-up. pushtamp_rl itself
+# (environments, rollout buffer, trainer, and the forwarding policy.cpp / ppo.cpp) is torch-free.
 find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+
+# the plugin: the networks, the ppo update, checkpoints and exports. it compiles the little of
+# engine/common it uses itself, so that no static library has to be built position-independent
+add_library(pushtamp_rl_torch MODULE
+  torch/actor_critic.cpp
+  torch/policy_ops.cpp
+  torch/ppo_ops.cpp
+  ${PROJECT_SOURCE_DIR}/engine/common/error.cpp
+)
+target_include_directories(pushtamp_rl_torch PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pushtamp_rl_torch PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(pushtamp_rl_torch PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                                   POSITION_INDEPENDENT_CODE ON)
 
 add_library(pushtamp_rl
   cartpole.cpp
@@ -13,12 +28,14 @@ add_library(pushtamp_rl
   ppo.cpp
   rollout.cpp
   selftest.cpp
+  torch_backend.cpp
   trainer.cpp
   vec_env.cpp
 )
 target_link_libraries(pushtamp_rl
   PUBLIC pushtamp_common nlohmann_json::nlohmann_json
-  PRIVATE ${TORCH_LIBRARIES} opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  PRIVATE opencv_core opencv_imgproc Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(pushtamp_rl SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# the torch target carries TORCH_CXX_FLAGS (-D_GLIBCXX_USE_CXX11_ABI=1, gcc's default) as an
-# interface option, so it reaches this target through the private link
+target_compile_definitions(pushtamp_rl PRIVATE PUSHTAMP_RL_TORCH_PLUGIN="$<TARGET_FILE:pushtamp_rl_torch>")
+# whatever links pushtamp_rl can load the plugin, so it is built with it
+add_dependencies(pushtamp_rl pushtamp_rl_torch)

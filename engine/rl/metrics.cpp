@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/common/error.h"
+#include "engine/common/png.h"
 
 namespace pushtamp::rl {
 
@@ -153,18 +153,9 @@ void PlotLearningCurve(const std::filesystem::path& path, const std::vector<doub
     if (rotated.rows + ry <= h && rotated.cols + 8 <= left) rotated.copyTo(img(cv::Rect(8, ry, rotated.cols, rotated.rows)));
   }
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::filesystem::path tmp = path;
-  tmp += ".tmp.png";
-  bool ok = false;
-  try {
-    ok = cv::imwrite(tmp.string(), img);
-  } catch (const cv::Exception& e) {
-    throw FileError(path.string(), std::string("cannot write png: ") + e.what());
-  }
-  if (!ok) throw FileError(path.string(), "cannot write png");
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw FileError(path.string(), "cannot replace file: " + ec.message());
+  cv::Mat rgb;
+  cv::cvtColor(img, rgb, cv::COLOR_BGR2RGB);
+  WritePng(path, rgb.cols, rgb.rows, PngFormat::kRgb8, rgb.data, static_cast<int64_t>(rgb.step));
 }
 
 ProgressBar::ProgressBar(std::ostream& out, int64_t total, bool enabled, int width)

@@ -2,6 +2,7 @@
 add_executable(test_cli cli_test.cpp dataset_test.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(test_cli PRIVATE PUSHTAMP_CLI="$<TARGET_FILE:pushtamp>")
+find_program(PUSHTAMP_MPIRUN mpirun REQUIRED)
+target_compile_definitions(test_cli PRIVATE PUSHTAMP_CLI="$<TARGET_FILE:pushtamp>" PUSHTAMP_MPIRUN="${PUSHTAMP_MPIRUN}")
 add_dependencies(test_cli pushtamp)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

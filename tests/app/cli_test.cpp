@@ -36,6 +36,26 @@ TEST(Cli, HelpListsTheSubcommands) {
   EXPECT_NE(Cli("").code, 0);
 }
 
+TEST(Cli, StartsWithoutLoadingTorchOrTheImageCodecs) {
+  // libtorch (~280 libraries) is a plugin loaded by the commands that run a network, and png
+  // files go through libpng: the program itself must not need either (docs/BENCHMARKS.md, start-up)
+  const auto ldd = pushtamp::testing_support::RunShell(std::string("ldd ") + PUSHTAMP_CLI);
+  ASSERT_EQ(ldd.exit_code(), 0) << ldd.output;
+  for (const char* lib : {"libtorch", "libc10", "libopencv_imgcodecs", "libgdal", "libopencv_dnn"}) {
+    EXPECT_EQ(ldd.output.find(lib), std::string::npos) << lib << " is linked:\n" << ldd.output;
+  }
+  // a command without a network runs with the plugin gone; one with a network names the file
+  const fs::path scene = Temp("no_torch.json");
+  const std::string no_plugin = "env PUSHTAMP_RL_TORCH_PLUGIN=/nonexistent/libpushtamp_rl_torch.so ";
+  const auto gen = pushtamp::testing_support::RunShell(no_plugin + PUSHTAMP_CLI + " scene --generate uniform --blocks 3 --out " +
+                                                       scene.string());
+  EXPECT_EQ(gen.exit_code(), 0) << gen.output;
+  const auto demo = pushtamp::testing_support::RunShell(no_plugin + PUSHTAMP_CLI + " demo --out " +
+                                                        Temp("no_torch_demo").string());
+  EXPECT_NE(demo.exit_code(), 0) << demo.output;
+  EXPECT_NE(demo.output.find("/nonexistent/libpushtamp_rl_torch.so"), std::string::npos) << demo.output;
+}
+
 TEST(Cli, GenerateThenShowAsJson) {
   const fs::path p = Temp("s.json");
   const CliRun gen = Cli("scene --generate interlock --blocks 5 --seed 3 --out " + p.string());
@@ -261,6 +281,44 @@ TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
     return out;
   };
   EXPECT_EQ(table(dir / "whole" / "results.csv"), table(dir / "killed" / "results.csv"));
+}
+
+TEST(Cli, EvaluateUnderMpirunGivesTheSingleProcessTable) {
+  // two mpi ranks share the scenes and rank 0 gathers them: the same table as one process
+  const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_cli_mpi_");
+  const std::string args = " --blocks 4,5 --scenes 2 --methods solver,heuristic --seed 3 --no-progress --json";
+  fs::remove_all(dir / "one");
+  fs::remove_all(dir / "mpi");
+  const CliRun one = Cli("evaluate --out " + (dir / "one").string() + args);
+  ASSERT_EQ(one.code, 0) << one.out;
+  const auto mpi = pushtamp::testing_support::RunShell(
+      std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + PUSHTAMP_MPIRUN +
+      " -np 2 --oversubscribe " + PUSHTAMP_CLI + " evaluate --out " + (dir / "mpi").string() + args);
+  ASSERT_EQ(mpi.exit_code(), 0) << mpi.output;
+  // only rank 0 prints, once
+  const nlohmann::json j = nlohmann::json::parse(mpi.output.substr(mpi.output.find('{')));
+  EXPECT_EQ(mpi.output.find("\"files\"", mpi.output.find("\"files\"") + 1), std::string::npos) << mpi.output;
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "mpi" / "summary.json"));
+  EXPECT_EQ(summary["ranks"], 2);
+  EXPECT_EQ(summary["runs"], 8);
+  EXPECT_EQ(j["success"], nlohmann::json::parse(one.out.substr(one.out.find('{')))["success"]);
+  // rank 1 did its share: its rows reached rank 0
+  EXPECT_TRUE(fs::exists(dir / "mpi" / "shards" / "gathered-rank-1.csv"));
+  auto table = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::vector<std::string> out;
+    std::string l;
+    while (std::getline(in, l)) out.push_back(l.substr(0, l.rfind(',')));  // all but seconds
+    return out;
+  };
+  EXPECT_EQ(table(dir / "one" / "results.csv"), table(dir / "mpi" / "results.csv"));
+  EXPECT_EQ(table(dir / "one" / "results.csv").size(), 9u);
+  // --jobs is the single machine's knob; under mpirun it is refused, naming -np
+  const auto refused = pushtamp::testing_support::RunShell(
+      std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + PUSHTAMP_MPIRUN +
+      " -np 2 --oversubscribe " + PUSHTAMP_CLI + " evaluate --jobs 2 --out " + (dir / "refused").string() + args);
+  EXPECT_NE(refused.exit_code(), 0);
+  EXPECT_NE(refused.output.find("-np"), std::string::npos) << refused.output;
 }
 
 TEST(Cli, EvaluateRefusesBadInput) {

@@ -1,11 +1,14 @@
 #include "engine/rl/policy.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <numeric>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "engine/rl/internal/torch_backend.h"
 
 namespace pushtamp::rl {
 namespace {
@@ -128,6 +131,26 @@ TEST(Policy, CnnRejectsImagesTheConvolutionsCannotTake) {
   c.type = "cnn";
   EXPECT_THROW(Policy(c, {{1, 12, 12}}, {{4}}, 1), Error);  // 8x8 stride 4, then 4x4 stride 2: nothing left
   EXPECT_THROW(Policy(c, {{16}}, {{4}}, 1), Error);         // not an image
+}
+
+TEST(Policy, TheTorchPluginLoadsOnFirstUseAndSetsTheBlasThreads) {
+  // libtorch lives in a plugin (docs/rl.md); it is found where the build put it
+  EXPECT_TRUE(std::filesystem::exists(internal::TorchPluginPath())) << internal::TorchPluginPath();
+  SetTorchThreads(1);
+  Policy policy(PolicyConfig{}, ObsSpec{{4}}, ActionSpec{{2}}, 0);
+  EXPECT_TRUE(internal::TorchLoaded());
+  // debian's libtorch calls libblas.so.3, which scripts/setup makes openblas; its own thread pool
+  // must follow torch's count, or training oversubscribes the cores (docs/pusher.md)
+  void* blas = dlopen("libblas.so.3", RTLD_NOW | RTLD_NOLOAD);
+  ASSERT_NE(blas, nullptr) << "libblas.so.3 is not loaded with libtorch";
+  using GetThreads = int (*)();
+  auto get = reinterpret_cast<GetThreads>(dlsym(blas, "openblas_get_num_threads"));
+  ASSERT_NE(get, nullptr) << "libblas.so.3 is not openblas (scripts/setup installs libopenblas0-pthread)";
+  EXPECT_EQ(get(), 1);
+  SetTorchThreads(2);
+  EXPECT_EQ(get(), 2);
+  SetTorchThreads(1);
+  dlclose(blas);
 }
 
 }  // namespace

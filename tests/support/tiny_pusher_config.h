@@ -1,6 +1,9 @@
 #pragma once
 
-// a small pusher training config (a narrow cnn, short rollouts) for tests that train
+// a small pusher training config (a narrow cnn, short rollouts) for tests that train. tau_s is a
+// wall-clock cap on each solve (docs/pusher.md): 30 s instead of the shipped 1 s, so that a busy
+// machine (ctest -j, other jobs) cannot turn a solved scene into a timeout and change the rewards
+// that tests compare run against run
 #include <string>
 #include <vector>
 
@@ -13,7 +16,7 @@ inline nlohmann::json TinyPusherTrainConfig(const std::vector<std::string>& data
   return {{"seed", 3},
           {"env_threads", 2},
           {"torch_threads", 1},
-          {"env", {{"name", "push"}, {"datasets", datasets}, {"tau_s", 1.0}, {"max_pushes", 3}}},
+          {"env", {{"name", "push"}, {"datasets", datasets}, {"tau_s", 30.0}, {"max_pushes", 3}}},
           {"policy",
            {{"type", "cnn"},
             {"activation", "relu"},
