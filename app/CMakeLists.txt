@@ -19,7 +19,7 @@ add_executable(pushtamp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push
-  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher pushtamp_hybrid
+  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher pushtamp_hybrid pushtamp_distributed
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # the workstation (ui/): a glfw window, or --headless with scripted inputs and screenshots

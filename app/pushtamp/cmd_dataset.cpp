@@ -16,6 +16,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
+#include "engine/distributed/group.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/tamp/solver.h"
@@ -195,13 +196,33 @@ class SceneWorkers {
   int to_server_ = -1, from_server_ = -1;
 };
 
+// the line of scene i, or "" when the scene is not kept
+std::string SceneLine(const DatasetArgs& a, const scene::GeneratorConfig& gen, double limit, unsigned long long seed,
+                      const SceneResult& r) {
+  const bool solved = r.status == tamp::Status::SOLVED;
+  if (solved && !a.keep_solvable) return "";
+  const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
+  const nlohmann::json line = {{"seed", seed},
+                               {"generator", a.generator},
+                               {"blocks", a.blocks},
+                               {"status", tamp::ToString(r.status)},
+                               {"time_limit_s", limit},
+                               {"stats", r.stats},
+                               {"scene", scene::ToJson(s)}};
+  return line.dump() + "\n";
+}
+
 void Run(const DatasetArgs& a) {
   namespace fs = std::filesystem;
   const tamp::Solver solver;
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   scene::GeneratorConfig gen = scene::DefaultGeneratorConfig();
   if (!a.region.empty()) gen.centre_region_m = ParseRegion(a.region, "--region");
+  // the fork server first, before mpi (if mpirun started us) has made any thread or connection
   SceneWorkers workers(solver, a, gen, limit);
+  // under mpirun, rank r solves scenes r, r + n, ... in rounds of n scenes; rank 0 alone owns the
+  // files and appends each round's lines in scene order, so the file is a single process's
+  const distributed::Group& group = distributed::Group::World();
   // lines go to OUT.partial, progress to OUT.progress; OUT appears (renamed) only when complete.
   // a rerun with the same arguments continues after the last scene the progress file names.
   const fs::path out_path = a.out, partial = a.out + ".partial", progress_path = a.out + ".progress";
@@ -211,73 +232,113 @@ void Run(const DatasetArgs& a) {
   auto report = [&] {
     nlohmann::json result = {{"out", a.out},           {"count", a.count},         {"blocks", a.blocks},
                              {"generator", a.generator}, {"unsolvable", p.unsolvable}, {"of_which_timeouts", p.timeouts},
-                             {"solved", p.solved},     {"time_limit_s", limit},    {"solver_s", p.solver_s}};
+                             {"solved", p.solved},     {"time_limit_s", limit},    {"solver_s", p.solver_s},
+                             {"ranks", group.size()}};
     PrintResult(a.json, result, [&] {
       std::printf("%d of %d scenes unsolvable (%d by the time limit), written to %s; solver time %.1f s\n",
                   p.unsolvable, a.count, p.timeouts, a.out.c_str(), p.solver_s);
     });
   };
-  bool fresh = true;
-  if (fs::exists(progress_path)) {
-    p = LoadProgress(progress_path, fingerprint);
-    if (p.next >= a.count && !fs::exists(partial)) {
-      // killed between the final rename and the removal of the progress file: complete
-      if (fs::exists(out_path)) {
-        fs::remove(progress_path);
-        report();
-        return;
+  // rank 0 reads where an interrupted run stopped and tells the other ranks (-1: complete)
+  int start = 0;
+  std::string resume_error;
+  if (group.is_root()) {
+    try {
+      bool fresh = true;
+      if (fs::exists(progress_path)) {
+        p = LoadProgress(progress_path, fingerprint);
+        if (p.next >= a.count && !fs::exists(partial)) {
+          // killed between the final rename and the removal of the progress file: complete
+          if (fs::exists(out_path)) {
+            fs::remove(progress_path);
+            start = -1;
+          } else {
+            p = Progress{};  // complete, but the dataset was deleted since: start over
+          }
+        } else {
+          fresh = false;
+          if (!fs::exists(partial) || fs::file_size(partial) < p.bytes) {
+            throw FileError(partial.string(), "shorter than " + progress_path.string() + " says (" +
+                                                  std::to_string(p.bytes) + " bytes); delete both to start over");
+          }
+          // a line written after the last saved progress belongs to a scene that is redone
+          fs::resize_file(partial, p.bytes);
+          std::fprintf(stderr, "resuming %s at scene %d of %d\n", a.out.c_str(), p.next + 1, a.count);
+        }
       }
-      p = Progress{};  // complete, but the dataset was deleted since: start over
-    } else {
-      fresh = false;
-      if (!fs::exists(partial) || fs::file_size(partial) < p.bytes) {
-        throw FileError(partial.string(), "shorter than " + progress_path.string() + " says (" +
-                                              std::to_string(p.bytes) + " bytes); delete both to start over");
+      if (fresh && start == 0) {
+        std::ofstream(partial, std::ios::trunc);
+        SaveProgress(progress_path, fingerprint, p);
       }
-      // a line written after the last saved progress belongs to a scene that is redone
-      fs::resize_file(partial, p.bytes);
-      std::fprintf(stderr, "resuming %s at scene %d of %d\n", a.out.c_str(), p.next + 1, a.count);
+      if (start == 0) start = p.next;
+    } catch (const std::exception& e) {
+      resume_error = e.what();
     }
   }
-  if (fresh) {
-    std::ofstream(partial, std::ios::trunc);
-    SaveProgress(progress_path, fingerprint, p);
+  if (!group.AllOk(resume_error.empty())) {
+    if (!resume_error.empty()) throw Error(resume_error);
+    throw Error("dataset: rank 0 could not resume (its message is above)");
   }
-  std::ofstream out(partial, std::ios::app | std::ios::binary);
-  if (!out) throw FileError(partial.string(), "cannot write the dataset");
-  for (int i = p.next; i < a.count; ++i) {
-    const unsigned long long seed = a.first_seed + static_cast<unsigned long long>(i);
-    const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
-    const SceneResult r = workers.Solve(seed);
-    const bool solved = r.status == tamp::Status::SOLVED;
-    p.solver_s += r.total_s;
-    if (solved) {
-      ++p.solved;
-    } else {
-      ++p.unsolvable;
-      p.timeouts += r.status == tamp::Status::TIMEOUT;
-    }
-    if (!solved || a.keep_solvable) {
-      nlohmann::json line = {{"seed", seed},
-                             {"generator", a.generator},
-                             {"blocks", a.blocks},
-                             {"status", tamp::ToString(r.status)},
-                             {"time_limit_s", limit},
-                             {"stats", r.stats},
-                             {"scene", scene::ToJson(s)}};
-      out << line.dump() << "\n";
-      out.flush();
-      if (!out) throw FileError(partial.string(), "write failed");
-      p.bytes = fs::file_size(partial);
-    }
-    p.next = i + 1;
-    SaveProgress(progress_path, fingerprint, p);
-    // progress bar on stderr
-    const int width = 30, done = (i + 1) * width / a.count;
-    std::fprintf(stderr, "\r[%s%s] %d/%d  unsolvable %d  solved %d", std::string(done, '#').c_str(),
-                 std::string(width - done, '.').c_str(), i + 1, a.count, p.unsolvable, p.solved);
-    std::fflush(stderr);
+  start = std::stoi(group.BroadcastFromRoot(std::to_string(start)));
+  if (start < 0) {
+    if (group.is_root()) report();
+    return;
   }
+  std::ofstream out;
+  if (group.is_root()) {
+    out.open(partial, std::ios::app | std::ios::binary);
+    if (!out) throw FileError(partial.string(), "cannot write the dataset");
+  }
+  const int n = group.size();
+  for (int round = start; round < a.count; round += n) {
+    // this rank's scene of the round, as a json text ("" past the end)
+    const int mine = round + group.rank();
+    std::string text, error;
+    if (mine < a.count) {
+      try {
+        const SceneResult r = workers.Solve(a.first_seed + static_cast<unsigned long long>(mine));
+        text = nlohmann::json{{"status", static_cast<int>(r.status)}, {"stats", r.stats}, {"total_s", r.total_s}}.dump();
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    if (!group.AllOk(error.empty())) {
+      throw Error(error.empty() ? "dataset: another rank failed (its message is above); rerun to resume" : error);
+    }
+    const std::vector<std::string> round_results = group.GatherToRoot(text);
+    if (!group.is_root()) continue;
+    for (int k = 0; k < n && round + k < a.count; ++k) {
+      const int i = round + k;
+      const unsigned long long seed = a.first_seed + static_cast<unsigned long long>(i);
+      const nlohmann::json j = nlohmann::json::parse(round_results[static_cast<size_t>(k)]);
+      SceneResult r;
+      r.status = static_cast<tamp::Status>(j.at("status").get<int>());
+      r.stats = j.at("stats");
+      r.total_s = j.at("total_s").get<double>();
+      p.solver_s += r.total_s;
+      if (r.status == tamp::Status::SOLVED) {
+        ++p.solved;
+      } else {
+        ++p.unsolvable;
+        p.timeouts += r.status == tamp::Status::TIMEOUT;
+      }
+      const std::string line = SceneLine(a, gen, limit, seed, r);
+      if (!line.empty()) {
+        out << line;
+        out.flush();
+        if (!out) throw FileError(partial.string(), "write failed");
+        p.bytes = fs::file_size(partial);
+      }
+      p.next = i + 1;
+      SaveProgress(progress_path, fingerprint, p);
+      // progress bar on stderr
+      const int width = 30, done = (i + 1) * width / a.count;
+      std::fprintf(stderr, "\r[%s%s] %d/%d  unsolvable %d  solved %d", std::string(done, '#').c_str(),
+                   std::string(width - done, '.').c_str(), i + 1, a.count, p.unsolvable, p.solved);
+      std::fflush(stderr);
+    }
+  }
+  if (!group.is_root()) return;
   out.close();
   // complete: the dataset replaces OUT in one rename, then the progress file goes
   fs::rename(partial, out_path);

@@ -178,3 +178,28 @@ TEST_F(DatasetResume, OtherArgumentsDoNotTouchAnInterruptedRun) {
 }
 
 }  // namespace
+
+namespace {
+
+// the dataset over mpirun's ranks is the single process's file, byte for byte
+TEST(DatasetMpi, TwoRanksWriteTheSingleProcessFile) {
+  const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_dataset_mpi_");
+  for (const char* f : {"one.jsonl", "mpi.jsonl"}) fs::remove(dir / f);
+  // interlocks: unsolvable, so every scene writes a line; --keep-solvable keeps the rest too
+  const std::string args = " dataset --blocks 5 --count 5 --generator interlock --keep-solvable --json --out ";
+  const auto one = pushtamp::testing_support::RunShell(std::string(PUSHTAMP_CLI) + args + (dir / "one.jsonl").string());
+  ASSERT_EQ(one.exit_code(), 0) << one.output;
+  const auto mpi = pushtamp::testing_support::RunShell(
+      std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + PUSHTAMP_MPIRUN +
+      " -np 2 --oversubscribe " + PUSHTAMP_CLI + args + (dir / "mpi.jsonl").string());
+  ASSERT_EQ(mpi.exit_code(), 0) << mpi.output;
+  const nlohmann::json j = nlohmann::json::parse(mpi.output.substr(mpi.output.find('{')));
+  EXPECT_EQ(j["ranks"], 2);
+  EXPECT_EQ(j["unsolvable"].get<int>() + j["solved"].get<int>(), 5);
+  EXPECT_EQ(Read(dir / "one.jsonl"), Read(dir / "mpi.jsonl"));
+  const std::string lines = Read(dir / "mpi.jsonl");
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 5);
+  EXPECT_FALSE(fs::exists(dir / "mpi.jsonl.progress"));
+}
+
+}  // namespace
