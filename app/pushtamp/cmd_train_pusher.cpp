@@ -14,6 +14,7 @@ struct TrainArgs {
   std::string config, out;
   long long steps = 0;
   long long seed = -1;
+  long long snapshot_every = 0;
   bool resume = false, json = false, no_progress = false;
 };
 
@@ -24,6 +25,7 @@ void Run(const TrainArgs& a) {
   if (a.steps > 0) o.steps = a.steps;
   if (a.seed >= 0) o.seed = static_cast<uint64_t>(a.seed);
   o.resume = a.resume;
+  o.snapshot_every_steps = a.snapshot_every;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
   const nlohmann::json r = pusher::TrainPusher(o);
@@ -49,6 +51,8 @@ void RegisterTrainPusherCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder: metrics.csv, curves.png, checkpoint.pt, policy.pt")->required();
   cmd->add_option("--steps", args->steps, "environment steps in all (overrides ppo.total_steps)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "seed (overrides the config's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--snapshot-every", args->snapshot_every, "also export OUT/snapshots/policy-STEP.pt every this many steps")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", args->resume, "continue from OUT/checkpoint.pt when it exists (exactly where it stopped)");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   cmd->add_flag("--json", args->json, "print one json object");

@@ -150,9 +150,15 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   rl::Status status = rl::Status::IN_PROGRESS;
   int64_t updates_here = 0;
   while (trainer.updates_done() < config.num_updates()) {
+    const int64_t step_before = trainer.global_step();
     status = trainer.step();
     const rl::UpdateMetrics& m = trainer.history().back();
     csv.write(m);
+    // a snapshot before the checkpoint: a kill between the two redoes the update and rewrites it
+    if (o.snapshot_every_steps > 0 &&
+        trainer.global_step() / o.snapshot_every_steps > step_before / o.snapshot_every_steps) {
+      trainer.export_policy(o.out_dir / "snapshots" / ("policy-" + std::to_string(trainer.global_step()) + ".pt"));
+    }
     trainer.save_checkpoint(checkpoint);
     ++updates_here;
     const double invalid =
@@ -189,6 +195,7 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   r["wall_s"] = wall_s;
   r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
   r["policy_parameters"] = trainer.policy().num_parameters();
+  if (o.snapshot_every_steps > 0) r["snapshots"] = (o.out_dir / "snapshots").string();
   r["files"] = {{"metrics", metrics.string()},
                 {"curves", curves.string()},
                 {"checkpoint", checkpoint.string()},

@@ -18,6 +18,9 @@ struct TrainingOptions {
   std::optional<int64_t> steps;  // overrides ppo.total_steps
   std::optional<uint64_t> seed;
   bool resume = false;           // continue from out_dir/checkpoint.pt when it exists
+  // > 0: the policy is also exported as out_dir/snapshots/policy-<step>.pt after the update that
+  // reaches each multiple of this many steps (for the learned result against training steps)
+  int64_t snapshot_every_steps = 0;
   bool progress = true;
   std::ostream* progress_out = nullptr;
   // stop after this many updates in this process (tests: a run cut short, as by a kill)

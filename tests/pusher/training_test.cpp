@@ -58,6 +58,27 @@ TEST(TrainPusher, ShortRunWritesMetricsCurvesCheckpointAndPolicy) {
   EXPECT_EQ(rows, 2);
 }
 
+TEST(TrainPusher, SnapshotsAreTakenAtEveryMultipleOfTheirInterval) {
+  // 2 updates of 10 steps; a snapshot every 10 steps: one after each update, the last = policy.pt
+  const fs::path dir = Dir("snapshots");
+  TrainingOptions o;
+  o.config = Config(dir);
+  o.out_dir = dir / "out";
+  o.progress = false;
+  o.snapshot_every_steps = 10;
+  TrainPusher(o);
+  EXPECT_TRUE(fs::exists(o.out_dir / "snapshots" / "policy-10.pt"));
+  ASSERT_TRUE(fs::exists(o.out_dir / "snapshots" / "policy-20.pt"));
+  EXPECT_EQ(Weights(o.out_dir / "snapshots" / "policy-20.pt"), Weights(o.out_dir / "policy.pt"));
+  EXPECT_NE(Weights(o.out_dir / "snapshots" / "policy-10.pt"), Weights(o.out_dir / "policy.pt"));
+  // an interval longer than the run: none
+  TrainingOptions none = o;
+  none.out_dir = dir / "none";
+  none.snapshot_every_steps = 1000;
+  TrainPusher(none);
+  EXPECT_FALSE(fs::exists(none.out_dir / "snapshots"));
+}
+
 TEST(TrainPusher, ExportedPolicyActsAsTheNetInTraining) {
   const fs::path dir = Dir("export");
   RegisterPushEnv();
