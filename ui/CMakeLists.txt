@@ -4,6 +4,7 @@
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(Threads REQUIRED)
 
 add_library(pushtamp_ui
   studio_config.cpp
@@ -13,6 +14,16 @@ add_library(pushtamp_ui
   gl_texture.cpp
   push_backend.cpp
   plan_backend.cpp
+  studio_state.cpp
+  jobs.cpp
+  panel.cpp
+  panels/image_overlay.cpp
+  panels/scene_panel.cpp
+  panels/plan_panel.cpp
+  panels/viewport_panel.cpp
+  panels/log_panel.cpp
+  panels/observation_panel.cpp
+  panels/push_panel.cpp
   studio.cpp
   headless.cpp
   script.cpp
@@ -21,7 +32,7 @@ add_library(pushtamp_ui
 target_link_libraries(pushtamp_ui
   PUBLIC pushtamp_perception pushtamp_render pushtamp_robot pushtamp_scene pushtamp_common
          PkgConfig::IMGUI nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::GLFW3 OpenGL::OpenGL ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::GLFW3 OpenGL::OpenGL Threads::Threads ${CMAKE_DL_LIBS})
 
 # the push panel executes pushes once engine/push exists; until then it says it cannot
 option(PUSHTAMP_UI_WITH_PUSH "studio: execute pushes through engine/push when it is built" ON)
