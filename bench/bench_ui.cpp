@@ -1,6 +1,9 @@
 // frame time of the studio's whole ui, headless at 1280 x 720 (docs/benchmarks/ui.md):
 // imgui frame + the 3d view rendered into its texture + the ui drawn, finished with glFinish
+#include <algorithm>
+#include <chrono>
 #include <memory>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
@@ -84,3 +87,47 @@ BENCHMARK(BM_StudioFrameAndScreenshot)->Unit(benchmark::kMillisecond)->UseRealTi
 }  // namespace
 
 BENCHMARK_MAIN();
+
+// frame times while a push preview (pusher panel: the shipped policy's proposals run in a copy of
+// the world on a worker) and a plan solve (plan panel, worker) run in the background, the 3d view
+// re-rendered every frame. the default scene (interlock, 5 blocks) is not solvable without a push,
+// so the solve runs to its time limit; a finished preview is followed at once by the next one.
+// reports the median and 95th percentile frame time over 300 frames (target 33 / 50 ms)
+void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
+  Shared& s = Get();
+  pushtamp::ui::StudioState& st = s.studio->state();
+  s.studio->ShowPanel("Pusher");
+  // load the pusher and propose (on workers) before timing
+  for (int i = 0; i < 20000 && (st.pusher.proposals.empty() || !s.studio->jobs().idle()); ++i) s.driver->RunFrame(*s.studio);
+  std::vector<double> frame_ms;
+  int previews = 0, solves = 0, k = 0;
+  long last_preview = -1;
+  for (auto _ : state) {
+    frame_ms.clear();
+    for (int f = 0; f < 300; ++f) {
+      if (!s.studio->solving()) solves += st.SolvePlan() ? 1 : 0;
+      if (!s.studio->jobs().busy("pusher") && !st.pusher.proposals.empty()) {
+        if (st.pusher.preview && st.pusher.preview->id != last_preview) {
+          last_preview = st.pusher.preview->id;
+          ++previews;
+        }
+        if (!st.pusher.preview || st.pusher.preview->id == last_preview) {
+          st.pusher.request_preview = k++ % static_cast<int>(st.pusher.proposals.size());
+        }
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      s.studio->view_camera().yaw_rad += 1e-3;
+      s.driver->RunFrame(*s.studio);
+      glFinish();
+      frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+  std::sort(frame_ms.begin(), frame_ms.end());
+  state.counters["median_ms"] = frame_ms[frame_ms.size() / 2];
+  state.counters["p95_ms"] = frame_ms[frame_ms.size() * 95 / 100];
+  state.counters["max_ms"] = frame_ms.back();
+  state.counters["previews_done"] = previews;
+  state.counters["solves_started"] = solves;
+  s.studio->CancelSolve();
+}
+BENCHMARK(BM_StudioFrameWithBackgroundWork)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);

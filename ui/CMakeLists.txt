@@ -24,6 +24,8 @@ add_library(pushtamp_ui
   panels/log_panel.cpp
   panels/observation_panel.cpp
   panels/push_panel.cpp
+  panels/monitor_panel.cpp
+  metrics_csv.cpp
   studio.cpp
   headless.cpp
   script.cpp
@@ -48,4 +50,13 @@ if(PUSHTAMP_UI_WITH_TAMP AND TARGET pushtamp_tamp)
   target_sources(pushtamp_ui PRIVATE plan_backend_engine.cpp)
   target_link_libraries(pushtamp_ui PUBLIC pushtamp_tamp)
   target_compile_definitions(pushtamp_ui PRIVATE PUSHTAMP_UI_HAVE_TAMP=1)
+endif()
+
+# the pusher and hybrid panels run engine/pusher and engine/hybrid on worker threads (they link
+# libtorch through engine/rl; no ui file includes it)
+option(PUSHTAMP_UI_WITH_PUSHER "studio: the pusher and hybrid panels when engine/hybrid is built" ON)
+if(PUSHTAMP_UI_WITH_PUSHER AND TARGET pushtamp_hybrid AND PUSHTAMP_UI_WITH_PUSH AND PUSHTAMP_UI_WITH_TAMP)
+  target_sources(pushtamp_ui PRIVATE panels/pusher_world.cpp panels/pusher_panel.cpp panels/hybrid_panel.cpp)
+  target_link_libraries(pushtamp_ui PUBLIC pushtamp_hybrid)
+  target_compile_definitions(pushtamp_ui PRIVATE PUSHTAMP_UI_HAVE_PUSHER=1)
 endif()

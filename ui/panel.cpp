@@ -24,6 +24,11 @@ std::vector<std::unique_ptr<Panel>> DefaultPanels() {
   panels.push_back(MakeLogPanel());
   panels.push_back(MakeObservationPanel());
   panels.push_back(MakePushPanel());
+  panels.push_back(MakeMonitorPanel());
+#ifdef PUSHTAMP_UI_HAVE_PUSHER
+  panels.push_back(MakePusherPanel());
+  panels.push_back(MakeHybridPanel());
+#endif
   return panels;
 }
 

@@ -39,6 +39,9 @@ ImVec4 ToImVec4(const Eigen::Vector4f& c);
 // text in the config's valid / invalid colour
 void StatusText(const StudioState& state, bool ok, const std::string& text);
 
+// the solver's optimistic plan, stream plan and bindings while it works (plan and hybrid panels)
+void DrawLiveSolver(StudioState& state, const LiveSolver& live);
+
 // the panels that come with the studio, in drawing order (ui/panels/*.cpp)
 std::unique_ptr<Panel> MakeScenePanel();
 std::unique_ptr<Panel> MakePlanPanel();
@@ -46,6 +49,10 @@ std::unique_ptr<Panel> MakeViewportPanel();
 std::unique_ptr<Panel> MakeLogPanel();
 std::unique_ptr<Panel> MakeObservationPanel();
 std::unique_ptr<Panel> MakePushPanel();
+std::unique_ptr<Panel> MakeMonitorPanel();
+// with engine/pusher and engine/hybrid built in (PUSHTAMP_UI_HAVE_PUSHER)
+std::unique_ptr<Panel> MakePusherPanel();
+std::unique_ptr<Panel> MakeHybridPanel();
 std::vector<std::unique_ptr<Panel>> DefaultPanels();
 
 }  // namespace pushtamp::ui

@@ -49,6 +49,14 @@ class PlanBackend {
   virtual Plan Result() = 0;
   // one line on how far the running solve got
   virtual std::string Progress() const = 0;
+  // the running solve's optimistic plan, stream plan and last bindings (empty when the solver
+  // has none); called between steps, on the thread that steps
+  virtual void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
+                          std::vector<std::string>* bindings) const {
+    optimistic_plan->clear();
+    stream_plan->clear();
+    bindings->clear();
+  }
   // the solver's own time limit, seconds
   virtual double time_limit_s() const = 0;
 

@@ -7,8 +7,45 @@
 #include "engine/motion/motion_config.h"
 #include "engine/tamp/solver.h"
 #include "ui/plan_backend.h"
+#include "ui/engine_convert.h"
 
 namespace pushtamp::ui {
+
+// the solver's plan as the plan panel lists and plays it
+Plan PlanFromSolveResult(const tamp::SolveResult& r, const robot::RobotModel& robot) {
+  Plan plan;
+  plan.summary = std::string(tamp::ToString(r.status)) + " after " + std::to_string(r.stats.iterations) +
+                 " iterations, " + std::to_string(r.stats.searches) + " searches";
+  if (!r.solved()) return plan;
+  for (const tamp::PlanStep& s : r.steps) {
+    PlanAction a;
+    a.name = s.action;
+    a.object = s.block;
+    a.arguments = {s.block};
+    a.X_TB = s.X_TB;
+    a.has_grasp = true;
+    a.X_WG = s.X_WB * s.X_TB.inverse();  // the tool when it holds the block at X_WB
+    a.has_pose = true;
+    a.X_WO = s.X_WB;
+    // to, approach, (attach or detach), approach reversed, back reversed
+    auto add = [&](const std::vector<Eigen::VectorXd>& path, bool reversed) {
+      for (size_t k = 0; k < path.size(); ++k) {
+        const Eigen::VectorXd& q = reversed ? path[path.size() - 1 - k] : path[k];
+        a.trajectory.push_back(q.size() == static_cast<int>(robot.arm.size()) ? robot.FullPositions(q, s.finger_m)
+                                                                               : q);
+      }
+    };
+    add(s.to, false);
+    add(s.approach, false);
+    const int at_grasp = static_cast<int>(a.trajectory.size());
+    if (s.action == "pick") a.attach_index = at_grasp;
+    if (s.action == "place") a.detach_index = at_grasp;
+    add(s.approach, true);
+    add(s.back, true);
+    plan.actions.push_back(a);
+  }
+  return plan;
+}
 
 namespace {
 
@@ -49,42 +86,19 @@ class EnginePlanBackend : public PlanBackend {
     return text;
   }
 
+  void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
+                  std::vector<std::string>* bindings) const override {
+    if (!session_) return PlanBackend::Introspect(optimistic_plan, stream_plan, bindings);
+    *optimistic_plan = session_->solver().optimistic_plan();
+    *stream_plan = session_->solver().stream_plan();
+    *bindings = session_->solver().bindings();
+  }
+
   Plan Result() override {
     if (!session_) return Plan{{}, "no solve was started"};
     const tamp::SolveResult r = session_->result();
     session_.reset();
-    Plan plan;
-    plan.summary = std::string(tamp::ToString(r.status)) + " after " + std::to_string(r.stats.iterations) +
-                   " iterations, " + std::to_string(r.stats.searches) + " searches";
-    if (!r.solved()) return plan;
-    for (const tamp::PlanStep& s : r.steps) {
-      PlanAction a;
-      a.name = s.action;
-      a.object = s.block;
-      a.arguments = {s.block};
-      a.X_TB = s.X_TB;
-      a.has_grasp = true;
-      a.X_WG = s.X_WB * s.X_TB.inverse();  // the tool when it holds the block at X_WB
-      a.has_pose = true;
-      a.X_WO = s.X_WB;
-      // to, approach, (attach or detach), approach reversed, back reversed
-      auto add = [&](const std::vector<Eigen::VectorXd>& path, bool reversed) {
-        for (size_t k = 0; k < path.size(); ++k) {
-          const Eigen::VectorXd& q = reversed ? path[path.size() - 1 - k] : path[k];
-          a.trajectory.push_back(q.size() == static_cast<int>(robot_.arm.size()) ? robot_.FullPositions(q, s.finger_m)
-                                                                                 : q);
-        }
-      };
-      add(s.to, false);
-      add(s.approach, false);
-      const int at_grasp = static_cast<int>(a.trajectory.size());
-      if (s.action == "pick") a.attach_index = at_grasp;
-      if (s.action == "place") a.detach_index = at_grasp;
-      add(s.approach, true);
-      add(s.back, true);
-      plan.actions.push_back(a);
-    }
-    return plan;
+    return PlanFromSolveResult(r, robot_);
   }
 
  private:

@@ -7,9 +7,41 @@
 #include "engine/motion/motion_config.h"
 #include "engine/push/push_config.h"
 #include "engine/push/push_executor.h"
+#include "ui/engine_convert.h"
 #include "ui/push_backend.h"
 
 namespace pushtamp::ui {
+
+PushOutcome PushOutcomeFrom(const push::PushResult& r) {
+  PushOutcome o;
+  o.cells = PushCells{r.action.sx, r.action.sy, r.action.ex, r.action.ey};
+  o.valid_i = PushFlag{r.valid_i, r.valid_i ? "a motion plan exists" : r.reason_i};
+  char text[200];
+  std::snprintf(text, sizeof(text), "objects ||o - o'|| = %.2f %s eps %.2f", r.objects_l2,
+                r.objects_l2 > r.epsilon ? ">" : "<=", r.epsilon);
+  o.valid_e = PushFlag{r.valid_e, r.valid_e ? std::string(text) : r.reason_e + " (" + text + ")"};
+  std::snprintf(text, sizeof(text), "bin ||o - o'|| = %.2f %s eps %.2f", r.bin_l2, r.bin_l2 > r.epsilon ? ">" : "<=",
+                r.epsilon);
+  o.valid_c = PushFlag{r.valid_c, r.valid_c ? std::string(text) : r.reason_c + " (" + text + ")"};
+  o.valid = r.valid();
+  o.after = r.scene_after;
+  o.objects_before = r.objects_before;
+  o.objects_after = r.objects_after;
+  o.bin_before = r.bin_before;
+  o.bin_after = r.bin_after;
+  o.objects_l2 = r.objects_l2;
+  o.bin_l2 = r.bin_l2;
+  o.p_start_W = r.p_start_W;
+  o.p_end_W = r.p_end_W;
+  o.trajectory = r.transit;
+  for (const auto& q : r.trajectory.q) o.trajectory.push_back(q);
+  o.q_after = r.q_after;
+  o.scene_reset = r.scene_reset;
+  std::snprintf(text, sizeof(text), "plan %.2f s, simulate %.2f s (%.2f s simulated), observe %.2f s", r.plan_s,
+                r.simulate_s, r.simulated_s, r.observe_s);
+  o.timing = text;
+  return o;
+}
 
 namespace {
 
@@ -36,35 +68,7 @@ class EnginePushBackend : public PushBackend {
 
   PushOutcome Execute(const scene::Scene& scene, const PushCells& cells, const Eigen::VectorXd& q_robot) override {
     const push::PushAction action{cells.sx, cells.sy, cells.ex, cells.ey};
-    const push::PushResult r = executor_.Execute(scene, action, q_robot);
-    PushOutcome o;
-    o.cells = cells;
-    o.valid_i = PushFlag{r.valid_i, r.valid_i ? "a motion plan exists" : r.reason_i};
-    char text[200];
-    std::snprintf(text, sizeof(text), "objects ||o - o'|| = %.2f %s eps %.2f", r.objects_l2,
-                  r.objects_l2 > r.epsilon ? ">" : "<=", r.epsilon);
-    o.valid_e = PushFlag{r.valid_e, r.valid_e ? std::string(text) : r.reason_e + " (" + text + ")"};
-    std::snprintf(text, sizeof(text), "bin ||o - o'|| = %.2f %s eps %.2f", r.bin_l2, r.bin_l2 > r.epsilon ? ">" : "<=",
-                  r.epsilon);
-    o.valid_c = PushFlag{r.valid_c, r.valid_c ? std::string(text) : r.reason_c + " (" + text + ")"};
-    o.valid = r.valid();
-    o.after = r.scene_after;
-    o.objects_before = r.objects_before;
-    o.objects_after = r.objects_after;
-    o.bin_before = r.bin_before;
-    o.bin_after = r.bin_after;
-    o.objects_l2 = r.objects_l2;
-    o.bin_l2 = r.bin_l2;
-    o.p_start_W = r.p_start_W;
-    o.p_end_W = r.p_end_W;
-    o.trajectory = r.transit;
-    for (const auto& q : r.trajectory.q) o.trajectory.push_back(q);
-    o.q_after = r.q_after;
-    o.scene_reset = r.scene_reset;
-    std::snprintf(text, sizeof(text), "plan %.2f s, simulate %.2f s (%.2f s simulated), observe %.2f s", r.plan_s,
-                  r.simulate_s, r.simulated_s, r.observe_s);
-    o.timing = text;
-    return o;
+    return PushOutcomeFrom(executor_.Execute(scene, action, q_robot));
   }
 
  private:

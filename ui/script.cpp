@@ -35,6 +35,16 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"wait_plan", {{"timeout_s", false}}},
       {"frames", {{"count", true}}},
       {"screenshot", {{"path", true}}},
+      {"show_panel", {{"title", true}}},
+      {"pusher.select", {{"kind", true}, {"policy", false}, {"timeout_s", false}}},
+      {"pusher.propose", {{"timeout_s", false}}},
+      {"pusher.preview", {{"index", true}, {"timeout_s", false}}},
+      {"pusher.apply", {}},
+      {"hybrid.start", {{"pusher", false}, {"budget_s", false}, {"max_pushes", false}, {"timeout_s", false}}},
+      {"hybrid.step", {{"count", false}, {"timeout_s", false}}},
+      {"hybrid.play", {{"timeout_s", false}}},
+      {"wait_idle", {{"timeout_s", false}}},
+      {"monitor.open", {{"path", true}}},
   };
   return actions;
 }
@@ -97,6 +107,28 @@ class Player {
     }
   }
 
+  // frames until pred() holds; fails naming the step after timeout_s of wall clock
+  template <class Pred>
+  void WaitUntil(const ScriptStep& step, Pred pred, const std::string& what) {
+    const double timeout_s = step.fields.value("timeout_s", 120.0);
+    const auto start = std::chrono::steady_clock::now();
+    Frame();
+    while (!pred()) {
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout_s) {
+        throw Error(step.where + " (" + step.action + "): " + what + " did not happen within " +
+                    std::to_string(timeout_s) + " s");
+      }
+      Frame();
+    }
+    Frame();
+  }
+
+  void Show(const ScriptStep& step, const std::string& title) {
+    if (!studio_.ShowPanel(title)) throw Error(step.where + " (" + step.action + "): no panel '" + title + "'");
+    Frame();
+    Frame();
+  }
+
   HeadlessDriver& driver_;
   Studio& studio_;
 };
@@ -130,7 +162,7 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
       if (required && !steps[i].contains(key)) throw FieldError(source, r.Child(key), "missing field");
     }
     // types
-    for (const char* key : {"path", "widget", "generator", "key", "button"}) {
+    for (const char* key : {"path", "widget", "generator", "key", "button", "title", "kind", "policy", "pusher"}) {
       if (steps[i].contains(key)) r.String(key);
     }
     if (steps[i].contains("button")) {
@@ -139,7 +171,20 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
         throw FieldError(source, r.Child("button"), "expected \"left\", \"right\" or \"middle\"");
       }
     }
-    for (const char* key : {"blocks", "seed", "count"}) {
+    if (steps[i].contains("kind")) {
+      const std::string k = steps[i]["kind"];
+      if (k != "learned" && k != "heuristic" && k != "random") {
+        throw FieldError(source, r.Child("kind"), "expected \"learned\", \"heuristic\" or \"random\"");
+      }
+    }
+    if (steps[i].contains("pusher")) {
+      const std::string k = steps[i]["pusher"];
+      if (k != "learned" && k != "heuristic" && k != "random" && k != "none") {
+        throw FieldError(source, r.Child("pusher"), "expected \"learned\", \"heuristic\", \"random\" or \"none\"");
+      }
+    }
+    if (steps[i].contains("budget_s")) r.Positive("budget_s");
+    for (const char* key : {"blocks", "seed", "count", "index", "max_pushes"}) {
       if (steps[i].contains(key) && r.Integer(key) < 0) throw FieldError(source, r.Child(key), "must not be negative");
     }
     if (steps[i].contains("cell")) r.Numbers("cell", 2);
@@ -288,6 +333,72 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       }
       p.Frame();
       p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "show_panel") {
+      p.Show(step, f["title"].get<std::string>());
+    } else if (step.action == "pusher.select") {
+      // the pusher panel loads what its view names (on a worker), then proposes
+      p.Show(step, "Pusher");
+      PusherView& v = studio.state().pusher;
+      v.kind = f["kind"].get<std::string>();
+      v.policy = f.value("policy", std::string());
+      p.WaitUntil(step, [&] { return studio.state().pusher.status.find("loading") == std::string::npos &&
+                                      !studio.jobs().busy("pusher"); }, "loading the pusher");
+      if (!studio.state().pusher.loaded) throw Error(step.where + " (pusher.select): " + studio.state().pusher.status);
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "pusher.propose") {
+      p.Show(step, "Pusher");
+      p.ClickWidget(step, "pusher.propose");
+      const StudioState& st = studio.state();
+      p.WaitUntil(step, [&] { return st.pusher.loaded && st.pusher.proposals_version == st.scene_version &&
+                                      !studio.jobs().busy("pusher"); }, "proposals");
+      if (st.pusher.proposals.empty()) throw Error(step.where + " (pusher.propose): the pusher proposed nothing");
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "pusher.preview") {
+      const int index = f["index"].get<int>();
+      p.Show(step, "Pusher");
+      p.ClickWidget(step, "pusher.proposal." + std::to_string(index));
+      const StudioState& st = studio.state();
+      p.WaitUntil(step, [&] { return st.pusher.preview.has_value() && st.pusher.selected == index; },
+                  "the preview of proposal " + std::to_string(index));
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "pusher.apply") {
+      p.Show(step, "Pusher");
+      const int applied = studio.state().pusher.applied;
+      p.ClickWidget(step, "pusher.apply");
+      p.CheckNoNewError(step, errors_before);
+      if (studio.state().pusher.applied != applied + 1) throw Error(step.where + " (pusher.apply): nothing was applied");
+    } else if (step.action == "hybrid.start") {
+      p.Show(step, "Hybrid");
+      StudioState::HybridSettings& set = studio.state().hybrid_settings;
+      set.pusher = f.value("pusher", set.pusher);
+      set.budget_s = f.value("budget_s", set.budget_s);
+      set.max_pushes = f.value("max_pushes", set.max_pushes);
+      p.ClickWidget(step, "hybrid.start");
+      p.WaitUntil(step, [&] { return !studio.jobs().busy("hybrid"); }, "the hybrid run's start");
+      if (!studio.state().hybrid.started) throw Error(step.where + " (hybrid.start): " + studio.log().last_error());
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "hybrid.step") {
+      p.Show(step, "Hybrid");
+      const int count = f.value("count", 1);
+      for (int k = 0; k < count; ++k) {
+        if (studio.state().hybrid.done) break;
+        p.ClickWidget(step, "hybrid.step");
+        p.WaitUntil(step, [&] { return !studio.jobs().busy("hybrid"); }, "the hybrid step");
+      }
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "hybrid.play") {
+      p.Show(step, "Hybrid");
+      p.ClickWidget(step, "hybrid.play");
+      p.WaitUntil(step, [&] { return studio.state().hybrid.done && !studio.jobs().busy("hybrid"); }, "the hybrid run's end");
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "wait_idle") {
+      p.WaitUntil(step, [&] { return studio.idle(); }, "idle (no background work)");
+      p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "monitor.open") {
+      p.Show(step, "Training");
+      studio.state().metrics_path = f["path"].get<std::string>();
+      p.Frame();
+      p.WaitUntil(step, [&] { return !studio.jobs().busy("monitor"); }, "reading the metrics");
     } else if (step.action == "frames") {
       for (int k = 0; k < f["count"].get<int>(); ++k) p.Frame();
     } else if (step.action == "screenshot") {

@@ -16,6 +16,7 @@ Studio::Studio(StudioConfig config, const std::string& scene_path, const PushBac
                const PlanBackendFactory& plan)
     : state_(std::make_unique<StudioState>(std::move(config), push, plan)), panels_(DefaultPanels()) {
   StudioState& s = *state_;
+  s.jobs = &jobs_;
   s.log.Info("gl: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   s.log.Info(s.push_backend->status());
   s.log.Info(s.plan_backend->status());
@@ -78,7 +79,6 @@ void Studio::Frame(float dt_s) {
   // background results and playback land before drawing so the panels show them
   jobs_.ApplyFinished(s);
   s.AdvancePlayback(dt_s);
-  s.StepSolver();
   for (auto& p : panels_) p->HandleKeys(s, jobs_);
   DrawPanels();
 }

@@ -42,6 +42,9 @@ class Studio {
   // brings a panel's tab to the front in the next frame (by title); false if there is none
   bool ShowPanel(const std::string& title);
 
+  // no background job, no solve, no hybrid run playing
+  bool idle() const { return jobs_.idle() && !state_->solving && !state_->hybrid.playing; }
+
   StudioState& state() { return *state_; }
   const StudioState& state() const { return *state_; }
   JobQueue& jobs() { return jobs_; }

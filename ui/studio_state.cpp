@@ -9,6 +9,7 @@
 #include "engine/render/gl.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
+#include "ui/jobs.h"
 
 namespace pushtamp::ui {
 
@@ -22,6 +23,19 @@ Eigen::Vector2d ImageOnScreen::ToWorld(float sx, float sy) const {
   const double fc = (sx - x0) / w, fr = (sy - y0) / h;
   return Eigen::Vector2d(max_xy_m.x() - fr * (max_xy_m.x() - min_xy_m.x()),
                          max_xy_m.y() - fc * (max_xy_m.y() - min_xy_m.y()));
+}
+
+float PusherView::StartProbability(int cell) const {
+  if (cells <= 0 || cell < 0 || cell >= cells) return 0.0F;
+  float p = 0.0F;
+  for (int e = 0; e < cells; ++e) p += joint[static_cast<size_t>(cell) * cells + e];
+  return p;
+}
+
+float PusherView::EndProbability(int start_cell, int end_cell) const {
+  const float ps = StartProbability(start_cell);
+  if (ps <= 0.0F || end_cell < 0 || end_cell >= cells) return 0.0F;
+  return joint[static_cast<size_t>(start_cell) * cells + end_cell] / ps;
 }
 
 int PlanView::total_steps() const {
@@ -237,50 +251,82 @@ bool StudioState::SolvePlan() {
     return false;
   }
   if (solving) return true;
-  try {
-    plan = PlanView{};
-    plan_backend->Start(scene);
-    solving = true;
-    solve_started_s = WallClockS();
-    log.Info("solving (" + plan_backend->status() + ")");
-    return true;
-  } catch (const std::exception& e) {
-    log.Error(std::string("solve failed: ") + e.what());
+  if (!jobs || jobs->busy("plan.solve")) {
+    log.Error("solve: the last solve is still stopping");
     return false;
   }
+  plan = PlanView{};
+  solving = true;
+  solve_started_s = WallClockS();
+  const long id = ++solve_id;
+  log.Info("solving (" + plan_backend->status() + ")");
+  // the backend is stepped on the worker only: the ui reads the live box, never the backend
+  PlanBackend* backend = plan_backend.get();
+  std::shared_ptr<LiveSolverBox> live = plan_live;
+  const scene::Scene scene_copy = scene;
+  const double started = solve_started_s;
+  jobs->Submit("plan.solve", [backend, live, scene_copy, id, started](const CancelFlag& cancel) -> JobQueue::Apply {
+    LiveSolver view;
+    view.active = true;
+    live->Set(view);
+    try {
+      backend->Start(scene_copy);
+      bool done = false;
+      while (!done && !cancel.cancelled()) {
+        done = backend->Step();
+        backend->Introspect(&view.optimistic_plan, &view.stream_plan, &view.bindings);
+        view.progress = backend->Progress();
+        live->Set(view);
+      }
+    } catch (...) {
+      live->SetActive(false);
+      throw;
+    }
+    live->SetActive(false);
+    if (cancel.cancelled()) {
+      const std::string progress = backend->Progress();
+      return [progress, started](StudioState& s) {
+        s.log.Warning("solve cancelled after " + std::to_string(WallClockS() - started) + " s: " + progress);
+      };
+    }
+    Plan result = backend->Result();
+    return [result = std::move(result), id, started](StudioState& s) {
+      if (id != s.solve_id || !s.solving) return;  // cancelled meanwhile
+      s.solving = false;
+      s.plan = PlanView{};
+      s.plan.plan = result;
+      s.plan.action = result.actions.empty() ? -1 : 0;
+      char text[80];
+      std::snprintf(text, sizeof(text), " (%.1f s)", WallClockS() - started);
+      if (result.actions.empty()) {
+        s.log.Warning("no plan: " + result.summary + text);
+      } else {
+        s.log.Info("plan: " + std::to_string(result.actions.size()) + " actions, " + result.summary + text);
+      }
+    };
+  });
+  return true;
 }
 
 void StudioState::CancelSolve() {
   if (!solving) return;
   solving = false;
-  log.Warning("solve cancelled after " + std::to_string(WallClockS() - solve_started_s) + " s: " +
-              plan_backend->Progress());
+  ++solve_id;
+  if (jobs) jobs->Cancel("plan.solve");
 }
 
-void StudioState::StepSolver() {
-  if (!solving) return;
-  // solver steps for up to a slice of wall time per frame, so the ui stays responsive
-  constexpr double kSliceS = 0.05;
-  const double frame_start = WallClockS();
-  try {
-    bool done = false;
-    while (!done && WallClockS() - frame_start < kSliceS) done = plan_backend->Step();
-    if (!done) return;
-    solving = false;
-    plan = PlanView{};
-    plan.plan = plan_backend->Result();
-    plan.action = plan.plan.actions.empty() ? -1 : 0;
-    char text[80];
-    std::snprintf(text, sizeof(text), " (%.1f s)", WallClockS() - solve_started_s);
-    if (plan.plan.actions.empty()) {
-      log.Warning("no plan: " + plan.plan.summary + text);
-    } else {
-      log.Info("plan: " + std::to_string(plan.plan.actions.size()) + " actions, " + plan.plan.summary + text);
-    }
-  } catch (const std::exception& e) {
-    solving = false;
-    log.Error(std::string("solve failed: ") + e.what());
-  }
+void StudioState::CommitPush(const PushOutcome& outcome, const std::string& label) {
+  history.push_back(PushRecord{scene, robot_q, outcome});
+  last_push = outcome;
+  ++push_version;
+  SetScene(outcome.after, label, false);
+}
+
+void StudioState::ShowPlan(Plan p, bool play) {
+  plan = PlanView{};
+  plan.plan = std::move(p);
+  plan.action = plan.plan.actions.empty() ? -1 : 0;
+  plan.playing = play && plan.total_steps() > 0;
 }
 
 void StudioState::StepPlan(int delta) {

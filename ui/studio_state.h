@@ -20,6 +20,7 @@
 #include "ui/orbit_camera.h"
 #include "ui/plan_backend.h"
 #include "ui/push_backend.h"
+#include "ui/pusher_view.h"
 #include "ui/studio_config.h"
 #include "ui/widget_registry.h"
 
@@ -59,6 +60,8 @@ struct PlanView {
   double play_accumulator = 0.0;
   int total_steps() const;
 };
+
+class JobQueue;
 
 class StudioState {
  public:
@@ -102,8 +105,24 @@ class StudioState {
 
   // ---- the plan ----
   PlanView plan;
-  bool solving = false;
+  bool solving = false;          // the plan solve job runs
   double solve_started_s = 0.0;  // wall clock
+  long solve_id = 0;             // which solve a finished job belongs to
+  std::shared_ptr<LiveSolverBox> plan_live = std::make_shared<LiveSolverBox>();
+
+  // ---- the pusher and hybrid panels ----
+  PusherView pusher;
+  HybridView hybrid;
+  struct HybridSettings {
+    std::string pusher = "learned";  // learned | heuristic | random | none
+    double budget_s = 60.0;          // wall clock for the whole run (pauses between steps count)
+    int max_pushes = 10;
+  } hybrid_settings;
+
+  std::string metrics_path;  // the training monitor's metrics.csv
+
+  // the studio's job queue (set by the Studio)
+  JobQueue* jobs = nullptr;
 
   // ---- the 3d view ----
   OrbitCamera view_camera;
@@ -125,15 +144,18 @@ class StudioState {
   void ClearCells();
   std::optional<PushCells> push_cells() const;
   bool ExecutePush();
+  // commits a push executed elsewhere (a previewed proposal) as if executed here
+  void CommitPush(const PushOutcome& outcome, const std::string& label);
+  // shows a plan for the current scene and plays it from the start
+  void ShowPlan(Plan plan, bool play);
   bool UndoPush();
   void Select(const std::string& body);  // "" clears
   // the box of a block, wall or the plate by name; nullptr if none
   const scene::Box* FindBody(const std::string& name) const;
 
-  // the solver: started here, stepped in slices by StepSolver (once a frame) until done
+  // the solver: a background job ("plan.solve") steps the plan backend until done or cancelled
   bool SolvePlan();
   void CancelSolve();
-  void StepSolver();
   void StepPlan(int delta);
   void TogglePlay();
   void AdvancePlayback(float dt_s);

@@ -54,7 +54,16 @@ StepStatus HybridPlanner::step() {
   if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out before the " + std::string(ToString(stage_)));
   switch (stage_) {
     case Stage::kSolve: {
-      last_solve_ = oracle_.solver().solve(scene_, remaining_s());
+      // as tamp::Solver::solve, with the watcher between the steps
+      const auto t0 = std::chrono::steady_clock::now();
+      const tamp::Solver& solver = oracle_.solver();
+      auto session = solver.start(scene_, remaining_s(), solver.default_algorithm());
+      session->initialize();
+      while (session->step() == StepStatus::IN_PROGRESS) {
+        if (watcher_ && !watcher_(session->solver())) return Finish(StepStatus::FAILED, "cancelled during the solve");
+      }
+      last_solve_ = session->result();
+      last_solve_.stats.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++solves_;
       // the verdict on the scene the last push left
       if (!pushes_.empty() && pushes_.back().solver_called) {

@@ -5,6 +5,7 @@
 // solve again; then execute the pick-and-place plan in bullet. SOLVED only when the simulator
 // shows every cube on the plate after execution.
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -35,6 +36,11 @@ class HybridPlanner {
   HybridPlanner(pusher::PushOracle& oracle, pusher::Pusher* pusher, HybridConfig config, uint64_t seed);
 
   StepStatus initialize(const scene::Scene& scene);
+  // called between the solver's steps in the solve stage, so that a caller (the workstation)
+  // can show the solver's optimistic plan while it works; returning false abandons the solve
+  // and ends the run FAILED ("cancelled during the solve"). none by default
+  using SolveWatcher = std::function<bool(const tamp::StreamSolver& solver)>;
+  void set_solve_watcher(SolveWatcher watcher) { watcher_ = std::move(watcher); }
   // one stage: a solve, a proposal, a push, or the plan's execution
   StepStatus step();
   // step() until not IN_PROGRESS
@@ -79,6 +85,7 @@ class HybridPlanner {
   std::optional<tamp::ExecutionResult> execution_;
   std::string outcome_;
   std::chrono::steady_clock::time_point start_;
+  SolveWatcher watcher_;
 };
 
 }  // namespace pushtamp::hybrid

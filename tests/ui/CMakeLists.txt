@@ -1,5 +1,6 @@
 pushtamp_add_test(test_ui
   SOURCES studio_config_test.cpp orbit_camera_test.cpp script_test.cpp headless_test.cpp cli_test.cpp
+          workstation_test.cpp
   LIBS pushtamp_ui)
 # the cli tests run the built studio (headless, and windowed under xvfb-run)
 if(TARGET pushtamp-studio AND TARGET test_ui)
@@ -12,4 +13,7 @@ if(TARGET test_ui AND PUSHTAMP_UI_WITH_PUSH AND TARGET pushtamp_push)
 endif()
 if(TARGET test_ui AND PUSHTAMP_UI_WITH_TAMP AND TARGET pushtamp_tamp)
   target_compile_definitions(test_ui PRIVATE PUSHTAMP_TEST_UI_HAVE_TAMP=1)
+endif()
+if(TARGET test_ui AND PUSHTAMP_UI_WITH_PUSHER AND TARGET pushtamp_hybrid AND PUSHTAMP_UI_WITH_PUSH AND PUSHTAMP_UI_WITH_TAMP)
+  target_compile_definitions(test_ui PRIVATE PUSHTAMP_TEST_UI_HAVE_PUSHER=1)
 endif()

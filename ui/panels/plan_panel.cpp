@@ -32,7 +32,8 @@ class PlanPanel : public Panel {
       RecordWidget(s, "plan.cancel");
       ImGui::SameLine();
       ImGui::Text("solving %.1f s", WallClockS() - s.solve_started_s);
-      ImGui::TextWrapped("%s", s.plan_backend->Progress().c_str());
+      live_ = s.plan_live->Get();
+      ImGui::TextWrapped("%s", live_.progress.c_str());
     } else {
       ImGui::BeginDisabled(!available);
       if (ImGui::Button("Solve")) s.SolvePlan();
@@ -61,6 +62,7 @@ class PlanPanel : public Panel {
     if (v.plan.actions.empty()) {
       ImGui::TextDisabled(s.solving ? "solving..." : available ? "no plan: press Solve" : "no plan: the solver is not available");
     }
+    if (s.solving) DrawLiveSolver(s, live_);
     ImGui::BeginChild("##actions");
     for (int i = 0; i < static_cast<int>(v.plan.actions.size()); ++i) {
       const PlanAction& a = v.plan.actions[i];
@@ -78,9 +80,26 @@ class PlanPanel : public Panel {
     }
     ImGui::EndChild();
   }
+
+ private:
+  LiveSolver live_;
 };
 
 }  // namespace
+
+void DrawLiveSolver(StudioState& s, const LiveSolver& live) {
+  auto list = [&](const char* label, const std::vector<std::string>& lines, const char* widget) {
+    ImGui::Text("%s (%d)", label, static_cast<int>(lines.size()));
+    RecordWidget(s, widget, !lines.empty());
+    ImGui::Indent();
+    for (const auto& line : lines) ImGui::TextWrapped("%s", line.c_str());
+    ImGui::Unindent();
+  };
+  list("optimistic plan", live.optimistic_plan, "live.optimistic_plan");
+  list("stream plan", live.stream_plan, "live.stream_plan");
+  list("bindings", live.bindings, "live.bindings");
+  ImGui::Separator();
+}
 
 std::unique_ptr<Panel> MakePlanPanel() { return std::make_unique<PlanPanel>(); }
 

@@ -1,0 +1,185 @@
+// the pusher and hybrid panels driven by headless scripts: proposals listed, one previewed in a
+// copy of the world without touching the scene, then applied; a hybrid run stepped stage by
+// stage to every cube on the plate, with the solver's optimistic plan shown while it solved.
+// the background jobs run for real (engine/pusher, engine/hybrid on worker threads).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/error.h"
+#include "ui/headless.h"
+#include "ui/metrics_csv.h"
+#include "ui/script.h"
+#include "ui/studio.h"
+#include "tests/support/test_support.h"
+
+namespace pushtamp::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
+
+struct Rig {
+  std::unique_ptr<HeadlessDriver> driver;
+  std::unique_ptr<Studio> studio;
+  void Play(const std::string& json) {
+    RunScript(ParseScript(nlohmann::json::parse(json), "workstation.json"), *driver, *studio);
+  }
+};
+
+Rig& Get() {
+  static Rig r = [] {
+    Rig x;
+    const StudioConfig config = DefaultStudioConfig();
+    x.driver = std::make_unique<HeadlessDriver>(config.width_px, config.height_px);
+    x.studio = std::make_unique<Studio>(config, kScene);
+    return x;
+  }();
+  return r;
+}
+
+bool SameBlocks(const scene::Scene& a, const scene::Scene& b) {
+  if (a.blocks.size() != b.blocks.size()) return false;
+  for (size_t i = 0; i < a.blocks.size(); ++i) {
+    if (!a.blocks[i].p_WB.isApprox(b.blocks[i].p_WB, 1e-12)) return false;
+  }
+  return true;
+}
+
+#ifdef PUSHTAMP_TEST_UI_HAVE_PUSHER
+
+TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
+  Rig& r = Get();
+  r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
+           {"do": "pusher.select", "kind": "learned", "timeout_s": 300},
+           {"do": "pusher.propose", "timeout_s": 300}]})");
+  const StudioState& s = r.studio->state();
+  ASSERT_GE(s.pusher.proposals.size(), 3u);
+  EXPECT_NE(s.pusher.status.find("pusher-5cubes.pt"), std::string::npos) << s.pusher.status;
+  // best first, with the policy's probability and value; the heat map sums to 1 over start cells
+  EXPECT_GE(s.pusher.proposals[0].probability, s.pusher.proposals[1].probability);
+  EXPECT_GT(s.pusher.proposals[0].probability, 0.0);
+  EXPECT_FALSE(std::isnan(s.pusher.proposals[0].value));
+  ASSERT_EQ(s.pusher.cells, s.grid.nx * s.grid.ny);
+  double total = 0.0;
+  for (int c = 0; c < s.pusher.cells; ++c) total += s.pusher.StartProbability(c);
+  EXPECT_NEAR(total, 1.0, 1e-3);
+  const PushCells best = s.pusher.proposals[0].cells;
+  const int start = best.sx * s.grid.ny + best.sy;
+  EXPECT_GT(s.pusher.EndProbability(start, best.ex * s.grid.ny + best.ey), 0.0F);
+  ASSERT_NE(r.studio->widgets().Find("pusher.heat"), nullptr);
+
+  // the preview runs in a copy of the world: flags, verdict, reward; the scene stays as it was
+  const scene::Scene before = s.scene;
+  const long version = s.scene_version;
+  r.Play(R"({"steps": [{"do": "pusher.preview", "index": 0, "timeout_s": 300}]})");
+  ASSERT_TRUE(s.pusher.preview.has_value());
+  const PushPreview& p = *s.pusher.preview;
+  EXPECT_EQ(p.push.cells.sx, best.sx);
+  EXPECT_EQ(p.push.cells.ey, best.ey);
+  EXPECT_FALSE(p.push.valid_i.reason.empty());
+  EXPECT_EQ(p.push.valid, p.push.valid_i.ok && p.push.valid_e.ok && p.push.valid_c.ok);
+  EXPECT_EQ(p.solver_called, p.push.valid);
+  // eqs. 1-3: -2 for an invalid push; 10 when the solver then solves; 0 otherwise
+  EXPECT_FLOAT_EQ(p.reward, !p.push.valid ? -2.0F : p.solvable ? 10.0F : 0.0F);
+  EXPECT_EQ(s.scene_version, version);
+  EXPECT_TRUE(SameBlocks(s.scene, before));
+  EXPECT_EQ(r.studio->num_pushes(), 0);
+  ASSERT_NE(r.studio->widgets().Find("pusher.verdict"), nullptr);
+
+  // apply commits exactly the previewed scene
+  const scene::Scene previewed = p.push.after;
+  r.Play(R"({"steps": [{"do": "pusher.apply"}, {"do": "frames", "count": 2}]})");
+  EXPECT_EQ(r.studio->num_pushes(), 1);
+  EXPECT_TRUE(SameBlocks(s.scene, previewed));
+  if (p.push.valid) {
+    EXPECT_FALSE(SameBlocks(s.scene, before));
+  }
+  // and undo in the push panel takes it back
+  r.Play(R"({"steps": [{"do": "show_panel", "title": "Push grid"}, {"do": "undo_push"}]})");
+  EXPECT_TRUE(SameBlocks(s.scene, before));
+}
+
+TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
+  Rig& r = Get();
+  r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
+           {"do": "hybrid.start", "pusher": "heuristic", "budget_s": 600, "timeout_s": 300}]})");
+  const StudioState& s = r.studio->state();
+  ASSERT_TRUE(s.hybrid.started);
+  EXPECT_EQ(s.hybrid.next_stage, "solve");
+  const scene::Scene initial = s.scene;
+  // one stage per step until the run ends (the interlock needs at least one push)
+  int steps = 0;
+  while (!s.hybrid.done && steps < 40) {
+    const std::string next = s.hybrid.next_stage;
+    r.Play(R"({"steps": [{"do": "hybrid.step", "timeout_s": 300}]})");
+    ++steps;
+    EXPECT_EQ(s.hybrid.last_stage, next);
+  }
+  ASSERT_TRUE(s.hybrid.done);
+  EXPECT_TRUE(s.hybrid.success) << s.hybrid.outcome;
+  EXPECT_EQ(s.hybrid.blocks_on_plate, static_cast<int>(initial.blocks.size())) << s.hybrid.outcome;
+  EXPECT_EQ(s.hybrid.num_blocks, static_cast<int>(initial.blocks.size()));
+  EXPECT_GE(s.hybrid.pushes.size(), 1u);
+  EXPECT_EQ(s.hybrid.stages.front(), "start");
+  EXPECT_EQ(s.hybrid.stages.back(), "execute");
+  // the solver's optimistic plan reached the panel while it solved
+  EXPECT_GT(s.hybrid.live_frames_with_plan, 0);
+  // the final plan plays in the 3d view over the scene the pushes left
+  EXPECT_FALSE(r.studio->plan().actions.empty());
+  EXPECT_TRUE(r.studio->playing());
+  EXPECT_FALSE(SameBlocks(s.scene, initial));
+  r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
+}
+
+#endif
+
+// the plan panel's solve runs on a worker: frames keep coming and the live solver is shown
+TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
+  Rig& r = Get();
+#ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
+  ASSERT_FALSE(r.studio->plan_backend().available());
+  return;
+#endif
+  r.Play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
+           {"do": "show_panel", "title": "Plan"}, {"do": "click", "widget": "plan.solve"}]})");
+  int frames_with_plan = 0;
+  while (r.studio->solving()) {
+    r.Play(R"({"steps": [{"do": "frames", "count": 1}]})");
+    if (r.studio->widgets().Find("live.optimistic_plan") && r.studio->widgets().Find("live.optimistic_plan")->enabled) {
+      ++frames_with_plan;
+    }
+  }
+  ASSERT_FALSE(r.studio->plan().actions.empty()) << r.studio->plan().summary;
+  EXPECT_GT(frames_with_plan, 0);
+}
+
+TEST(Workstation, TrainingMonitorReadsAGrowingMetricsFile) {
+  Rig& r = Get();
+  const fs::path dir = testing_support::ProcessTempDir("pushtamp_ui_monitor_");
+  const fs::path csv = dir / "metrics.csv";
+  {
+    std::ofstream out(csv);
+    out << "update,global_step,mean_return,success_rate\n1,100,-3.0,0.5\n2,200,-2.0,0.6\n3,300";
+  }
+  r.Play(R"({"steps": [{"do": "monitor.open", "path": ")" + csv.string() + R"("}, {"do": "frames", "count": 2}]})");
+  ASSERT_NE(r.studio->widgets().Find("monitor.plot.mean_return"), nullptr);
+  EXPECT_EQ(ReadMetricsCsv(csv).rows(), 2);  // the unfinished row is left out
+  {
+    std::ofstream out(csv, std::ios::app);
+    out << ",-1.0,0.7\n4,400,0.5,0.9\n";
+  }
+  r.Play(R"({"steps": [{"do": "frames", "count": 40}, {"do": "wait_idle", "timeout_s": 10}]})");
+  const MetricsTable t = ReadMetricsCsv(csv);
+  EXPECT_EQ(t.rows(), 4);
+  EXPECT_FLOAT_EQ(t.columns[t.Find("success_rate")].back(), 0.9F);
+  EXPECT_THROW(ReadMetricsCsv(dir / "missing.csv"), Error);
+}
+
+}  // namespace
+}  // namespace pushtamp::ui
