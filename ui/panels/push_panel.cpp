@@ -1,5 +1,6 @@
 // the push grid panel: click a start and an end cell over the object image, execute the push
 // through the push backend, see Valid_i / Valid_e / Valid_c and the images before and after
+#include <cstdio>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -27,7 +28,10 @@ class PushPanel : public Panel {
     }
     DrawGrid(s);
     auto cell_text = [](const std::optional<Eigen::Vector2i>& c) {
-      return c ? "(" + std::to_string(c->x()) + ", " + std::to_string(c->y()) + ")" : std::string("-");
+      if (!c) return std::string("-");
+      char text[32];
+      std::snprintf(text, sizeof text, "(%d, %d)", c->x(), c->y());
+      return std::string(text);
     };
     ImGui::Text("start %s  end %s", cell_text(s.push_start).c_str(), cell_text(s.push_end).c_str());
     const bool can_execute = available && s.push_start && s.push_end;
