@@ -230,7 +230,10 @@ void Run(const CheckArgs& a) {
     std::printf("cubes  region  default          reference        false-unsolv  false-solv(d/r)  ref-missed  seeds\n");
     for (const auto& [blocks, c] : summary) {
       std::string seeds;
-      for (unsigned long long s : c.disagreements) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+      for (unsigned long long s : c.disagreements) {
+        if (!seeds.empty()) seeds += ',';
+        seeds += std::to_string(s);
+      }
       std::printf("%5d  %.2f m  %-15s  %-15s  %12d  %7d/%-7d  %10d  %s\n", blocks, c.region_m, verdicts(c.default_verdicts).c_str(),
                   verdicts(c.reference_verdicts).c_str(), c.false_unsolvable, c.false_solvable_default,
                   c.false_solvable_reference, c.reference_missed, seeds.empty() ? "-" : seeds.c_str());
