@@ -16,6 +16,7 @@ add_executable(pushtamp
   pushtamp/cmd_hybrid.cpp
   pushtamp/cmd_evaluate.cpp
   pushtamp/cmd_check_verdicts.cpp
+  pushtamp/cmd_perceive.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push

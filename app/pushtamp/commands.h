@@ -19,5 +19,6 @@ void RegisterEvalPusherCommand(CLI::App& app);
 void RegisterHybridCommand(CLI::App& app);
 void RegisterEvaluateCommand(CLI::App& app);
 void RegisterCheckVerdictsCommand(CLI::App& app);
+void RegisterPerceiveCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterHybridCommand(app);
   pushtamp::app::RegisterEvaluateCommand(app);
   pushtamp::app::RegisterCheckVerdictsCommand(app);
+  pushtamp::app::RegisterPerceiveCommand(app);
 
   try {
     app.parse(argc, argv);

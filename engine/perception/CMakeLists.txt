@@ -1,6 +1,8 @@
 # depth -> height -> binary observations (opencv), and the observer that renders them
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(pushtamp_perception
+  cube_estimator.cpp
+  depth_image.cpp
   images.cpp
   observation.cpp
   observer.cpp

@@ -1,3 +1,3 @@
 pushtamp_add_test(test_perception
-  SOURCES images_test.cpp observation_test.cpp observer_test.cpp
+  SOURCES cube_estimator_test.cpp depth_image_test.cpp images_test.cpp observation_test.cpp observer_test.cpp
   LIBS pushtamp_perception)
