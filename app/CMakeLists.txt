@@ -26,3 +26,11 @@ target_link_libraries(pushtamp PRIVATE
 # the workstation (ui/): a glfw window, or --headless with scripted inputs and screenshots
 add_executable(pushtamp-studio pushtamp-studio/main.cpp)
 target_link_libraries(pushtamp-studio PRIVATE pushtamp_ui CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# ros 1: the bridge that runs the hybrid planner on a robot, and the simulated robot and camera
+if(TARGET pushtamp_ros)
+  add_executable(pushtamp-ros pushtamp-ros/main.cpp)
+  target_link_libraries(pushtamp-ros PRIVATE pushtamp_ros CLI11::CLI11)
+  add_executable(pushtamp-ros-sim pushtamp-ros-sim/main.cpp)
+  target_link_libraries(pushtamp-ros-sim PRIVATE pushtamp_ros CLI11::CLI11)
+endif()

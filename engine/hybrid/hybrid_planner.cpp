@@ -32,6 +32,7 @@ StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
   tried_.Clear();
   proposals_.clear();
   chosen_.reset();
+  last_push_.reset();
   execution_.reset();
   last_solve_ = tamp::SolveResult{};
   solves_ = 0;
@@ -86,6 +87,7 @@ StepStatus HybridPlanner::step() {
       tried_.Record(*chosen_, r.valid());
       scene_ = r.scene_after;
       observation_ = r.observation_after;
+      last_push_ = r;
       chosen_.reset();
       // an invalid push changed nothing the solver has not seen (or the scene was put back)
       if (r.valid()) {
@@ -112,6 +114,12 @@ StepStatus HybridPlanner::step() {
     case Stage::kDone: return status_;
   }
   return status_;
+}
+
+void HybridPlanner::Reobserve(const scene::Scene& scene) {
+  if (!initialized_) throw Error("hybrid planner: Reobserve() before initialize()");
+  scene_ = scene;
+  observation_ = oracle_.Observe(scene_);
 }
 
 StepStatus HybridPlanner::search() {

@@ -40,6 +40,11 @@ class HybridPlanner {
   // step() until not IN_PROGRESS
   StepStatus search();
 
+  // closed loop (a real robot): after a push the caller executed, the scene it estimated replaces
+  // the simulated outcome (observed again by the oracle, so the next push's validity compares
+  // renders with renders); the next solve and proposal use it. only between steps.
+  void Reobserve(const scene::Scene& scene);
+
   StepStatus status() const { return status_; }
   Stage stage() const { return stage_; }
   const scene::Scene& scene() const { return scene_; }
@@ -48,6 +53,8 @@ class HybridPlanner {
   int invalid_pushes() const;
   const std::vector<pusher::PushProposal>& proposals() const { return proposals_; }
   const std::optional<push::PushAction>& chosen() const { return chosen_; }
+  // the last push as executed in bullet (its transit and timed trajectory), if any
+  const std::optional<push::PushResult>& last_push() const { return last_push_; }
   // the solver's last result (the plan once solvable) and how many times it was asked
   const tamp::SolveResult& last_solve() const { return last_solve_; }
   int solves() const { return solves_; }
@@ -74,6 +81,7 @@ class HybridPlanner {
   pusher::TriedPushes tried_;
   std::vector<pusher::PushProposal> proposals_;
   std::optional<push::PushAction> chosen_;
+  std::optional<push::PushResult> last_push_;
   tamp::SolveResult last_solve_;
   int solves_ = 0;
   std::optional<tamp::ExecutionResult> execution_;

@@ -1,0 +1,227 @@
+#include "engine/ros/sim_robot.h"
+
+#include <sstream>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+#include "engine/perception/images.h"
+#include "engine/render/egl_context.h"
+#include "engine/ros/ros_convert.h"
+#include "engine/scene/scene_generators.h"
+#include "engine/scene/scene_json.h"
+#include "engine/sim/world.h"
+
+namespace pushtamp::ros_bridge {
+
+scene::Scene SimScene(const std::string& which, const robot::RobotModel& model) {
+  if (which != "demo") return scene::LoadScene(which);
+  const std::string path = AssetPath("config/demo.json").string();
+  const nlohmann::json j = ParseJsonFile(path);
+  const JsonReader c(j, "", path);
+  scene::Scene s = scene::Generate(c.String("generator"), static_cast<int>(c.Integer("blocks")),
+                                   static_cast<unsigned long long>(c.Integer("seed")), scene::DefaultGeneratorConfig());
+  sim::World world(s, &model.tree);
+  world.SetRobotPositions(model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
+  world.Settle(c.Positive("settle_s"));
+  world.ReadBack(s);
+  return s;
+}
+
+SimRobot::SimRobot(const RosConfig& config, const scene::Scene& scene, std::filesystem::path report_path)
+    : config_(config), model_(robot::RobotModel::LoadDefault()), scene_(scene), report_path_(std::move(report_path)) {
+  world_ = std::make_unique<sim::World>(scene_, &model_.tree);
+  finger_m_ = finger_target_m_ = scene_.robot.finger_m;
+  q_ = model_.FullPositions(Eigen::Map<const Eigen::VectorXd>(scene_.robot.q_rad.data(), 7), finger_m_);
+  world_->SetRobotPositions(q_);
+  context_ = render::EglContext::Create(render::EglOptions{});
+  observer_ = std::make_unique<perception::Observer>(perception::DefaultObservationConfig());
+  const std::filesystem::path noise_path = std::filesystem::path(config_.sim.noise).is_absolute()
+                                               ? std::filesystem::path(config_.sim.noise)
+                                               : AssetPath(config_.sim.noise);
+  noise_ = perception::LoadDepthNoiseConfig(noise_path);
+  io_ = std::make_unique<RosIo>(config_, RosRole::kSim);
+  io_->on_trajectory = [this](const TrajectoryMsg& m) { OnTrajectory(m); };
+  io_->on_gripper = [this](double w) { OnGripper(w); };
+  io_->on_fault = [this](const std::string& f) { OnFault(f); };
+  // the camera's pose for the bridge's tf lookup
+  io_->BroadcastStaticTransform(config_.frames.world, config_.frames.camera, observer_->config().camera.X_WC);
+  RosIo::LogInfo("pushtamp-ros-sim: " + std::to_string(scene_.blocks.size()) + " cubes, rendering with " + context_->description());
+}
+
+SimRobot::~SimRobot() {
+  observer_.reset();
+  context_.reset();
+}
+
+void SimRobot::OnTrajectory(const TrajectoryMsg& msg) {
+  try {
+    motion::JointTrajectory t = TimedFromTrajectory(model_, msg, finger_m_);
+    if (t.empty()) return;
+    active_ = std::move(t);
+    active_t_s_ = 0.0;
+    ++trajectories_;
+  } catch (const Error& e) {
+    RosIo::LogError(std::string("pushtamp-ros-sim: trajectory refused: ") + e.what());
+  }
+}
+
+void SimRobot::OnGripper(double width_m) {
+  const double finger = std::clamp(0.5 * width_m, 0.0, 0.04);
+  const Eigen::Isometry3d X_WT = model_.ToolPose(q_);
+  if (finger < finger_m_ - 1e-4 && !held_) {
+    // closing: hold the cube nearest the tool, if it is between the fingers
+    std::string best;
+    double best_d = config_.sim.attach_distance_m;
+    for (const scene::Box& b : scene_.blocks) {
+      const double d = (world_->BodyPose(b.name).translation() - X_WT.translation()).norm();
+      if (d < best_d) best_d = d, best = b.name;
+    }
+    if (!best.empty()) {
+      world_->Attach(best, model_.tool_link, X_WT.inverse() * world_->BodyPose(best));
+      held_ = best;
+      RosIo::LogInfo("pushtamp-ros-sim: holding " + best);
+    } else {
+      RosIo::LogWarn("pushtamp-ros-sim: gripper closed on nothing");
+    }
+  } else if (finger > finger_m_ + 1e-4 && held_) {
+    world_->Detach(*held_);
+    RosIo::LogInfo("pushtamp-ros-sim: released " + *held_);
+    held_.reset();
+  }
+  finger_target_m_ = finger;
+}
+
+void SimRobot::OnFault(const std::string& fault) {
+  std::istringstream in(fault);
+  std::string what;
+  double s = 0.0, age = 0.0;
+  in >> what >> s;
+  const double until = RosIo::WallNow() + std::max(0.0, s);
+  if (what == "drop_depth") {
+    drop_depth_until_ = until;
+  } else if (what == "drop_camera_info") {
+    drop_info_until_ = until;
+  } else if (what == "pause_joint_states") {
+    pause_joints_until_ = until;
+  } else if (what == "late_depth" && (in >> age)) {
+    late_until_ = until;
+    late_by_s_ = age;
+  } else {
+    RosIo::LogWarn("pushtamp-ros-sim: unknown fault '" + fault + "'");
+    return;
+  }
+  RosIo::LogWarn("pushtamp-ros-sim: fault " + fault);
+}
+
+void SimRobot::Step() {
+  const double dt = world_->options().time_step_s;
+  // the gripper moves at its speed (a held cube stays held)
+  const double dmax = config_.sim.gripper_speed_mps * dt;
+  finger_m_ += std::clamp(finger_target_m_ - finger_m_, -dmax, dmax);
+  if (active_) {
+    active_t_s_ += dt;
+    Eigen::VectorXd q = active_->At(active_->t_s.front() + active_t_s_);
+    q_ = q;
+    if (active_t_s_ >= active_->duration_s()) active_.reset();
+  }
+  if (model_.finger >= 0) q_[model_.finger] = finger_m_;
+  world_->MoveRobotTo(q_);
+  world_->Step(1);
+}
+
+void SimRobot::PublishJoints() {
+  if (RosIo::WallNow() < pause_joints_until_) return;
+  JointsMsg m;
+  m.stamp_s = RosIo::Now();
+  m.names = ArmJointNames(model_);
+  for (int i : model_.arm) m.positions.push_back(q_[i]);
+  if (model_.finger >= 0) {
+    m.names.push_back(model_.tree.position_joint(model_.finger).name);
+    m.positions.push_back(finger_m_);
+  }
+  io_->PublishJoints(m);
+}
+
+void SimRobot::PublishDepth() {
+  const double now = RosIo::WallNow();
+  const bool drop_depth = now < drop_depth_until_, drop_info = now < drop_info_until_;
+  if (drop_depth && drop_info) return;
+  const double stamp = RosIo::Now() - (now < late_until_ ? late_by_s_ : 0.0);
+  const render::Camera& camera = observer_->config().camera;
+  if (!drop_info) {
+    InfoMsg info = InfoFromCamera(camera, config_.frames.camera);
+    info.stamp_s = stamp;
+    io_->PublishInfo(info);
+  }
+  if (drop_depth) return;
+  scene::Scene now_scene = scene_;
+  world_->ReadBack(now_scene);
+  context_->MakeCurrent();
+  const cv::Mat clean = perception::DepthImage(observer_->CameraFrame(now_scene, &model_.tree, q_));
+  const cv::Mat noisy = perception::AddDepthNoise(clean, noise_, config_.sim.noise_seed * 1000003ULL + depth_frames_++);
+  DepthMsg d;
+  d.depth = perception::DepthToMillimetres(noisy);
+  d.stamp_s = stamp;
+  d.frame_id = config_.frames.camera;
+  io_->PublishDepth(d);
+}
+
+void SimRobot::Report() {
+  scene::Scene now_scene = scene_;
+  world_->ReadBack(now_scene);
+  const double z_on_plate = scene_.plate.p_WB.z() + scene_.plate.size_m.z() / 2.0;
+  int on = 0;
+  nlohmann::json cubes = nlohmann::json::array();
+  for (const scene::Box& b : now_scene.blocks) {
+    const bool on_plate = scene::FootprintOnPlate(b, scene_.plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005 &&
+                          !(held_ && *held_ == b.name);
+    on += on_plate;
+    cubes.push_back({{"name", b.name}, {"p_m", {b.p_WB.x(), b.p_WB.y(), b.p_WB.z()}}, {"on_plate", on_plate}});
+  }
+  const nlohmann::json r = {{"blocks", now_scene.blocks.size()},     {"on_plate", on},
+                            {"all_on_plate", on == static_cast<int>(now_scene.blocks.size())},
+                            {"held", held_ ? *held_ : ""},          {"trajectories", trajectories_},
+                            {"moving", active_.has_value()},        {"cubes", cubes}};
+  const std::string text = r.dump();
+  io_->PublishReport(text);
+  if (!report_path_.empty() && text != last_report_) WriteTextFileAtomic(report_path_, text + "\n");
+  last_report_ = text;
+}
+
+void SimRobot::Spin() {
+  const double dt = world_->options().time_step_s;
+  const double start = RosIo::WallNow();
+  double sim_s = 0.0, next_joints = 0.0, next_depth = 0.0, next_report = 0.0;
+  while (RosIo::ok()) {
+    io_->SpinOnce();
+    // simulated time follows the wall clock times the scale, stepped at bullet's rate
+    const double wall = RosIo::WallNow() - start;
+    int steps = 0;
+    while (sim_s < wall * config_.sim.time_scale && steps < 200) {
+      Step();
+      sim_s += dt;
+      ++steps;
+    }
+    if (wall >= next_joints) {
+      PublishJoints();
+      next_joints = wall + 1.0 / config_.sim.joint_states_rate_hz;
+    }
+    if (wall >= next_depth) {
+      PublishDepth();
+      next_depth = wall + 1.0 / config_.sim.depth_rate_hz;
+    }
+    if (wall >= next_report) {
+      Report();
+      next_report = wall + 0.5;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(4));
+  }
+}
+
+}  // namespace pushtamp::ros_bridge

@@ -1,0 +1,73 @@
+#pragma once
+
+// pushtamp-ros-sim: a simulated panda and depth camera behind the real robot's topics. bullet
+// runs the scene; joint trajectories received on the controller's command topic are followed in
+// dynamics (the robot pushes what it meets), the gripper topic closes on (holds) or opens (lets
+// go of) the cube between the fingers; the bin camera's 640 x 480 depth is rendered with the
+// sensor noise model and published with camera_info, joint states at their rate, and a report of
+// where the cubes are. faults for tests come on a topic: "drop_depth S", "drop_camera_info S",
+// "pause_joint_states S", "late_depth S AGE" (S seconds of wall clock).
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/motion/trajectory.h"
+#include "engine/perception/depth_image.h"
+#include "engine/perception/observer.h"
+#include "engine/robot/robot_model.h"
+#include "engine/ros/ros_config.h"
+#include "engine/ros/ros_io.h"
+#include "engine/scene/scene.h"
+
+namespace pushtamp::render {
+class EglContext;
+}
+namespace pushtamp::sim {
+class World;
+}
+
+namespace pushtamp::ros_bridge {
+
+// the scene of a sim config: "demo" is assets/config/demo.json's, settled; else a scene file
+scene::Scene SimScene(const std::string& which, const robot::RobotModel& model);
+
+class SimRobot {
+ public:
+  SimRobot(const RosConfig& config, const scene::Scene& scene, std::filesystem::path report_path);
+  ~SimRobot();
+  void Spin();
+
+ private:
+  void OnTrajectory(const TrajectoryMsg& msg);
+  void OnGripper(double width_m);
+  void OnFault(const std::string& fault);
+  void Step();  // one physics step: the trajectory, the gripper, held cubes
+  void PublishJoints();
+  void PublishDepth();
+  void Report();
+
+  RosConfig config_;
+  robot::RobotModel model_;
+  scene::Scene scene_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<render::EglContext> context_;
+  std::unique_ptr<perception::Observer> observer_;
+  perception::DepthNoiseConfig noise_;
+  std::filesystem::path report_path_;
+  std::string last_report_;
+
+  Eigen::VectorXd q_;  // full positions
+  double finger_m_ = 0.0, finger_target_m_ = 0.0;
+  std::optional<std::string> held_;
+  std::optional<motion::JointTrajectory> active_;
+  double active_t_s_ = 0.0;
+  int trajectories_ = 0, depth_frames_ = 0;
+
+  // fault windows, wall clock
+  double drop_depth_until_ = 0, drop_info_until_ = 0, pause_joints_until_ = 0, late_until_ = 0;
+  double late_by_s_ = 0.0;
+  std::unique_ptr<RosIo> io_;
+};
+
+}  // namespace pushtamp::ros_bridge
