@@ -260,7 +260,7 @@ bool Bridge::ExecutePush(const push::PushResult& push) {
   const Eigen::VectorXd home = world_.oracle->Home(push.scene_after);
   const Eigen::VectorXd from = push.trajectory.q.back();
   world.SetRobotPositions(from);
-  motion::RobotCollisionChecker checker(model, world, world_.oracle->motion(), from);
+  motion::RobotCollisionChecker checker(model, world, world_.oracle->motion(), home);
   motion::MotionPlanner planner(checker, world_.oracle->motion());
   const motion::PlanResult back = planner.Plan(from, home);
   if (!back.solved) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <geometry_msgs/TransformStamped.h>
@@ -77,6 +78,8 @@ struct RosIo::Impl {
 };
 
 void RosIo::Init(int& argc, char** argv, const std::string& node_name) {
+  // rosconsole writes to stdout: line by line, so a log file shows each line as it happens
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   ros::init(argc, argv, node_name, ros::init_options::NoSigintHandler);
 }
 

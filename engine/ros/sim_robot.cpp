@@ -97,26 +97,35 @@ void SimRobot::OnGripper(double width_m) {
   finger_target_m_ = finger;
 }
 
-void SimRobot::OnFault(const std::string& fault) {
-  std::istringstream in(fault);
-  std::string what;
-  double s = 0.0, age = 0.0;
-  in >> what >> s;
-  const double until = RosIo::WallNow() + std::max(0.0, s);
-  if (what == "drop_depth") {
-    drop_depth_until_ = until;
-  } else if (what == "drop_camera_info") {
-    drop_info_until_ = until;
-  } else if (what == "pause_joint_states") {
-    pause_joints_until_ = until;
-  } else if (what == "late_depth" && (in >> age)) {
-    late_until_ = until;
-    late_by_s_ = age;
-  } else {
-    RosIo::LogWarn("pushtamp-ros-sim: unknown fault '" + fault + "'");
-    return;
+void SimRobot::OnFault(const std::string& faults) {
+  // "what S [AGE]", several separated by ';', each optionally "at DELAY what ..." (wall seconds
+  // from now), so a test can schedule them with one message
+  std::istringstream all(faults);
+  std::string fault;
+  while (std::getline(all, fault, ';')) {
+    std::istringstream in(fault);
+    std::string what;
+    double delay = 0.0, s = 0.0, age = 0.0;
+    in >> what;
+    if (what == "at") in >> delay >> what;
+    in >> s;
+    const double from = RosIo::WallNow() + std::max(0.0, delay);
+    const double until = from + std::max(0.0, s);
+    if (what == "drop_depth") {
+      drop_depth_from_ = from, drop_depth_until_ = until;
+    } else if (what == "drop_camera_info") {
+      drop_info_from_ = from, drop_info_until_ = until;
+    } else if (what == "pause_joint_states") {
+      pause_joints_from_ = from, pause_joints_until_ = until;
+    } else if (what == "late_depth" && (in >> age)) {
+      late_from_ = from, late_until_ = until;
+      late_by_s_ = age;
+    } else {
+      RosIo::LogWarn("pushtamp-ros-sim: unknown fault '" + fault + "'");
+      continue;
+    }
+    RosIo::LogWarn("pushtamp-ros-sim: fault " + fault);
   }
-  RosIo::LogWarn("pushtamp-ros-sim: fault " + fault);
 }
 
 void SimRobot::Step() {
@@ -136,7 +145,8 @@ void SimRobot::Step() {
 }
 
 void SimRobot::PublishJoints() {
-  if (RosIo::WallNow() < pause_joints_until_) return;
+  const double now = RosIo::WallNow();
+  if (now >= pause_joints_from_ && now < pause_joints_until_) return;
   JointsMsg m;
   m.stamp_s = RosIo::Now();
   m.names = ArmJointNames(model_);
@@ -150,9 +160,10 @@ void SimRobot::PublishJoints() {
 
 void SimRobot::PublishDepth() {
   const double now = RosIo::WallNow();
-  const bool drop_depth = now < drop_depth_until_, drop_info = now < drop_info_until_;
+  const bool drop_depth = now >= drop_depth_from_ && now < drop_depth_until_;
+  const bool drop_info = now >= drop_info_from_ && now < drop_info_until_;
   if (drop_depth && drop_info) return;
-  const double stamp = RosIo::Now() - (now < late_until_ ? late_by_s_ : 0.0);
+  const double stamp = RosIo::Now() - (now >= late_from_ && now < late_until_ ? late_by_s_ : 0.0);
   const render::Camera& camera = observer_->config().camera;
   if (!drop_info) {
     InfoMsg info = InfoFromCamera(camera, config_.frames.camera);

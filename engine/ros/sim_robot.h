@@ -6,7 +6,8 @@
 // go of) the cube between the fingers; the bin camera's 640 x 480 depth is rendered with the
 // sensor noise model and published with camera_info, joint states at their rate, and a report of
 // where the cubes are. faults for tests come on a topic: "drop_depth S", "drop_camera_info S",
-// "pause_joint_states S", "late_depth S AGE" (S seconds of wall clock).
+// "pause_joint_states S", "late_depth S AGE" (S seconds of wall clock), several separated by ';',
+// each optionally "at DELAY ...".
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -41,7 +42,7 @@ class SimRobot {
  private:
   void OnTrajectory(const TrajectoryMsg& msg);
   void OnGripper(double width_m);
-  void OnFault(const std::string& fault);
+  void OnFault(const std::string& faults);
   void Step();  // one physics step: the trajectory, the gripper, held cubes
   void PublishJoints();
   void PublishDepth();
@@ -65,7 +66,8 @@ class SimRobot {
   int trajectories_ = 0, depth_frames_ = 0;
 
   // fault windows, wall clock
-  double drop_depth_until_ = 0, drop_info_until_ = 0, pause_joints_until_ = 0, late_until_ = 0;
+  double drop_depth_from_ = 0, drop_depth_until_ = 0, drop_info_from_ = 0, drop_info_until_ = 0;
+  double pause_joints_from_ = 0, pause_joints_until_ = 0, late_from_ = 0, late_until_ = 0;
   double late_by_s_ = 0.0;
   std::unique_ptr<RosIo> io_;
 };
