@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <random>
 
 #include <opencv2/core.hpp>
 
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct PerceiveArgs {
   std::string scene;       // one scene file, or
-  int scenes = 0;          // this many generated scenes (interlock and uniform in turn)
+  int scenes = 0;          // this many generated scenes (interlock, uniform and touching in turn)
   std::string blocks = "4,8";
   unsigned long long seed = 1;
   std::string noise;       // depth_noise.json
@@ -39,6 +40,50 @@ struct PerceiveArgs {
   std::string out;
   bool json = false;
 };
+
+// a row of two or three cubes touching face to face (each shifted sideways along the shared
+// face) near the bin centre at a random yaw, the other cubes where the uniform generator put
+// them or, if that is too close, anywhere in the centre region (the uniform generator's gap clear)
+scene::Scene TouchingScene(int n, unsigned long long seed, const scene::GeneratorConfig& gen) {
+  scene::Scene s = scene::GenerateUniform(n, seed, gen);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double e = gen.block_edge_m;
+  const double yaw = (unit(rng) - 0.5) * M_PI / 2.0;
+  const Eigen::Vector2d along(std::cos(yaw), std::sin(yaw)), across(-std::sin(yaw), std::cos(yaw));
+  const Eigen::Vector2d c = s.bin.center_xy_m + 0.02 * Eigen::Vector2d(unit(rng) - 0.5, unit(rng) - 0.5);
+  const int k = std::min(n, 2 + static_cast<int>(unit(rng) * 2.0));
+  for (int i = 0; i < k; ++i) {
+    const Eigen::Vector2d p = c + (i - 0.5 * (k - 1)) * e * along + 0.8 * (unit(rng) - 0.5) * e * across;
+    s.blocks[i].p_WB = Eigen::Vector3d(p.x(), p.y(), 0.5 * e);
+    s.blocks[i].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  }
+  // the others one by one; where one finds no room, all of them again (up to 200 times)
+  auto clear = [&](int i) {
+    for (int j = 0; j < i; ++j) {
+      if (scene::FootprintsOverlap(s.blocks[i], s.blocks[j], gen.uniform_min_gap_m)) return false;
+    }
+    return true;
+  };
+  bool placed = false;
+  for (int restart = 0; restart < 200 && !placed; ++restart) {
+    placed = true;
+    for (int i = k; i < n && placed; ++i) {
+      bool ok = restart == 0 && clear(i);  // first: where the uniform generator put it
+      for (int attempt = 0; attempt < 200 && !ok; ++attempt) {
+        const Eigen::Vector2d p = s.bin.center_xy_m + Eigen::Vector2d((unit(rng) - 0.5) * (gen.centre_region_m.x() - e),
+                                                                      (unit(rng) - 0.5) * (gen.centre_region_m.y() - e));
+        s.blocks[i].p_WB = Eigen::Vector3d(p.x(), p.y(), 0.5 * e);
+        s.blocks[i].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd((unit(rng) - 0.5) * M_PI / 2.0, Eigen::Vector3d::UnitZ()));
+        ok = clear(i);
+      }
+      placed = ok;
+    }
+  }
+  if (!placed) throw Error("perceive: no room for the cubes beside the touching row (seed " + std::to_string(seed) + ")");
+  s.provenance = scene::Provenance{"touching", seed};
+  return s;
+}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -81,7 +126,8 @@ void Run(const PerceiveArgs& a) {
     } else {
       const int span = static_cast<int>(range[1] - range[0]) + 1;
       const int n = static_cast<int>(range[0]) + i % span;
-      truth = scene::Generate(i % 2 == 0 ? "interlock" : "uniform", n, a.seed + i, gen);
+      const int kind = i % 3;
+      truth = kind == 2 ? TouchingScene(n, a.seed + i, gen) : scene::Generate(kind == 0 ? "interlock" : "uniform", n, a.seed + i, gen);
     }
     const render::Frame frame = observer.CameraFrame(truth);
     const cv::Mat clean = perception::DepthImage(frame);
@@ -200,7 +246,7 @@ void RegisterPerceiveCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "perceive", "estimate cube poses from a scene's rendered noisy depth; per-cube errors and the solver's verdicts");
   cmd->add_option("scene", args->scene, "scene json (or --scenes)")->check(CLI::ExistingFile);
-  cmd->add_option("--scenes", args->scenes, "generate this many scenes: interlock and uniform in turn")
+  cmd->add_option("--scenes", args->scenes, "generate this many scenes: interlock, uniform and touching (a row of 2-3 cubes face to face) in turn")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--blocks", args->blocks, "MIN,MAX cubes of generated scenes (default 4,8)");
   cmd->add_option("--seed", args->seed, "first scene seed and the noise seed (default 1)");

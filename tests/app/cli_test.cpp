@@ -161,6 +161,32 @@ TEST(Cli, CheckVerdictsComparesBothSolversAndResumesItsFile) {
   fs::remove(out);
 }
 
+TEST(Cli, PerceiveFindsEveryCubeOfNoisyDepthAndAgreesWithTheSolver) {
+  const CliRun r = Cli("perceive --scenes 4 --blocks 4,7 --seed 3 --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  EXPECT_EQ(j["scenes"], 4);
+  EXPECT_EQ(j["cubes"], 4 + 5 + 6 + 7);
+  EXPECT_EQ(j["missed"], 0);
+  EXPECT_EQ(j["extra"], 0);
+  EXPECT_LE(j["position_error_mm"]["max"].get<double>(), 6.0);
+  EXPECT_LE(j["yaw_error_deg"]["max"].get<double>(), 6.0);
+  EXPECT_EQ(j["verdicts_compared"], 4);
+  ASSERT_EQ(j["rows"].size(), 4u);
+  for (const auto& row : j["rows"]) EXPECT_EQ(row["cubes"], row["per_cube"].size()) << row.dump();
+  // one scene file, its outputs, and bad input
+  const fs::path scene = Temp("perceive_scene.json"), out = Temp("perceive_out");
+  ASSERT_EQ(Cli("scene --generate interlock --blocks 5 --seed 2 --out " + scene.string()).code, 0);
+  const CliRun one = Cli("perceive " + scene.string() + " --no-verdicts --out " + out.string());
+  ASSERT_EQ(one.code, 0) << one.out;
+  EXPECT_NE(one.out.find("position error"), std::string::npos) << one.out;
+  for (const char* f : {"depth_noisy.png", "top_mask.png", "objects.png", "bin.png", "estimated_scene.json"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  EXPECT_NE(Cli("perceive").code, 0);
+  EXPECT_NE(Cli("perceive --scenes 2 --blocks 3,9").code, 0);
+}
+
 TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
   const fs::path out = Temp("dataset.jsonl");
   // seeds 68-71 of eight uniform cubes: 69 is unsolvable (every sampler exhausted), the others
