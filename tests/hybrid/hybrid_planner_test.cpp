@@ -4,6 +4,7 @@
 
 #include "engine/common/error.h"
 #include "engine/hybrid/hybrid_world.h"
+#include "engine/perception/images.h"
 #include "engine/pusher/heuristic_pusher.h"
 #include "tests/pusher/pusher_fixture.h"
 
@@ -57,6 +58,37 @@ TEST(HybridPlanner, StagesRunInOrder) {
   planner.step();
   EXPECT_EQ(planner.pushes().size(), 1u);
   EXPECT_TRUE(planner.stage() == Stage::kSolve || planner.stage() == Stage::kPropose);
+}
+
+// the closed loop of a robot: the push as executed is kept, and a re-observed scene replaces
+// the simulated outcome; the next solve works on it (a spread cube: solvable at once)
+TEST(HybridPlanner, ReobserveReplacesThePushedSceneForTheNextSolve) {
+  pusher::HeuristicPusher heuristic(pusher::PusherGeometry::Default());
+  HybridConfig config;
+  config.execute = false;
+  HybridPlanner planner(*World().oracle, &heuristic, config, 1);
+  EXPECT_THROW(planner.Reobserve(pusher::testing::OneBlock(0.5, 0.0)), Error);
+  planner.initialize(pusher::testing::Interlock2x2());
+  EXPECT_FALSE(planner.last_push().has_value());
+  planner.step();  // solve: unsolvable
+  planner.step();  // propose
+  planner.step();  // push, in bullet
+  ASSERT_EQ(planner.pushes().size(), 1u);
+  ASSERT_TRUE(planner.last_push().has_value());
+  EXPECT_EQ(planner.last_push()->valid(), planner.pushes().back().valid);
+  if (planner.last_push()->valid_i) {
+    EXPECT_FALSE(planner.last_push()->trajectory.empty());
+  }
+  const scene::Scene seen = pusher::testing::OneBlock(0.5, 0.0);
+  planner.Reobserve(seen);
+  ASSERT_EQ(planner.scene().blocks.size(), 1u);
+  EXPECT_EQ(planner.scene().blocks[0].p_WB, seen.blocks[0].p_WB);
+  EXPECT_EQ(perception::ImageDifferenceL2(planner.observation().objects, World().oracle->Observe(seen).objects), 0.0);
+  // a valid push goes on to solve the scene given; an invalid one proposes again first
+  while (planner.step() == StepStatus::IN_PROGRESS) {
+  }
+  EXPECT_EQ(planner.status(), StepStatus::SOLVED) << planner.outcome();
+  EXPECT_EQ(planner.last_solve().steps.size(), 2u);  // pick and place of the one cube
 }
 
 TEST(HybridPlanner, TooSmallABudgetIsATimeoutNotASuccess) {
