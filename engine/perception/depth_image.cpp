@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -170,17 +171,20 @@ DepthObservation ObserveDepth(const cv::Mat& depth_m, const render::Camera& came
   const Eigen::Vector2d out_hi = in_hi + Eigen::Vector2d::Constant(bin.wall_thickness_m);
   const double clear = options.wall_clearance_m;
   cv::Mat objects_mask(depth_m.size(), CV_8U), walls_mask(depth_m.size(), CV_8U);
+  // the ray of pixel (u, v) in world axes is R (x_u, y_v, 1): a column term plus a row term
+  std::vector<Eigen::Vector2d> column_xy(depth_m.cols);
+  for (int u = 0; u < depth_m.cols; ++u) column_xy[u] = R.col(0).head<2>() * ((u - camera.cx) / camera.fx);
   cv::parallel_for_(cv::Range(0, depth_m.rows), [&](const cv::Range& rows) {
     for (int v = rows.start; v < rows.end; ++v) {
       const float* d = out.depth_m.ptr<float>(v);
       std::uint8_t* om = objects_mask.ptr<std::uint8_t>(v);
       std::uint8_t* wm = walls_mask.ptr<std::uint8_t>(v);
-      const Eigen::Vector3d row_W = R * Eigen::Vector3d(0.0, (v - camera.cy) / camera.fy, 1.0);
+      const Eigen::Vector2d row_xy = (R * Eigen::Vector3d(0.0, (v - camera.cy) / camera.fy, 1.0)).head<2>();
       for (int u = 0; u < depth_m.cols; ++u) {
         om[u] = wm[u] = 0;
         if (!(d[u] > 0.0f)) continue;
-        const Eigen::Vector3d p_W = t + d[u] * (row_W + R.col(0) * ((u - camera.cx) / camera.fx));
-        const double x = p_W.x(), y = p_W.y();
+        const double x = t.x() + d[u] * (row_xy.x() + column_xy[u].x());
+        const double y = t.y() + d[u] * (row_xy.y() + column_xy[u].y());
         const bool inside = x > in_lo.x() + clear && x < in_hi.x() - clear && y > in_lo.y() + clear && y < in_hi.y() - clear;
         const bool interior_grown = x > in_lo.x() - clear && x < in_hi.x() + clear && y > in_lo.y() - clear && y < in_hi.y() + clear;
         const bool in_outer = x > out_lo.x() - clear && x < out_hi.x() + clear && y > out_lo.y() - clear && y < out_hi.y() + clear;
