@@ -66,6 +66,15 @@ void SimRobot::OnTrajectory(const TrajectoryMsg& msg) {
     active_ = std::move(t);
     active_t_s_ = 0.0;
     ++trajectories_;
+    for (auto it = pending_faults_.begin(); it != pending_faults_.end();) {
+      if (it->first == trajectories_) {
+        const std::string fault = it->second;
+        it = pending_faults_.erase(it);
+        OnFault(fault);
+      } else {
+        ++it;
+      }
+    }
   } catch (const Error& e) {
     RosIo::LogError(std::string("pushtamp-ros-sim: trajectory refused: ") + e.what());
   }
@@ -107,6 +116,15 @@ void SimRobot::OnFault(const std::string& faults) {
     std::string what;
     double delay = 0.0, s = 0.0, age = 0.0;
     in >> what;
+    // "after_trajectory N ...": when the N-th trajectory arrives (in step with the bridge)
+    int n = 0;
+    if (what == "after_trajectory" && (in >> n)) {
+      std::string rest;
+      std::getline(in, rest);
+      pending_faults_.emplace_back(n, rest);
+      RosIo::LogWarn("pushtamp-ros-sim: fault at trajectory " + std::to_string(n) + ":" + rest);
+      continue;
+    }
     if (what == "at") in >> delay >> what;
     in >> s;
     const double from = RosIo::WallNow() + std::max(0.0, delay);

@@ -7,11 +7,14 @@
 // sensor noise model and published with camera_info, joint states at their rate, and a report of
 // where the cubes are. faults for tests come on a topic: "drop_depth S", "drop_camera_info S",
 // "pause_joint_states S", "late_depth S AGE" (S seconds of wall clock), several separated by ';',
-// each optionally "at DELAY ...".
+// each optionally "at DELAY ..." (seconds from now) or "after_trajectory N ..." (when the N-th
+// trajectory arrives).
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/motion/trajectory.h"
 #include "engine/perception/depth_image.h"
@@ -69,6 +72,7 @@ class SimRobot {
   double drop_depth_from_ = 0, drop_depth_until_ = 0, drop_info_from_ = 0, drop_info_until_ = 0;
   double pause_joints_from_ = 0, pause_joints_until_ = 0, late_from_ = 0, late_until_ = 0;
   double late_by_s_ = 0.0;
+  std::vector<std::pair<int, std::string>> pending_faults_;  // (trajectory number, fault)
   std::unique_ptr<RosIo> io_;
 };
 

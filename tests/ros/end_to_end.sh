@@ -54,26 +54,19 @@ start bridge "$bridge"
 wait_for 120 "$work/bridge.log" "ready" || fail "the bridge did not get ready"
 wait_for 60 "$work/report.json" "blocks" || fail "the sim wrote no report"
 
-# faults before the request, in one message (rostopic pub takes seconds): camera_info and depth
-# stop for 14 s (camera_info goes stale after 5 s), then depth comes back stamped 2 s late for 5 s
-pub /pushtamp_sim/fault "drop_camera_info 14; drop_depth 14; at 14 late_depth 5 2.0"
+# every fault in one message (rostopic pub takes seconds), timed by the sim: camera_info and
+# depth stop for 14 s (camera_info goes stale after 5 s), then depth comes back stamped 2 s late
+# for 5 s; joint_states pause for 1.5 s when the 2nd trajectory (the push) arrives; depth stops
+# for 6 s when the 3rd (the way home after the push) arrives, so the observation after the push
+# finds no image newer than the motion's end
+pub /pushtamp_sim/fault "drop_camera_info 14; drop_depth 14; at 14 late_depth 5 2.0; after_trajectory 2 pause_joint_states 1.5; after_trajectory 3 drop_depth 6"
 sleep 4
 start_s=$SECONDS
 rostopic pub -1 /pushtamp/request std_msgs/Empty "{}" >/dev/null 2>&1 || fail "no request sent"
 wait_for 60 "$work/bridge.log" "camera_info missing" || fail "no log line for the missing camera_info"
 wait_for 60 "$work/bridge.log" "late depth image" || fail "no log line for the late depth image"
-# once the first push is on its way: depth dropped for 7 s, so the observation after the push
-# finds none newer than the motion's end; and a joint_states gap while trajectories run (again
-# if the bridge was planning, not moving)
-wait_for 120 "$work/bridge.log" "sent " || fail "no trajectory was sent"
-pub /pushtamp_sim/fault "drop_depth 7; pause_joint_states 1.5"
+wait_for 120 "$work/bridge.log" "joint_states gap" || fail "no log line for the joint_states gap"
 wait_for 60 "$work/bridge.log" "dropped or late depth" || fail "no log line for the dropped depth image"
-for try in 1 2 3 4; do
-  grep -q "joint_states gap" "$work/bridge.log" && break
-  pub /pushtamp_sim/fault "pause_joint_states 1.5"
-  wait_for 6 "$work/bridge.log" "joint_states gap" && break
-done
-grep -q "joint_states gap" "$work/bridge.log" || fail "no log line for the joint_states gap"
 # the first trajectory only after the estimate from fresh depth
 first_estimate=$(grep -n "estimated from depth" "$work/bridge.log" | head -1 | cut -d: -f1)
 first_sent=$(grep -n "sent " "$work/bridge.log" | head -1 | cut -d: -f1)
