@@ -8,6 +8,7 @@ add_subdirectory(render)   # opengl 3.3 core renderer, headless egl, cameras, me
 add_subdirectory(perception) # depth -> binary object and bin images (opencv)
 add_subdirectory(motion)   # ompl planning, collision checking, cartesian lines, trajectories
 add_subdirectory(push)     # the push action on a grid, executed in bullet, with validity checks
+add_subdirectory(teleop)   # jogs, gripper, grasp and release, manual pushes in bullet
 add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch); uses only common
 add_subdirectory(pddl)     # pddl parser, grounding, axioms, heuristic search; uses only common
 add_subdirectory(tamp)     # pddlstream-style solver for bin picking; uses pddl and motion

@@ -82,7 +82,7 @@ json ToJson(const Scene& scene) {
   };
 }
 
-Scene FromJson(const json& j, const std::string& source) {
+Scene FromJson(const json& j, const std::string& source, bool check_placement) {
   JsonReader root(j, "", source);
   const json& version = root.Get("schema_version");
   if (!version.is_number_integer()) throw FieldError(source, "schema_version", "expected an integer");
@@ -119,11 +119,11 @@ Scene FromJson(const json& j, const std::string& source) {
     }
     s.provenance.seed = seed.get<unsigned long long>();
   }
-  Validate(s, source);
+  Validate(s, source, check_placement);
   return s;
 }
 
-void Validate(const Scene& s, const std::string& source) {
+void Validate(const Scene& s, const std::string& source, bool check_placement) {
   if (s.walls.size() != 4) {
     throw FieldError(source, "walls", "expected 4 walls, got " + std::to_string(s.walls.size()));
   }
@@ -141,6 +141,7 @@ void Validate(const Scene& s, const std::string& source) {
     const Box& b = s.blocks[i];
     unique(b, field);
     if (!(b.mass_kg > 0.0)) throw FieldError(source, field + ".mass_kg", "a block must have mass > 0");
+    if (!check_placement) continue;
     const double z = b.p_WB.z();
     if (z < 0.0 || z > s.bin.wall_height_m + 2.0 * b.size_m.maxCoeff()) {
       throw FieldError(source, field + ".pose.p_m", "height " + std::to_string(z) + " m is not on the bin floor or plate");

@@ -15,10 +15,12 @@ nlohmann::json ToJson(const Scene& scene);
 // strict: every field must be present with the right type, the schema version known, and every
 // block inside the bin or on the plate. errors name `source` and the field, e.g.
 // "s.json: field 'blocks[2].pose.p_m': expected an array of 3 numbers"
-Scene FromJson(const nlohmann::json& json, const std::string& source);
+// check_placement false: blocks may lie anywhere (a scene the robot is changing, as a
+// teleoperation snapshot records it, with a cube in the hand); everything else is checked the same
+Scene FromJson(const nlohmann::json& json, const std::string& source, bool check_placement = true);
 
 // checks a scene made in code the same way FromJson checks a file
-void Validate(const Scene& scene, const std::string& source);
+void Validate(const Scene& scene, const std::string& source, bool check_placement = true);
 
 Scene LoadScene(const std::filesystem::path& path);
 // written atomically: a failed save leaves the old file as it was
