@@ -14,3 +14,4 @@ add_subdirectory(pddl)     # pddl parser, grounding, axioms, heuristic search; u
 add_subdirectory(tamp)     # pddlstream-style solver for bin picking; uses pddl and motion
 add_subdirectory(pusher)   # the pusher: push env (solver reward), learned / random / heuristic pushers, episodes
 add_subdirectory(hybrid)   # the hybrid planner: solve, push until solvable, execute the plan in bullet
+add_subdirectory(record)   # demo recording to ros 1 bags (librosbag) and deterministic replay

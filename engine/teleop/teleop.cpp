@@ -149,9 +149,12 @@ void Teleop::Build(const Snapshot& snapshot) {
   held_ = snapshot.held;
   if (held_) world_->Attach(held_->block, model_.tool_link, held_->X_TB);
   time_s_ = snapshot.time_s;
+  stepped_ = false;
 }
 
 scene::Scene Teleop::Scene() const {
+  // a world not yet stepped holds the scene it was built from (bullet's read-back would round it)
+  if (!stepped_) return scene_;
   scene::Scene s = scene_;
   world_->ReadBack(s);
   return s;
@@ -159,9 +162,16 @@ scene::Scene Teleop::Scene() const {
 
 Snapshot Teleop::State() const { return Snapshot{Scene(), q_, held_, time_s_}; }
 
-void Teleop::Rebase() {
+void Teleop::Rebase() { Reset(State()); }
+
+void Teleop::Reset(const Snapshot& snapshot) {
   // through json, so a world rebuilt from a recorded snapshot starts from the same bits
-  Build(SnapshotFromJson(ToJson(State()), "teleop state"));
+  Snapshot s = SnapshotFromJson(ToJson(snapshot), "teleop state");
+  if (s.q.size() != model_.tree.num_positions()) {
+    throw Error("teleop: expected " + std::to_string(model_.tree.num_positions()) + " joint positions, got " +
+                std::to_string(s.q.size()));
+  }
+  Build(s);
 }
 
 MoveResult Teleop::MoveTo(const Eigen::VectorXd& q_target) {
@@ -176,6 +186,7 @@ MoveResult Teleop::MoveTo(const Eigen::VectorXd& q_target) {
   }
   const Eigen::VectorXd q0 = q_;
   // the links follow the interpolated configuration one step at a time, pushing what they meet
+  if (n > 0 || options_.settle_steps > 0) stepped_ = true;
   for (int k = 1; k <= n; ++k) {
     q_ = k == n ? q_target : Eigen::VectorXd(q0 + dq * (static_cast<double>(k) / n));
     world_->MoveRobotTo(q_);
@@ -303,6 +314,7 @@ MoveResult Teleop::Release() {
   q[model_.finger] = std::clamp(std::max(options_.open_finger_m, finger_m()), j.lower, j.upper);
   MoveResult r = MoveTo(q);
   // the cube drops and comes to rest
+  stepped_ = true;
   const sim::SettleResult s = world_->Settle(options_.release_settle_s);
   const int steps = static_cast<int>(std::lround(s.simulated_s / world_->options().time_step_s));
   r.steps += steps;
@@ -312,6 +324,7 @@ MoveResult Teleop::Release() {
 
 MoveResult Teleop::Wait(int steps) {
   if (steps < 0) throw Error("teleop: wait needs steps >= 0, got " + std::to_string(steps));
+  if (steps > 0) stepped_ = true;
   world_->Step(steps);
   time_s_ += steps * world_->options().time_step_s;
   return {true, "", steps};
@@ -325,8 +338,7 @@ MoveResult Teleop::Push(push::PushExecutor& executor, const push::PushAction& ac
   out.ok = r.valid_i;
   out.reason = r.reason_i;
   out.steps = static_cast<int>(std::lround(r.simulated_s / world_->options().time_step_s));
-  Snapshot next{r.scene_after, r.q_after.size() == q_.size() ? r.q_after : q_, std::nullopt, time_s_ + r.simulated_s};
-  Build(SnapshotFromJson(ToJson(next), "push result"));
+  Reset({r.scene_after, r.q_after.size() == q_.size() ? r.q_after : q_, std::nullopt, time_s_ + r.simulated_s});
   if (result) *result = std::move(r);
   return out;
 }

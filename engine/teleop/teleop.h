@@ -123,6 +123,8 @@ class Teleop {
   // the current state; Rebase() rebuilds the world from it so what follows depends only on it
   Snapshot State() const;
   void Rebase();
+  // a fresh world at a state (an action done elsewhere, as the hybrid planner's execution)
+  void Reset(const Snapshot& snapshot);
 
   const robot::RobotModel& model() const { return model_; }
   const TeleopOptions& options() const { return options_; }
@@ -152,6 +154,7 @@ class Teleop {
   Eigen::VectorXd q_;
   std::optional<Held> held_;
   double time_s_ = 0.0;
+  bool stepped_ = false;  // false until the world built from scene_ has been stepped
   // the finger pad (collision box of the finger link) in the tool frame with the fingers closed
   Eigen::Vector3d pad_half_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d pad_centre_T_ = Eigen::Vector3d::Zero();
