@@ -16,10 +16,12 @@ add_executable(pushtamp
   pushtamp/cmd_hybrid.cpp
   pushtamp/cmd_evaluate.cpp
   pushtamp/cmd_check_verdicts.cpp
+  pushtamp/cmd_teleop.cpp
+  pushtamp/cmd_replay.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push
-  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher pushtamp_hybrid
+  pushtamp_rl pushtamp_pddl pushtamp_tamp pushtamp_pusher pushtamp_hybrid pushtamp_teleop pushtamp_record
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # the workstation (ui/): a glfw window, or --headless with scripted inputs and screenshots

@@ -5,6 +5,7 @@
 #include "app/pushtamp/commands.h"
 #include "engine/hybrid/hybrid_world.h"
 #include "engine/hybrid/report.h"
+#include "engine/record/hybrid_recording.h"
 #include "engine/scene/scene_json.h"
 
 namespace pushtamp::app {
@@ -12,7 +13,7 @@ namespace pushtamp::app {
 namespace {
 
 struct HybridArgs {
-  std::string scene, pusher = "learned", policy, out;
+  std::string scene, pusher = "learned", policy, out, record;
   double budget_s = 20.0;
   int max_pushes = 10;
   unsigned long long seed = 1;
@@ -32,11 +33,26 @@ void Run(const HybridArgs& a) {
   config.budget_s = a.budget_s;
   config.max_pushes = a.max_pushes;
   hybrid::HybridPlanner planner(*world.oracle, pusher.get(), config, a.seed);
-  planner.initialize(scene);
+  StepStatus status = planner.initialize(scene);
   const cv::Mat start = planner.observation().objects.clone();
-  planner.search();
+  if (a.record.empty()) {
+    planner.search();
+  } else {
+    // each push and the execution recorded as the planner steps (observations through the oracle)
+    teleop::Teleop t(*world.model, scene);
+    record::ActionContext context;
+    record::Recorder recorder(a.record, t, context,
+                              [&](const scene::Scene& s) { return world.oracle->Observe(s); });
+    record::HybridRecording recording(recorder);
+    while (status == StepStatus::IN_PROGRESS) {
+      status = planner.step();
+      recording.AfterStep(planner);
+    }
+    recorder.Close();
+  }
   nlohmann::json r = hybrid::HybridJson(planner, a.pusher);
   r["scene"] = a.scene;
+  if (!a.record.empty()) r["record"] = a.record;
   if (!a.out.empty()) r["files"] = hybrid::WriteHybridFiles(a.out, planner, *world.oracle, start, a.scene + ": " + a.pusher);
   PrintResult(a.json, r, [&] {
     std::printf("%s: %s after %d push(es) (%d invalid), %d of %d cubes on the plate, %.2f s: %s\n", a.scene.c_str(),
@@ -61,6 +77,7 @@ void RegisterHybridCommand(CLI::App& app) {
   cmd->add_option("--max-pushes", args->max_pushes, "most pushes")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "seed of the pusher's draws");
   cmd->add_option("--out", args->out, "write push images, the final scene and a contact sheet here");
+  cmd->add_option("--record", args->record, "record the run's pushes and execution to this ros bag (pushtamp replay reads it)");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });
 }

@@ -19,5 +19,7 @@ void RegisterEvalPusherCommand(CLI::App& app);
 void RegisterHybridCommand(CLI::App& app);
 void RegisterEvaluateCommand(CLI::App& app);
 void RegisterCheckVerdictsCommand(CLI::App& app);
+void RegisterTeleopCommand(CLI::App& app);
+void RegisterReplayCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterHybridCommand(app);
   pushtamp::app::RegisterEvaluateCommand(app);
   pushtamp::app::RegisterCheckVerdictsCommand(app);
+  pushtamp::app::RegisterTeleopCommand(app);
+  pushtamp::app::RegisterReplayCommand(app);
 
   try {
     app.parse(argc, argv);

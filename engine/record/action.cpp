@@ -46,7 +46,11 @@ json GripperAction(double finger_m) { return {{"type", "gripper"}, {"finger_m", 
 json GraspAction() { return {{"type", "grasp"}}; }
 json ReleaseAction() { return {{"type", "release"}}; }
 json WaitAction(int steps) { return {{"type", "wait"}, {"steps", steps}}; }
-json PushAction(const push::PushAction& a) { return {{"type", "push"}, {"cells", {a.sx, a.sy, a.ex, a.ey}}}; }
+json PushAction(const push::PushAction& a, bool from_home) {
+  json j = {{"type", "push"}, {"cells", {a.sx, a.sy, a.ex, a.ey}}};
+  if (from_home) j["home"] = true;
+  return j;
+}
 json ExecutePlanAction(const tamp::SolveResult& plan) { return {{"type", "execute_plan"}, {"plan", tamp::ToJson(plan, true)}}; }
 
 tamp::SolveResult PlanFromJson(const json& j, const std::string& source) {
@@ -103,6 +107,7 @@ teleop::MoveResult Apply(teleop::Teleop& t, const json& action, const std::strin
     for (int k = 0; k < 4; ++k) {
       if (c[k] != static_cast<double>(static_cast<int>(c[k]))) throw FieldError(source, "cells", "expected integers");
     }
+    const bool home = r.Has("home") && r.Bool("home");
     if (!context.pusher) throw FileError(source, "a push action needs a push executor (none was given)");
     push::PushExecutor& executor = context.pusher();
     try {
@@ -110,7 +115,16 @@ teleop::MoveResult Apply(teleop::Teleop& t, const json& action, const std::strin
     } catch (const Error& e) {
       throw FieldError(source, "cells", e.what());
     }
-    return t.Push(executor, a);
+    if (!home) return t.Push(executor, a);
+    // the hybrid planner's pushes start and end at the scene's start configuration
+    if (t.held()) return {false, "a cube is held: release it before pushing", 0};
+    const scene::Scene scene = t.Scene();
+    const Eigen::VectorXd q_home =
+        t.model().FullPositions(Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
+    t.Reset({scene, q_home, std::nullopt, t.time_s()});
+    const teleop::MoveResult out = t.Push(executor, a);
+    t.Reset({t.Scene(), q_home, std::nullopt, t.time_s()});
+    return out;
   }
   if (type == "execute_plan") {
     const tamp::SolveResult plan = PlanFromJson(r.Get("plan"), source);

@@ -8,7 +8,9 @@
 //   gripper      {"finger_m": opening of each finger}
 //   grasp, release
 //   wait         {"steps": n}
-//   push         {"cells": [sx, sy, ex, ey]}              (a manual push or an applied proposal)
+//   push         {"cells": [sx, sy, ex, ey], "home": b}   (a manual push or an applied proposal; with
+//                "home": true it starts and ends at the scene's start configuration, as the hybrid
+//                planner's pushes do)
 //   execute_plan {"plan": tamp::ToJson(plan, with_paths)} (a hybrid run's execution)
 // every action may carry "by" (who chose it: "teleop", "pusher", "hybrid", "script"), which replay ignores.
 #include <functional>
@@ -42,7 +44,7 @@ nlohmann::json GripperAction(double finger_m);
 nlohmann::json GraspAction();
 nlohmann::json ReleaseAction();
 nlohmann::json WaitAction(int steps);
-nlohmann::json PushAction(const push::PushAction& action);
+nlohmann::json PushAction(const push::PushAction& action, bool from_home = false);
 nlohmann::json ExecutePlanAction(const tamp::SolveResult& plan);
 
 // the plan an execute_plan action carries (only what tamp::ExecutePlan reads); errors name source

@@ -76,8 +76,8 @@ teleop::TeleopOptions TeleopOptionsFromJson(const json& j, const std::string& so
 }
 
 Recorder::Recorder(const std::filesystem::path& path, teleop::Teleop& teleop, ActionContext& context,
-                   perception::Observer* observer, const RecorderOptions& options)
-    : writer_(path, options.compression), teleop_(teleop), context_(context), observer_(observer), options_(options) {
+                   ObserveFn observe, const RecorderOptions& options)
+    : writer_(path, options.compression), teleop_(teleop), context_(context), observe_(std::move(observe)), options_(options) {
   teleop_.Rebase();
   t0_s_ = options_.start_stamp_s > 0.0
               ? options_.start_stamp_s
@@ -119,8 +119,8 @@ void Recorder::WriteState() {
     positions.push_back(s.q[i]);
   }
   writer_.WriteJointState(kJointTopic, t, names, positions);
-  if (observer_ && (!observed_ || LargestMove(s.scene, last_observed_) > options_.observe_change_m)) {
-    const perception::Observation o = observer_->Observe(s.scene);
+  if (observe_ && (!observed_ || LargestMove(s.scene, last_observed_) > options_.observe_change_m)) {
+    const perception::Observation o = observe_(s.scene);
     const std::vector<std::uint8_t> objects = Mono8(o.objects), bin = Mono8(o.bin);
     writer_.WriteMono8(kObservationTopic, t, o.objects.rows, o.objects.cols, objects.data(), "bin_interior");
     writer_.WriteMono8(kBinObservationTopic, t, o.bin.rows, o.bin.cols, bin.data(), "bin_outer");

@@ -10,6 +10,7 @@
 //   /pushtamp/observation_bin  sensor_msgs/Image mono8  the binary bin image
 // stamps: the wall clock when recording began plus the simulated time since.
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,7 +21,7 @@
 #include "engine/teleop/teleop.h"
 
 namespace pushtamp::perception {
-class Observer;
+struct Observation;
 }  // namespace pushtamp::perception
 
 namespace pushtamp::record {
@@ -45,12 +46,15 @@ struct RecorderOptions {
 nlohmann::json ToJson(const teleop::TeleopOptions& options);
 teleop::TeleopOptions TeleopOptionsFromJson(const nlohmann::json& json, const std::string& source);
 
+// renders a scene's binary observation (e.g. perception::Observer::Observe with its gl context current)
+using ObserveFn = std::function<perception::Observation(const scene::Scene&)>;
+
 class Recorder {
  public:
   // rebases the teleop (so the recording depends only on its start state) and writes the info
-  // message and the start state. the observer (optional) needs a current gl context.
+  // message and the start state. without observe no observations are recorded.
   Recorder(const std::filesystem::path& path, teleop::Teleop& teleop, ActionContext& context,
-           perception::Observer* observer = nullptr, const RecorderOptions& options = {});
+           ObserveFn observe = nullptr, const RecorderOptions& options = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -75,7 +79,7 @@ class Recorder {
   BagWriter writer_;
   teleop::Teleop& teleop_;
   ActionContext& context_;
-  perception::Observer* observer_;
+  ObserveFn observe_;
   RecorderOptions options_;
   double t0_s_ = 0.0, last_stamp_s_ = 0.0;
   int seq_ = 0;

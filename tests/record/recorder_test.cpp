@@ -86,7 +86,7 @@ TEST(Recorder, RecordsObservationsWhenTheCubesMove) {
   teleop::Teleop t(Model(), Cubes({{0.5, 0.0}}));
   const std::vector<nlohmann::json> session = testing::PickSession(t.q());
   {
-    Recorder r(path, t, context, &observer);
+    Recorder r(path, t, context, [&](const scene::Scene& s) { return observer.Observe(s); });
     for (const nlohmann::json& a : session) r.Apply(a);
     r.Close();
   }

@@ -166,7 +166,7 @@ TEST(Replay, AManualPushReplaysInBullet) {
   teleop::Teleop t(Model(), Cubes({{0.5, 0.0}}));
   const scene::Scene before = t.Scene();
   {
-    Recorder r(path, t, context, &observer);
+    Recorder r(path, t, context, [&](const scene::Scene& s) { return observer.Observe(s); });
     const teleop::MoveResult m = r.Apply(PushAction({10, 11, 10, 21}));
     ASSERT_TRUE(m.ok) << m.reason;
     r.Apply(JogJointAction(0, 0.1));
