@@ -75,6 +75,24 @@ TEST(TeleopCli, ARecordedSessionReplaysAndRosbagReadsIt) {
   for (const auto& p : {scene, script, bag}) fs::remove(p);
 }
 
+TEST(TeleopCli, ARecordedHybridRunReplays) {
+  // the default demo scene (interlock, 5 cubes, seed 0): the solver fails, one push, the plan runs
+  const fs::path scene = Temp("interlock.json"), bag = Temp("hybrid.bag");
+  ASSERT_EQ(Cli("scene --generate interlock --blocks 5 --seed 0 --out " + scene.string()).code, 0);
+  const CliRun h = Cli("hybrid " + scene.string() + " --record " + bag.string() + " --json");
+  ASSERT_EQ(h.code, 0) << h.out;
+  const nlohmann::json hj = nlohmann::json::parse(h.out.substr(h.out.find('{')));
+  const int pushes = hj["pushes"].get<int>();
+  const CliRun r = Cli("replay " + bag.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const nlohmann::json rj = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  EXPECT_EQ(rj["reproduced"], true);
+  EXPECT_EQ(rj["steps"], pushes + 1);
+  EXPECT_EQ(rj["actions"].value("push", 0), pushes);
+  EXPECT_EQ(rj["actions"]["execute_plan"], 1);
+  for (const auto& p : {scene, bag}) fs::remove(p);
+}
+
 TEST(TeleopCli, BadInputNamesTheFile) {
   const fs::path missing = Temp("missing.bag");
   CliRun r = Cli("replay " + missing.string());
