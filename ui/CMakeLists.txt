@@ -24,13 +24,14 @@ add_library(pushtamp_ui
   panels/log_panel.cpp
   panels/observation_panel.cpp
   panels/push_panel.cpp
+  panels/teleop_panel.cpp
   studio.cpp
   headless.cpp
   script.cpp
   windowed.cpp
 )
 target_link_libraries(pushtamp_ui
-  PUBLIC pushtamp_perception pushtamp_render pushtamp_robot pushtamp_scene pushtamp_common
+  PUBLIC pushtamp_record pushtamp_perception pushtamp_render pushtamp_robot pushtamp_scene pushtamp_common
          PkgConfig::IMGUI nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::GLFW3 OpenGL::OpenGL Threads::Threads ${CMAKE_DL_LIBS})
 

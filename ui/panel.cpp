@@ -24,6 +24,7 @@ std::vector<std::unique_ptr<Panel>> DefaultPanels() {
   panels.push_back(MakeLogPanel());
   panels.push_back(MakeObservationPanel());
   panels.push_back(MakePushPanel());
+  panels.push_back(MakeTeleopPanel());
   return panels;
 }
 

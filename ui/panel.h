@@ -46,6 +46,7 @@ std::unique_ptr<Panel> MakeViewportPanel();
 std::unique_ptr<Panel> MakeLogPanel();
 std::unique_ptr<Panel> MakeObservationPanel();
 std::unique_ptr<Panel> MakePushPanel();
+std::unique_ptr<Panel> MakeTeleopPanel();
 std::vector<std::unique_ptr<Panel>> DefaultPanels();
 
 }  // namespace pushtamp::ui

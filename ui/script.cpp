@@ -34,6 +34,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"hover", {{"widget", true}, {"at", false}}},
       {"wait_plan", {{"timeout_s", false}}},
       {"frames", {{"count", true}}},
+      {"show_panel", {{"title", true}}},
       {"screenshot", {{"path", true}}},
   };
   return actions;
@@ -130,7 +131,7 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
       if (required && !steps[i].contains(key)) throw FieldError(source, r.Child(key), "missing field");
     }
     // types
-    for (const char* key : {"path", "widget", "generator", "key", "button"}) {
+    for (const char* key : {"path", "widget", "generator", "key", "button", "title"}) {
       if (steps[i].contains(key)) r.String(key);
     }
     if (steps[i].contains("button")) {
@@ -288,6 +289,12 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       }
       p.Frame();
       p.CheckNoNewError(step, errors_before);
+    } else if (step.action == "show_panel") {
+      // brings a tab to the front (Studio::ShowPanel), then two frames to draw it
+      const std::string title = f["title"].get<std::string>();
+      if (!studio.ShowPanel(title)) throw Error(step.where + " (show_panel): no panel titled '" + title + "'");
+      p.Frame();
+      p.Frame();
     } else if (step.action == "frames") {
       for (int k = 0; k < f["count"].get<int>(); ++k) p.Frame();
     } else if (step.action == "screenshot") {

@@ -105,6 +105,9 @@ class StudioState {
   bool solving = false;
   double solve_started_s = 0.0;  // wall clock
 
+  // ---- teleoperation (ui/panels/teleop_panel.cpp) ----
+  std::string record_path;  // pushtamp-studio --record: the teleop panel records from the first frame
+
   // ---- the 3d view ----
   OrbitCamera view_camera;
   int view_renders = 0;  // how many times the 3d view was rendered (skipped while nothing changed)

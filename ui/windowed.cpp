@@ -66,6 +66,7 @@ WindowedResult RunWindowed(const StudioConfig& config, const WindowedOptions& op
   // the studio (textures, renderer) must go before the context: its own scope
   {
     Studio studio(config, options.scene_path);
+    studio.state().record_path = options.record_path;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
     while (!glfwWindowShouldClose(session.window)) {

@@ -11,6 +11,7 @@ struct WindowedOptions {
   int max_frames = 0;           // stop after this many frames; 0 = until the window closes
   std::string screenshot_path;  // if set, the last frame's window contents as a png
   bool vsync = true;
+  std::string record_path;      // if set, the teleop panel records the session to this ros bag
 };
 
 struct WindowedResult {

@@ -20,7 +20,7 @@ namespace {
 
 struct Args {
   bool headless = false;
-  std::string script, screenshot, scene, config, size, egl = "auto";
+  std::string script, screenshot, scene, config, size, egl = "auto", record;
   int frames = -1;
   bool no_vsync = false;
   bool json = false;
@@ -57,6 +57,7 @@ int RunHeadless(const Args& a, const pushtamp::ui::StudioConfig& config) {
   result["gl"] = driver.context().description();
   result["size"] = {config.width_px, config.height_px};
   ui::ScriptResult played;
+  studio.state().record_path = a.record;
   if (script) {
     played = ui::RunScript(*script, driver, studio);
     result["script"] = a.script;
@@ -70,6 +71,12 @@ int RunHeadless(const Args& a, const pushtamp::ui::StudioConfig& config) {
     if (driver.frames() == 0) driver.RunFrame(studio);
     ui::WriteScreenshot(driver, screenshot);
     played.screenshots.push_back(screenshot);
+  }
+  if (!a.record.empty()) {
+    // the teleop panel closes the bag on the frame after the path is cleared
+    studio.state().record_path.clear();
+    driver.RunFrame(studio);
+    result["record"] = a.record;
   }
   result["frames"] = driver.frames();
   result["screenshots"] = played.screenshots;
@@ -95,6 +102,7 @@ int RunWindow(const Args& a, const pushtamp::ui::StudioConfig& config) {
   options.max_frames = std::max(a.frames, 0);
   options.screenshot_path = a.screenshot;
   options.vsync = !a.no_vsync;
+  options.record_path = a.record;
   if (!options.screenshot_path.empty() && options.max_frames == 0) {
     throw Error("--screenshot in a window needs --frames N (the shot is the last frame)");
   }
@@ -124,6 +132,7 @@ int main(int argc, char** argv) {
   app.add_option("--frames", a.frames, "window: stop after N frames; headless: N extra frames after the script");
   app.add_option("--egl", a.egl, "headless egl platform: auto, device or surfaceless");
   app.add_flag("--no-vsync", a.no_vsync, "window: do not wait for vertical sync");
+  app.add_option("--record", a.record, "record the session (teleoperation, pushes, scene changes) to this ros bag");
   app.add_flag("--json", a.json, "print one json object");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -16,12 +16,12 @@ find_library(CPP_COMMON_LIBRARY cpp_common REQUIRED)
 find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
-add_library(pushtamp_record action.cpp bag.cpp default_actions.cpp hybrid_recording.cpp recorder.cpp replay.cpp)
+add_library(pushtamp_record action.cpp bag.cpp default_actions.cpp recorder.cpp replay.cpp)
 set_source_files_properties(bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
 target_include_directories(pushtamp_record SYSTEM PRIVATE
   ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
   ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})
 target_link_libraries(pushtamp_record
-  PUBLIC pushtamp_teleop pushtamp_hybrid pushtamp_tamp pushtamp_push
+  PUBLIC pushtamp_teleop pushtamp_tamp pushtamp_push
   PRIVATE ${ROSBAG_STORAGE_LIBRARY} ${ROSCPP_SERIALIZATION_LIBRARY} ${ROSTIME_LIBRARY} ${CPP_COMMON_LIBRARY}
           ${CONSOLE_BRIDGE_LIBRARY} opencv_core)

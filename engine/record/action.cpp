@@ -52,6 +52,7 @@ json PushAction(const push::PushAction& a, bool from_home) {
   return j;
 }
 json ExecutePlanAction(const tamp::SolveResult& plan) { return {{"type", "execute_plan"}, {"plan", tamp::ToJson(plan, true)}}; }
+json SetStateAction(const teleop::Snapshot& snapshot) { return {{"type", "set_state"}, {"snapshot", teleop::ToJson(snapshot)}}; }
 
 tamp::SolveResult PlanFromJson(const json& j, const std::string& source) {
   const JsonReader r(j, "plan", source);
@@ -138,6 +139,13 @@ teleop::MoveResult Apply(teleop::Teleop& t, const json& action, const std::strin
     out.steps = static_cast<int>(std::lround(e.simulated_s / dt));
     t.Reset({e.scene_after, plan.home, std::nullopt, t.time_s() + e.simulated_s});
     return out;
+  }
+  if (type == "set_state") {
+    teleop::Snapshot snapshot = teleop::SnapshotFromJson(r.Get("snapshot"), source + " snapshot");
+    if (snapshot.q.size() != t.q().size()) throw FieldError(source, "snapshot.q_rad", "wrong number of joint positions");
+    snapshot.time_s = t.time_s();
+    t.Reset(snapshot);
+    return {true, "", 0};
   }
   throw FieldError(source, "type", "unknown action \"" + type + "\"");
 }

@@ -12,6 +12,7 @@
 //                "home": true it starts and ends at the scene's start configuration, as the hybrid
 //                planner's pushes do)
 //   execute_plan {"plan": tamp::ToJson(plan, with_paths)} (a hybrid run's execution)
+//   set_state    {"snapshot": teleop::ToJson(snapshot)}  (the scene replaced: loaded, generated, undone)
 // every action may carry "by" (who chose it: "teleop", "pusher", "hybrid", "script"), which replay ignores.
 #include <functional>
 #include <string>
@@ -46,6 +47,7 @@ nlohmann::json ReleaseAction();
 nlohmann::json WaitAction(int steps);
 nlohmann::json PushAction(const push::PushAction& action, bool from_home = false);
 nlohmann::json ExecutePlanAction(const tamp::SolveResult& plan);
+nlohmann::json SetStateAction(const teleop::Snapshot& snapshot);
 
 // the plan an execute_plan action carries (only what tamp::ExecutePlan reads); errors name source
 tamp::SolveResult PlanFromJson(const nlohmann::json& plan, const std::string& source);
