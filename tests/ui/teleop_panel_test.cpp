@@ -1,6 +1,6 @@
 // the teleop panel driven by a headless studio script: joint and tool jogs, the gripper, a manual
-// push dragged on its grid, a push from the push panel, all recorded with --record; the bag
-// replays with every snapshot reproduced
+// push dragged on its grid, a push from the push panel and its undo, all recorded with --record;
+// the bag replays with every snapshot reproduced
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -42,6 +42,8 @@ TEST(TeleopPanel, AScriptedSessionIsRecordedAndReplays) {
   steps.push_back({{"do", "click_cell"}, {"cell", {20, 2}}});
   steps.push_back({{"do", "click_cell"}, {"cell", {20, 10}}});
   steps.push_back({{"do", "execute_push"}});
+  // undone: recorded as a new state, not as a push
+  steps.push_back({{"do", "undo_push"}});
   steps.push_back({{"do", "show_panel"}, {"title", "Teleop"}});
   steps.push_back({{"do", "screenshot"}, {"path", (dir / "pushtamp_teleop_panel.png").string()}});
   std::ofstream(script) << nlohmann::json{{"steps", steps}}.dump(2);
@@ -54,23 +56,79 @@ TEST(TeleopPanel, AScriptedSessionIsRecordedAndReplays) {
   ASSERT_TRUE(fs::exists(bag)) << result["log"].dump(1);
   const pushtamp::robot::RobotModel model = pushtamp::robot::RobotModel::LoadDefault();
   const pushtamp::record::Recording rec = pushtamp::record::ReadRecording(bag, model);
-  // 7 panel actions, the dragged push, the push panel's push
+  // 7 panel actions, the dragged push, the push panel's push, its undo
   std::string types;
   for (const auto& a : rec.actions) types += a["action"]["type"].get<std::string>() + " ";
-  ASSERT_EQ(rec.actions.size(), 9u) << types << result["log"].dump(1);
+  ASSERT_EQ(rec.actions.size(), 10u) << types << result["log"].dump(1);
   EXPECT_EQ(rec.actions[1]["action"]["type"], "jog_joint");
   EXPECT_EQ(rec.actions[4]["action"]["type"], "jog_tool");
   EXPECT_EQ(rec.actions[7]["action"]["type"], "push");
   EXPECT_EQ(rec.actions[8]["action"]["by"], "studio");
   EXPECT_EQ(rec.actions[8]["action"]["cells"], nlohmann::json({20, 2, 20, 10}));
+  EXPECT_EQ(rec.actions[9]["action"]["type"], "set_state");
   for (const auto& a : rec.actions) EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
   EXPECT_GE(rec.observations, 2);
   pushtamp::record::DefaultActions actions(model);
   const pushtamp::record::ReplayReport r = pushtamp::record::Replay(bag, model, actions.context());
   EXPECT_TRUE(r.reproduced) << r.ToJson().dump();
-  EXPECT_EQ(r.steps, 9);
+  EXPECT_EQ(r.steps, 10);
   fs::remove(script);
   fs::remove(bag);
+#endif
+}
+
+// the test scene with one cube at (0.5, 0) and the robot starting top-down 6 cm above its centre
+fs::path OneCubeUnderTheHand(const fs::path& dir) {
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(kScene));
+  nlohmann::json cube = j["blocks"][0];
+  cube["pose"] = {{"p_m", {0.5, 0.0, 0.025}}, {"q_wxyz", {1, 0, 0, 0}}};
+  j["blocks"] = nlohmann::json::array({cube});
+  // ik of the tool at (0.5, 0, 0.085) pointing down (pushtamp ik --pose 0.5,0,0.085,3.14159265,0,0)
+  j["robot"]["q_start_rad"] = {-0.0492061, 0.3108773, 0.0451164, -2.3951702, -0.0326734, 2.7055471, 0.8087656};
+  j["robot"]["finger_m"] = 0.04;
+  const fs::path p = dir / "pushtamp_teleop_one_cube.json";
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+TEST(TeleopPanel, GraspLiftAndReleaseThroughTheButtons) {
+#ifndef PUSHTAMP_STUDIO_PATH
+  FAIL() << "pushtamp-studio not built";
+#else
+  const fs::path dir = pushtamp::testing_support::TestTempDir();
+  const fs::path scene = OneCubeUnderTheHand(dir);
+  const fs::path script = dir / "pushtamp_teleop_grasp.json", bag = dir / "pushtamp_teleop_grasp.bag";
+  nlohmann::json steps = nlohmann::json::array();
+  steps.push_back({{"do", "show_panel"}, {"title", "Teleop"}});
+  steps.push_back(Click("teleop.grasp"));  // nothing between the fingers yet: the button is disabled
+  std::ofstream(script) << nlohmann::json{{"steps", steps}}.dump(2);
+  const std::string studio = std::string(PUSHTAMP_STUDIO_PATH) + " --headless --scene " + scene.string() + " --script ";
+  auto refused = pushtamp::testing_support::RunShell(studio + script.string() + " --record " + bag.string());
+  EXPECT_EQ(refused.exit_code(), 1) << refused.output;
+  EXPECT_NE(refused.output.find("'teleop.grasp' is disabled"), std::string::npos) << refused.output;
+  steps = nlohmann::json::array();
+  steps.push_back({{"do", "show_panel"}, {"title", "Teleop"}});
+  for (int k = 0; k < 6; ++k) steps.push_back(Click("teleop.tool.z-"));  // 1 cm each: down to the cube's centre
+  steps.push_back(Click("teleop.grasp"));
+  for (int k = 0; k < 3; ++k) steps.push_back(Click("teleop.tool.z+"));
+  steps.push_back(Click("teleop.release"));
+  std::ofstream(script) << nlohmann::json{{"steps", steps}}.dump(2);
+  const auto run = pushtamp::testing_support::RunShell(studio + script.string() + " --record " + bag.string() + " --json");
+  ASSERT_EQ(run.exit_code(), 0) << run.output;
+  const pushtamp::robot::RobotModel model = pushtamp::robot::RobotModel::LoadDefault();
+  const pushtamp::record::Recording rec = pushtamp::record::ReadRecording(bag, model);
+  ASSERT_EQ(rec.actions.size(), 11u);
+  EXPECT_EQ(rec.actions[6]["action"]["type"], "grasp");
+  for (const auto& a : rec.actions) EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
+  // held and lifted 3 cm in the hand, then down on the floor again after the release
+  ASSERT_TRUE(rec.snapshots[9].held);
+  EXPECT_EQ(rec.snapshots[9].held->block, rec.start.scene.blocks[0].name);
+  EXPECT_NEAR(rec.snapshots[9].scene.blocks[0].p_WB.z(), 0.055, 2e-3);
+  EXPECT_FALSE(rec.snapshots[10].held);
+  EXPECT_NEAR(rec.snapshots[10].scene.blocks[0].p_WB.z(), 0.025, 2e-3);
+  pushtamp::record::DefaultActions actions(model);
+  EXPECT_TRUE(pushtamp::record::Replay(bag, model, actions.context()).reproduced);
+  for (const auto& p : {scene, script, bag}) fs::remove(p);
 #endif
 }
 

@@ -104,7 +104,7 @@ class TeleopPanel : public Panel {
       return *executor_;
     };
     scene_version_ = s.scene_version;
-    push_version_ = s.push_version;
+    history_size_ = s.history.size();
     s.log.Info("teleop: started from the current scene");
   }
 
@@ -114,7 +114,8 @@ class TeleopPanel : public Panel {
     if (s.scene_version == scene_version_) return;
     const teleop::Snapshot now{s.scene, s.robot_q, std::nullopt, teleop_->time_s()};
     if (recorder_) {
-      if (s.push_version != push_version_ && s.last_push) {
+      // a push adds to the history; an undo or a new scene does not
+      if (s.history.size() > history_size_ && s.last_push) {
         const PushCells& c = s.last_push->cells;
         nlohmann::json a = record::PushAction({c.sx, c.sy, c.ex, c.ey});
         a["by"] = "studio";
@@ -126,7 +127,7 @@ class TeleopPanel : public Panel {
       teleop_->Reset(now);
     }
     scene_version_ = s.scene_version;
-    push_version_ = s.push_version;
+    history_size_ = s.history.size();
   }
 
   // one action through the recorder (when recording), the studio's scene and robot updated
@@ -139,7 +140,7 @@ class TeleopPanel : public Panel {
       s.robot_q = teleop_->q();
       s.SetScene(teleop_->Scene(), "teleop " + action.dump(), false);
       scene_version_ = s.scene_version;
-      push_version_ = s.push_version;
+      history_size_ = s.history.size();
     } catch (const std::exception& e) {
       s.log.Error(std::string("teleop: ") + e.what());
     }
@@ -384,7 +385,8 @@ class TeleopPanel : public Panel {
   std::unique_ptr<record::Player> player_;
   StepStatus play_status_ = StepStatus::FAILED;
   char path_[512] = "out/teleop.bag";
-  long scene_version_ = -1, push_version_ = -1;
+  long scene_version_ = -1;
+  size_t history_size_ = 0;
   bool started_from_flag_ = false, pad_a_ = false, pad_b_ = false;
   int joint_ = 0, pending_joint_ = -1;
   float pending_value_ = 0.0f;
