@@ -26,7 +26,8 @@ constexpr float kDeadZone = 0.2f;
 class TeleopPanel : public Panel {
  public:
   const char* title() const override { return "Teleop"; }
-  const char* slot() const override { return "push"; }
+  // a tab beside the plan (the push slot's grid has a golden image of its own size)
+  const char* slot() const override { return "plan"; }
 
   ~TeleopPanel() override {
     // what was recorded stays: the bag is closed (FILE.active -> FILE)
@@ -198,7 +199,7 @@ class TeleopPanel : public Panel {
                    {"+z", "teleop.tool.z+", {0, 0, d}, 0},  {"-z", "teleop.tool.z-", {0, 0, -d}, 0},
                    {"+yaw", "teleop.tool.yaw+", {0, 0, 0}, r}, {"-yaw", "teleop.tool.yaw-", {0, 0, 0}, -r}};
     for (size_t k = 0; k < std::size(buttons); ++k) {
-      if (k) ImGui::SameLine();
+      if (k % 4) ImGui::SameLine();
       if (ImGui::Button(buttons[k].label)) Do(s, record::JogToolAction(buttons[k].dp, buttons[k].dyaw));
       RecordWidget(s, buttons[k].widget);
     }
