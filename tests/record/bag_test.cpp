@@ -7,22 +7,16 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "tests/record/record_support.h"
 #include "tests/support/test_support.h"
 
 namespace pushtamp::record {
 namespace {
 
+using testing::ErrorOf;
+
 std::filesystem::path Temp(const std::string& name) { return testing_support::TestTempDir() / name; }
 
-// what Error says, or "" when nothing was thrown
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void WriteSmallBag(const std::filesystem::path& path) {
   BagWriter w(path);

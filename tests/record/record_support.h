@@ -2,7 +2,12 @@
 
 // a small teleoperation session the record tests share: one or two cubes, jogs, a grasp, a lift,
 // a release
+#include <functional>
+#include <string>
+
 #include <gtest/gtest.h>
+
+#include "engine/common/error.h"
 
 #include "engine/record/action.h"
 #include "engine/robot/inverse_kinematics.h"
@@ -10,6 +15,16 @@
 #include "engine/scene/scene_json.h"
 
 namespace pushtamp::record::testing {
+
+// what the pushtamp::Error f throws says, or "" when it throws none
+inline std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline const robot::RobotModel& Model() {
   static const robot::RobotModel model = robot::RobotModel::LoadDefault();

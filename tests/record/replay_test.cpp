@@ -16,6 +16,8 @@
 namespace pushtamp::record {
 namespace {
 
+using testing::ErrorOf;
+
 using testing::Cubes;
 using testing::Model;
 
@@ -44,14 +46,6 @@ void CopyBag(const std::filesystem::path& from, const std::filesystem::path& to,
   w.Close();
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(Replay, ATeleoperationDemoReplaysWithEverySnapshotReproduced) {
   const auto path = Temp("pushtamp_replay_pick.bag");

@@ -94,9 +94,9 @@ class TeleopPanel : public Panel {
  private:
   double JointStep() const { return joint_step_deg_ * M_PI / 180.0; }
 
-  void Start(StudioState& s) {
-    teleop::Snapshot start{s.scene, s.robot_q, std::nullopt, 0.0};
-    teleop_ = std::make_unique<teleop::Teleop>(s.robot, start);
+  // pushes run through the default push executor on the studio's observer, made on first use
+  void MakeContext(StudioState& s) {
+    if (context_.pusher) return;
     context_.motion = motion::DefaultMotionConfig();
     context_.pusher = [this, &s]() -> push::PushExecutor& {
       if (!executor_) {
@@ -104,6 +104,12 @@ class TeleopPanel : public Panel {
       }
       return *executor_;
     };
+  }
+
+  void Start(StudioState& s) {
+    teleop::Snapshot start{s.scene, s.robot_q, std::nullopt, 0.0};
+    teleop_ = std::make_unique<teleop::Teleop>(s.robot, start);
+    MakeContext(s);
     scene_version_ = s.scene_version;
     history_size_ = s.history.size();
     s.log.Info("teleop: started from the current scene");
@@ -330,15 +336,7 @@ class TeleopPanel : public Panel {
   void StartPlayback(StudioState& s) {
     try {
       player_ = std::make_unique<record::Player>(record::ReadRecording(path_, s.robot), s.robot, context_);
-      if (!context_.pusher) {
-        context_.motion = motion::DefaultMotionConfig();
-        context_.pusher = [this, &s]() -> push::PushExecutor& {
-          if (!executor_) {
-            executor_ = std::make_unique<push::PushExecutor>(s.robot, *s.observer, push::DefaultPushConfig(), context_.motion);
-          }
-          return *executor_;
-        };
-      }
+      MakeContext(s);
       play_status_ = player_->initialize();
       teleop_.reset();
       ShowPlayer(s);
