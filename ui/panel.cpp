@@ -29,6 +29,7 @@ std::vector<std::unique_ptr<Panel>> DefaultPanels() {
   panels.push_back(MakePusherPanel());
   panels.push_back(MakeHybridPanel());
 #endif
+  panels.push_back(MakeTeleopPanel());
   return panels;
 }
 

@@ -53,6 +53,7 @@ std::unique_ptr<Panel> MakeMonitorPanel();
 // with engine/pusher and engine/hybrid built in (PUSHTAMP_UI_HAVE_PUSHER)
 std::unique_ptr<Panel> MakePusherPanel();
 std::unique_ptr<Panel> MakeHybridPanel();
+std::unique_ptr<Panel> MakeTeleopPanel();
 std::vector<std::unique_ptr<Panel>> DefaultPanels();
 
 }  // namespace pushtamp::ui

@@ -124,6 +124,9 @@ class StudioState {
   // the studio's job queue (set by the Studio)
   JobQueue* jobs = nullptr;
 
+  // ---- teleoperation (ui/panels/teleop_panel.cpp) ----
+  std::string record_path;  // pushtamp-studio --record: the teleop panel records from the first frame
+
   // ---- the 3d view ----
   OrbitCamera view_camera;
   int view_renders = 0;  // how many times the 3d view was rendered (skipped while nothing changed)

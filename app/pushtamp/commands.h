@@ -20,5 +20,7 @@ void RegisterHybridCommand(CLI::App& app);
 void RegisterEvaluateCommand(CLI::App& app);
 void RegisterCheckVerdictsCommand(CLI::App& app);
 void RegisterPerceiveCommand(CLI::App& app);
+void RegisterTeleopCommand(CLI::App& app);
+void RegisterReplayCommand(CLI::App& app);
 
 }  // namespace pushtamp::app

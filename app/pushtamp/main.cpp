@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterEvaluateCommand(app);
   pushtamp::app::RegisterCheckVerdictsCommand(app);
   pushtamp::app::RegisterPerceiveCommand(app);
+  pushtamp::app::RegisterTeleopCommand(app);
+  pushtamp::app::RegisterReplayCommand(app);
 
   try {
     app.parse(argc, argv);
