@@ -122,6 +122,11 @@ void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
       frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
   }
+  // which frame was the slowest (0 = the first timed one), and how many took over 100 ms
+  state.counters["max_frame"] =
+      static_cast<double>(std::max_element(frame_ms.begin(), frame_ms.end()) - frame_ms.begin());
+  state.counters["frames_over_100ms"] =
+      static_cast<double>(std::count_if(frame_ms.begin(), frame_ms.end(), [](double ms) { return ms > 100.0; }));
   std::sort(frame_ms.begin(), frame_ms.end());
   state.counters["median_ms"] = frame_ms[frame_ms.size() / 2];
   state.counters["p95_ms"] = frame_ms[frame_ms.size() * 95 / 100];
