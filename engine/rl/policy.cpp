@@ -1,19 +1,11 @@
 // the policy network, forwarded to the torch plugin (engine/rl/torch/); torch-free
 #include "engine/rl/policy.h"
 
-#include <algorithm>
-#include <atomic>
-
 #include <nlohmann/json.hpp>
 
 #include "engine/rl/internal/torch_backend.h"
 
 namespace pushtamp::rl {
-
-namespace internal {
-// the thread count asked for before the plugin was loaded; applied when it loads
-std::atomic<int> requested_torch_threads{0};
-}  // namespace internal
 
 Policy::Policy(const PolicyConfig& config, const ObsSpec& obs, const ActionSpec& actions, uint64_t seed)
     : config_(config), obs_(obs), actions_(actions), impl_(internal::Torch().MakePolicy(config, obs, actions, seed)) {}
@@ -51,12 +43,6 @@ std::string Policy::describe() const {
     j["cnn_hidden"] = config_.cnn_hidden;
   }
   return j.dump();
-}
-
-void SetTorchThreads(int n) {
-  // without a loaded plugin there is nothing to set yet: remember it for when a policy loads it
-  internal::requested_torch_threads = std::max(1, n);
-  if (internal::TorchLoaded()) internal::Torch().SetThreads(std::max(1, n));
 }
 
 }  // namespace pushtamp::rl

@@ -3,17 +3,20 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <mutex>
 
 #include "engine/common/error.h"
+#include "engine/rl/policy.h"
 
 namespace pushtamp::rl::internal {
 
-extern std::atomic<int> requested_torch_threads;  // policy.cpp
-
 namespace {
+
+// the thread count asked for (SetTorchThreads), applied also when the plugin loads later
+std::atomic<int> requested_torch_threads{0};
 
 std::once_flag load_once;
 std::atomic<const TorchBackend*> loaded{nullptr};
@@ -52,3 +55,13 @@ const TorchBackend& Torch() {
 bool TorchLoaded() { return loaded.load() != nullptr; }
 
 }  // namespace pushtamp::rl::internal
+
+namespace pushtamp::rl {
+
+void SetTorchThreads(int n) {
+  // without a loaded plugin there is nothing to set yet: remember it for when a policy loads it
+  internal::requested_torch_threads = std::max(1, n);
+  if (internal::TorchLoaded()) internal::Torch().SetThreads(std::max(1, n));
+}
+
+}  // namespace pushtamp::rl
