@@ -77,11 +77,35 @@ class SquareFit {
 };
 
 // the yaw of a square from the rectangle around its points, folded
-double RectYaw(const std::vector<cv::Point2f>& points) {
-  const cv::RotatedRect r = cv::minAreaRect(points);
+double RectYaw(const cv::RotatedRect& r) {
   cv::Point2f p[4];
   r.points(p);
   return FoldQuarterTurn(std::atan2(p[1].y - p[0].y, p[1].x - p[0].x));
+}
+
+// the convex hull of cells on the grid: it is the hull of each row's first and last cell, so
+// the hull is taken of those (two a row instead of ~2500 a cube: minAreaRect's own hull of every
+// cell was half the estimate's time). the rectangle around it is the rectangle around the cells.
+cv::RotatedRect CellsRect(const std::vector<cv::Point2f>& cells) {
+  float lo_row = cells.front().y, hi_row = lo_row;
+  for (const cv::Point2f& p : cells) lo_row = std::min(lo_row, p.y), hi_row = std::max(hi_row, p.y);
+  const int n_rows = static_cast<int>(hi_row - lo_row) + 1;
+  std::vector<float> first(n_rows, std::numeric_limits<float>::max()), last(n_rows, std::numeric_limits<float>::lowest());
+  for (const cv::Point2f& p : cells) {
+    const int i = static_cast<int>(p.y - lo_row);
+    first[i] = std::min(first[i], p.x);
+    last[i] = std::max(last[i], p.x);
+  }
+  std::vector<cv::Point2f> ends;
+  ends.reserve(2 * n_rows);
+  for (int i = 0; i < n_rows; ++i) {
+    if (first[i] > last[i]) continue;
+    ends.emplace_back(first[i], lo_row + static_cast<float>(i));
+    if (last[i] != first[i]) ends.emplace_back(last[i], lo_row + static_cast<float>(i));
+  }
+  std::vector<cv::Point2f> hull;
+  cv::convexHull(ends, hull);
+  return cv::minAreaRect(hull);
 }
 
 // k-means of the blob's cells into n groups, deterministic: the first centre is the cell
@@ -269,11 +293,11 @@ CubeEstimate EstimateCubes(const cv::Mat& depth_m, const render::Camera& camera,
     std::vector<Square> squares;
     for (const auto& group : n == 1 ? std::vector<std::vector<cv::Point2f>>{cells} : SplitBlob(cells, n)) {
       if (group.size() < 3) continue;
-      const cv::RotatedRect rect = cv::minAreaRect(group);
+      const cv::RotatedRect rect = CellsRect(group);
       Square s;
       s.col = rect.center.x;
       s.row = rect.center.y;
-      s.yaw = RectYaw(group);
+      s.yaw = RectYaw(rect);
       squares.push_back(s);
     }
     SquareFit fit(blob, box.tl(), 0.5 * edge_px);

@@ -1,8 +1,11 @@
 #include "engine/perception/observation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include <opencv2/imgproc.hpp>
 
 #include "engine/common/error.h"
 
@@ -121,6 +124,25 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
   if (!(top >= options.min_height_m)) return out;
   const int steps = static_cast<int>(std::floor((top - options.min_height_m) / options.step_m)) + 1;
 
+  // which pixels a sample may read (the mask's and measured), summed for box queries: a cell whose
+  // whole line projects onto pixels none of which is usable reads 0 without walking the line
+  // (most cells of the bin image: only the walls' pixels count there)
+  cv::Mat usable = depth_m > 0.0f;
+  if (!pixel_mask.empty()) usable &= pixel_mask != 0;
+  cv::Mat usable_sum;
+  cv::integral(usable, usable_sum, CV_32S);
+  // the count of usable pixels (nearest-pixel indices) in [u0, u1] x [v0, v1], clipped to the image
+  auto usable_in = [&](int u0, int u1, int v0, int v1) {
+    u0 = std::max(u0, 0), v0 = std::max(v0, 0);
+    u1 = std::min(u1, depth_m.cols - 1), v1 = std::min(v1, depth_m.rows - 1);
+    if (u0 > u1 || v0 > v1) return 0;
+    return usable_sum.at<int>(v1 + 1, u1 + 1) - usable_sum.at<int>(v0, u1 + 1) - usable_sum.at<int>(v1 + 1, u0) +
+           usable_sum.at<int>(v0, u0);
+  };
+  const float* depth_data = depth_m.ptr<float>(0);
+  const std::uint8_t* usable_data = usable.ptr<std::uint8_t>(0);
+  const size_t depth_stride = depth_m.step1(), usable_stride = usable.step1();
+
   // world -> camera as a 3x4 for the inner loop
   const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
   const Eigen::Matrix3d R = X_CW.linear();
@@ -155,11 +177,29 @@ cv::Mat BinaryTopView(const cv::Mat& depth_m, const render::Camera& camera, cons
           s.in_image = true;
           s.ui = static_cast<int>(u + 0.5);
           s.vi = static_cast<int>(v + 0.5);
-          const float d = depth_m.at<float>(s.vi, s.ui);
-          s.usable = (pixel_mask.empty() || pixel_mask.at<std::uint8_t>(s.vi, s.ui)) && d > 0.0f;
+          const float d = depth_data[s.vi * depth_stride + s.ui];
+          s.usable = usable_data[s.vi * usable_stride + s.ui] != 0;
           s.f = d - p_C.z();
           return s;
         };
+        // where the line's two ends project (unclipped): every sample's pixel lies in the box
+        // they span, the line being straight in the image while it stays in front of the camera
+        // (grown by a pixel for rounding)
+        auto end_pixel = [&](int k, double* u, double* v) {
+          const Eigen::Vector3d p_C = base_C + (top - k * options.step_m) * up_C;
+          if (p_C.z() <= 0.0) return false;
+          *u = perspective ? camera.fx * p_C.x() / p_C.z() + camera.cx : camera.fx * p_C.x() + camera.cx;
+          *v = perspective ? camera.fy * p_C.y() / p_C.z() + camera.cy : camera.fy * p_C.y() + camera.cy;
+          return true;
+        };
+        double u_top, v_top, u_bottom, v_bottom;
+        if (end_pixel(0, &u_top, &v_top) && end_pixel(steps - 1, &u_bottom, &v_bottom) &&
+            usable_in(static_cast<int>(std::floor(std::min(u_top, u_bottom) + 0.5)) - 1,
+                      static_cast<int>(std::floor(std::max(u_top, u_bottom) + 0.5)) + 1,
+                      static_cast<int>(std::floor(std::min(v_top, v_bottom) + 0.5)) - 1,
+                      static_cast<int>(std::floor(std::max(v_top, v_bottom) + 0.5)) + 1) == 0) {
+          continue;
+        }
         // the whole line seen through one pixel (a top-down grid camera, or straight below a
         // pinhole looking down): f falls steadily down the line by less than the jump limit a
         // step, so it meets a surface exactly when the pixel is usable and f turns negative
