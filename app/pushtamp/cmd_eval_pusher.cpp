@@ -15,7 +15,7 @@ struct EvalArgs {
   std::string pusher = "learned", policy, generator = "interlock", out, region;
   int blocks = 5, scenes = 200, max_pushes = 10, jobs = 2;
   unsigned long long seed = 1000000;
-  double tau_s = 1.0;
+  double tau_s = pusher::RewardConfig{}.tau_s, tau_work = pusher::RewardConfig{}.tau_work;
   bool sample = false, json = false, no_progress = false;
 };
 
@@ -30,6 +30,7 @@ void Run(const EvalArgs& a) {
   o.seed = a.seed;
   o.max_pushes = a.max_pushes;
   o.tau_s = a.tau_s;
+  o.tau_work = a.tau_work;
   o.jobs = a.jobs;
   o.out_dir = a.out;
   o.progress = !a.no_progress;
@@ -45,6 +46,11 @@ void Run(const EvalArgs& a) {
     std::printf("  %.2f invalid pushes per episode; %.1f s\n", r["invalid_pushes_per_episode"].get<double>(),
                 r["seconds"].get<double>());
   });
+  const long long capped = r["wall_capped_solves"].get<long long>();
+  if (capped > 0) {
+    std::fprintf(stderr, "eval-pusher: WARNING: %lld solve(s) hit the wall-clock cap (--tau %.3g s): their verdicts "
+                 "depend on this machine's load; raise --tau\n", capped, a.tau_s);
+  }
 }
 
 }  // namespace
@@ -63,7 +69,10 @@ void RegisterEvalPusherCommand(CLI::App& app) {
   cmd->add_option("--scenes", args->scenes, "unsolvable scenes to evaluate")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "seed of the first candidate scene");
   cmd->add_option("--max-pushes", args->max_pushes, "pushes per episode")->check(CLI::PositiveNumber);
-  cmd->add_option("--tau", args->tau_s, "solver time limit per verdict, seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--tau-work", args->tau_work, "the verdict's budget: solver work (search + sample units) per verdict")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--tau", args->tau_s, "wall-clock cap per verdict, seconds (a verdict it decides is counted and warned of)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--jobs", args->jobs, "worker threads")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "write episodes.csv and summary.json here");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");

@@ -40,6 +40,11 @@ void Run(const TrainArgs& a) {
                 r["window_mean_pushes"].get<double>());
     for (const auto& [name, path] : r["files"].items()) std::printf("  %-10s %s\n", name.c_str(), path.get<std::string>().c_str());
   });
+  const long long capped = r["wall_capped_solves"].get<long long>();
+  if (capped > 0) {
+    std::fprintf(stderr, "train-pusher: WARNING: %lld solve(s) hit the wall-clock cap (env.tau_s): their rewards depend "
+                 "on this machine's load, so this run is not reproducible; raise env.tau_s\n", capped);
+  }
 }
 
 }  // namespace

@@ -47,6 +47,8 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   const perception::ObservationConfig observation = perception::DefaultObservationConfig();
   RewardConfig reward;
   reward.tau_s = o.tau_s;
+  reward.tau_work = o.tau_work;
+  const long long wall_capped_before = WallCappedSolves(), work_capped_before = WorkCappedSolves();
 
   // seeds are handed out in order; the result is the first `scenes` unsolvable seeds, whatever
   // the number of workers
@@ -136,7 +138,12 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   j["blocks"] = o.blocks;
   j["seed"] = o.seed;
   j["max_pushes"] = o.max_pushes;
+  j["tau_work"] = o.tau_work;
   j["tau_s"] = o.tau_s;
+  // solves whose verdict the wall clock decided (0: the result does not depend on the load). other
+  // oracles of this process would count too; eval-pusher runs none
+  j["wall_capped_solves"] = WallCappedSolves() - wall_capped_before;
+  j["work_capped_solves"] = WorkCappedSolves() - work_capped_before;
   j["scenes"] = o.scenes;
   j["skipped_solvable"] = skipped;
   j["made_solvable"] = made;

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "engine/pusher/push_oracle.h"
 #include "engine/pusher/pusher.h"
 
 namespace pushtamp::pusher {
@@ -23,7 +24,8 @@ struct EvaluationOptions {
   int scenes = 200;
   uint64_t seed = 1000000;
   int max_pushes = 10;
-  double tau_s = 1.0;
+  double tau_work = RewardConfig{}.tau_work;  // the verdict's counted budget (RewardConfig)
+  double tau_s = RewardConfig{}.tau_s;        // its wall-clock cap
   Eigen::Vector2d region_m = Eigen::Vector2d::Zero();  // centre region for the generator (0 = default)
   int jobs = 2;                                        // worker threads, each with its own gl context
   std::filesystem::path out_dir;                       // episodes.csv and summary.json ("" = none)

@@ -24,7 +24,7 @@ std::string ConfigOr(const std::string& path, const char* asset) {
 
 PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source) {
   if (!params.is_object()) throw FieldError(source, "env", "expected an object");
-  const std::set<std::string> allowed = {"name",          "datasets",       "tau_s",         "max_pushes",
+  const std::set<std::string> allowed = {"name",          "datasets",       "tau_s",         "tau_work",      "max_pushes",
                                          "invalid_reward", "solved_reward", "skip_solvable_starts",
                                          "push_config",   "motion_config",  "camera_config", "tamp_config"};
   for (auto it = params.begin(); it != params.end(); ++it) {
@@ -42,6 +42,7 @@ PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string
   }
   if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
   if (r.Has("tau_s")) c.reward.tau_s = r.Positive("tau_s");
+  if (r.Has("tau_work")) c.reward.tau_work = r.Positive("tau_work");
   if (r.Has("max_pushes")) {
     const long long n = r.Integer("max_pushes");
     if (n < 1) throw FieldError(source, "env.max_pushes", "must be >= 1");

@@ -3,7 +3,8 @@
 // the pusher's mdp (paper sec. iii-b, iii-d): observation = the 1 x 100 x 100 binary object image,
 // action = MultiDiscrete [21, 31, 21, 31] (start and end cell of engine/push's grid), reward =
 // -2 for an invalid push (the solver is not asked), +10 and the episode ends when the solver then
-// solves the scene within tau_s, 0 otherwise; truncated after max_pushes.
+// solves the scene within tau_work (counted solver work; tau_s only caps the wall clock), 0
+// otherwise; truncated after max_pushes.
 #include <cstdint>
 #include <memory>
 #include <random>

@@ -1,5 +1,7 @@
 #include "engine/pusher/push_oracle.h"
 
+#include <atomic>
+
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
@@ -7,6 +9,9 @@
 namespace pushtamp::pusher {
 
 namespace {
+
+std::atomic<long long> wall_capped_solves{0};
+std::atomic<long long> work_capped_solves{0};
 
 // makes the oracle's context current for one call and leaves none current afterwards
 class CurrentContext {
@@ -22,11 +27,15 @@ class CurrentContext {
 
 }  // namespace
 
+long long WallCappedSolves() { return wall_capped_solves.load(); }
+long long WorkCappedSolves() { return work_capped_solves.load(); }
+
 PushOracle::PushOracle(std::shared_ptr<const robot::RobotModel> model, const push::PushConfig& push,
                        const motion::MotionConfig& motion, const perception::ObservationConfig& observation,
                        const tamp::Solver& solver, RewardConfig reward)
     : model_(std::move(model)), context_(render::EglContext::Create()), solver_(solver), motion_(motion), reward_(reward) {
-  if (reward_.tau_s <= 0) throw Error("push oracle: tau_s must be > 0");
+  if (!(reward_.tau_s > 0)) throw Error("push oracle: tau_s must be > 0");
+  if (!(reward_.tau_work > 0)) throw Error("push oracle: tau_work must be > 0");
   observer_ = std::make_unique<perception::Observer>(observation);
   executor_ = std::make_unique<push::PushExecutor>(*model_, *observer_, push, motion);
   context_->ReleaseCurrent();
@@ -54,7 +63,12 @@ cv::Mat PushOracle::View(const scene::Scene& scene) {
   return perception::RgbImage(observer_->View(scene));
 }
 
-tamp::SolveResult PushOracle::Solve(const scene::Scene& scene) const { return solver_.solve(scene, reward_.tau_s); }
+tamp::SolveResult PushOracle::Solve(const scene::Scene& scene) const {
+  tamp::SolveResult r = solver_.solve(scene, reward_.tau_s, solver_.default_algorithm(), reward_.tau_work);
+  if (r.stats.wall_capped) ++wall_capped_solves;
+  if (r.stats.work_capped) ++work_capped_solves;
+  return r;
+}
 
 push::PushResult PushOracle::Execute(const scene::Scene& scene, const push::PushAction& action,
                                      const perception::Observation* before) {
@@ -74,6 +88,7 @@ PushOutcome PushOracle::Push(const scene::Scene& scene, const push::PushAction& 
   out.solve = Solve(out.push.scene_after);
   out.solver_called = true;
   out.solvable = out.solve.solved();
+  out.wall_capped = out.solve.stats.wall_capped;
   out.reward = out.solvable ? reward_.solved_reward : 0.0F;
   return out;
 }

@@ -1,7 +1,7 @@
 #pragma once
 
 // one push judged as the paper's reward (eqs. 1-3, 7): execute it in bullet, check validity,
-// and ask the tamp solver whether the scene it leaves is solvable within tau_s
+// and ask the tamp solver whether the scene it leaves is solvable within tau_work
 #include <memory>
 #include <string>
 
@@ -23,7 +23,13 @@ class EglContext;
 namespace pushtamp::pusher {
 
 struct RewardConfig {
-  double tau_s = 1.0;            // the solver's tolerant time (eq. 3); caps the solve, TIMEOUT = not solvable
+  // eq. 3's tolerance tau: the paper gives the solver tau_s seconds; here the verdict is decided
+  // by a counted budget of solver work (search + sample units, tamp::AlgorithmOptions::work_limit),
+  // so the same push earns the same reward at any load. a solve that spends it is not solvable.
+  double tau_work = 100000.0;
+  // a wall-clock cap on each solve, only there so that nothing runs unbounded. a solve it stops
+  // had its reward decided by the clock: PushOutcome::wall_capped, counted by WallCappedSolves()
+  double tau_s = 20.0;
   float invalid_reward = -2.0F;  // r_v for an invalid push (eq. 2)
   float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
 };
@@ -34,8 +40,15 @@ struct PushOutcome {
   bool solver_called = false;     // only after a valid push
   tamp::SolveResult solve;        // the solver's result on the scene after a valid push
   bool solvable = false;          // the solver solved the scene after the push
+  bool wall_capped = false;       // the solve hit RewardConfig::tau_s: the clock decided its verdict
   float reward = 0.0F;            // r_v + r_s
 };
+
+// how many solves of this process's oracles hit the wall-clock cap (tau_s): each is a reward the
+// clock decided. training and evaluation report it; 0 means every reward was load-independent
+long long WallCappedSolves();
+// how many spent tau_work (not solvable within the budget: a counted, load-independent verdict)
+long long WorkCappedSolves();
 
 // owns its own headless gl context (made current only inside each call, so the oracle can move
 // between threads, one at a time), an observer, a push executor and a solver.

@@ -147,6 +147,7 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   rl::ProgressBar bar(o.progress_out ? *o.progress_out : std::cerr, config.ppo.total_steps - start_step,
                       o.progress && o.progress_out);
   const auto t0 = std::chrono::steady_clock::now();
+  const long long wall_capped_before = WallCappedSolves(), work_capped_before = WorkCappedSolves();
   rl::Status status = rl::Status::IN_PROGRESS;
   int64_t updates_here = 0;
   while (trainer.updates_done() < config.num_updates()) {
@@ -193,6 +194,9 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
       InvalidPushesPerEpisode(last.mean_return, last.success_rate, env.reward.invalid_reward, env.reward.solved_reward);
   r["window_mean_pushes"] = last.mean_length;
   r["wall_s"] = wall_s;
+  // rewards the wall clock decided in this process (0: every reward was the counted verdict's)
+  r["wall_capped_solves"] = WallCappedSolves() - wall_capped_before;
+  r["work_capped_solves"] = WorkCappedSolves() - work_capped_before;
   r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
   r["policy_parameters"] = trainer.policy().num_parameters();
   if (o.snapshot_every_steps > 0) r["snapshots"] = (o.out_dir / "snapshots").string();

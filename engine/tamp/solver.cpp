@@ -24,11 +24,13 @@ BinPickingFiles BinPickingFiles::LoadDefault() {
 
 SolveSession::SolveSession(const robot::RobotModel& model, const BinPickingFiles& files, const TampConfig& config,
                            const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm,
-                           double time_limit_s)
+                           double time_limit_s, double work_limit)
     : streams_(model, scene, config, motion), registry_(streams_.Registry()), algorithm_(algorithm),
       time_limit_s_(time_limit_s) {
-  solver_ = std::make_unique<StreamSolver>(files.domain, files.streams, registry_, streams_.Problem(),
-                                           MakeAlgorithmOptions(config, algorithm, time_limit_s));
+  if (!(work_limit >= 0.0)) throw Error("tamp: the work limit must be >= 0 (0: none)");
+  AlgorithmOptions options = MakeAlgorithmOptions(config, algorithm, time_limit_s);
+  options.work_limit = work_limit;
+  solver_ = std::make_unique<StreamSolver>(files.domain, files.streams, registry_, streams_.Problem(), options);
 }
 
 Status SolveSession::initialize() {
@@ -80,13 +82,14 @@ Solver::Solver()
 Solver::Solver(const robot::RobotModel& model, BinPickingFiles files, TampConfig config, motion::MotionConfig motion)
     : model_(&model), files_(std::move(files)), config_(std::move(config)), motion_(std::move(motion)) {}
 
-std::unique_ptr<SolveSession> Solver::start(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const {
-  return std::make_unique<SolveSession>(*model_, files_, config_, motion_, scene, algorithm, time_limit_s);
+std::unique_ptr<SolveSession> Solver::start(const scene::Scene& scene, double time_limit_s, Algorithm algorithm,
+                                            double work_limit) const {
+  return std::make_unique<SolveSession>(*model_, files_, config_, motion_, scene, algorithm, time_limit_s, work_limit);
 }
 
-SolveResult Solver::solve(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const {
+SolveResult Solver::solve(const scene::Scene& scene, double time_limit_s, Algorithm algorithm, double work_limit) const {
   const auto t0 = std::chrono::steady_clock::now();
-  auto session = start(scene, time_limit_s, algorithm);
+  auto session = start(scene, time_limit_s, algorithm, work_limit);
   session->initialize();
   while (session->step() == Status::IN_PROGRESS) {
   }
@@ -196,7 +199,8 @@ nlohmann::json StatsJson(const Statistics& s) {
           {"instances", s.instances},         {"real_facts", s.real_facts},
           {"last_problem_facts", s.last_problem_facts}, {"search_s", s.search_s},
           {"sample_s", s.sample_s},           {"total_s", s.total_s},
-          {"search_work", s.search_work},     {"sample_work", s.sample_work}};
+          {"search_work", s.search_work},     {"sample_work", s.sample_work},
+          {"work_capped", s.work_capped},     {"wall_capped", s.wall_capped}};
 }
 
 nlohmann::json ToJson(const SolveResult& r, bool with_paths) {

@@ -55,7 +55,8 @@ struct BinPickingFiles {
 class SolveSession {
  public:
   SolveSession(const robot::RobotModel& model, const BinPickingFiles& files, const TampConfig& config,
-               const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm, double time_limit_s);
+               const motion::MotionConfig& motion, const scene::Scene& scene, Algorithm algorithm, double time_limit_s,
+               double work_limit = 0.0);
   // starts the clock; an ompl fallback is capped by the solve's deadline
   Status initialize();
   Status step() { return solver_->step(); }
@@ -76,9 +77,12 @@ class Solver {
   Solver();
   Solver(const robot::RobotModel& model, BinPickingFiles files, TampConfig config, motion::MotionConfig motion);
 
+  // time_limit_s caps the solve on the wall clock; work_limit (0: none) is a counted budget
+  // (AlgorithmOptions), the one to use where the verdict must not depend on the machine's load
   SolveResult solve(const scene::Scene& scene, double time_limit_s) const { return solve(scene, time_limit_s, default_algorithm()); }
-  SolveResult solve(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const;
-  std::unique_ptr<SolveSession> start(const scene::Scene& scene, double time_limit_s, Algorithm algorithm) const;
+  SolveResult solve(const scene::Scene& scene, double time_limit_s, Algorithm algorithm, double work_limit = 0.0) const;
+  std::unique_ptr<SolveSession> start(const scene::Scene& scene, double time_limit_s, Algorithm algorithm,
+                                      double work_limit = 0.0) const;
 
   const TampConfig& config() const { return config_; }
   const robot::RobotModel& model() const { return *model_; }

@@ -708,6 +708,10 @@ bool StreamSolver::ValidateReal(const std::vector<GAction>& actions) const {
 
 bool StreamSolver::TimeUp() const { return options_.time_limit_s > 0 && Elapsed() >= options_.time_limit_s; }
 
+bool StreamSolver::WorkUp() const {
+  return options_.work_limit > 0 && stats_.search_work + stats_.sample_work >= options_.work_limit;
+}
+
 double StreamSolver::Elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
@@ -883,12 +887,18 @@ Status StreamSolver::step() {
   if (!initialized_) initialize();
   if (status_ != Status::IN_PROGRESS) return status_;
   ++stats_.iterations;
-  if (TimeUp()) {
+  // the counted budget is checked between steps only, so where it stops does not depend on time
+  if (WorkUp()) {
+    status_ = Status::TIMEOUT;
+    stats_.work_capped = true;
+  } else if (TimeUp()) {
     status_ = Status::TIMEOUT;
   } else {
     status_ = options_.algorithm == Algorithm::kAdaptive ? AdaptiveStep() : IncrementalStep();
     if (status_ == Status::IN_PROGRESS && TimeUp()) status_ = Status::TIMEOUT;
   }
+  // every other TIMEOUT is the wall clock's (the steps' own checks, the ompl fallback's deadline)
+  if (status_ == Status::TIMEOUT && !stats_.work_capped) stats_.wall_capped = true;
   stats_.total_s = Elapsed();
   return status_;
 }

@@ -29,7 +29,12 @@ const char* ToString(Algorithm a);
 
 struct AlgorithmOptions {
   Algorithm algorithm = Algorithm::kAdaptive;
+  // a wall-clock cap: a solve that reaches it ends TIMEOUT with Statistics::wall_capped set (a
+  // verdict the clock decided: callers that need a reproducible verdict count and report those)
   double time_limit_s = 20.0;
+  // a counted budget (0: none): a solve whose search + sample work reaches it ends TIMEOUT with
+  // Statistics::work_capped set, at the same point of the solve on any machine and load
+  double work_limit = 0.0;
   // adaptive: search again once sampling did this many times the work of searching; work is
   // counted, not timed (StreamImpl::work per stream call, one unit per grounded operator and per
   // evaluated search state), so the order of searches and samples is the same at any load
@@ -57,6 +62,8 @@ struct Statistics {
   int last_problem_facts = 0;  // init facts of the last pddl problem
   double search_s = 0, sample_s = 0, total_s = 0;
   double search_work = 0, sample_work = 0;  // what the search/sample split weighs (AlgorithmOptions)
+  bool work_capped = false;  // TIMEOUT because the counted work reached AlgorithmOptions::work_limit
+  bool wall_capped = false;  // TIMEOUT because the wall clock reached AlgorithmOptions::time_limit_s
 };
 
 // an object known to the solver: a real value, or an optimistic placeholder for a stream output
@@ -194,6 +201,7 @@ class StreamSolver {
   Status AdaptiveStep();
   Status IncrementalStep();
   bool TimeUp() const;
+  bool WorkUp() const;
   double Elapsed() const;
 
   const pddl::Domain& domain_;

@@ -82,6 +82,34 @@ TEST_F(PushEnvTest, SeparatingPushEarnsTenAndEndsTheEpisode) {
   EXPECT_FALSE(r.truncated);
 }
 
+// eq. 3's tolerance is counted solver work: a budget too small for the plan makes the same
+// separating push earn 0, on any machine; neither run is the clock's
+TEST_F(PushEnvTest, TheRewardsToleranceIsCountedWorkNotTheClock) {
+  PushEnvConfig c = shared_->config;
+  c.reward.tau_work = 1.0;
+  PushEnv env(PushEnvShared::Load(c));
+  env.reset_to(testing::Interlock2x2());
+  const long long work_before = WorkCappedSolves(), wall_before = WallCappedSolves();
+  const rl::StepResult r = env.step(kSeparate);
+  const PushOutcome& out = env.last_outcome();
+  ASSERT_TRUE(out.push.valid()) << out.push.reason_i << out.push.reason_e << out.push.reason_c;
+  EXPECT_TRUE(out.solver_called);
+  EXPECT_EQ(out.solve.status, StepStatus::TIMEOUT);
+  EXPECT_TRUE(out.solve.stats.work_capped);
+  EXPECT_FALSE(out.wall_capped);
+  EXPECT_FALSE(out.solvable);
+  EXPECT_FLOAT_EQ(r.reward, 0.0F);
+  EXPECT_FALSE(r.terminated);
+  EXPECT_EQ(WorkCappedSolves() - work_before, 1);
+  EXPECT_EQ(WallCappedSolves() - wall_before, 0);
+  // the default budget leaves the push its +10, and the verdict was not capped at all
+  PushEnv full(shared_);
+  full.reset_to(testing::Interlock2x2());
+  EXPECT_FLOAT_EQ(full.step(kSeparate).reward, 10.0F);
+  EXPECT_FALSE(full.last_outcome().solve.stats.work_capped);
+  EXPECT_FALSE(full.last_outcome().wall_capped);
+}
+
 TEST_F(PushEnvTest, MaxPushesTruncates) {
   PushEnv env(shared_);
   env.reset_to(testing::Interlock2x2());
@@ -133,9 +161,10 @@ TEST(PushEnvConfig, UnknownFieldAndEmptyDatasetsAreErrors) {
   EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", {"a.jsonl"}}, {"tau", 1}}, "c.json"), Error);
   EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", nlohmann::json::array()}}, "c.json"), Error);
   EXPECT_THROW(ParsePushEnvConfig({{"name", "push"}, {"datasets", {"a.jsonl"}}, {"max_pushes", 0}}, "c.json"), Error);
-  const PushEnvConfig c = ParsePushEnvConfig({{"name", "push"}, {"datasets", {"d/a.jsonl"}}, {"tau_s", 0.5}}, "cfg/c.json");
+  const PushEnvConfig c = ParsePushEnvConfig({{"name", "push"}, {"datasets", {"d/a.jsonl"}}, {"tau_s", 0.5}, {"tau_work", 1234.0}}, "cfg/c.json");
   EXPECT_EQ(c.datasets, std::vector<std::string>{"cfg/d/a.jsonl"});
   EXPECT_DOUBLE_EQ(c.reward.tau_s, 0.5);
+  EXPECT_DOUBLE_EQ(c.reward.tau_work, 1234.0);
 }
 
 TEST(PushEnvConfig, DatasetOfOnlySolvableScenesIsReportedOnReset) {

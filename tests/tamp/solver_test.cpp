@@ -50,6 +50,36 @@ TEST(Solver, SpreadOutFiveBlocksAreSolvedAndTheExecutedPlanLeavesThemOnThePlate)
   EXPECT_EQ(e.blocks_on_plate, 5);
 }
 
+// the counted budget decides where the solve stops, the same in every run; the clock plays no part
+TEST(Solver, AWorkLimitEndsTheSolveAtTheSamePointWhateverTheClock) {
+  const scene::Scene s = SpreadOut5();
+  const SolveResult full = TheSolver().solve(s, 60.0, Algorithm::kAdaptive, 1e9);
+  ASSERT_EQ(full.status, Status::SOLVED);
+  EXPECT_FALSE(full.stats.work_capped);
+  EXPECT_FALSE(full.stats.wall_capped);
+  const double spent = full.stats.search_work + full.stats.sample_work;
+  ASSERT_GT(spent, 10.0);
+  // a budget that the first step (the first search) spends: TIMEOUT by work, twice at the same
+  // iteration. (one step may add much work at once: the budget is checked between steps)
+  const SolveResult a = TheSolver().solve(s, 60.0, Algorithm::kAdaptive, 1.0);
+  const SolveResult b = TheSolver().solve(s, 60.0, Algorithm::kAdaptive, 1.0);
+  EXPECT_EQ(a.status, Status::TIMEOUT);
+  EXPECT_TRUE(a.stats.work_capped);
+  EXPECT_FALSE(a.stats.wall_capped);
+  EXPECT_LT(a.stats.search_work + a.stats.sample_work, spent);
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  EXPECT_EQ(a.stats.search_work, b.stats.search_work);
+  EXPECT_EQ(a.stats.sample_work, b.stats.sample_work);
+  // the budget the solve needs, exactly: it is reached only after the plan, so the plan stands
+  EXPECT_EQ(TheSolver().solve(s, 60.0, Algorithm::kAdaptive, spent + 1.0).status, Status::SOLVED);
+  // a wall clock that cannot be met is the other cap, flagged as the clock's
+  const SolveResult w = TheSolver().solve(s, 1e-9, Algorithm::kAdaptive, 1e9);
+  EXPECT_EQ(w.status, Status::TIMEOUT);
+  EXPECT_TRUE(w.stats.wall_capped);
+  EXPECT_FALSE(w.stats.work_capped);
+  EXPECT_THROW(TheSolver().solve(s, 60.0, Algorithm::kAdaptive, -1.0), Error);
+}
+
 TEST(Solver, InterlockIsUnsolvableAndBecomesSolvableWithItsBlocksMovedApart) {
   const scene::Scene s = scene::GenerateInterlock(4, 3, scene::DefaultGeneratorConfig());
   const SolveResult r = TheSolver().solve(s, 10.0, Algorithm::kAdaptive);
