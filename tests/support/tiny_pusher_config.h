@@ -1,9 +1,9 @@
 #pragma once
 
-// a small pusher training config (a narrow cnn, short rollouts) for tests that train. tau_s is a
-// wall-clock cap on each solve (docs/pusher.md): 30 s instead of the shipped 1 s, so that a busy
-// machine (ctest -j, other jobs) cannot turn a solved scene into a timeout and change the rewards
-// that tests compare run against run
+// a small pusher training config (a narrow cnn, short rollouts) for tests that train. the rewards
+// come from the counted tolerance tau_work (docs/pusher.md); tau_s is only the wall-clock cap on
+// each solve, 30 s here (the default is 20 s) so that even a very busy machine (ctest -j, other
+// jobs) cannot reach it and change the rewards that tests compare run against run
 #include <string>
 #include <vector>
 
