@@ -54,6 +54,7 @@ void Run(const EvaluateArgs& a) {
                                   {"regions_m", r["regions_m"]},      {"scenes", r["scenes"]},
                                   {"seconds", r["seconds"]},          {"paper_fig9", r["paper_fig9"]},
                                   {"files", r["files"]},              {"longest_run_s", r["longest_run_s"]},
+                                  {"wall_capped_runs", r["wall_capped_runs"]},
                                   {"mean_pushes_when_successful", r["mean_pushes_when_successful"]}};
   PrintResult(a.json, printed, [&] {
     std::printf("success ratio, %d scenes per count (every cube on the plate in bullet):\n", a.scenes);
@@ -69,6 +70,11 @@ void Run(const EvaluateArgs& a) {
     for (int b : o.blocks) std::printf("%8.2f", r["regions_m"][std::to_string(b)].get<double>());
     std::printf("\n%.1f s; %s\n", r["seconds"].get<double>(), r["files"]["plot"].get<std::string>().c_str());
   });
+  const int capped = r["wall_capped_runs"].get<int>();
+  if (capped > 0) {
+    std::fprintf(stderr, "evaluate: WARNING: %d run(s) ended on the %.3g s wall-clock budget (TIMEOUT in results.csv): "
+                 "their results depend on this machine's load\n", capped, a.budget_s);
+  }
 }
 
 }  // namespace

@@ -414,6 +414,10 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   double max_run_s = 0;
   for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
   summary["longest_run_s"] = max_run_s;
+  // runs the budget's wall clock ended (status TIMEOUT): their results depend on the machine's load
+  int wall_capped = 0;
+  for (const EvaluateRow& r : rows) wall_capped += r.status == "TIMEOUT" ? 1 : 0;
+  summary["wall_capped_runs"] = wall_capped;
   nlohmann::json paper = nlohmann::json::object();
   for (const auto& [cubes, fig] : AuthorsFig9()) paper[std::to_string(cubes)] = {{"solver", fig.first / 100.0}, {"hybrid", fig.second / 100.0}};
   summary["paper_fig9"] = paper;

@@ -327,6 +327,9 @@ TEST(Cli, EvaluateUnderMpirunGivesTheSingleProcessTable) {
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "mpi" / "summary.json"));
   EXPECT_EQ(summary["ranks"], 2);
   EXPECT_EQ(summary["runs"], 8);
+  // no run of these small scenes comes near the 20 s wall-clock budget: no result was the clock's
+  EXPECT_EQ(summary["wall_capped_runs"], 0);
+  EXPECT_EQ(j["wall_capped_runs"], 0);
   EXPECT_EQ(j["success"], nlohmann::json::parse(one.out.substr(one.out.find('{')))["success"]);
   // rank 1 did its share: its rows reached rank 0
   EXPECT_TRUE(fs::exists(dir / "mpi" / "shards" / "gathered-rank-1.csv"));
