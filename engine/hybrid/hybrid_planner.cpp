@@ -22,11 +22,37 @@ HybridPlanner::HybridPlanner(pusher::PushOracle& oracle, pusher::Pusher* pusher,
 }
 
 double HybridPlanner::elapsed_s() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double open =
+      step_started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *step_started_).count() : 0.0;
+  return worked_s_ + open;
 }
 
+namespace {
+
+// counts the time of one initialize() or step() into the planner's worked seconds
+class WorkTimer {
+ public:
+  WorkTimer(std::optional<std::chrono::steady_clock::time_point>* started, double* worked)
+      : started_(started), worked_(worked) {
+    *started_ = std::chrono::steady_clock::now();
+  }
+  ~WorkTimer() {
+    *worked_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - **started_).count();
+    started_->reset();
+  }
+  WorkTimer(const WorkTimer&) = delete;
+  WorkTimer& operator=(const WorkTimer&) = delete;
+
+ private:
+  std::optional<std::chrono::steady_clock::time_point>* started_;
+  double* worked_;
+};
+
+}  // namespace
+
 StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
-  start_ = std::chrono::steady_clock::now();
+  worked_s_ = 0.0;
+  const WorkTimer timer(&step_started_, &worked_s_);
   scene_ = scene;
   pushes_.clear();
   tried_.Clear();
@@ -52,6 +78,11 @@ StepStatus HybridPlanner::Finish(StepStatus status, std::string why) {
 StepStatus HybridPlanner::step() {
   if (!initialized_) throw Error("hybrid planner: step() before initialize()");
   if (status_ != StepStatus::IN_PROGRESS) return status_;
+  const WorkTimer timer(&step_started_, &worked_s_);
+  return StepStage();
+}
+
+StepStatus HybridPlanner::StepStage() {
   if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out before the " + std::string(ToString(stage_)));
   switch (stage_) {
     case Stage::kSolve: {

@@ -21,7 +21,10 @@ namespace pushtamp::hybrid {
 
 struct HybridConfig {
   int max_pushes = 10;
-  double budget_s = 20.0;  // wall clock for everything: solves, pushes, execution (a cap: TIMEOUT)
+  // wall clock for everything: solves, pushes, execution (a cap: TIMEOUT). only the time spent
+  // inside initialize() and step() counts, so a caller that pauses between steps (the
+  // workstation stepping stage by stage) does not spend it
+  double budget_s = 20.0;
   int proposals = 5;       // how many of the pusher's proposals are kept for display
   bool execute = true;     // run the final plan in bullet (false: SOLVED when a plan is found)
 };
@@ -66,6 +69,7 @@ class HybridPlanner {
   int solves() const { return solves_; }
   const std::optional<tamp::ExecutionResult>& execution() const { return execution_; }
   int blocks_on_plate() const { return execution_ ? execution_->blocks_on_plate : 0; }
+  // seconds spent inside initialize() and step() so far (what the budget counts)
   double elapsed_s() const;
   // why it ended, readable ("every cube on the plate", "10 pushes and still unsolvable", ...)
   const std::string& outcome() const { return outcome_; }
@@ -92,7 +96,10 @@ class HybridPlanner {
   int solves_ = 0;
   std::optional<tamp::ExecutionResult> execution_;
   std::string outcome_;
-  std::chrono::steady_clock::time_point start_;
+  StepStatus StepStage();
+  // the time spent working: closed steps' seconds, plus the open step's since it began
+  double worked_s_ = 0.0;
+  std::optional<std::chrono::steady_clock::time_point> step_started_;
   SolveWatcher watcher_;
 };
 

@@ -1,5 +1,8 @@
 #include "engine/hybrid/hybrid_planner.h"
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
@@ -99,6 +102,27 @@ TEST(HybridPlanner, TooSmallABudgetIsATimeoutNotASuccess) {
   planner.initialize(pusher::testing::OneBlock(0.5, 0.0));
   EXPECT_EQ(planner.search(), StepStatus::TIMEOUT);
   EXPECT_EQ(planner.blocks_on_plate(), 0);
+}
+
+// the workstation steps stage by stage with pauses between: only time inside the planner's
+// calls counts against the budget, so a pause spends none of it
+TEST(HybridPlanner, PausesBetweenStepsDoNotSpendTheBudget) {
+  pusher::HeuristicPusher heuristic(pusher::PusherGeometry::Default());
+  HybridPlanner planner(*World().oracle, &heuristic, HybridConfig{}, 1);
+  planner.initialize(pusher::testing::Interlock2x2());
+  ASSERT_EQ(planner.step(), StepStatus::IN_PROGRESS);  // the first solve
+  const double after_solve = planner.elapsed_s();
+  EXPECT_GT(after_solve, 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(planner.elapsed_s(), after_solve);
+  planner.step();  // the proposal: its time counts
+  EXPECT_GT(planner.elapsed_s(), after_solve);
+  // between initialize() and the first step too
+  HybridPlanner paused(*World().oracle, &heuristic, HybridConfig{}, 1);
+  paused.initialize(pusher::testing::OneBlock(0.5, 0.0));
+  const double before_pause = paused.elapsed_s();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(paused.elapsed_s(), before_pause);
 }
 
 TEST(HybridPlanner, TheSolverAloneFailsOnAnInterlock) {
