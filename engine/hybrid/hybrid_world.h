@@ -12,8 +12,9 @@ struct HybridWorld {
   std::shared_ptr<const robot::RobotModel> model;
   std::unique_ptr<tamp::Solver> solver;
   std::unique_ptr<pusher::PushOracle> oracle;
-  // the oracle's tau_s is the reward's (the hybrid planner gives its solves the budget left instead)
-  static HybridWorld Default(double tau_s = 1.0);
+  // the oracle's reward (its tolerance judges pushes previewed on their own, as in training; the
+  // hybrid planner gives its solves the budget left instead)
+  static HybridWorld Default(const pusher::RewardConfig& reward = {});
 };
 
 }  // namespace pushtamp::hybrid
