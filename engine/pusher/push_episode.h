@@ -25,22 +25,18 @@ struct EpisodePush {
   double push_s = 0.0, solve_s = 0.0;     // wall clock, for reports only
 };
 
-// the pushes to keep a pusher from: those found invalid since the last valid push. an invalid push
-// leaves the scene as it was (or puts it back), so a deterministic pusher would repeat it forever
+// the pushes to keep a pusher from: every push made so far in the run. an invalid push leaves the
+// scene as it was (or puts it back), and a valid one that did not make the scene solvable often
+// leaves an image the policy reads the same way, so a deterministic pusher would repeat either
+// forever (seen: the learned pusher making one push ten times over a cube that barely moved)
 class TriedPushes {
  public:
-  void Record(const push::PushAction& action, bool valid) {
-    if (valid) {
-      invalid_since_valid_.clear();
-    } else {
-      invalid_since_valid_.push_back(action);
-    }
-  }
-  void Clear() { invalid_since_valid_.clear(); }
-  const std::vector<push::PushAction>& avoid() const { return invalid_since_valid_; }
+  void Record(const push::PushAction& action, bool /*valid*/) { tried_.push_back(action); }
+  void Clear() { tried_.clear(); }
+  const std::vector<push::PushAction>& avoid() const { return tried_; }
 
  private:
-  std::vector<push::PushAction> invalid_since_valid_;
+  std::vector<push::PushAction> tried_;
 };
 
 // the flags, reason, images and times of an executed push (the solver's fields left unset)
