@@ -97,8 +97,20 @@ void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
   Shared& s = Get();
   pushtamp::ui::StudioState& st = s.studio->state();
   s.studio->ShowPanel("Pusher");
-  // load the pusher and propose (on workers) before timing
-  for (int i = 0; i < 20000 && (st.pusher.proposals.empty() || !s.studio->jobs().idle()); ++i) s.driver->RunFrame(*s.studio);
+  // load the pusher and propose (on workers) before timing. this is the studio's start-up as a
+  // user sees it (the panel says "loading..."): reported apart, with its slowest frame, so a
+  // frame that waits on the loading shows here and not hidden in the set-up
+  const auto load_start = std::chrono::steady_clock::now();
+  double load_max_ms = 0.0;
+  int load_frames = 0;
+  for (int i = 0; i < 20000 && (st.pusher.proposals.empty() || !s.studio->jobs().idle()); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s.driver->RunFrame(*s.studio);
+    glFinish();
+    load_max_ms = std::max(load_max_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ++load_frames;
+  }
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   std::vector<double> frame_ms;
   int previews = 0, solves = 0, k = 0;
   long last_preview = -1;
@@ -131,6 +143,9 @@ void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
   state.counters["median_ms"] = frame_ms[frame_ms.size() / 2];
   state.counters["p95_ms"] = frame_ms[frame_ms.size() * 95 / 100];
   state.counters["max_ms"] = frame_ms.back();
+  state.counters["load_s"] = load_s;  // the pusher loaded and its first proposals shown
+  state.counters["load_frames"] = load_frames;
+  state.counters["load_max_frame_ms"] = load_max_ms;
   state.counters["previews_done"] = previews;
   state.counters["solves_started"] = solves;
   s.studio->CancelSolve();

@@ -61,6 +61,7 @@ HeadlessDriver::HeadlessDriver(int width_px, int height_px, const render::EglOpt
 
 HeadlessDriver::~HeadlessDriver() {
   context_->MakeCurrent();
+  WaitForLastFrame();
   screen_.reset();
   ImGui::SetCurrentContext(imgui_);
   ImGui_ImplOpenGL3_Shutdown();
@@ -91,7 +92,19 @@ void HeadlessDriver::RunFrame(Studio& studio) {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   render::CheckGlError("headless frame");
+  // this frame goes to the renderer; the one before it must be done
+  WaitForLastFrame();
+  frame_fence_ = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
   ++frames_;
+}
+
+void HeadlessDriver::WaitForLastFrame() {
+  if (!frame_fence_) return;
+  GLsync fence = static_cast<GLsync>(frame_fence_);
+  glClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
+  glDeleteSync(fence);
+  frame_fence_ = nullptr;
 }
 
 cv::Mat HeadlessDriver::Screenshot() const { return screen_->ReadRgb(); }

@@ -38,7 +38,10 @@ class HeadlessDriver {
   void SetCtrl(bool down);
   void SetShift(bool down);
 
-  // one frame at a fixed dt (1/60 s): NewFrame, studio.Frame, Render, draw the ui
+  // one frame at a fixed dt (1/60 s): NewFrame, studio.Frame, Render, draw the ui. like a swap
+  // chain of two buffers, it returns once the frame before it has been drawn: at most one frame
+  // is in flight, so llvmpipe never queues a backlog of frames that a later glFinish, read-back
+  // or frame would wait for (a loop of unsynchronised frames queued seconds of work)
   void RunFrame(Studio& studio);
   int frames() const { return frames_; }
   // the last frame, rgb, row 0 at the top
@@ -51,6 +54,8 @@ class HeadlessDriver {
   std::unique_ptr<ColorTarget> screen_;
   float pending_wheel_ = 0.0f;
   int frames_ = 0;
+  void* frame_fence_ = nullptr;  // GLsync of the last frame, waited for at the end of the next
+  void WaitForLastFrame();
 };
 
 }  // namespace pushtamp::ui
