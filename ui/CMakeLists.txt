@@ -12,6 +12,7 @@ add_library(pushtamp_ui
   keys.cpp
   orbit_camera.cpp
   gl_texture.cpp
+  gamepad.cpp
   push_backend.cpp
   plan_backend.cpp
   studio_state.cpp

@@ -69,7 +69,9 @@ class PushBackend {
   virtual std::string status() const = 0;
   virtual PushGrid grid() const = 0;
   // throws pushtamp::Error when unavailable or for a cell outside the grid
-  // q_robot: the robot's full positions before the push
+  // q_robot: the robot's full positions before the push. called on a worker thread (the studio's
+  // "push.execute" job, one call at a time), never in the ui's gl context: a backend that renders
+  // makes a context of its own
   virtual PushOutcome Execute(const scene::Scene& scene, const PushCells& cells, const Eigen::VectorXd& q_robot) = 0;
 };
 

@@ -2,11 +2,13 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <thread>
 
 #include "engine/common/error.h"
 #include "engine/motion/motion_config.h"
 #include "engine/push/push_config.h"
 #include "engine/push/push_executor.h"
+#include "engine/render/egl_context.h"
 #include "ui/engine_convert.h"
 #include "ui/push_backend.h"
 
@@ -45,17 +47,63 @@ PushOutcome PushOutcomeFrom(const push::PushResult& r) {
 
 namespace {
 
+// what a push runs with on a worker thread: a headless gl context of its own (current only
+// inside Execute, so successive jobs on different threads may use it, one at a time), an
+// observer like the studio's and the push executor over them
+class WorkerExecutor {
+ public:
+  WorkerExecutor(const robot::RobotModel& robot, const perception::ObservationConfig& observation,
+                 const push::PushConfig& config)
+      : context_(render::EglContext::Create()) {
+    observer_ = std::make_unique<perception::Observer>(observation);
+    executor_ = std::make_unique<push::PushExecutor>(robot, *observer_, config, motion::DefaultMotionConfig());
+    context_->ReleaseCurrent();
+  }
+  ~WorkerExecutor() {
+    // the observer's gl objects go with the context they were made in
+    context_->MakeCurrent();
+    executor_.reset();
+    observer_.reset();
+    context_->ReleaseCurrent();
+  }
+  WorkerExecutor(const WorkerExecutor&) = delete;
+  WorkerExecutor& operator=(const WorkerExecutor&) = delete;
+
+  push::PushResult Execute(const scene::Scene& scene, const push::PushAction& action, const Eigen::VectorXd& q) {
+    context_->MakeCurrent();
+    try {
+      push::PushResult r = executor_->Execute(scene, action, q);
+      context_->ReleaseCurrent();
+      return r;
+    } catch (...) {
+      context_->ReleaseCurrent();
+      throw;
+    }
+  }
+
+ private:
+  std::unique_ptr<render::EglContext> context_;
+  std::unique_ptr<perception::Observer> observer_;
+  std::unique_ptr<push::PushExecutor> executor_;
+};
+
 class EnginePushBackend : public PushBackend {
  public:
-  EnginePushBackend(const robot::RobotModel& robot, perception::Observer& observer)
-      : config_(push::DefaultPushConfig()),
-        executor_(robot, observer, config_, motion::DefaultMotionConfig()) {
+  EnginePushBackend(const robot::RobotModel& robot, const perception::Observer& observer)
+      : config_(push::DefaultPushConfig()), robot_(robot), observation_(observer.config()) {
     grid_.origin_xy_m = config_.grid.origin_xy_m;
     grid_.cell_m = Eigen::Vector2d(config_.grid.cell_m, config_.grid.cell_m);
     grid_.nx = config_.grid.cells_x;
     grid_.ny = config_.grid.cells_y;
     grid_.push_height_m = config_.push_height_m;
   }
+  ~EnginePushBackend() override {
+    // its context is made current on the thread that destroys it: a thread of its own, so the
+    // ui thread's context stays current
+    if (worker_) std::thread([this] { worker_.reset(); }).join();
+  }
+  EnginePushBackend(const EnginePushBackend&) = delete;
+  EnginePushBackend& operator=(const EnginePushBackend&) = delete;
 
   bool available() const override { return true; }
   std::string status() const override {
@@ -66,14 +114,18 @@ class EnginePushBackend : public PushBackend {
   }
   PushGrid grid() const override { return grid_; }
 
+  // on the "push.execute" worker, one call at a time; the first makes the worker's context
   PushOutcome Execute(const scene::Scene& scene, const PushCells& cells, const Eigen::VectorXd& q_robot) override {
     const push::PushAction action{cells.sx, cells.sy, cells.ex, cells.ey};
-    return PushOutcomeFrom(executor_.Execute(scene, action, q_robot));
+    if (!worker_) worker_ = std::make_unique<WorkerExecutor>(robot_, observation_, config_);
+    return PushOutcomeFrom(worker_->Execute(scene, action, q_robot));
   }
 
  private:
   push::PushConfig config_;
-  push::PushExecutor executor_;
+  const robot::RobotModel& robot_;
+  perception::ObservationConfig observation_;
+  std::unique_ptr<WorkerExecutor> worker_;
   PushGrid grid_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cfloat>
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <map>
 #include <set>
@@ -9,6 +10,7 @@
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
 #include "engine/perception/images.h"
+#include "ui/gamepad.h"
 #include "ui/headless.h"
 #include "ui/keys.h"
 #include "ui/studio.h"
@@ -25,7 +27,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"generate", {{"generator", false}, {"blocks", false}, {"seed", false}}},
       {"click", {{"widget", true}, {"at", false}, {"button", false}, {"shift", false}}},
       {"click_cell", {{"cell", true}}},
-      {"execute_push", {}},
+      {"execute_push", {{"timeout_s", false}}},
       {"undo_push", {}},
       {"step_plan", {{"count", false}}},
       {"key", {{"key", true}}},
@@ -45,6 +47,7 @@ const std::map<std::string, std::map<std::string, bool>>& Actions() {
       {"hybrid.play", {{"timeout_s", false}}},
       {"wait_idle", {{"timeout_s", false}}},
       {"monitor.open", {{"path", true}}},
+      {"gamepad", {{"axes", false}, {"pressed", false}, {"count", false}}},
   };
   return actions;
 }
@@ -107,6 +110,15 @@ class Player {
     }
   }
 
+  // a frame while waiting for background work: at most 20 a second of wall clock, so the
+  // workers get the cpu that drawing frames nobody looks at would take (studio time still
+  // advances 1/60 s a frame)
+  void WaitingFrame() {
+    const auto next = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+    Frame();
+    std::this_thread::sleep_until(next);
+  }
+
   // frames until pred() holds; fails naming the step after timeout_s of wall clock
   template <class Pred>
   void WaitUntil(const ScriptStep& step, Pred pred, const std::string& what) {
@@ -118,7 +130,7 @@ class Player {
         throw Error(step.where + " (" + step.action + "): " + what + " did not happen within " +
                     std::to_string(timeout_s) + " s");
       }
-      Frame();
+      WaitingFrame();
     }
     Frame();
   }
@@ -196,6 +208,24 @@ Script ParseScript(const nlohmann::json& json, const std::string& source) {
         }
       }
     }
+    if (steps[i].contains("axes")) {
+      const Eigen::VectorXd v = r.Numbers("axes", gamepad::kNumAxes);
+      if (v.minCoeff() < -1.0 || v.maxCoeff() > 1.0) {
+        throw FieldError(source, r.Child("axes"), "expected 6 axes (left x, left y, right x, right y, left "
+                                                  "trigger, right trigger), each in [-1, 1]");
+      }
+    }
+    if (steps[i].contains("pressed")) {
+      const nlohmann::json& pressed = steps[i]["pressed"];
+      if (!pressed.is_array()) throw FieldError(source, r.Child("pressed"), "expected an array of button names");
+      for (const auto& b : pressed) {
+        if (!b.is_string() || GamepadButtonFromName(b.get<std::string>()) < 0) {
+          throw FieldError(source, r.Child("pressed"), "unknown gamepad button " + b.dump() +
+                                                           " (a, b, x, y, lb, rb, back, start, guide, left_thumb, "
+                                                           "right_thumb, dpad_up, dpad_right, dpad_down, dpad_left)");
+        }
+      }
+    }
     if (steps[i].contains("delta")) r.Number("delta");
     if (steps[i].contains("timeout_s")) r.Positive("timeout_s");
     if (steps[i].contains("shift")) r.Bool("shift");
@@ -261,7 +291,9 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       p.ClickAt(at->x(), at->y(), 0);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "execute_push") {
+      // the push runs on a worker: frames until its result is applied
       p.ClickWidget(step, "push.execute");
+      p.WaitUntil(step, [&] { return !studio.state().executing_push(); }, "the push");
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "undo_push") {
       p.ClickWidget(step, "push.undo");
@@ -329,7 +361,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
           throw Error(step.where + " (wait_plan): the solver did not finish within " + std::to_string(timeout_s) +
                       " s");
         }
-        p.Frame();
+        p.WaitingFrame();
       }
       p.Frame();
       p.CheckNoNewError(step, errors_before);
@@ -399,6 +431,23 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       studio.state().metrics_path = f["path"].get<std::string>();
       p.Frame();
       p.WaitUntil(step, [&] { return !studio.jobs().busy("monitor"); }, "reading the metrics");
+    } else if (step.action == "gamepad") {
+      // a connected gamepad in this state for count frames (default 1), then none for a frame
+      GamepadInput pad;
+      pad.name = "scripted gamepad";
+      if (f.contains("axes")) {
+        for (int a = 0; a < gamepad::kNumAxes; ++a) pad.axes[a] = f["axes"][a].get<float>();
+      }
+      if (f.contains("pressed")) {
+        for (const auto& b : f["pressed"]) pad.buttons[GamepadButtonFromName(b.get<std::string>())] = 1;
+      }
+      for (int k = 0; k < f.value("count", 1); ++k) {
+        studio.state().gamepad = pad;
+        p.Frame();
+      }
+      studio.state().gamepad.reset();
+      p.Frame();
+      p.CheckNoNewError(step, errors_before);
     } else if (step.action == "frames") {
       for (int k = 0; k < f["count"].get<int>(); ++k) p.Frame();
     } else if (step.action == "screenshot") {

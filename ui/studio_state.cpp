@@ -188,26 +188,49 @@ bool StudioState::ExecutePush() {
     log.Error(push_backend->status());
     return false;
   }
-  try {
-    PushOutcome outcome = push_backend->Execute(scene, *cells, robot_q);
-    history.push_back(PushRecord{scene, robot_q, outcome});
-    if (outcome.q_after.size() == robot_q.size()) robot_q = outcome.q_after;
-    last_push = outcome;
-    ++push_version;
-    char text[160];
-    std::snprintf(text, sizeof(text), "push (%d,%d)->(%d,%d): %s  [Valid_i %d, Valid_e %d, Valid_c %d]", cells->sx,
-                  cells->sy, cells->ex, cells->ey, outcome.valid ? "valid" : "invalid", outcome.valid_i.ok,
-                  outcome.valid_e.ok, outcome.valid_c.ok);
-    SetScene(outcome.after, text, false);
-    log.Info("  Valid_i: " + outcome.valid_i.reason + "; Valid_e: " + outcome.valid_e.reason + "; Valid_c: " +
-             outcome.valid_c.reason + (outcome.scene_reset ? " (scene put back: a wall was hit)" : ""));
-    if (!outcome.timing.empty()) log.Info("  " + outcome.timing);
-    return true;
-  } catch (const std::exception& e) {
-    log.Error(std::string("push failed: ") + e.what());
+  if (!jobs || jobs->busy("push.execute")) {
+    log.Error("execute push: the last push is still running");
     return false;
   }
+  // the worker gets copies; the backend is used on that worker only
+  PushBackend* backend = push_backend.get();
+  const scene::Scene scene_copy = scene;
+  const Eigen::VectorXd q_copy = robot_q;
+  const PushCells c = *cells;
+  const long version = scene_version;
+  log.Info("executing push (" + std::to_string(c.sx) + "," + std::to_string(c.sy) + ")->(" + std::to_string(c.ex) +
+           "," + std::to_string(c.ey) + ") in the background");
+  jobs->Submit("push.execute", [backend, scene_copy, q_copy, c, version](const CancelFlag&) -> JobQueue::Apply {
+    PushOutcome outcome;
+    try {
+      outcome = backend->Execute(scene_copy, c, q_copy);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      return [what](StudioState& s) { s.log.Error("push failed: " + what); };
+    }
+    return [outcome = std::move(outcome), scene_copy, q_copy, c, version](StudioState& s) {
+      if (version != s.scene_version) {
+        s.log.Warning("push result dropped: the scene changed while it ran");
+        return;
+      }
+      s.history.push_back(PushRecord{scene_copy, q_copy, outcome});
+      if (outcome.q_after.size() == s.robot_q.size()) s.robot_q = outcome.q_after;
+      s.last_push = outcome;
+      ++s.push_version;
+      char text[160];
+      std::snprintf(text, sizeof(text), "push (%d,%d)->(%d,%d): %s  [Valid_i %d, Valid_e %d, Valid_c %d]", c.sx, c.sy,
+                    c.ex, c.ey, outcome.valid ? "valid" : "invalid", outcome.valid_i.ok, outcome.valid_e.ok,
+                    outcome.valid_c.ok);
+      s.SetScene(outcome.after, text, false);
+      s.log.Info("  Valid_i: " + outcome.valid_i.reason + "; Valid_e: " + outcome.valid_e.reason + "; Valid_c: " +
+                 outcome.valid_c.reason + (outcome.scene_reset ? " (scene put back: a wall was hit)" : ""));
+      if (!outcome.timing.empty()) s.log.Info("  " + outcome.timing);
+    };
+  });
+  return true;
 }
+
+bool StudioState::executing_push() const { return jobs && jobs->busy("push.execute"); }
 
 bool StudioState::UndoPush() {
   if (history.empty()) {

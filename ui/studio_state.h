@@ -19,6 +19,7 @@
 #include "ui/log.h"
 #include "ui/orbit_camera.h"
 #include "ui/plan_backend.h"
+#include "ui/gamepad.h"
 #include "ui/push_backend.h"
 #include "ui/pusher_view.h"
 #include "ui/studio_config.h"
@@ -126,6 +127,9 @@ class StudioState {
 
   // ---- teleoperation (ui/panels/teleop_panel.cpp) ----
   std::string record_path;  // pushtamp-studio --record: the teleop panel records from the first frame
+  // the first connected gamepad, polled by the windowed host each frame (a script's `gamepad`
+  // step headless); none when no joystick is a gamepad
+  std::optional<GamepadInput> gamepad;
 
   // ---- the 3d view ----
   OrbitCamera view_camera;
@@ -146,7 +150,11 @@ class StudioState {
   void ClickCell(int ix, int iy);  // start, then end, then start again
   void ClearCells();
   std::optional<PushCells> push_cells() const;
+  // the push of the cells runs on a worker ("push.execute", from robot_q); the scene changes
+  // when its result is applied in a later frame (dropped if the scene changed meanwhile).
+  // false (and a log error) when it cannot start
   bool ExecutePush();
+  bool executing_push() const;
   // commits a push executed elsewhere (a previewed proposal) as if executed here
   void CommitPush(const PushOutcome& outcome, const std::string& label);
   // shows a plan for the current scene and plays it from the start

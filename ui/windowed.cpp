@@ -12,6 +12,7 @@
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/render/gl.h"
+#include "ui/gamepad.h"
 #include "ui/studio.h"
 
 namespace pushtamp::ui {
@@ -36,6 +37,32 @@ struct GlfwSession {
     glfwTerminate();
   }
 };
+
+// ui/gamepad.h uses glfw's gamepad layout
+static_assert(gamepad::kLeftX == GLFW_GAMEPAD_AXIS_LEFT_X && gamepad::kLeftY == GLFW_GAMEPAD_AXIS_LEFT_Y &&
+              gamepad::kRightX == GLFW_GAMEPAD_AXIS_RIGHT_X && gamepad::kRightY == GLFW_GAMEPAD_AXIS_RIGHT_Y &&
+              gamepad::kLeftTrigger == GLFW_GAMEPAD_AXIS_LEFT_TRIGGER &&
+              gamepad::kRightTrigger == GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER && gamepad::kNumAxes == GLFW_GAMEPAD_AXIS_LAST + 1);
+static_assert(gamepad::kA == GLFW_GAMEPAD_BUTTON_A && gamepad::kB == GLFW_GAMEPAD_BUTTON_B &&
+              gamepad::kX == GLFW_GAMEPAD_BUTTON_X && gamepad::kY == GLFW_GAMEPAD_BUTTON_Y &&
+              gamepad::kDpadRight == GLFW_GAMEPAD_BUTTON_DPAD_RIGHT && gamepad::kDpadLeft == GLFW_GAMEPAD_BUTTON_DPAD_LEFT &&
+              gamepad::kNumButtons == GLFW_GAMEPAD_BUTTON_LAST + 1);
+
+// the first joystick that glfw maps as a gamepad, this frame; none if there is none
+std::optional<GamepadInput> PollGamepad() {
+  for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
+    if (!glfwJoystickPresent(jid) || !glfwJoystickIsGamepad(jid)) continue;
+    GLFWgamepadstate state;
+    if (!glfwGetGamepadState(jid, &state)) continue;
+    GamepadInput pad;
+    for (int a = 0; a < gamepad::kNumAxes; ++a) pad.axes[a] = state.axes[a];
+    for (int b = 0; b < gamepad::kNumButtons; ++b) pad.buttons[b] = state.buttons[b];
+    const char* name = glfwGetGamepadName(jid);
+    pad.name = name ? name : "gamepad " + std::to_string(jid);
+    return pad;
+  }
+  return std::nullopt;
+}
 
 }  // namespace
 
@@ -65,14 +92,25 @@ WindowedResult RunWindowed(const StudioConfig& config, const WindowedOptions& op
   result.gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   // the studio (textures, renderer) must go before the context: its own scope
   {
+    const auto constructing = std::chrono::steady_clock::now();
     Studio studio(config, options.scene_path);
     studio.state().record_path = options.record_path;
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
+    result.startup_ms = std::chrono::duration<double, std::milli>(start - constructing).count();
     while (!glfwWindowShouldClose(session.window)) {
       glfwPollEvents();
+      studio.state().gamepad = PollGamepad();
       const auto now = std::chrono::steady_clock::now();
       const float dt = std::chrono::duration<float>(now - last).count();
+      if (result.frames > 0) {
+        // the frame before this one, from its start to this one's (input, ui, draw, swap)
+        const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+        if (ms > result.max_frame_ms) {
+          result.max_frame_ms = ms;
+          result.max_frame = result.frames - 1;
+        }
+      }
       last = now;
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();

@@ -17,6 +17,9 @@ struct WindowedOptions {
 struct WindowedResult {
   int frames = 0;
   double mean_frame_ms = 0.0;
+  double max_frame_ms = 0.0;  // the slowest frame but the last (start to start), and which
+  int max_frame = -1;
+  double startup_ms = 0.0;  // making the Studio (robot, renderer, backends, first scene) before frame 0
   std::string gl_renderer;
 };
 

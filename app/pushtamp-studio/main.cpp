@@ -110,10 +110,14 @@ int RunWindow(const Args& a, const pushtamp::ui::StudioConfig& config) {
   nlohmann::json result;
   result["frames"] = r.frames;
   result["mean_frame_ms"] = r.mean_frame_ms;
+  result["max_frame_ms"] = r.max_frame_ms;
+  result["max_frame"] = r.max_frame;
+  result["startup_ms"] = r.startup_ms;
   result["gl"] = r.gl_renderer;
-  char human[200];
-  std::snprintf(human, sizeof(human), "studio window: %d frames, %.2f ms per frame, %s", r.frames, r.mean_frame_ms,
-                r.gl_renderer.c_str());
+  char human[300];
+  std::snprintf(human, sizeof(human),
+                "studio window: start-up %.0f ms, %d frames, %.2f ms per frame, slowest %.1f ms (frame %d), %s",
+                r.startup_ms, r.frames, r.mean_frame_ms, r.max_frame_ms, r.max_frame, r.gl_renderer.c_str());
   Print(a, result, human);
   return 0;
 }

@@ -178,8 +178,28 @@ TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
 #endif
   ASSERT_TRUE(s.studio->push_backend().available()) << s.studio->push_backend().status();
   const scene::Scene before = s.studio->scene();
-  Play(R"({"steps": [{"do": "execute_push"}, {"do": "frames", "count": 2}]})");
+  // Execute runs the push on a worker: frames go on meanwhile and the scene stays as it was
+  // until the result is applied
+  Play(R"({"steps": [{"do": "click", "widget": "push.execute"}]})");
+  int frames_while_executing = 0;
+  while (s.studio->state().executing_push()) {
+    EXPECT_EQ(s.studio->num_pushes(), 0);
+    for (size_t i = 0; i < before.blocks.size(); ++i) {
+      EXPECT_TRUE(s.studio->scene().blocks[i].p_WB.isApprox(before.blocks[i].p_WB, 1e-12));
+    }
+    ASSERT_FALSE(s.studio->widgets().Find("push.execute")->enabled);
+    Play(R"({"steps": [{"do": "frames", "count": 1}]})");
+    ++frames_while_executing;
+  }
+  EXPECT_GT(frames_while_executing, 0);
   ASSERT_EQ(s.studio->num_pushes(), 1);
+  const PushOutcome first = *s.studio->last_push();
+  // the script step waits for it; the same push from the same scene gives the same result
+  Play(R"({"steps": [{"do": "undo_push"}, {"do": "execute_push"}, {"do": "frames", "count": 2}]})");
+  ASSERT_EQ(s.studio->num_pushes(), 1);
+  for (size_t i = 0; i < before.blocks.size(); ++i) {
+    EXPECT_TRUE(s.studio->scene().blocks[i].p_WB.isApprox(first.after.blocks[i].p_WB, 1e-12)) << i;
+  }
   ASSERT_TRUE(s.studio->last_push().has_value());
   const PushOutcome& o = *s.studio->last_push();
   EXPECT_FALSE(o.objects_before.empty());

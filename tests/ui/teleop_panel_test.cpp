@@ -1,9 +1,11 @@
 // the teleop panel driven by a headless studio script: joint and tool jogs, the gripper, a manual
 // push dragged on its grid, a push from the push panel and its undo, all recorded with --record;
 // the bag replays with every snapshot reproduced
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -128,6 +130,62 @@ TEST(TeleopPanel, GraspLiftAndReleaseThroughTheButtons) {
   EXPECT_NEAR(rec.snapshots[10].scene.blocks[0].p_WB.z(), 0.025, 2e-3);
   pushtamp::record::DefaultActions actions(model);
   EXPECT_TRUE(pushtamp::record::Replay(bag, model, actions.context()).reproduced);
+  for (const auto& p : {scene, script, bag}) fs::remove(p);
+#endif
+}
+
+// a scripted gamepad (the `gamepad` step sets what the windowed host polls from glfw each frame):
+// the right stick lowers the hand onto the cube, A grasps it, the stick lifts it, B releases it;
+// the d-pad picks joint 2 and the right trigger jogs it. no physical gamepad is involved.
+TEST(TeleopPanel, AGamepadJogsGraspsAndReleases) {
+#ifndef PUSHTAMP_STUDIO_PATH
+  FAIL() << "pushtamp-studio not built";
+#else
+  const fs::path dir = pushtamp::testing_support::TestTempDir();
+  const fs::path scene = OneCubeUnderTheHand(dir);
+  const fs::path script = dir / "pushtamp_teleop_gamepad.json", bag = dir / "pushtamp_teleop_gamepad.bag";
+  // axes: left x, left y, right x, right y, left trigger, right trigger (triggers rest at -1)
+  auto pad = [](std::vector<double> axes, std::vector<std::string> pressed, int count) {
+    return nlohmann::json{{"do", "gamepad"}, {"axes", axes}, {"pressed", pressed}, {"count", count}};
+  };
+  nlohmann::json steps = nlohmann::json::array();
+  steps.push_back({{"do", "show_panel"}, {"title", "Teleop"}});
+  steps.push_back(pad({0.1, -0.15, 0.1, 0.19, -1, -1}, {}, 5));  // inside the dead zone: nothing
+  steps.push_back(pad({0, 0, 0, 1, -1, -1}, {}, 24));            // right stick down: 2.5 mm a frame, 6 cm
+  steps.push_back(pad({0, 0, 0, 0, -1, -1}, {"a"}, 3));          // held 3 frames: one grasp
+  steps.push_back(pad({0, 0, 0, -1, -1, -1}, {}, 12));           // up 3 cm with the cube
+  steps.push_back(pad({0, 0, 0, 0, -1, -1}, {"b"}, 1));
+  steps.push_back(pad({0, 0, 0, 0, -1, -1}, {"dpad_right"}, 1));  // joint 1 -> 2
+  steps.push_back(pad({0, 0, 0, 0, -1, 1}, {}, 2));               // right trigger: joint 2 +
+  std::ofstream(script) << nlohmann::json{{"steps", steps}}.dump(2);
+  const auto run = pushtamp::testing_support::RunShell(std::string(PUSHTAMP_STUDIO_PATH) + " --headless --scene " +
+                                                       scene.string() + " --script " + script.string() + " --record " +
+                                                       bag.string() + " --json");
+  ASSERT_EQ(run.exit_code(), 0) << run.output;
+  const pushtamp::robot::RobotModel model = pushtamp::robot::RobotModel::LoadDefault();
+  const pushtamp::record::Recording rec = pushtamp::record::ReadRecording(bag, model);
+  std::string types;
+  for (const auto& a : rec.actions) types += a["action"]["type"].get<std::string>() + " ";
+  ASSERT_EQ(rec.actions.size(), 24u + 1 + 12 + 1 + 2) << types;
+  for (int k = 0; k < 24; ++k) {
+    EXPECT_EQ(rec.actions[k]["action"]["type"], "jog_tool") << k;
+    EXPECT_NEAR(rec.actions[k]["action"]["dp_m"][2].get<double>(), -0.0025, 1e-12) << k;
+  }
+  EXPECT_EQ(rec.actions[24]["action"]["type"], "grasp");
+  EXPECT_EQ(rec.actions[37]["action"]["type"], "release");
+  for (int k : {38, 39}) {
+    EXPECT_EQ(rec.actions[k]["action"]["type"], "jog_joint") << types;
+    EXPECT_EQ(rec.actions[k]["action"]["joint"], 1);
+    EXPECT_NEAR(rec.actions[k]["action"]["delta_rad"].get<double>(), 0.5 * M_PI / 180.0, 1e-9);
+  }
+  for (const auto& a : rec.actions) EXPECT_TRUE(a["ok"].get<bool>()) << a.dump();
+  // the tool went down 6 cm as fk says, the cube rode up 3 cm in the hand and was put down
+  const double z0 = model.ToolPose(rec.start.q).translation().z();
+  EXPECT_NEAR(model.ToolPose(rec.snapshots[23].q).translation().z(), z0 - 0.06, 1e-3);
+  ASSERT_TRUE(rec.snapshots[36].held);
+  EXPECT_NEAR(rec.snapshots[36].scene.blocks[0].p_WB.z(), 0.055, 2e-3);
+  EXPECT_FALSE(rec.snapshots[37].held);
+  EXPECT_NEAR(model.ArmPositions(rec.snapshots[39].q)[1] - model.ArmPositions(rec.snapshots[37].q)[1], M_PI / 180.0, 1e-6);
   for (const auto& p : {scene, script, bag}) fs::remove(p);
 #endif
 }

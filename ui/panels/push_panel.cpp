@@ -34,7 +34,9 @@ class PushPanel : public Panel {
       return std::string(text);
     };
     ImGui::Text("start %s  end %s", cell_text(s.push_start).c_str(), cell_text(s.push_end).c_str());
-    const bool can_execute = available && s.push_start && s.push_end;
+    // the push runs on a worker; the scene changes when its result lands
+    const bool executing = s.executing_push();
+    const bool can_execute = available && s.push_start && s.push_end && !executing;
     ImGui::BeginDisabled(!can_execute);
     if (ImGui::Button("Execute")) s.ExecutePush();
     ImGui::EndDisabled();
@@ -47,6 +49,10 @@ class PushPanel : public Panel {
     ImGui::SameLine();
     if (ImGui::Button("Clear")) s.ClearCells();
     RecordWidget(s, "push.clear");
+    if (executing) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("executing...");
+    }
     if (s.last_push) {
       DrawOutcome(s, *s.last_push);
     } else {

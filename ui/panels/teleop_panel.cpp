@@ -4,8 +4,6 @@
 // bullet world (engine/teleop) and the studio's scene follows it. records the session to a ros bag
 // (engine/record; pushtamp-studio --record FILE.bag starts recording at once) and plays a
 // recording back, one action per frame, saying whether every snapshot was reproduced.
-#include <GLFW/glfw3.h>
-
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -14,14 +12,13 @@
 #include "engine/push/push_executor.h"
 #include "engine/record/recorder.h"
 #include "engine/record/replay.h"
+#include "ui/gamepad.h"
 #include "ui/panel.h"
 #include "ui/panels/image_overlay.h"
 
 namespace pushtamp::ui {
 
 namespace {
-
-constexpr float kDeadZone = 0.2f;
 
 class TeleopPanel : public Panel {
  public:
@@ -46,6 +43,7 @@ class TeleopPanel : public Panel {
     }
     if (started_from_flag_ && s.record_path.empty() && recorder_) StopRecording(&s);
     if (teleop_ && !player_) Follow(s);
+    if (teleop_ && !player_) ApplyGamepad(s);
     if (!teleop_ || player_ || ImGui::GetIO().WantTextInput) return;
     for (int j = 0; j < 7; ++j) {
       if (ImGui::IsKeyPressed('1' + j, false)) joint_ = j;
@@ -78,7 +76,7 @@ class TeleopPanel : public Panel {
       DrawRecordingControls(s);
       return;
     }
-    PollGamepad(s);
+    if (s.gamepad) ImGui::Text("gamepad: %s (sticks jog the tool, triggers joint %d)", s.gamepad->name.c_str(), joint_ + 1);
     DrawJoints(s);
     DrawTool(s);
     DrawGripper(s);
@@ -266,27 +264,27 @@ class TeleopPanel : public Panel {
     }
   }
 
-  // a connected glfw gamepad: left stick x / y, right stick z / yaw, A grasp, B release
-  void PollGamepad(StudioState& s) {
-    if (!glfwGetCurrentContext()) return;  // headless: no glfw
-    for (int jid = GLFW_JOYSTICK_1; jid <= GLFW_JOYSTICK_LAST; ++jid) {
-      GLFWgamepadstate pad;
-      if (!glfwJoystickIsGamepad(jid) || !glfwGetGamepadState(jid, &pad)) continue;
-      auto axis = [&](int a) { return std::abs(pad.axes[a]) < kDeadZone ? 0.0f : pad.axes[a]; };
-      // a jog of step_mm per frame at full deflection
-      const double d = step_mm_ / 1000.0 * 0.25, r = step_deg_ * M_PI / 180.0 * 0.25;
-      const Eigen::Vector3d dp(-axis(GLFW_GAMEPAD_AXIS_LEFT_Y) * d, -axis(GLFW_GAMEPAD_AXIS_LEFT_X) * d,
-                               -axis(GLFW_GAMEPAD_AXIS_RIGHT_Y) * d);
-      const double dyaw = -axis(GLFW_GAMEPAD_AXIS_RIGHT_X) * r;
-      if (dp.norm() > 0 || dyaw != 0) Do(s, record::JogToolAction(dp, dyaw));
-      const bool a = pad.buttons[GLFW_GAMEPAD_BUTTON_A], b = pad.buttons[GLFW_GAMEPAD_BUTTON_B];
-      if (a && !pad_a_) Do(s, record::GraspAction());
-      if (b && !pad_b_) Do(s, record::ReleaseAction());
-      pad_a_ = a;
-      pad_b_ = b;
-      ImGui::Text("gamepad %d: %s", jid, glfwGetGamepadName(jid));
+  // the gamepad the host polled this frame (StudioState::gamepad), mapped by MapGamepad
+  // (ui/gamepad.h): a quarter of a step per frame at full deflection
+  void ApplyGamepad(StudioState& s) {
+    if (!s.gamepad) {
+      pad_before_.reset();
       return;
     }
+    GamepadSettings settings;
+    settings.tool_step_m = step_mm_ / 1000.0 * 0.25;
+    settings.yaw_step_rad = step_deg_ * M_PI / 180.0 * 0.25;
+    settings.joint_step_rad = JointStep() * 0.25;
+    // a pad that just appeared was at rest before
+    const GamepadCommands c = MapGamepad(*s.gamepad, pad_before_ ? *pad_before_ : GamepadInput{}, joint_, settings);
+    pad_before_ = *s.gamepad;
+    joint_ = c.joint;
+    if (c.tool_jog()) Do(s, record::JogToolAction(c.dp_W, c.dyaw_rad));
+    if (c.joint_delta_rad != 0.0) Do(s, record::JogJointAction(c.joint, c.joint_delta_rad));
+    if (c.open && !teleop_->held()) Do(s, record::GripperAction(teleop_->options().open_finger_m));
+    if (c.close && !teleop_->held()) Do(s, record::GripperAction(0.0));
+    if (c.grasp) Do(s, record::GraspAction());
+    if (c.release) Do(s, record::ReleaseAction());
   }
 
   void StartRecording(StudioState& s) {
@@ -386,7 +384,8 @@ class TeleopPanel : public Panel {
   char path_[512] = "out/teleop.bag";
   long scene_version_ = -1;
   size_t history_size_ = 0;
-  bool started_from_flag_ = false, pad_a_ = false, pad_b_ = false;
+  bool started_from_flag_ = false;
+  std::optional<GamepadInput> pad_before_;
   int joint_ = 0, pending_joint_ = -1;
   float pending_value_ = 0.0f;
   float joint_step_deg_ = 2.0f, step_mm_ = 10.0f, step_deg_ = 5.0f;
