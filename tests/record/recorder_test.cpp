@@ -1,6 +1,8 @@
 #include "engine/record/recorder.h"
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +109,67 @@ TEST(Recorder, RecordsObservationsWhenTheCubesMove) {
     on += p == 255;
   }
   EXPECT_GT(on, 10);
+  std::filesystem::remove(path);
+}
+
+// rosbag's python reader (debian's python3-rosbag, installed by scripts/setup: what rqt_bag reads
+// bags with) reads every message of a recording with observations: the same topics, types and
+// counts as ours, images of the observer's size in mono8, joint states with every joint
+TEST(Recorder, RosbagsPythonReaderReadsEveryMessage) {
+  auto context_gl = render::EglContext::Create();
+  perception::Observer observer(perception::DefaultObservationConfig());
+  const auto path = testing_support::TestTempDir() / "pushtamp_recorder_python.bag";
+  ActionContext context;
+  teleop::Teleop t(Model(), Cubes({{0.5, 0.0}}));
+  {
+    Recorder r(path, t, context, [&](const scene::Scene& s) { return observer.Observe(s); });
+    for (const nlohmann::json& a : testing::PickSession(t.q())) r.Apply(a);
+    r.Close();
+  }
+  const std::vector<BagMessage> all = ReadBag(path);
+  // /usr/bin/python3 first: debian's python, where python3-rosbag lives
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const testing_support::ShellRun run = testing_support::RunShell(
+      python + " " + std::string(PUSHTAMP_TEST_DATA_DIR) + "/read_bag.py " + path.string());
+  ASSERT_EQ(run.exit_code(), 0) << "python3-rosbag could not read the bag (scripts/setup installs it):\n" << run.output;
+  const nlohmann::json j = nlohmann::json::parse(run.output.substr(run.output.find('{')));
+  EXPECT_EQ(j["messages"], static_cast<int>(all.size()));
+  EXPECT_EQ(j["compression"], "lz4");
+  std::map<std::string, int> counts;
+  std::map<std::string, std::string> types;
+  for (const BagMessage& m : all) {
+    ++counts[m.topic];
+    types[m.topic] = m.type;
+  }
+  ASSERT_EQ(j["topics"].size(), counts.size()) << j.dump(1);
+  for (const auto& [topic, n] : counts) {
+    ASSERT_TRUE(j["topics"].contains(topic)) << topic << " " << j.dump(1);
+    const nlohmann::json& e = j["topics"][topic];
+    EXPECT_EQ(e["count"], n) << topic;
+    EXPECT_EQ(e["read"], n) << topic;
+    EXPECT_EQ(e["type"], types[topic]) << topic;
+  }
+  for (const char* topic : {kInfoTopic, kActionTopic, kSceneTopic, kJointTopic, kObservationTopic, kBinObservationTopic}) {
+    EXPECT_TRUE(j["topics"].contains(topic)) << topic << " " << j.dump(1);
+  }
+  EXPECT_EQ(j["topics"][kActionTopic]["type"], "std_msgs/String");
+  const nlohmann::json& joints = j["topics"][kJointTopic];
+  EXPECT_EQ(joints["type"], "sensor_msgs/JointState");
+  EXPECT_EQ(joints["names"], Model().tree.num_positions());
+  EXPECT_EQ(joints["positions"], Model().tree.num_positions());
+  const std::vector<BagMessage> ours = OnTopic(all, kJointTopic);
+  for (int i = 0; i < Model().tree.num_positions(); ++i) {
+    EXPECT_EQ(joints["last_position"][i].get<double>(), ours.back().joint_positions[i]) << i;
+  }
+  for (const char* topic : {kObservationTopic, kBinObservationTopic}) {
+    const nlohmann::json& image = j["topics"][topic];
+    EXPECT_EQ(image["type"], "sensor_msgs/Image") << topic;
+    EXPECT_EQ(image["encoding"], "mono8") << topic;
+    EXPECT_EQ(image["width"], observer.config().cols) << topic;
+    EXPECT_EQ(image["height"], observer.config().rows) << topic;
+    EXPECT_EQ(image["step"], observer.config().cols) << topic;
+    EXPECT_EQ(image["bytes"], observer.config().rows * observer.config().cols) << topic;
+  }
   std::filesystem::remove(path);
 }
 
