@@ -1,5 +1,7 @@
 #include "engine/pusher/push_oracle.h"
 
+#include <thread>
+
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
@@ -33,11 +35,16 @@ PushOracle::PushOracle(std::shared_ptr<const robot::RobotModel> model, const pus
 }
 
 PushOracle::~PushOracle() {
-  // the observer's gl objects go with the context they were made in
-  context_->MakeCurrent();
-  executor_.reset();
-  observer_.reset();
-  context_->ReleaseCurrent();
+  // the observer's gl objects go with the context they were made in, made current on a thread of
+  // its own: the destroying thread may have another context current (the caller's egl context,
+  // which this would leave released, or a glfw window's glx one, where glvnd refuses to make an
+  // egl context current and MakeCurrent would throw out of the destructor)
+  std::thread([this] {
+    context_->MakeCurrent();
+    executor_.reset();
+    observer_.reset();
+    context_->ReleaseCurrent();
+  }).join();
 }
 
 Eigen::VectorXd PushOracle::Home(const scene::Scene& scene) const {

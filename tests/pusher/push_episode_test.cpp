@@ -1,9 +1,14 @@
 #include "engine/pusher/push_episode.h"
 
+#include <memory>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
 #include "engine/pusher/push_env.h"
+#include "engine/render/egl_context.h"
+#include "engine/render/gl.h"
 #include "tests/pusher/pusher_fixture.h"
 
 namespace pushtamp::pusher {
@@ -41,6 +46,19 @@ struct EpisodeWorld {
   std::unique_ptr<tamp::Solver> solver;
   std::unique_ptr<PushOracle> oracle;
 };
+
+// an oracle made on a worker (as the studio makes its worlds) and destroyed on a thread where
+// another context is current (the studio's ui thread) leaves that context current
+TEST(PushOracle, DestroyedWhereAnotherContextIsCurrentLeavesThatContextCurrent) {
+  const std::unique_ptr<render::EglContext> mine = render::EglContext::Create();
+  mine->MakeCurrent();
+  std::unique_ptr<EpisodeWorld> s;
+  std::thread([&] { s = std::make_unique<EpisodeWorld>(); }).join();
+  ASSERT_TRUE(render::HaveCurrentGlContext());
+  s.reset();
+  EXPECT_TRUE(render::HaveCurrentGlContext());
+  mine->ReleaseCurrent();
+}
 
 TEST(PushEpisode, SolvableSceneIsSolvedWithoutAPush) {
   EpisodeWorld s;
