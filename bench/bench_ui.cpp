@@ -2,6 +2,7 @@
 // imgui frame + the 3d view rendered into its texture + the ui drawn, finished with glFinish
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <memory>
 #include <vector>
 
@@ -93,6 +94,20 @@ BENCHMARK_MAIN();
 // re-rendered every frame. the default scene (interlock, 5 blocks) is not solvable without a push,
 // so the solve runs to its time limit; a finished preview is followed at once by the next one.
 // reports the median and 95th percentile frame time over 300 frames (target 33 / 50 ms)
+namespace {
+// this thread's cpu time and time spent runnable but waiting for a cpu, in ms (linux schedstat):
+// a slow frame's wall time minus both is time it was blocked (a lock, a fence, a join)
+struct SchedStat {
+  double cpu_ms = 0.0, runqueue_ms = 0.0;
+};
+SchedStat ReadSchedStat() {
+  std::ifstream in("/proc/thread-self/schedstat");
+  double cpu_ns = 0.0, wait_ns = 0.0;
+  in >> cpu_ns >> wait_ns;
+  return {cpu_ns * 1e-6, wait_ns * 1e-6};
+}
+}  // namespace
+
 void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
   Shared& s = Get();
   pushtamp::ui::StudioState& st = s.studio->state();
@@ -112,6 +127,8 @@ void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
   }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   std::vector<double> frame_ms;
+  double slowest_ms = 0.0;
+  SchedStat slowest;
   int previews = 0, solves = 0, k = 0;
   long last_preview = -1;
   for (auto _ : state) {
@@ -127,13 +144,23 @@ void BM_StudioFrameWithBackgroundWork(benchmark::State& state) {
           st.pusher.request_preview = k++ % static_cast<int>(st.pusher.proposals.size());
         }
       }
+      const SchedStat before = ReadSchedStat();
       const auto t0 = std::chrono::steady_clock::now();
       s.studio->view_camera().yaw_rad += 1e-3;
       s.driver->RunFrame(*s.studio);
       glFinish();
       frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      const SchedStat after = ReadSchedStat();
+      if (frame_ms.back() > slowest_ms) {
+        slowest_ms = frame_ms.back();
+        slowest = {after.cpu_ms - before.cpu_ms, after.runqueue_ms - before.runqueue_ms};
+      }
     }
   }
+  // the slowest frame: on the cpu, waiting for one, and the rest blocked
+  state.counters["max_frame_cpu_ms"] = slowest.cpu_ms;
+  state.counters["max_frame_runqueue_ms"] = slowest.runqueue_ms;
+  state.counters["max_frame_blocked_ms"] = slowest_ms - slowest.cpu_ms - slowest.runqueue_ms;
   // which frame was the slowest (0 = the first timed one), and how many took over 100 ms
   state.counters["max_frame"] =
       static_cast<double>(std::max_element(frame_ms.begin(), frame_ms.end()) - frame_ms.begin());
