@@ -1,10 +1,10 @@
 #include "engine/pusher/push_oracle.h"
 
-#include <thread>
-
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
+
+#include <thread>
 
 namespace pushtamp::pusher {
 
