@@ -2,10 +2,16 @@
 // copy of the world without touching the scene, then applied; a hybrid run stepped stage by
 // stage to every cube on the plate, with the solver's optimistic plan shown while it solved.
 // the background jobs run for real (engine/pusher, engine/hybrid on worker threads).
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -139,24 +145,105 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
 
 #endif
 
+// holds a solve mid-way: the worker waits in Hold until the test opens the gate
+struct Gate {
+  std::mutex m;
+  std::condition_variable cv;
+  bool open = false;
+  std::atomic<bool> held{false};
+  void Hold() {
+    std::unique_lock<std::mutex> lock(m);
+    held = true;
+    cv.wait(lock, [&] { return open; });
+  }
+  void Open() {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      open = true;
+    }
+    cv.notify_all();
+  }
+};
+
+// the engine's plan backend, paused at the start of the step after the first one that left an
+// optimistic plan (so that plan has been handed to the panel) until the gate opens: the panel
+// must show it while the solve waits, whatever the machine's speed (a 0.1 s solve may otherwise
+// end before a frame sees it)
+class GatedPlanBackend : public PlanBackend {
+ public:
+  GatedPlanBackend(std::unique_ptr<PlanBackend> inner, std::shared_ptr<Gate> gate)
+      : inner_(std::move(inner)), gate_(std::move(gate)) {}
+  bool available() const override { return inner_->available(); }
+  std::string status() const override { return inner_->status(); }
+  double time_limit_s() const override { return inner_->time_limit_s(); }
+  void Start(const scene::Scene& scene) override { inner_->Start(scene); }
+  bool Step() override {
+    if (hold_next_) {
+      hold_next_ = false;
+      gate_->Hold();
+    }
+    const bool done = inner_->Step();
+    std::vector<std::string> optimistic, stream, bindings;
+    inner_->Introspect(&optimistic, &stream, &bindings);
+    if (!optimistic.empty() && !gate_->held) hold_next_ = true;
+    return done;
+  }
+  Plan Result() override { return inner_->Result(); }
+  std::string Progress() const override { return inner_->Progress(); }
+  void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
+                  std::vector<std::string>* bindings) const override {
+    inner_->Introspect(optimistic_plan, stream_plan, bindings);
+  }
+
+ private:
+  std::unique_ptr<PlanBackend> inner_;
+  std::shared_ptr<Gate> gate_;
+  bool hold_next_ = false;
+};
+
 // the plan panel's solve runs on a worker: frames keep coming and the live solver is shown
 TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
-  Rig& r = Get();
 #ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
+  Rig& r = Get();
   ASSERT_FALSE(r.studio->plan_backend().available());
   return;
 #endif
+  // a studio of its own over the gated backend
+  auto gate = std::make_shared<Gate>();
+  const StudioConfig config = DefaultStudioConfig();
+  Rig r;
+  r.driver = std::make_unique<HeadlessDriver>(config.width_px, config.height_px);
+  r.studio = std::make_unique<Studio>(config, kScene, MakePushBackend, [gate](const robot::RobotModel& robot) {
+    return std::make_unique<GatedPlanBackend>(MakePlanBackend(robot), gate);
+  });
+  // whatever happens below, the worker is let go before the studio joins it
+  struct OpenAtExit {
+    std::shared_ptr<Gate> gate;
+    ~OpenAtExit() { gate->Open(); }
+  } open_at_exit{gate};
   r.Play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
            {"do": "show_panel", "title": "Plan"}, {"do": "click", "widget": "plan.solve"}]})");
-  int frames_with_plan = 0;
-  while (r.studio->solving()) {
+  // frames go on while the solver works, up to the pause with an optimistic plan
+  const auto start = std::chrono::steady_clock::now();
+  int frames = 0;
+  while (!gate->held && r.studio->solving() &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(120)) {
     r.Play(R"({"steps": [{"do": "frames", "count": 1}]})");
-    if (r.studio->widgets().Find("live.optimistic_plan") && r.studio->widgets().Find("live.optimistic_plan")->enabled) {
-      ++frames_with_plan;
-    }
+    ++frames;
   }
+  ASSERT_TRUE(gate->held) << "the solve ended (or took 120 s) without a step after an optimistic plan";
+  ASSERT_TRUE(r.studio->solving());
+  r.Play(R"({"steps": [{"do": "frames", "count": 2}]})");
+  const WidgetRect* shown = r.studio->widgets().Find("live.optimistic_plan");
+  ASSERT_NE(shown, nullptr) << "the plan panel draws no live optimistic plan while solving";
+  EXPECT_TRUE(shown->enabled) << "the live optimistic plan is empty while the solver has one";
+  // let it finish: the plan arrives
+  gate->Open();
+  while (r.studio->solving() && std::chrono::steady_clock::now() - start < std::chrono::seconds(240)) {
+    r.Play(R"({"steps": [{"do": "frames", "count": 1}]})");
+  }
+  ASSERT_FALSE(r.studio->solving());
   ASSERT_FALSE(r.studio->plan().actions.empty()) << r.studio->plan().summary;
-  EXPECT_GT(frames_with_plan, 0);
 }
 
 TEST(Workstation, TrainingMonitorReadsAGrowingMetricsFile) {
