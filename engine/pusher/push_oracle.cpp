@@ -6,6 +6,8 @@
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
 
+#include <thread>
+
 namespace pushtamp::pusher {
 
 namespace {
@@ -42,11 +44,16 @@ PushOracle::PushOracle(std::shared_ptr<const robot::RobotModel> model, const pus
 }
 
 PushOracle::~PushOracle() {
-  // the observer's gl objects go with the context they were made in
-  context_->MakeCurrent();
-  executor_.reset();
-  observer_.reset();
-  context_->ReleaseCurrent();
+  // the observer's gl objects go with the context they were made in, made current on a thread of
+  // its own: the destroying thread may have another context current (the caller's egl context,
+  // which this would leave released, or a glfw window's glx one, where glvnd refuses to make an
+  // egl context current and MakeCurrent would throw out of the destructor)
+  std::thread([this] {
+    context_->MakeCurrent();
+    executor_.reset();
+    observer_.reset();
+    context_->ReleaseCurrent();
+  }).join();
 }
 
 Eigen::VectorXd PushOracle::Home(const scene::Scene& scene) const {
