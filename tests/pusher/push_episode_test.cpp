@@ -90,6 +90,18 @@ TEST(PushEpisode, SeparatingPushSolvesAndKeepsThePlan) {
   EXPECT_EQ(pusher.avoided, (std::vector<size_t>{0, 1}));
 }
 
+// a run avoids every push it has made, valid or not: a valid push that left the scene unsolvable
+// barely changes the image when the cube hardly moved, and a greedy policy would repeat it
+TEST(TriedPushes, EveryPushOfTheRunIsAvoidedValidOrNot) {
+  TriedPushes tried;
+  tried.Record({0, 0, 0, 5}, false);
+  tried.Record({2, 12, 9, 12}, true);
+  tried.Record({3, 4, 5, 6}, false);
+  EXPECT_EQ(tried.avoid(), (std::vector<push::PushAction>{{0, 0, 0, 5}, {2, 12, 9, 12}, {3, 4, 5, 6}}));
+  tried.Clear();
+  EXPECT_TRUE(tried.avoid().empty());
+}
+
 TEST(PushEpisode, MaxPushesWithoutSuccessFails) {
   EpisodeWorld s;
   ScriptedPusher pusher({{0, 0, 0, 5}});
