@@ -1,12 +1,11 @@
 #include "engine/pusher/push_oracle.h"
 
 #include <atomic>
+#include <thread>
 
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
-
-#include <thread>
 
 namespace pushtamp::pusher {
 
@@ -95,7 +94,6 @@ PushOutcome PushOracle::Push(const scene::Scene& scene, const push::PushAction& 
   out.solve = Solve(out.push.scene_after);
   out.solver_called = true;
   out.solvable = out.solve.solved();
-  out.wall_capped = out.solve.stats.wall_capped;
   out.reward = out.solvable ? reward_.solved_reward : 0.0F;
   return out;
 }

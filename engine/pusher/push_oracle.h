@@ -28,7 +28,7 @@ struct RewardConfig {
   // so the same push earns the same reward at any load. a solve that spends it is not solvable.
   double tau_work = 100000.0;
   // a wall-clock cap on each solve, only there so that nothing runs unbounded. a solve it stops
-  // had its reward decided by the clock: PushOutcome::wall_capped, counted by WallCappedSolves()
+  // had its reward decided by the clock: solve.stats.wall_capped, counted by WallCappedSolves()
   double tau_s = 20.0;
   float invalid_reward = -2.0F;  // r_v for an invalid push (eq. 2)
   float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
@@ -40,7 +40,6 @@ struct PushOutcome {
   bool solver_called = false;     // only after a valid push
   tamp::SolveResult solve;        // the solver's result on the scene after a valid push
   bool solvable = false;          // the solver solved the scene after the push
-  bool wall_capped = false;       // the solve hit RewardConfig::tau_s: the clock decided its verdict
   float reward = 0.0F;            // r_v + r_s
 };
 

@@ -96,7 +96,7 @@ TEST_F(PushEnvTest, TheRewardsToleranceIsCountedWorkNotTheClock) {
   EXPECT_TRUE(out.solver_called);
   EXPECT_EQ(out.solve.status, StepStatus::TIMEOUT);
   EXPECT_TRUE(out.solve.stats.work_capped);
-  EXPECT_FALSE(out.wall_capped);
+  EXPECT_FALSE(out.solve.stats.wall_capped);
   EXPECT_FALSE(out.solvable);
   EXPECT_FLOAT_EQ(r.reward, 0.0F);
   EXPECT_FALSE(r.terminated);
@@ -107,7 +107,7 @@ TEST_F(PushEnvTest, TheRewardsToleranceIsCountedWorkNotTheClock) {
   full.reset_to(testing::Interlock2x2());
   EXPECT_FLOAT_EQ(full.step(kSeparate).reward, 10.0F);
   EXPECT_FALSE(full.last_outcome().solve.stats.work_capped);
-  EXPECT_FALSE(full.last_outcome().wall_capped);
+  EXPECT_FALSE(full.last_outcome().solve.stats.wall_capped);
 }
 
 TEST_F(PushEnvTest, MaxPushesTruncates) {
