@@ -15,7 +15,6 @@ add_library(pushtamp_ui
   push_backend.cpp
   plan_backend.cpp
   studio_state.cpp
-  jobs.cpp
   panel.cpp
   panels/image_overlay.cpp
   panels/scene_panel.cpp
@@ -30,6 +29,7 @@ add_library(pushtamp_ui
   studio.cpp
   headless.cpp
   script.cpp
+  script_parse.cpp
   windowed.cpp
 )
 target_link_libraries(pushtamp_ui

@@ -6,6 +6,7 @@
 // never the studio state; it returns a function that the ui thread applies to the state at the
 // start of a frame (JobQueue::ApplyFinished). so nothing a panel draws changes under it, and a
 // frame never waits for a job.
+#include <algorithm>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -28,20 +29,21 @@ class CancelFlag {
   std::shared_ptr<std::atomic<bool>> flag_ = std::make_shared<std::atomic<bool>>(false);
 };
 
-class JobQueue {
+template <class State>
+class BasicJobQueue {
  public:
   // what the ui thread does with a job's result
-  using Apply = std::function<void(StudioState&)>;
+  using Apply = std::function<void(State&)>;
   // the work itself, on the worker thread; a throw becomes a log error naming the job
   using Work = std::function<Apply(const CancelFlag&)>;
 
-  JobQueue() = default;
+  BasicJobQueue() = default;
   // Shutdown
-  ~JobQueue();
+  ~BasicJobQueue() { Shutdown(); }
   // cancels every job and waits for them; their results are dropped
   void Shutdown();
-  JobQueue(const JobQueue&) = delete;
-  JobQueue& operator=(const JobQueue&) = delete;
+  BasicJobQueue(const BasicJobQueue&) = delete;
+  BasicJobQueue& operator=(const BasicJobQueue&) = delete;
 
   // starts `work` on a worker thread; false when a job of this name is still running or waiting
   // to be applied (one job per name: "pusher.preview", "hybrid", ...)
@@ -55,7 +57,7 @@ class JobQueue {
   std::vector<std::string> Busy() const;
   // applies finished jobs' results in the order they finished (ui thread, once a frame);
   // returns how many were applied
-  int ApplyFinished(StudioState& state);
+  int ApplyFinished(State& state);
 
  private:
   struct Job {
@@ -70,5 +72,118 @@ class JobQueue {
   std::vector<std::unique_ptr<Job>> jobs_;
   long finished_ = 0;
 };
+
+// the studio's queue: results are applied to its state, a job's failure goes to its log
+using JobQueue = BasicJobQueue<StudioState>;
+
+// ---- the queue's members (a template: tests/ui/jobs_test.cpp runs it over a state of its own,
+// without gl, so that the thread-sanitizer build builds it alone)
+
+template <class State>
+void BasicJobQueue<State>::Shutdown() {
+  CancelAll();
+  // join outside the lock: a finishing job takes it to mark itself done
+  std::vector<std::unique_ptr<Job>> jobs;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    jobs.swap(jobs_);
+  }
+  for (auto& job : jobs) {
+    if (job->thread.joinable()) job->thread.join();
+  }
+}
+
+template <class State>
+bool BasicJobQueue<State>::Submit(const std::string& name, Work work) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& job : jobs_) {
+    if (job->name == name) return false;
+  }
+  auto job = std::make_unique<Job>();
+  job->name = name;
+  Job* raw = job.get();
+  const CancelFlag cancel = job->cancel;
+  // the thread starts once the job is in the list; it only touches its own Job under the lock
+  jobs_.push_back(std::move(job));
+  raw->thread = std::thread([this, raw, cancel, name, work = std::move(work)] {
+    Apply apply;
+    try {
+      apply = work(cancel);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      apply = [name, what](State& state) { state.log.Error(name + " failed: " + what); };
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    raw->apply = std::move(apply);
+    raw->done = true;
+    raw->finished_order = ++finished_;
+  });
+  return true;
+}
+
+template <class State>
+void BasicJobQueue<State>::Cancel(const std::string& name) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& job : jobs_) {
+    if (job->name == name) job->cancel.cancel();
+  }
+}
+
+template <class State>
+void BasicJobQueue<State>::CancelAll() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& job : jobs_) job->cancel.cancel();
+}
+
+template <class State>
+bool BasicJobQueue<State>::busy(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& job : jobs_) {
+    if (job->name == name) return true;
+  }
+  return false;
+}
+
+template <class State>
+bool BasicJobQueue<State>::idle() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return jobs_.empty();
+}
+
+template <class State>
+std::vector<std::string> BasicJobQueue<State>::Busy() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> names;
+  for (const auto& job : jobs_) names.push_back(job->name);
+  return names;
+}
+
+template <class State>
+int BasicJobQueue<State>::ApplyFinished(State& state) {
+  std::vector<std::unique_ptr<Job>> finished;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = jobs_.begin(); it != jobs_.end();) {
+      if ((*it)->done) {
+        finished.push_back(std::move(*it));
+        it = jobs_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  std::sort(finished.begin(), finished.end(),
+            [](const auto& a, const auto& b) { return a->finished_order < b->finished_order; });
+  for (auto& job : finished) {
+    job->thread.join();  // it has marked itself done: this returns at once
+    if (!job->apply) continue;
+    try {
+      job->apply(state);
+    } catch (const std::exception& e) {
+      state.log.Error(job->name + ": applying the result failed: " + e.what());
+    }
+  }
+  return static_cast<int>(finished.size());
+}
 
 }  // namespace pushtamp::ui

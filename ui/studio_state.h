@@ -61,7 +61,10 @@ struct PlanView {
   int total_steps() const;
 };
 
-class JobQueue;
+class StudioState;
+template <class State>
+class BasicJobQueue;
+using JobQueue = BasicJobQueue<StudioState>;  // ui/jobs.h
 
 class StudioState {
  public:

@@ -10,6 +10,7 @@
 #include "engine/common/json_reader.h"
 #include "engine/hybrid/hybrid_world.h"
 #include "engine/hybrid/report.h"
+#include "engine/scene/demo_config.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/sim/world.h"
 
@@ -29,13 +30,12 @@ std::string ActionText(const push::PushAction& a) {
 
 void RunDemo(const DemoArgs& a) {
   const std::string config_path = a.config.empty() ? AssetPath("config/demo.json").string() : a.config;
-  const nlohmann::json config_json = ParseJsonFile(config_path);
-  const JsonReader config(config_json, "", config_path);
-  const std::string generator = config.String("generator");
-  const int num_blocks = static_cast<int>(config.Integer("blocks"));
-  const auto seed = static_cast<unsigned long long>(config.Integer("seed"));
-  const double settle_s = config.Positive("settle_s");
-  const double budget_s = config.Has("budget_s") ? config.Positive("budget_s") : 20.0;
+  const scene::DemoConfig config = scene::LoadDemoConfig(config_path);
+  const std::string generator = config.generator;
+  const int num_blocks = config.blocks;
+  const auto seed = static_cast<unsigned long long>(config.seed);
+  const double settle_s = config.settle_s;
+  const double budget_s = config.budget_s;
 
   // the default scene, settled
   hybrid::HybridWorld world = hybrid::HybridWorld::Default();

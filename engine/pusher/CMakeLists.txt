@@ -8,6 +8,7 @@ add_library(pushtamp_pusher
   heuristic_pusher.cpp
   learned_pusher.cpp
   push_env.cpp
+  push_env_config.cpp
   push_episode.cpp
   push_oracle.cpp
   training.cpp

@@ -22,41 +22,6 @@ std::string ConfigOr(const std::string& path, const char* asset) {
 
 }  // namespace
 
-PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source) {
-  if (!params.is_object()) throw FieldError(source, "env", "expected an object");
-  const std::set<std::string> allowed = {"name",          "datasets",       "tau_s",         "max_pushes",
-                                         "invalid_reward", "solved_reward", "skip_solvable_starts",
-                                         "push_config",   "motion_config",  "camera_config", "tamp_config"};
-  for (auto it = params.begin(); it != params.end(); ++it) {
-    if (!allowed.count(it.key())) throw FieldError(source, "env." + it.key(), "unknown field");
-  }
-  const JsonReader r(params, "env", source);
-  PushEnvConfig c;
-  const nlohmann::json& datasets = r.Array("datasets");
-  for (size_t i = 0; i < datasets.size(); ++i) {
-    if (!datasets[i].is_string()) throw FieldError(source, "env.datasets[" + std::to_string(i) + "]", "expected a path");
-    std::filesystem::path p = datasets[i].get<std::string>();
-    // relative paths are relative to the config file
-    if (p.is_relative()) p = std::filesystem::path(source).parent_path() / p;
-    c.datasets.push_back(p.lexically_normal().string());
-  }
-  if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
-  if (r.Has("tau_s")) c.reward.tau_s = r.Positive("tau_s");
-  if (r.Has("max_pushes")) {
-    const long long n = r.Integer("max_pushes");
-    if (n < 1) throw FieldError(source, "env.max_pushes", "must be >= 1");
-    c.max_pushes = static_cast<int>(n);
-  }
-  if (r.Has("invalid_reward")) c.reward.invalid_reward = static_cast<float>(r.Number("invalid_reward"));
-  if (r.Has("solved_reward")) c.reward.solved_reward = static_cast<float>(r.Number("solved_reward"));
-  if (r.Has("skip_solvable_starts")) c.skip_solvable_starts = r.Bool("skip_solvable_starts");
-  if (r.Has("push_config")) c.push_config = r.String("push_config");
-  if (r.Has("motion_config")) c.motion_config = r.String("motion_config");
-  if (r.Has("camera_config")) c.camera_config = r.String("camera_config");
-  if (r.Has("tamp_config")) c.tamp_config = r.String("tamp_config");
-  return c;
-}
-
 std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& config) {
   auto s = std::make_shared<PushEnvShared>();
   s->config = config;

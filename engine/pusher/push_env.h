@@ -12,24 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/pusher/push_env_config.h"
 #include "engine/pusher/push_oracle.h"
 #include "engine/pusher/scene_dataset.h"
 #include "engine/rl/env.h"
 
 namespace pushtamp::pusher {
-
-struct PushEnvConfig {
-  std::vector<std::string> datasets;  // json lines of unsolvable start scenes (pushtamp dataset)
-  RewardConfig reward;
-  int max_pushes = 10;
-  // a start scene is solved first and skipped when the solver solves it (paper fig. 4): the
-  // dataset may have been made by another solver version
-  bool skip_solvable_starts = true;
-  std::string push_config, motion_config, camera_config, tamp_config;  // "" = assets/config defaults
-};
-
-// reads the env block of a training config (the fields above, plus "name"); errors name source
-PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source);
 
 // everything the environments of one run share, loaded once
 struct PushEnvShared {

@@ -12,6 +12,7 @@
 #include "engine/perception/observer.h"
 #include "engine/push/push_config.h"
 #include "engine/push/push_executor.h"
+#include "engine/pusher/push_env_config.h"
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 #include "engine/tamp/solver.h"
@@ -21,12 +22,6 @@ class EglContext;
 }
 
 namespace pushtamp::pusher {
-
-struct RewardConfig {
-  double tau_s = 1.0;            // the solver's tolerant time (eq. 3); caps the solve, TIMEOUT = not solvable
-  float invalid_reward = -2.0F;  // r_v for an invalid push (eq. 2)
-  float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
-};
 
 // what one push did and earned
 struct PushOutcome {

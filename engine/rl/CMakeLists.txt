@@ -21,6 +21,7 @@ set_target_properties(pushtamp_rl_torch PROPERTIES CXX_VISIBILITY_PRESET hidden 
 
 add_library(pushtamp_rl
   cartpole.cpp
+  checkpoint_state.cpp
   config.cpp
   gridpush.cpp
   metrics.cpp
@@ -37,5 +38,9 @@ target_link_libraries(pushtamp_rl
   PRIVATE opencv_core opencv_imgproc Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(pushtamp_rl SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(pushtamp_rl PRIVATE PUSHTAMP_RL_TORCH_PLUGIN="$<TARGET_FILE:pushtamp_rl_torch>")
-# whatever links pushtamp_rl can load the plugin, so it is built with it
-add_dependencies(pushtamp_rl pushtamp_rl_torch)
+# whatever links pushtamp_rl can load the plugin, so it is built with it; not in the thread-
+# sanitizer build, whose tests make no network (libtorch and its openmp threads are not
+# instrumented: tsan would report their synchronisation as races)
+if(NOT PUSHTAMP_TSAN)
+  add_dependencies(pushtamp_rl pushtamp_rl_torch)
+endif()

@@ -1,5 +1,6 @@
 #include "engine/rl/config.h"
 
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <set>
@@ -26,6 +27,8 @@ int Int(const JsonReader& r, const std::string& key, int fallback, int min_value
   if (!r.Has(key)) return fallback;
   const long long v = r.Integer(key);
   if (v < min_value) throw FieldError(r.source(), r.Child(key), "must be >= " + std::to_string(min_value));
+  // a larger one would wrap around in an int
+  if (v > INT32_MAX) throw FieldError(r.source(), r.Child(key), "must be <= " + std::to_string(INT32_MAX));
   return static_cast<int>(v);
 }
 

@@ -16,6 +16,12 @@ GridPush::GridPush(GridPushParams params) : params_(params) {
   if (params_.rows < 2 || params_.cols < 2 || params_.cell_px < 1 || params_.max_steps < 1) {
     throw Error("gridpush: rows and cols must be >= 2, cell_px and max_steps >= 1");
   }
+  // the observation is (rows * cell_px) x (cols * cell_px) floats
+  if (params_.rows > 1000 || params_.cols > 1000 || params_.cell_px > 1000 ||
+      static_cast<long long>(params_.rows) * params_.cell_px > 4096 ||
+      static_cast<long long>(params_.cols) * params_.cell_px > 4096) {
+    throw Error("gridpush: rows * cell_px and cols * cell_px must be at most 4096 pixels");
+  }
 }
 
 ObsSpec GridPush::obs_spec() const {
@@ -106,10 +112,23 @@ std::string GridPush::save_state() const {
 
 void GridPush::load_state(const std::string& state) {
   std::istringstream s(state);
-  int done = 0;
-  s >> marker_[0] >> marker_[1] >> goal_[0] >> goal_[1] >> steps_ >> done >> rng_;
+  int marker[2], goal[2], steps = 0, done = 0;
+  std::mt19937_64 rng;
+  s >> marker[0] >> marker[1] >> goal[0] >> goal[1] >> steps >> done >> rng;
   if (!s) throw Error("gridpush: malformed saved state");
+  // the cells index the observation: a state from another grid (or a corrupt one) is refused
+  const auto inside = [&](const int* cell) {
+    return cell[0] >= 0 && cell[0] < params_.cols && cell[1] >= 0 && cell[1] < params_.rows;
+  };
+  if (!inside(marker) || !inside(goal) || steps < 0) {
+    throw Error("gridpush: saved state outside the " + std::to_string(params_.rows) + " x " +
+                std::to_string(params_.cols) + " grid");
+  }
+  std::copy(marker, marker + 2, marker_);
+  std::copy(goal, goal + 2, goal_);
+  steps_ = steps;
   done_ = done != 0;
+  rng_ = rng;
 }
 
 }  // namespace pushtamp::rl

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/error.h"
+#include "engine/rl/checkpoint_state.h"
 #include "engine/rl/internal/torch_backend.h"
 
 namespace pushtamp::rl {
@@ -46,29 +47,13 @@ void ImportPolicyWeights(Policy& policy, const std::filesystem::path& path) {
 std::unique_ptr<Policy> LoadExportedPolicy(const std::filesystem::path& path) {
   std::string architecture;
   LoadExportedWeights(path, &architecture);
-  PolicyConfig config;
-  ObsSpec obs;
-  ActionSpec actions;
+  PolicyArchitecture a;
   try {
-    const nlohmann::json a = nlohmann::json::parse(architecture);
-    config.type = a.at("type").get<std::string>();
-    config.activation = a.at("activation").get<std::string>();
-    obs.shape = a.at("obs_shape").get<std::vector<int64_t>>();
-    actions.nvec = a.at("nvec").get<std::vector<int>>();
-    if (config.type == "mlp") {
-      config.mlp_hidden = a.at("mlp_hidden").get<std::vector<int>>();
-      config.shared_trunk = a.at("shared_trunk").get<bool>();
-    } else {
-      config.convs.clear();
-      for (const auto& c : a.at("convs")) {
-        config.convs.push_back({c.at("out_channels").get<int>(), c.at("kernel").get<int>(), c.at("stride").get<int>()});
-      }
-      config.cnn_hidden = a.at("cnn_hidden").get<int>();
-    }
-  } catch (const nlohmann::json::exception& e) {
+    a = ParseArchitecture(architecture);
+  } catch (const Error& e) {
     throw FileError(path.string(), std::string("the exported architecture is not readable: ") + e.what());
   }
-  auto policy = std::make_unique<Policy>(config, obs, actions, 0);
+  auto policy = std::make_unique<Policy>(a.config, a.obs, a.actions, 0);
   ImportPolicyWeights(*policy, path);
   return policy;
 }

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/error.h"
+#include "engine/rl/checkpoint_state.h"
 
 namespace pushtamp::rl {
 
@@ -159,16 +160,14 @@ void Trainer::load_checkpoint(const std::filesystem::path& path) {
   if (!initialized_) initialize();
   const std::string state = updater_->load_checkpoint(path, fingerprint());
   try {
-    const nlohmann::json s = nlohmann::json::parse(state);
-    std::istringstream rng(s.at("rng").get<std::string>());
+    const TrainerState s = ParseTrainerState(state);
+    std::istringstream rng(s.rng);
     rng >> rng_;
-    if (!rng) throw Error("bad generator state");
-    update_ = s.at("update").get<int64_t>();
-    global_step_ = s.at("global_step").get<int64_t>();
-    solved_step_ = s.at("solved_step").get<int64_t>();
-    envs_->load_state(s.at("envs").get<std::string>());
-    window_.clear();
-    for (const auto& e : s.at("window")) window_.push_back({e.at(0).get<float>(), e.at(1).get<int>(), e.at(2).get<bool>()});
+    update_ = s.update;
+    global_step_ = s.global_step;
+    solved_step_ = s.solved_step;
+    envs_->load_state(s.envs);
+    window_.assign(s.window.begin(), s.window.end());
   } catch (const nlohmann::json::exception& e) {
     throw FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what());
   } catch (const Error& e) {

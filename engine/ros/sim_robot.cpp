@@ -13,6 +13,7 @@
 #include "engine/perception/images.h"
 #include "engine/render/egl_context.h"
 #include "engine/ros/ros_convert.h"
+#include "engine/scene/demo_config.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/world.h"
@@ -21,14 +22,11 @@ namespace pushtamp::ros_bridge {
 
 scene::Scene SimScene(const std::string& which, const robot::RobotModel& model) {
   if (which != "demo") return scene::LoadScene(which);
-  const std::string path = AssetPath("config/demo.json").string();
-  const nlohmann::json j = ParseJsonFile(path);
-  const JsonReader c(j, "", path);
-  scene::Scene s = scene::Generate(c.String("generator"), static_cast<int>(c.Integer("blocks")),
-                                   static_cast<unsigned long long>(c.Integer("seed")), scene::DefaultGeneratorConfig());
+  const scene::DemoConfig c = scene::DefaultDemoConfig();
+  scene::Scene s = scene::Generate(c.generator, c.blocks, c.seed, scene::DefaultGeneratorConfig());
   sim::World world(s, &model.tree);
   world.SetRobotPositions(model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
-  world.Settle(c.Positive("settle_s"));
+  world.Settle(c.settle_s);
   world.ReadBack(s);
   return s;
 }

@@ -2,6 +2,7 @@ add_library(pushtamp_tamp
   stream.cpp
   stream_solver.cpp
   bin_picking.cpp
+  tamp_config.cpp
   solver.cpp
 )
 target_link_libraries(pushtamp_tamp PUBLIC pushtamp_pddl pushtamp_motion nlohmann_json::nlohmann_json)

@@ -17,53 +17,10 @@
 #include "engine/sim/world.h"
 #include "engine/tamp/stream.h"
 #include "engine/tamp/stream_solver.h"
+#include "engine/tamp/tamp_config.h"
 
 namespace pushtamp::tamp {
 
-// solver settings; assets/config/tamp.json holds the defaults
-struct TampConfig {
-  std::string algorithm = "adaptive";
-  double time_limit_s = 20.0;
-  std::string search = "lazy-ff";
-  double search_sample_ratio = 1.0;
-  int initial_complexity = 4;
-  std::vector<std::string> eager_streams;
-  bool negate_tests = true;  // adaptive: plan over failed tests (AlgorithmOptions::negate_tests)
-  double finger_margin_m = 0.005;       // each finger opens to half the cube edge plus this
-  double tcp_above_centre_m = 0.0;      // grasp height of the tool centre over the cube centre
-  double approach_height_m = 0.10;      // the approach configuration this far above the grasp
-  double finger_clearance_m = 0.002;    // finger footprints keep this far from other cubes and walls
-  double obstacle_height_m = 0.05;      // gripper shapes lower than this in a grasp are footprint-checked
-  Eigen::Vector2d placement_pitch_m{0.075, 0.10};  // plate slots (x, y): wide enough in y for the fingers
-  // false: block i of n takes slots i, i + n, ...; true: those first, then every other slot
-  bool placement_all_slots = false;
-  double placement_drop_m = 0.001;      // placed cubes are released this high above the plate
-  double placement_margin_m = 0.005;    // placed footprints stay this far inside the plate's edge
-  // top grasps: k * 90 deg (+ each yaw offset) about the cube's z, the tool moved along the face
-  // it does not squeeze by each offset; the first entries of both lists come first
-  std::vector<double> grasp_offsets_m{0.0};
-  std::vector<double> grasp_yaw_offsets_rad{0.0};
-  int ik_attempts = 20;
-  unsigned ik_seed = 1;
-  // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from
-  // seeded random starts, kept when some joint differs by more than ik_distinct_rad from each earlier one
-  int ik_solutions = 1;
-  double ik_distinct_rad = 0.3;
-  double cartesian_step_m = 0.02;
-  double motion_resolution_rad = 0.05;
-  // ompl fallback: stops after this many validity checks (deterministic); the solve's time limit
-  // is only a cap on it, and a solve that reaches the cap ends TIMEOUT
-  long long motion_max_checks = 4000;
-  // after the straight segment and ompl with the cubes ignored: ompl with every other cube at its
-  // initial pose as an obstacle (a motion that a cube blocks is routed around it)
-  bool motion_avoid_cubes = false;
-  double trajectory_check_resolution_rad = 0.05;
-  double trajectory_margin_m = 0.005;
-};
-
-TampConfig LoadTampConfig(const std::filesystem::path& path);
-TampConfig DefaultTampConfig();    // assets/config/tamp.json
-TampConfig ReferenceTampConfig();  // assets/config/tamp-reference.json: richer samplers, slow
 AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algorithm, double time_limit_s);
 
 // a box in world (for footprint tests)

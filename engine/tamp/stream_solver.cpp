@@ -9,14 +9,6 @@
 
 namespace pushtamp::tamp {
 
-Algorithm AlgorithmByName(const std::string& name) {
-  if (name == "adaptive") return Algorithm::kAdaptive;
-  if (name == "incremental") return Algorithm::kIncremental;
-  throw Error("tamp: unknown algorithm '" + name + "' (expected adaptive or incremental)");
-}
-
-const char* ToString(Algorithm a) { return a == Algorithm::kAdaptive ? "adaptive" : "incremental"; }
-
 bool StreamSolver::BindingLess::operator()(const Binding& a, const Binding& b) const {
   // the priority queue pops the largest: fewer visits first, then deeper, then older
   if (a.visits != b.visits) return a.visits > b.visits;

@@ -17,15 +17,13 @@
 #include "engine/pddl/ast.h"
 #include "engine/pddl/search.h"
 #include "engine/tamp/stream.h"
+#include "engine/tamp/tamp_config.h"
 
 namespace pushtamp::tamp {
 
 using Status = StepStatus;
 using pushtamp::ToString;
 
-enum class Algorithm { kAdaptive, kIncremental };
-Algorithm AlgorithmByName(const std::string& name);  // "adaptive" | "incremental"; throws otherwise
-const char* ToString(Algorithm a);
 
 struct AlgorithmOptions {
   Algorithm algorithm = Algorithm::kAdaptive;

@@ -28,4 +28,19 @@ pushtamp_add_fuzz(urdf LIBS pushtamp_robot)
 pushtamp_add_fuzz(config
   SOURCES ${src}/engine/motion/motion_config.cpp ${src}/engine/push/push_config.cpp ${src}/ui/studio_config.cpp
           ${src}/engine/rl/config.cpp ${src}/engine/rl/cartpole.cpp ${src}/engine/rl/gridpush.cpp
-  LIBS pushtamp_scene pushtamp_robot)
+          ${src}/engine/tamp/tamp_config.cpp ${src}/engine/pusher/push_env_config.cpp ${src}/engine/ros/ros_config.cpp
+  LIBS pushtamp_scene pushtamp_robot pushtamp_pddl pushtamp_perception)
+pushtamp_add_fuzz(script SOURCES ${src}/ui/script_parse.cpp ${src}/ui/keys.cpp)
+find_package(Threads REQUIRED)
+pushtamp_add_fuzz(policy
+  SOURCES ${src}/engine/rl/checkpoint_state.cpp ${src}/engine/rl/cartpole.cpp ${src}/engine/rl/gridpush.cpp
+          ${src}/engine/rl/vec_env.cpp
+  LIBS Threads::Threads)
+# the bag reader alone, with librosbag (as engine/record/CMakeLists.txt builds it: gnu++17)
+set_source_files_properties(${src}/engine/record/bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
+pushtamp_add_fuzz(bag SOURCES ${src}/engine/record/bag.cpp
+  LIBS ${ROSBAG_STORAGE_LIBRARY} ${ROSCPP_SERIALIZATION_LIBRARY} ${ROSTIME_LIBRARY} ${CPP_COMMON_LIBRARY}
+       ${CONSOLE_BRIDGE_LIBRARY})
+target_include_directories(fuzz_bag SYSTEM PRIVATE
+  ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
+  ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})

@@ -23,8 +23,10 @@ template <class F>
 void Load(F&& load) {
   try {
     load();
-  } catch (const pushtamp::Error&) {
-    // the loader's clear rejection
+  } catch (const pushtamp::Error& e) {
+    // the loader's clear rejection (PUSHTAMP_FUZZ_VERBOSE=1 prints it: to see how far a seed gets)
+    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: a %s escaped the loader: %s\n", typeid(e).name(), e.what());
     std::abort();

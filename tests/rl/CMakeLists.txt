@@ -1,6 +1,7 @@
 pushtamp_add_test(test_rl
   SOURCES
     cartpole_test.cpp
+    checkpoint_state_test.cpp
     config_test.cpp
     gridpush_test.cpp
     metrics_test.cpp

@@ -1,5 +1,7 @@
 #include "engine/rl/gridpush.h"
 
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -106,6 +108,44 @@ TEST(GridPush, SavedStateResumesExactly) {
     ASSERT_EQ(a.goal_col(), b.goal_col());
     ASSERT_EQ(a.marker_row(), b.marker_row());
   }
+}
+
+// the generator part of a saved state (after marker, goal, steps and done)
+std::string RngPart(const std::string& state) {
+  std::istringstream s(state);
+  std::string token, rest;
+  for (int i = 0; i < 6; ++i) s >> token;
+  std::getline(s, rest);
+  return rest;
+}
+
+TEST(GridPush, AStateOutsideTheGridIsRefusedAndChangesNothing) {
+  GridPushParams small;
+  small.rows = 2;
+  small.cols = 3;
+  GridPush b(small);
+  b.seed(3);
+  const std::string before = b.save_state();
+  const std::string rng = RngPart(before);
+  EXPECT_THROW(b.load_state("3 0 1 1 0 0" + rng), Error);   // marker column outside 0..2
+  EXPECT_THROW(b.load_state("0 0 1 2 0 0" + rng), Error);   // goal row outside 0..1
+  EXPECT_THROW(b.load_state("0 -1 1 1 0 0" + rng), Error);
+  EXPECT_THROW(b.load_state("0 0 1 1 -1 0" + rng), Error);  // negative step count
+  EXPECT_THROW(b.load_state("0 0 1 1 0 0"), Error);         // no generator
+  EXPECT_EQ(b.save_state(), before);
+  b.load_state("2 0 1 1 4 0" + rng);
+  EXPECT_EQ(b.marker_col(), 2);
+  EXPECT_EQ(b.goal_row(), 1);
+  EXPECT_EQ(RngPart(b.save_state()), rng);
+}
+
+TEST(GridPush, ObservationsLargerThan4096PixelsASideAreRefused) {
+  GridPushParams p;
+  p.rows = 100;
+  p.cell_px = 41;
+  EXPECT_THROW(GridPush{p}, Error);
+  p.cell_px = 40;
+  EXPECT_NO_THROW(GridPush{p});
 }
 
 }  // namespace

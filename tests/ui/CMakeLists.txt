@@ -1,5 +1,5 @@
 pushtamp_add_test(test_ui
-  SOURCES studio_config_test.cpp orbit_camera_test.cpp script_test.cpp headless_test.cpp cli_test.cpp
+  SOURCES studio_config_test.cpp orbit_camera_test.cpp script_test.cpp headless_test.cpp cli_test.cpp jobs_test.cpp
           workstation_test.cpp teleop_panel_test.cpp
   LIBS pushtamp_ui opencv_imgcodecs)
 # the cli tests run the built studio (headless, and windowed under xvfb-run)

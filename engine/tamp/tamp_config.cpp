@@ -1,0 +1,86 @@
+#include "engine/tamp/tamp_config.h"
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "engine/common/json_reader.h"
+#include "engine/pddl/search.h"
+
+namespace pushtamp::tamp {
+
+Algorithm AlgorithmByName(const std::string& name) {
+  if (name == "adaptive") return Algorithm::kAdaptive;
+  if (name == "incremental") return Algorithm::kIncremental;
+  throw Error("tamp: unknown algorithm '" + name + "' (expected adaptive or incremental)");
+}
+
+const char* ToString(Algorithm a) { return a == Algorithm::kAdaptive ? "adaptive" : "incremental"; }
+
+TampConfig LoadTampConfig(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  const nlohmann::json j = ParseJsonFile(source);
+  const JsonReader r(j, "", source);
+  TampConfig c;
+  c.algorithm = r.String("algorithm");
+  try {
+    AlgorithmByName(c.algorithm);
+  } catch (const Error& e) {
+    throw FieldError(source, "algorithm", e.what());
+  }
+  c.time_limit_s = r.Positive("time_limit_s");
+  c.search = r.String("search");
+  try {
+    pddl::SearchOptionsByName(c.search);
+  } catch (const std::exception& e) {
+    throw FieldError(source, "search", e.what());
+  }
+  c.search_sample_ratio = r.Positive("search_sample_ratio");
+  c.initial_complexity = static_cast<int>(r.Integer("initial_complexity"));
+  if (c.initial_complexity < 0) throw FieldError(source, "initial_complexity", "must be >= 0");
+  const nlohmann::json& eager = r.Array("eager_streams");
+  for (size_t i = 0; i < eager.size(); ++i) {
+    if (!eager[i].is_string()) throw FieldError(source, "eager_streams[" + std::to_string(i) + "]", "expected a string");
+    c.eager_streams.push_back(eager[i].get<std::string>());
+  }
+  c.negate_tests = r.Bool("negate_tests");
+  c.finger_margin_m = r.NonNegative("finger_margin_m");
+  c.tcp_above_centre_m = r.Number("tcp_above_centre_m");
+  c.approach_height_m = r.Positive("approach_height_m");
+  c.finger_clearance_m = r.NonNegative("finger_clearance_m");
+  c.obstacle_height_m = r.Positive("obstacle_height_m");
+  c.placement_pitch_m = r.Numbers("placement_pitch_m", 2);
+  if ((c.placement_pitch_m.array() <= 0).any()) throw FieldError(source, "placement_pitch_m", "must be positive");
+  c.placement_all_slots = r.Bool("placement_all_slots");
+  c.placement_drop_m = r.NonNegative("placement_drop_m");
+  c.placement_margin_m = r.NonNegative("placement_margin_m");
+  auto numbers = [&](const std::string& key) {
+    const nlohmann::json& a = r.Array(key);
+    if (a.empty()) throw FieldError(source, key, "expected at least one number");
+    std::vector<double> out;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].is_number()) throw FieldError(source, key + "[" + std::to_string(i) + "]", "expected a number");
+      out.push_back(a[i].get<double>());
+    }
+    return out;
+  };
+  c.grasp_offsets_m = numbers("grasp_offsets_m");
+  c.grasp_yaw_offsets_rad = numbers("grasp_yaw_offsets_rad");
+  c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
+  if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
+  c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));
+  c.ik_solutions = static_cast<int>(r.Integer("ik_solutions"));
+  if (c.ik_solutions < 1) throw FieldError(source, "ik_solutions", "must be >= 1");
+  c.ik_distinct_rad = r.Positive("ik_distinct_rad");
+  c.cartesian_step_m = r.Positive("cartesian_step_m");
+  c.motion_resolution_rad = r.Positive("motion_resolution_rad");
+  c.motion_max_checks = r.Integer("motion_max_checks");
+  if (c.motion_max_checks < 1) throw FieldError(source, "motion_max_checks", "must be >= 1");
+  c.motion_avoid_cubes = r.Bool("motion_avoid_cubes");
+  c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
+  c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
+  return c;
+}
+
+TampConfig DefaultTampConfig() { return LoadTampConfig(AssetPath("config/tamp.json")); }
+TampConfig ReferenceTampConfig() { return LoadTampConfig(AssetPath("config/tamp-reference.json")); }
+
+}  // namespace pushtamp::tamp

@@ -1,0 +1,145 @@
+#include "ui/jobs.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace pushtamp::ui {
+namespace {
+
+// what the queue needs of a state: a log with Error()
+struct FakeState {
+  struct {
+    std::vector<std::string> errors;
+    void Error(const std::string& e) { errors.push_back(e); }
+  } log;
+  std::vector<std::string> applied;
+};
+using Queue = BasicJobQueue<FakeState>;
+
+// applies finished jobs until `n` have been applied in all; fails after 30 s
+void ApplyUntil(Queue& q, FakeState& s, int n) {
+  const auto start = std::chrono::steady_clock::now();
+  int applied = 0;
+  while (applied < n) {
+    applied += q.ApplyFinished(s);
+    ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30)) << "jobs did not finish";
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+TEST(JobQueue, RunsJobsOffTheCallingThreadAndAppliesThemWhenAsked) {
+  Queue q;
+  FakeState s;
+  const std::thread::id ui = std::this_thread::get_id();
+  std::atomic<bool> elsewhere{false};
+  ASSERT_TRUE(q.Submit("a", [&](const CancelFlag&) -> Queue::Apply {
+    elsewhere = std::this_thread::get_id() != ui;
+    return [](FakeState& st) { st.applied.push_back("a"); };
+  }));
+  EXPECT_TRUE(q.busy("a"));
+  EXPECT_FALSE(q.idle());
+  ApplyUntil(q, s, 1);
+  EXPECT_TRUE(elsewhere);
+  EXPECT_EQ(s.applied, std::vector<std::string>{"a"});
+  EXPECT_TRUE(q.idle());
+  EXPECT_FALSE(q.busy("a"));
+}
+
+TEST(JobQueue, OneJobPerNameUntilItsResultIsApplied) {
+  Queue q;
+  FakeState s;
+  std::atomic<bool> release{false};
+  ASSERT_TRUE(q.Submit("x", [&](const CancelFlag&) -> Queue::Apply {
+    while (!release) std::this_thread::yield();
+    return [](FakeState& st) { st.applied.push_back("x1"); };
+  }));
+  EXPECT_FALSE(q.Submit("x", [](const CancelFlag&) -> Queue::Apply { return {}; }));
+  EXPECT_EQ(q.Busy(), std::vector<std::string>{"x"});
+  release = true;
+  ApplyUntil(q, s, 1);
+  EXPECT_TRUE(q.Submit("x", [](const CancelFlag&) -> Queue::Apply {
+    return [](FakeState& st) { st.applied.push_back("x2"); };
+  }));
+  ApplyUntil(q, s, 1);
+  EXPECT_EQ(s.applied, (std::vector<std::string>{"x1", "x2"}));
+}
+
+TEST(JobQueue, AThrowingJobBecomesALogErrorNamingIt) {
+  Queue q;
+  FakeState s;
+  q.Submit("pusher.preview", [](const CancelFlag&) -> Queue::Apply { throw std::runtime_error("no policy"); });
+  q.Submit("apply", [](const CancelFlag&) -> Queue::Apply {
+    return [](FakeState&) { throw std::runtime_error("bad result"); };
+  });
+  ApplyUntil(q, s, 2);
+  ASSERT_EQ(s.log.errors.size(), 2u);
+  std::sort(s.log.errors.begin(), s.log.errors.end());
+  EXPECT_EQ(s.log.errors[0], "apply: applying the result failed: bad result");
+  EXPECT_EQ(s.log.errors[1], "pusher.preview failed: no policy");
+}
+
+TEST(JobQueue, CancelStopsAJobThatChecksItsFlag) {
+  Queue q;
+  FakeState s;
+  q.Submit("long", [](const CancelFlag& cancel) -> Queue::Apply {
+    while (!cancel.cancelled()) std::this_thread::yield();
+    return [](FakeState& st) { st.applied.push_back("cancelled"); };
+  });
+  q.Cancel("other");
+  EXPECT_TRUE(q.busy("long"));
+  q.Cancel("long");
+  ApplyUntil(q, s, 1);
+  EXPECT_EQ(s.applied, std::vector<std::string>{"cancelled"});
+}
+
+TEST(JobQueue, ManyJobsAtOnceEachAppliedOnceInFinishingOrder) {
+  Queue q;
+  FakeState s;
+  std::atomic<int> ran{0};
+  constexpr int kJobs = 16;
+  for (int i = 0; i < kJobs; ++i) {
+    const std::string name = "job" + std::to_string(i);
+    ASSERT_TRUE(q.Submit(name, [&ran, name](const CancelFlag&) -> Queue::Apply {
+      ++ran;
+      return [name](FakeState& st) { st.applied.push_back(name); };
+    }));
+    // apply some while others are still being submitted
+    if (i % 4 == 3) q.ApplyFinished(s);
+  }
+  ApplyUntil(q, s, kJobs - static_cast<int>(s.applied.size()));
+  EXPECT_EQ(ran.load(), kJobs);
+  std::vector<std::string> sorted = s.applied;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  EXPECT_EQ(s.applied.size(), static_cast<size_t>(kJobs));
+}
+
+TEST(JobQueue, ShutdownCancelsAndWaitsAndDropsResults) {
+  FakeState s;
+  std::atomic<int> stopped{0};
+  {
+    Queue q;
+    for (const char* name : {"a", "b", "c"}) {
+      q.Submit(name, [&stopped](const CancelFlag& cancel) -> Queue::Apply {
+        while (!cancel.cancelled()) std::this_thread::yield();
+        ++stopped;
+        return [](FakeState& st) { st.applied.push_back("late"); };
+      });
+    }
+    q.Shutdown();
+    EXPECT_EQ(stopped.load(), 3);
+    EXPECT_TRUE(q.idle());
+    EXPECT_EQ(q.ApplyFinished(s), 0);
+  }
+  EXPECT_TRUE(s.applied.empty());
+}
+
+}  // namespace
+}  // namespace pushtamp::ui
