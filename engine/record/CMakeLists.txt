@@ -14,9 +14,12 @@ find_library(ROSCPP_SERIALIZATION_LIBRARY roscpp_serialization REQUIRED)
 find_library(ROSTIME_LIBRARY rostime REQUIRED)
 find_library(CPP_COMMON_LIBRARY cpp_common REQUIRED)
 find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)
+# bag_check.cpp decompresses chunks as librosbag does (both come with librosbag-storage-dev)
+find_library(ROSLZ4_LIBRARY roslz4 REQUIRED)
+find_package(BZip2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
-add_library(pushtamp_record action.cpp bag.cpp default_actions.cpp recorder.cpp replay.cpp)
+add_library(pushtamp_record action.cpp bag.cpp bag_check.cpp default_actions.cpp recorder.cpp replay.cpp)
 set_source_files_properties(bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
 target_include_directories(pushtamp_record SYSTEM PRIVATE
   ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
@@ -24,4 +27,4 @@ target_include_directories(pushtamp_record SYSTEM PRIVATE
 target_link_libraries(pushtamp_record
   PUBLIC pushtamp_teleop pushtamp_tamp pushtamp_push
   PRIVATE ${ROSBAG_STORAGE_LIBRARY} ${ROSCPP_SERIALIZATION_LIBRARY} ${ROSTIME_LIBRARY} ${CPP_COMMON_LIBRARY}
-          ${CONSOLE_BRIDGE_LIBRARY} opencv_core)
+          ${CONSOLE_BRIDGE_LIBRARY} ${ROSLZ4_LIBRARY} BZip2::BZip2 opencv_core)

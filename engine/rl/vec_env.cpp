@@ -171,15 +171,30 @@ void VecEnv::load_state(const std::string& state) {
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("vec env: saved state is not valid json: ") + e.what());
   }
-  if (j.value("env", "") != name_ || j.value("num_envs", -1) != num_envs()) {
-    throw Error("vec env: saved state is for " + std::to_string(j.value("num_envs", -1)) + " x '" +
-                j.value("env", "") + "', this is " + std::to_string(num_envs()) + " x '" + name_ + "'");
+  if (!j.is_object()) throw Error("vec env: saved state is not a json object");
+  const std::string env = j.contains("env") && j["env"].is_string() ? j["env"].get<std::string>() : "";
+  const long long n = j.contains("num_envs") && j["num_envs"].is_number_integer() ? j["num_envs"].get<long long>() : -1;
+  if (env != name_ || n != num_envs()) {
+    throw Error("vec env: saved state is for " + std::to_string(n) + " x '" + env + "', this is " +
+                std::to_string(num_envs()) + " x '" + name_ + "'");
+  }
+  const nlohmann::json& envs = j["envs"];
+  if (!envs.is_array() || static_cast<long long>(envs.size()) != n) {
+    throw Error("vec env: saved state lacks one entry per environment");
+  }
+  // the entries' shape is checked before any environment changes (each env checks its own text)
+  for (const nlohmann::json& e : envs) {
+    if (!e.is_object() || !e.contains("state") || !e["state"].is_string() || !e.contains("return") ||
+        !e["return"].is_number() || !e.contains("length") || !e["length"].is_number_integer() ||
+        e["length"].get<long long>() < 0 || e["length"].get<long long>() > INT32_MAX) {
+      throw Error("vec env: a saved environment entry is not {state, return, length}");
+    }
   }
   for (int i = 0; i < num_envs(); ++i) {
-    const auto& e = j["envs"][static_cast<size_t>(i)];
+    const auto& e = envs[static_cast<size_t>(i)];
     envs_[i]->load_state(e["state"].get<std::string>());
     running_return_[i] = e["return"].get<float>();
-    running_length_[i] = e["length"].get<int>();
+    running_length_[i] = static_cast<int>(e["length"].get<long long>());
     finished_[i].clear();
     refresh(i);
   }

@@ -36,11 +36,12 @@ pushtamp_add_fuzz(policy
   SOURCES ${src}/engine/rl/checkpoint_state.cpp ${src}/engine/rl/cartpole.cpp ${src}/engine/rl/gridpush.cpp
           ${src}/engine/rl/vec_env.cpp
   LIBS Threads::Threads)
+find_package(BZip2 REQUIRED)
 # the bag reader alone, with librosbag (as engine/record/CMakeLists.txt builds it: gnu++17)
 set_source_files_properties(${src}/engine/record/bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
-pushtamp_add_fuzz(bag SOURCES ${src}/engine/record/bag.cpp
+pushtamp_add_fuzz(bag SOURCES ${src}/engine/record/bag.cpp ${src}/engine/record/bag_check.cpp
   LIBS ${ROSBAG_STORAGE_LIBRARY} ${ROSCPP_SERIALIZATION_LIBRARY} ${ROSTIME_LIBRARY} ${CPP_COMMON_LIBRARY}
-       ${CONSOLE_BRIDGE_LIBRARY})
+       ${CONSOLE_BRIDGE_LIBRARY} ${ROSLZ4_LIBRARY} BZip2::BZip2)
 target_include_directories(fuzz_bag SYSTEM PRIVATE
   ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
   ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})

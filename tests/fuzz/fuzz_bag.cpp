@@ -18,6 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fprintf(stderr, "fuzz: a bag's error does not name the file: %s\n", e.what());
       std::abort();
     }
+    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
+    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: a %s escaped ReadBag: %s\n", typeid(e).name(), e.what());
     std::abort();
