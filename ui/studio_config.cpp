@@ -80,6 +80,10 @@ StudioConfig LoadStudioConfig(const std::filesystem::path& path) {
   c.grid_fallback.origin_xy_m = g.Numbers("origin_xy_m", 2);
   c.grid_fallback.cell_m = g.Numbers("cell_m", 2);
   const Eigen::VectorXd cells = g.Numbers("cells", 2);
+  // bounded before the casts: a double beyond int's range does not convert
+  if (!(cells.minCoeff() >= 1.0 && cells.maxCoeff() <= 10000.0)) {
+    throw FieldError(source, "push_grid_fallback.cells", "expected two numbers in 1..10000");
+  }
   c.grid_fallback.nx = static_cast<int>(cells[0]);
   c.grid_fallback.ny = static_cast<int>(cells[1]);
   if (c.grid_fallback.nx < 1 || c.grid_fallback.ny < 1 || c.grid_fallback.cell_m.minCoeff() <= 0.0) {

@@ -1,5 +1,7 @@
 #include "engine/push/push_config.h"
 
+#include <cmath>
+
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
@@ -28,8 +30,10 @@ PushConfig LoadPushConfig(const std::filesystem::path& path) {
   c.grid.origin_xy_m = grid.Numbers("origin_xy_m", 2);
   c.grid.cell_m = grid.Positive("cell_m");
   const Eigen::VectorXd cells = grid.Numbers("cells", 2);
-  if (cells[0] < 1 || cells[1] < 1 || cells[0] != std::floor(cells[0]) || cells[1] != std::floor(cells[1])) {
-    throw FieldError(source, "grid.cells", "expected two whole numbers >= 1");
+  // bounded before the casts: a double beyond int's range does not convert
+  if (!(cells[0] >= 1 && cells[1] >= 1 && cells[0] <= 10000 && cells[1] <= 10000) || cells[0] != std::floor(cells[0]) ||
+      cells[1] != std::floor(cells[1])) {
+    throw FieldError(source, "grid.cells", "expected two whole numbers in 1..10000");
   }
   c.grid.cells_x = static_cast<int>(cells[0]);
   c.grid.cells_y = static_cast<int>(cells[1]);

@@ -1,5 +1,7 @@
 #include "engine/record/action.h"
 
+#include <cmath>
+
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
 #include "engine/push/push_executor.h"
@@ -104,10 +106,11 @@ teleop::MoveResult Apply(teleop::Teleop& t, const json& action, const std::strin
   }
   if (type == "push") {
     const Eigen::VectorXd c = r.Numbers("cells", 4);
-    push::PushAction a{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), static_cast<int>(c[3])};
+    // checked before the casts: a double beyond int's range does not convert
     for (int k = 0; k < 4; ++k) {
-      if (c[k] != static_cast<double>(static_cast<int>(c[k]))) throw FieldError(source, "cells", "expected integers");
+      if (!(std::abs(c[k]) <= 1e6) || c[k] != std::floor(c[k])) throw FieldError(source, "cells", "expected integers");
     }
+    push::PushAction a{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), static_cast<int>(c[3])};
     const bool home = r.Has("home") && r.Bool("home");
     if (!context.pusher) throw FileError(source, "a push action needs a push executor (none was given)");
     push::PushExecutor& executor = context.pusher();
