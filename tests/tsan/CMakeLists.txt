@@ -6,6 +6,7 @@
 #   test_tsan_pusher  the parallel evaluation's workers (tests/pusher/evaluation_test.cpp: the random
 #                     pusher, two workers, each with its own solver, bullet world and egl context)
 # no libtorch: the networks' tests stay out (libtorch's openmp threads are not instrumented).
+# opencv's parallel loops run serially here (opencv_serial.cpp); tsan.supp lists what is mesa's.
 find_package(Threads REQUIRED)
 set(src ${PROJECT_SOURCE_DIR})
 
@@ -13,4 +14,4 @@ pushtamp_add_test(test_tsan_rl
   SOURCES ../rl/vec_env_test.cpp ${src}/engine/rl/vec_env.cpp ${src}/engine/rl/cartpole.cpp ${src}/engine/rl/gridpush.cpp
   LIBS pushtamp_common Threads::Threads LABELS tsan)
 pushtamp_add_test(test_tsan_ui SOURCES ../ui/jobs_test.cpp LIBS pushtamp_common Threads::Threads LABELS tsan)
-pushtamp_add_test(test_tsan_pusher SOURCES ../pusher/evaluation_test.cpp LIBS pushtamp_pusher LABELS tsan)
+pushtamp_add_test(test_tsan_pusher SOURCES ../pusher/evaluation_test.cpp opencv_serial.cpp LIBS pushtamp_pusher LABELS tsan)
