@@ -12,6 +12,7 @@
 #include "engine/perception/observer.h"
 #include "engine/push/push_config.h"
 #include "engine/push/push_executor.h"
+#include "engine/pusher/push_env_config.h"
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 #include "engine/tamp/solver.h"
@@ -21,18 +22,6 @@ class EglContext;
 }
 
 namespace pushtamp::pusher {
-
-struct RewardConfig {
-  // eq. 3's tolerance tau: the paper gives the solver tau_s seconds; here the verdict is decided
-  // by a counted budget of solver work (search + sample units, tamp::AlgorithmOptions::work_limit),
-  // so the same push earns the same reward at any load. a solve that spends it is not solvable.
-  double tau_work = 100000.0;
-  // a wall-clock cap on each solve, only there so that nothing runs unbounded. a solve it stops
-  // had its reward decided by the clock: solve.stats.wall_capped, counted by WallCappedSolves()
-  double tau_s = 20.0;
-  float invalid_reward = -2.0F;  // r_v for an invalid push (eq. 2)
-  float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
-};
 
 // what one push did and earned
 struct PushOutcome {
