@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <random>
 
 #include "engine/common/assets.h"
@@ -185,8 +188,145 @@ std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
   return out;
 }
 
+namespace {
+
+// the grasps of a cube: the four centred ones at the first call, the others (offsets, then hand
+// yaws) in later deferred batches, listed only when the first of those is asked for (the
+// dominance test asks ik, which a scene solved with centred grasps never pays for)
+class GraspBatches : public Generator {
+ public:
+  using Rest = std::function<std::pair<std::vector<ValuePtr>, std::vector<size_t>>()>;
+  GraspBatches(std::vector<ValuePtr> first, Rest rest, bool has_rest)
+      : first_(std::move(first)), rest_fn_(std::move(rest)), has_rest_(has_rest) {}
+  std::vector<std::vector<ValuePtr>> Next() override {
+    std::vector<std::vector<ValuePtr>> out;
+    if (calls_++ == 0) {
+      for (const ValuePtr& g : first_) out.push_back({g});
+      return out;
+    }
+    if (!listed_) {
+      std::tie(rest_, ends_) = rest_fn_();
+      ends_.push_back(rest_.size());
+      listed_ = true;
+    }
+    if (exhausted()) return out;
+    const size_t end = std::min(ends_[std::min(batch_++, ends_.size() - 1)], rest_.size());
+    for (size_t i = next_; i < end; ++i) out.push_back({rest_[i]});
+    next_ = std::max(next_, end);
+    return out;
+  }
+  bool exhausted() const override {
+    if (calls_ == 0) return false;
+    if (!listed_) return !has_rest_;
+    return next_ >= rest_.size();
+  }
+  // the later batches only where the planner finds no plan with the earlier ones
+  bool deferred() const override { return calls_ > 0 && !exhausted(); }
+
+ private:
+  std::vector<ValuePtr> first_;
+  Rest rest_fn_;
+  bool has_rest_;
+  std::vector<ValuePtr> rest_;
+  std::vector<size_t> ends_;
+  size_t calls_ = 0, batch_ = 0, next_ = 0;
+  bool listed_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& block) {
+  const int b = block->block;
+  const std::vector<Eigen::Isometry3d> X_TB_all = TopGrasps();
+  auto grasp = [this, block, b](const Eigen::Isometry3d& X_TB) {
+    Value g;
+    g.kind = Value::Kind::kGrasp;
+    g.name = block->name;
+    g.block = b;
+    g.X = X_TB;
+    g.finger_m = finger_m_;
+    return Make(g);
+  };
+  std::vector<ValuePtr> first;
+  for (size_t i = 0; i < std::min<size_t>(4, X_TB_all.size()); ++i) first.push_back(grasp(X_TB_all[i]));
+  auto rest = [this, b, X_TB_all, first, grasp] {
+    const size_t per_yaw = 4 * config_.grasp_offsets_m.size();
+    const size_t n_blocks = scene_.blocks.size();
+    const bool prune = config_.grasp_prune_dominated && n_blocks <= 64;
+    const Eigen::Isometry3d& X_WB = poses_[b]->X;
+    // the cubes (bits) whose initial footprints a grasp's fingers meet at this cube's initial
+    // pose, and whether they meet a wall
+    auto blockers = [&](const Eigen::Isometry3d& X_TB, bool& wall) {
+      uint64_t bits = 0;
+      wall = false;
+      for (const scene::Box& f : FingerBoxes(X_WB, X_TB)) {
+        for (const scene::Box& w : scene_.walls) wall |= scene::FootprintsOverlap(f, w, config_.finger_clearance_m);
+        for (size_t j = 0; j < n_blocks; ++j) {
+          if (static_cast<int>(j) == b) continue;
+          if (scene::FootprintsOverlap(f, BoxAt(scene_.blocks[j].size_m, poses_[j]->X), config_.finger_clearance_m)) {
+            bits |= uint64_t{1} << j;
+          }
+        }
+      }
+      return bits;
+    };
+    struct Kept {
+      ValuePtr grasp;
+      int turn;
+      uint64_t bits;
+      std::optional<bool> reachable;  // ik at the initial pose, asked only when it would dominate
+    };
+    std::vector<Kept> kept;
+    bool wall = false;
+    for (size_t i = 0; i < first.size() && prune; ++i) kept.push_back({first[i], static_cast<int>(i), blockers(first[i]->X, wall), std::nullopt});
+    std::vector<ValuePtr> out;
+    std::vector<size_t> ends;
+    for (size_t i = first.size(); i < X_TB_all.size(); ++i) {
+      if (i == per_yaw && i > first.size()) ends.push_back(out.size());
+      if (!prune) {
+        out.push_back(grasp(X_TB_all[i]));
+        continue;
+      }
+      const int turn = static_cast<int>(i % 4);
+      const uint64_t bits = blockers(X_TB_all[i], wall);
+      // a wall in the way at the initial pose: the cube can never be picked with it
+      if (wall) continue;
+      // an earlier grasp of the same hand turn that reaches the cube and meets no other cube
+      bool dominated = false;
+      for (Kept& k : kept) {
+        if (k.turn != turn || (k.bits & ~bits) != 0) continue;
+        if (!k.reachable) {
+          std::vector<Eigen::VectorXd> earlier;
+          FirstIk ik;
+          ik.result = InverseKinematics(*poses_[b], *k.grasp, 0, earlier);
+          if (!earlier.empty()) ik.q_above = earlier.front();
+          k.reachable = !ik.result.empty();
+          first_ik_[{poses_[b].get(), k.grasp.get()}] = std::move(ik);
+        }
+        if (*k.reachable) {
+          dominated = true;
+          break;
+        }
+      }
+      if (dominated) continue;
+      kept.push_back({grasp(X_TB_all[i]), turn, bits, std::nullopt});
+      out.push_back(kept.back().grasp);
+    }
+    return std::make_pair(std::move(out), std::move(ends));
+  };
+  return std::make_unique<GraspBatches>(std::move(first), std::move(rest), X_TB_all.size() > 4);
+}
+
 std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Value& pose, const Value& grasp, int k,
                                                                         std::vector<Eigen::VectorXd>& earlier) {
+  // the grasp sampler may have asked already (dominated grasps)
+  if (k == 0) {
+    auto cached = first_ik_.find({&pose, &grasp});
+    if (cached != first_ik_.end()) {
+      if (!cached->second.result.empty()) earlier.push_back(cached->second.q_above);
+      return cached->second.result;
+    }
+  }
   // fingers against the walls first: cheap
   for (const scene::Box& f : FingerBoxes(pose.X, grasp.X)) {
     for (const scene::Box& w : scene_.walls) {
@@ -336,30 +476,6 @@ class MotionTries : public Generator {
   bool found_ = false;
 };
 
-// a list in batches: items [0, ends[0]), [ends[0], ends[1]), ..., then the rest; every batch after
-// the first deferred
-class Batches : public Generator {
- public:
-  Batches(std::vector<std::vector<ValuePtr>> items, std::vector<size_t> ends) : items_(std::move(items)), ends_(std::move(ends)) {
-    ends_.push_back(items_.size());
-  }
-  std::vector<std::vector<ValuePtr>> Next() override {
-    if (exhausted()) return {};
-    const size_t end = std::min(ends_[std::min(calls_++, ends_.size() - 1)], items_.size());
-    std::vector<std::vector<ValuePtr>> out(items_.begin() + static_cast<long>(next_), items_.begin() + static_cast<long>(end));
-    next_ = std::max(next_, end);
-    return out;
-  }
-  bool exhausted() const override { return next_ >= items_.size(); }
-  // the later batches only where the planner finds no plan with the earlier ones
-  bool deferred() const override { return calls_ > 0 && !exhausted(); }
-
- private:
-  std::vector<std::vector<ValuePtr>> items_;
-  std::vector<size_t> ends_;
-  size_t next_ = 0, calls_ = 0;
-};
-
 // the ik solutions of one (pose, grasp), one per call
 class IkTries : public Generator {
  public:
@@ -436,21 +552,9 @@ StreamRegistry BinPickingStreams::Registry() {
                           1); },
                       1};
   r["sample-grasp"] = {[this](const std::vector<ValuePtr>& in) {
-                         std::vector<std::vector<ValuePtr>> items;
-                         for (const Eigen::Isometry3d& X_TB : TopGrasps()) {
-                           Value g;
-                           g.kind = Value::Kind::kGrasp;
-                           g.name = in[0]->name;
-                           g.block = in[0]->block;
-                           g.X = X_TB;
-                           g.finger_m = finger_m_;
-                           items.push_back({Make(g)});
-                         }
-                         // the four centred grasps, then the other offsets, then the other yaws, each
-                         // batch at once (their approach tests are eager: a blocked cube is known
-                         // blocked after three calls)
-                         const size_t per_yaw = 4 * config_.grasp_offsets_m.size();
-                         return std::make_unique<Batches>(std::move(items), std::vector<size_t>{4, per_yaw});
+                         // each batch at once (their approach tests are eager: a blocked cube is
+                         // known blocked after three calls)
+                         return GraspGenerator(in[0]);
                        },
                        0};  // with the tests: a new grasp is tested before placements are sampled for it
   r["inverse-kinematics"] = {[this](const std::vector<ValuePtr>& in) -> std::unique_ptr<Generator> {

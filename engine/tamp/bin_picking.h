@@ -56,6 +56,9 @@ class BinPickingStreams {
     Eigen::Vector3d size_m;
   };
   std::vector<ValuePtr> PlacementsFor(int block) const;
+  // the grasps of a block in batches: the four centred ones, the other offsets, the other yaws;
+  // with grasp_prune_dominated the dominated grasps are left out
+  std::unique_ptr<Generator> GraspGenerator(const ValuePtr& block);
   // the k-th ik solution of (pose, grasp) with its approach, or nothing; earlier: the solutions so far
   std::vector<std::vector<ValuePtr>> InverseKinematics(const Value& pose, const Value& grasp, int k,
                                                        std::vector<Eigen::VectorXd>& earlier);
@@ -80,6 +83,13 @@ class BinPickingStreams {
   std::vector<sim::CollisionFilter> held_filter_;  // per held block: the other cubes ignored
   std::vector<sim::CollisionFilter> held_only_;    // the same, only the held cube queried
   sim::CollisionFilter cubes_filter_;              // every cube an obstacle (a held one is attached)
+  // the first ik solution of (pose, grasp), when the grasp sampler already asked for it, and the
+  // configuration it adds to the earlier solutions
+  struct FirstIk {
+    std::vector<std::vector<ValuePtr>> result;
+    Eigen::VectorXd q_above;
+  };
+  std::map<std::pair<const Value*, const Value*>, FirstIk> first_ik_;
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
   std::vector<GripperShape> gripper_;

@@ -37,6 +37,10 @@ struct TampConfig {
   // it does not squeeze by each offset; the first entries of both lists come first
   std::vector<double> grasp_offsets_m{0.0};
   std::vector<double> grasp_yaw_offsets_rad{0.0};
+  // beyond the four centred grasps, a grasp is dropped when its fingers meet a wall at the cube's
+  // initial pose, or when an earlier grasp of the same hand turn (k) that has ik there meets a
+  // subset of the cubes it meets (docs/tamp.md: dominated grasps)
+  bool grasp_prune_dominated = false;
   int ik_attempts = 20;
   unsigned ik_seed = 1;
   // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from

@@ -226,8 +226,61 @@ TEST(Solver, ASceneSolvableOnlyWithAGraspOffsetIsSolved) {
   // and without the offsets the samplers are exhausted: the offsets are what solve it
   TampConfig centred = DefaultTampConfig();
   centred.grasp_offsets_m = {0.0};
+  centred.grasp_yaw_offsets_rad = {0.0};
   const Solver old(TheSolver().model(), BinPickingFiles::LoadDefault(), centred, motion::DefaultMotionConfig());
   EXPECT_EQ(old.solve(s, 20.0).status, Status::FAILED);
+}
+
+// how far a grasp's hand is turned from the nearest multiple of 90 deg about the cube's z
+double HandTurnRad(const PlanStep& step) {
+  const Eigen::Vector3d x_B = step.X_TB.inverse().linear().col(0);
+  const double yaw = std::atan2(x_B.y(), x_B.x());
+  return std::abs(std::remainder(yaw, M_PI / 2.0));
+}
+
+TEST(Solver, ASceneSolvableOnlyWithATurnedHandIsSolved) {
+  // uniform, 5 cubes, seed 1042, footprints in a 0.17 m square: check-verdicts found it (the
+  // default with offsets but no hand yaws said FAILED, the reference solved it)
+  auto cfg = scene::DefaultGeneratorConfig();
+  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
+  const scene::Scene s = scene::GenerateUniform(5, 1042, cfg);
+  const SolveResult r = TheSolver().solve(s, 20.0);
+  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
+  for (const auto& p : e.problems) ADD_FAILURE() << p;
+  EXPECT_EQ(e.collisions, 0);
+  EXPECT_EQ(e.blocks_on_plate, 5);
+  int turned = 0;
+  for (const PlanStep& step : r.steps) turned += step.action == "pick" && HandTurnRad(step) > 0.05;
+  EXPECT_GT(turned, 0);
+  // without the hand yaws the samplers are exhausted
+  TampConfig straight = DefaultTampConfig();
+  straight.grasp_yaw_offsets_rad = {0.0};
+  const Solver old(TheSolver().model(), BinPickingFiles::LoadDefault(), straight, motion::DefaultMotionConfig());
+  EXPECT_EQ(old.solve(s, 20.0).status, Status::FAILED);
+}
+
+TEST(Solver, LeavingOutDominatedGraspsKeepsTheVerdictsAndSamplesLess) {
+  // the turned-hand scene above, an interlock and a dense 7-cube scene: the same verdict with and
+  // without the pruning (docs/tamp.md), and fewer stream calls with it where grasps beyond the
+  // centred ones are asked for
+  auto cfg = scene::DefaultGeneratorConfig();
+  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
+  auto dense = scene::DefaultGeneratorConfig();
+  dense.centre_region_m = Eigen::Vector2d(0.19, 0.19);
+  const std::vector<scene::Scene> scenes = {scene::GenerateUniform(5, 1042, cfg), scene::GenerateInterlock(5, 3, scene::DefaultGeneratorConfig()),
+                                            scene::GenerateUniform(7, 1001, dense)};
+  TampConfig all = DefaultTampConfig();
+  ASSERT_TRUE(all.grasp_prune_dominated);
+  all.grasp_prune_dominated = false;
+  const Solver unpruned(TheSolver().model(), BinPickingFiles::LoadDefault(), all, motion::DefaultMotionConfig());
+  const Status expected[] = {Status::SOLVED, Status::FAILED, Status::SOLVED};
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const SolveResult a = TheSolver().solve(scenes[i], 20.0), b = unpruned.solve(scenes[i], 20.0);
+    EXPECT_EQ(a.status, expected[i]) << "scene " << i << " " << StatsJson(a.stats).dump();
+    EXPECT_EQ(b.status, expected[i]) << "scene " << i << " " << StatsJson(b.stats).dump();
+    EXPECT_LT(a.stats.stream_calls, b.stats.stream_calls) << "scene " << i;
+  }
 }
 
 // the plan as far as execution sees it: actions, poses, grasps and every path sample
