@@ -27,6 +27,7 @@ add_library(pushtamp_ui
   panels/monitor_panel.cpp
   metrics_csv.cpp
   panels/teleop_panel.cpp
+  panels/teleop_world.cpp
   studio.cpp
   headless.cpp
   script.cpp

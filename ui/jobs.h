@@ -55,6 +55,10 @@ class BasicJobQueue {
   bool busy(const std::string& name) const;
   bool idle() const;
   std::vector<std::string> Busy() const;
+  // called on a job's worker before its work, with the job's name (tests hold a job in flight
+  // with it, so that what the ui does meanwhile does not depend on the machine's speed); set it
+  // before submitting, nullptr clears it
+  void SetBeforeWork(std::function<void(const std::string&)> hook);
   // applies finished jobs' results in the order they finished (ui thread, once a frame);
   // returns how many were applied
   int ApplyFinished(State& state);
@@ -71,6 +75,7 @@ class BasicJobQueue {
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Job>> jobs_;
   long finished_ = 0;
+  std::function<void(const std::string&)> before_work_;  // guarded by mutex_
 };
 
 // the studio's queue: results are applied to its state, a job's failure goes to its log
@@ -103,11 +108,13 @@ bool BasicJobQueue<State>::Submit(const std::string& name, Work work) {
   job->name = name;
   Job* raw = job.get();
   const CancelFlag cancel = job->cancel;
+  const auto before = before_work_;
   // the thread starts once the job is in the list; it only touches its own Job under the lock
   jobs_.push_back(std::move(job));
-  raw->thread = std::thread([this, raw, cancel, name, work = std::move(work)] {
+  raw->thread = std::thread([this, raw, cancel, name, before, work = std::move(work)] {
     Apply apply;
     try {
+      if (before) before(name);
       apply = work(cancel);
     } catch (const std::exception& e) {
       const std::string what = e.what();
@@ -142,6 +149,12 @@ bool BasicJobQueue<State>::busy(const std::string& name) const {
     if (job->name == name) return true;
   }
   return false;
+}
+
+template <class State>
+void BasicJobQueue<State>::SetBeforeWork(std::function<void(const std::string&)> hook) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  before_work_ = std::move(hook);
 }
 
 template <class State>

@@ -102,6 +102,13 @@ class Player {
     Frame();
   }
 
+  // a teleop panel action started by the step (a dragged push runs as the "teleop" job): frames
+  // until its result is applied, so the next step sees it; nothing when none runs
+  void WaitForTeleop(const ScriptStep& step) {
+    if (!studio_.jobs().busy("teleop")) return;
+    WaitUntil(step, [&] { return !studio_.jobs().busy("teleop"); }, "the teleop action");
+  }
+
   void Show(const ScriptStep& step, const std::string& title) {
     if (!studio_.ShowPanel(title)) throw Error(step.where + " (" + step.action + "): no panel '" + title + "'");
     Frame();
@@ -144,6 +151,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.SetShift(shift);
       p.ClickWidget(step, f["widget"].get<std::string>(), ButtonIndex(step));
       driver.SetShift(false);
+      p.WaitForTeleop(step);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "click_cell") {
       const int ix = f["cell"][0].get<int>(), iy = f["cell"][1].get<int>();
@@ -178,6 +186,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.SetKey(key, false);
       driver.SetCtrl(false);
       p.Frame();
+      p.WaitForTeleop(step);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "drag") {
       p.Frame();
@@ -199,6 +208,8 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       }
       driver.SetMouseButton(button, false);
       p.Frame();
+      p.WaitForTeleop(step);
+      p.CheckNoNewError(step, errors_before);
     } else if (step.action == "wheel") {
       p.Frame();
       const WidgetRect& r = p.Widget(step, f["widget"].get<std::string>());

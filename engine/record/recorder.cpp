@@ -130,10 +130,12 @@ void Recorder::WriteState() {
 }
 
 teleop::MoveResult Recorder::Apply(const json& action) {
-  const teleop::MoveResult r = record::Apply(teleop_, action, "action " + std::to_string(seq_ + 1), context_);
-  Record(action, r);
+  const teleop::MoveResult r = record::Apply(teleop_, action, source(), context_);
+  RecordApplied(action, r);
   return r;
 }
+
+void Recorder::RecordApplied(const json& action, const teleop::MoveResult& r) { Record(action, r); }
 
 void Recorder::RecordOutcome(const json& action, const teleop::MoveResult& r, const teleop::Snapshot& after) {
   // the state from elsewhere becomes the teleop's (the same bits replay will compare against)

@@ -59,8 +59,14 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  // applies an action to the teleop and records it with the state it left
+  // applies an action to the teleop and records it with the state it left (record::Apply with
+  // source() as the source, then RecordApplied)
   teleop::MoveResult Apply(const nlohmann::json& action);
+  // records an action the caller has applied to the teleop itself (the studio's teleop panel
+  // applies a push on a worker and records it only when it was not cancelled meanwhile)
+  void RecordApplied(const nlohmann::json& action, const teleop::MoveResult& result);
+  // the source the next action's errors name: "action N"
+  std::string source() const { return "action " + std::to_string(seq_ + 1); }
   // records an action done elsewhere (a hybrid run's push or execution) that left `after`; the
   // teleop is reset to `after`. replay re-runs the action from the state before.
   void RecordOutcome(const nlohmann::json& action, const teleop::MoveResult& result, const teleop::Snapshot& after);
