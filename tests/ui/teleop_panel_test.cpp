@@ -1,18 +1,31 @@
 // the teleop panel driven by a headless studio script: joint and tool jogs, the gripper, a manual
 // push dragged on its grid, a push from the push panel and its undo, all recorded with --record;
-// the bag replays with every snapshot reproduced
+// the bag replays with every snapshot reproduced. a dragged push runs as a background job: frames
+// go on while it is held on its worker, and it ends as the same push run at once would.
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/common/error.h"
+#include "engine/record/action.h"
 #include "engine/record/default_actions.h"
 #include "engine/record/replay.h"
 #include "tests/support/test_support.h"
+#include "ui/headless.h"
+#include "ui/keys.h"
+#include "ui/script.h"
+#include "ui/studio.h"
 
 namespace {
 
@@ -188,6 +201,184 @@ TEST(TeleopPanel, AGamepadJogsGraspsAndReleases) {
   EXPECT_NEAR(model.ArmPositions(rec.snapshots[39].q)[1] - model.ArmPositions(rec.snapshots[37].q)[1], M_PI / 180.0, 1e-6);
   for (const auto& p : {scene, script, bag}) fs::remove(p);
 #endif
+}
+
+// holds the teleop job on its worker until the test opens the gate, so what the ui does
+// meanwhile does not depend on the machine's speed
+struct Gate {
+  std::mutex m;
+  std::condition_variable cv;
+  bool open = false;
+  std::atomic<bool> held{false};
+  void Hold() {
+    std::unique_lock<std::mutex> lock(m);
+    held = true;
+    cv.wait(lock, [&] { return open; });
+  }
+  void Open() {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      open = true;
+    }
+    cv.notify_all();
+  }
+  void Close() {
+    std::lock_guard<std::mutex> lock(m);
+    open = false;
+    held = false;
+  }
+  // until the job waits in Hold (its worker starts at once; 60 s only guards against a hang)
+  bool WaitHeld() const {
+    const auto start = std::chrono::steady_clock::now();
+    while (!held && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return held;
+  }
+};
+
+bool SameBlocks(const pushtamp::scene::Scene& a, const pushtamp::scene::Scene& b, double tol) {
+  if (a.blocks.size() != b.blocks.size()) return false;
+  for (size_t i = 0; i < a.blocks.size(); ++i) {
+    if ((a.blocks[i].p_WB - b.blocks[i].p_WB).norm() > tol || a.blocks[i].q_WB.angularDistance(b.blocks[i].q_WB) > tol) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
+  using namespace pushtamp;
+  using ui::WidgetRect;
+  const fs::path dir = testing_support::TestTempDir();
+  const fs::path bag = dir / "pushtamp_teleop_job.bag";
+  const ui::StudioConfig config = ui::DefaultStudioConfig();
+  ui::HeadlessDriver driver(config.width_px, config.height_px);
+  ui::Studio studio(config, kScene);
+  auto gate = std::make_shared<Gate>();
+  // whatever happens below, the worker is let go before the studio joins it
+  struct OpenAtExit {
+    std::shared_ptr<Gate> gate;
+    ~OpenAtExit() { gate->Open(); }
+  } open_at_exit{gate};
+  studio.jobs().SetBeforeWork([gate](const std::string& name) {
+    if (name == "teleop") gate->Hold();
+  });
+  ui::StudioState& s = studio.state();
+  s.record_path = bag.string();  // as --record: teleoperation and recording from the first frame
+  auto play = [&](const std::string& json) {
+    ui::RunScript(ui::ParseScript(nlohmann::json::parse(json), "teleop_job.json"), driver, studio);
+  };
+  auto frame = [&] { driver.RunFrame(studio); };
+  // the drag of AScriptedSessionIsRecordedAndReplays, by hand: the script's drag step would wait
+  auto drag = [&](float from, float to) {
+    const WidgetRect g = *studio.widgets().Find("teleop.grid");
+    const float y = g.y0 + 0.5f * (g.y1 - g.y0);
+    auto x = [&](float f) { return g.x0 + f * (g.x1 - g.x0); };
+    driver.MoveMouse(x(from), y);
+    frame();
+    driver.SetMouseButton(0, true);
+    frame();
+    for (int k = 1; k <= 8; ++k) {
+      driver.MoveMouse(x(from + (to - from) * k / 8), y);
+      frame();
+    }
+    driver.SetMouseButton(0, false);
+    frame();
+  };
+  auto widget = [&](const std::string& name) {
+    const WidgetRect* w = studio.widgets().Find(name);
+    return w ? std::optional<WidgetRect>(*w) : std::nullopt;
+  };
+  play(R"({"steps": [{"do": "show_panel", "title": "Teleop"}]})");
+  ASSERT_TRUE(widget("teleop.grid") && widget("teleop.grid")->enabled);
+  EXPECT_FALSE(widget("teleop.cancel"));
+  const scene::Scene before = s.scene;
+  const long version = s.scene_version;
+
+  // the push is held on its worker: frames go on, the scene and the robot stay as they were, the
+  // panel says what runs and refuses input
+  drag(0.15f, 0.5f);
+  ASSERT_TRUE(gate->WaitHeld()) << "no teleop job started";
+  const Eigen::VectorXd q_before = s.robot_q;
+  const int frames_before = driver.frames();
+  for (int k = 0; k < 5; ++k) {
+    frame();
+    ASSERT_TRUE(studio.jobs().busy("teleop"));
+    EXPECT_EQ(s.scene_version, version);
+    EXPECT_TRUE(SameBlocks(s.scene, before, 0.0));
+    EXPECT_TRUE(s.robot_q == q_before);
+  }
+  EXPECT_EQ(driver.frames() - frames_before, 5);
+  ASSERT_TRUE(widget("teleop.running"));
+  ASSERT_TRUE(widget("teleop.cancel"));
+  EXPECT_TRUE(widget("teleop.cancel")->enabled);
+  EXPECT_FALSE(widget("teleop.tool.z-")->enabled);
+  EXPECT_FALSE(widget("teleop.grid")->enabled);
+  // a key jog is refused with a warning saying why; a script's click on a button fails
+  bool ctrl = false;
+  driver.SetKey(ui::keys::KeyFromName("i", &ctrl), true);
+  frame();
+  driver.SetKey(ui::keys::KeyFromName("i", &ctrl), false);
+  frame();
+  bool refused = false;
+  for (const auto& line : s.log.lines()) refused |= line.text.find("refused: push (") != std::string::npos;
+  EXPECT_TRUE(refused);
+  try {
+    play(R"({"steps": [{"do": "click", "widget": "teleop.tool.z-"}]})");
+    ADD_FAILURE() << "a click on a jog button went through while the push ran";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'teleop.tool.z-' is disabled"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.scene_version, version);
+
+  // let it finish: the result lands, the panel is free again
+  gate->Open();
+  play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
+  EXPECT_NE(s.scene_version, version);
+  EXPECT_TRUE(widget("teleop.grid")->enabled);
+  EXPECT_FALSE(widget("teleop.cancel"));
+  const scene::Scene pushed = s.scene;
+
+  // a second push, cancelled while it runs: undone once it ends, the scene as it was
+  gate->Close();
+  drag(0.5f, 0.15f);
+  ASSERT_TRUE(gate->WaitHeld());
+  frame();
+  const WidgetRect cancel = *widget("teleop.cancel");
+  driver.MoveMouse(cancel.cx(), cancel.cy());
+  frame();
+  driver.SetMouseButton(0, true);
+  frame();
+  driver.SetMouseButton(0, false);
+  frame();
+  frame();
+  EXPECT_FALSE(widget("teleop.cancel")->enabled);  // asked once
+  gate->Open();
+  play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
+  EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
+  s.record_path.clear();  // the bag is closed
+  play(R"({"steps": [{"do": "frames", "count": 2}]})");
+  EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
+
+  // the bag: the push, then the cancelled one as a set_state back to the state before it
+  const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  const record::Recording rec = record::ReadRecording(bag, model);
+  ASSERT_EQ(rec.actions.size(), 2u);
+  EXPECT_EQ(rec.actions[0]["action"]["type"], "push");
+  EXPECT_TRUE(rec.actions[0]["ok"].get<bool>()) << rec.actions[0].dump();
+  EXPECT_EQ(rec.actions[1]["action"]["type"], "set_state");
+  // the same push run at once (as the panel ran it before, and as replay does) from the recorded
+  // start leaves the same cubes as the job did, and it moved one
+  record::DefaultActions actions(model);
+  teleop::Teleop sync(model, rec.start);
+  ASSERT_TRUE(record::Apply(sync, rec.actions[0]["action"], "test", actions.context()).ok);
+  EXPECT_FALSE(SameBlocks(sync.Scene(), before, 1e-3));
+  EXPECT_TRUE(SameBlocks(pushed, sync.Scene(), 1e-12));
+  const record::ReplayReport r = record::Replay(bag, model, actions.context());
+  EXPECT_TRUE(r.reproduced) << r.ToJson().dump();
+  EXPECT_EQ(r.steps, 2);
+  fs::remove(bag);
 }
 
 }  // namespace
