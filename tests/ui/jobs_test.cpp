@@ -52,6 +52,42 @@ TEST(JobQueue, RunsJobsOffTheCallingThreadAndAppliesThemWhenAsked) {
   EXPECT_FALSE(q.busy("a"));
 }
 
+// the hook tests hold a job with: on the job's worker, with its name, before its work
+TEST(JobQueue, TheBeforeWorkHookRunsOnTheWorkerBeforeTheWork) {
+  Queue q;
+  FakeState s;
+  const std::thread::id ui = std::this_thread::get_id();
+  std::atomic<bool> release{false}, hooked_elsewhere{false}, work_after_hook{false};
+  std::atomic<int> hooks{0};
+  q.SetBeforeWork([&](const std::string& name) {
+    if (name != "held") return;
+    hooked_elsewhere = std::this_thread::get_id() != ui;
+    ++hooks;
+    while (!release) std::this_thread::yield();
+  });
+  ASSERT_TRUE(q.Submit("held", [&](const CancelFlag&) -> Queue::Apply {
+    work_after_hook = hooks == 1;
+    return [](FakeState& st) { st.applied.push_back("held"); };
+  }));
+  ASSERT_TRUE(q.Submit("other", [](const CancelFlag&) -> Queue::Apply {
+    return [](FakeState& st) { st.applied.push_back("other"); };
+  }));
+  // the other job is not held
+  ApplyUntil(q, s, 1);
+  EXPECT_EQ(s.applied, std::vector<std::string>{"other"});
+  EXPECT_TRUE(q.busy("held"));
+  release = true;
+  ApplyUntil(q, s, 1);
+  EXPECT_EQ(s.applied, (std::vector<std::string>{"other", "held"}));
+  EXPECT_TRUE(hooked_elsewhere);
+  EXPECT_TRUE(work_after_hook);
+  // cleared: a job runs without it
+  q.SetBeforeWork(nullptr);
+  ASSERT_TRUE(q.Submit("held", [](const CancelFlag&) -> Queue::Apply { return nullptr; }));
+  ApplyUntil(q, s, 1);
+  EXPECT_EQ(hooks, 1);
+}
+
 TEST(JobQueue, OneJobPerNameUntilItsResultIsApplied) {
   Queue q;
   FakeState s;
