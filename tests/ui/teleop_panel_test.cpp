@@ -378,6 +378,55 @@ TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
   const record::ReplayReport r = record::Replay(bag, model, actions.context());
   EXPECT_TRUE(r.reproduced) << r.ToJson().dump();
   EXPECT_EQ(r.steps, 2);
+
+  // played back in the panel: each recorded action is a job too; the push held on its worker
+  // while frames go on, then every snapshot reproduced
+  gate->Close();
+  auto click_by_hand = [&](const std::string& name) {  // a script's click would wait for the job
+    frame();
+    const WidgetRect w = *widget(name);
+    ASSERT_TRUE(w.enabled) << name;
+    driver.MoveMouse(w.cx(), w.cy());
+    frame();
+    driver.SetMouseButton(0, true);
+    frame();
+    driver.SetMouseButton(0, false);
+    frame();
+    frame();  // the panel's next frame starts the first step
+  };
+  // the playback controls are below the fold of the panel: scroll down over its grid first
+  const WidgetRect g = *widget("teleop.grid");
+  driver.MoveMouse(g.cx(), g.cy());
+  frame();
+  driver.Wheel(-20.0f);
+  frame();
+  frame();
+  click_by_hand("teleop.play");
+  ASSERT_TRUE(gate->WaitHeld()) << "no playback job started; log: " << [&] {
+    std::string text;
+    for (const auto& line : s.log.lines()) text += line.text + "\n";
+    return text;
+  }();
+  const long playback_version = s.scene_version;
+  for (int k = 0; k < 3; ++k) {
+    frame();
+    ASSERT_TRUE(studio.jobs().busy("teleop"));
+    EXPECT_EQ(s.scene_version, playback_version);
+  }
+  ASSERT_TRUE(widget("teleop.playing"));
+  EXPECT_FALSE(widget("teleop.close_playback")->enabled);
+  gate->Open();
+  auto replayed = [&] {
+    for (const auto& line : s.log.lines()) {
+      if (line.text.rfind("replay: ", 0) == 0) return line.text;
+    }
+    return std::string();
+  };
+  for (int k = 0; k < 2000 && replayed().empty(); ++k) frame();
+  EXPECT_EQ(replayed(), "replay: every snapshot reproduced");
+  EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
+  play(R"({"steps": [{"do": "click", "widget": "teleop.close_playback"}]})");
+  EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
   fs::remove(bag);
 }
 

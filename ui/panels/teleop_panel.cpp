@@ -3,16 +3,18 @@
 // manual push dragged from start to end cell; a glfw gamepad jogs too. the arm moves in its own
 // bullet world (engine/teleop) and the studio's scene follows it. records the session to a ros bag
 // (engine/record; pushtamp-studio --record FILE.bag starts recording at once) and plays a
-// recording back, one action per frame, saying whether every snapshot was reproduced.
+// recording back, saying whether every snapshot was reproduced.
 // a manual push runs as a background job ("teleop") against the teleop world (ui/panels/teleop_world.h):
 // frames go on, the panel says what runs (and can cancel it), further teleop input is refused
 // until its result is applied. jogs, the gripper, grasp and release take a few milliseconds
-// (docs/studio.md) and run at once on the ui thread, between jobs.
+// (docs/studio.md) and run at once on the ui thread, between jobs. playback runs each recorded
+// action as a job of its own.
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "engine/common/error.h"
 #include "engine/push/push_executor.h"
 #include "engine/record/recorder.h"
 #include "engine/record/replay.h"
@@ -59,11 +61,11 @@ class TeleopPanel : public Panel {
         StartRecording(s);
       }
       if (started_from_flag_ && s.record_path.empty() && recording()) StopRecording(&s);
-      if (active() && !player_) Follow(s);
+      if (active()) Follow(s);
       Refresh(jobs);
     }
-    if (active() && !player_) ApplyGamepad(s, jobs);
-    if (!active() || player_ || ImGui::GetIO().WantTextInput) return;
+    if (active()) ApplyGamepad(s, jobs);
+    if (!active() || ImGui::GetIO().WantTextInput) return;
     for (int j = 0; j < 7; ++j) {
       if (ImGui::IsKeyPressed('1' + j, false)) joint_ = j;
     }
@@ -84,8 +86,8 @@ class TeleopPanel : public Panel {
   }
 
   void Draw(StudioState& s, JobQueue& jobs) override {
-    if (player_) {
-      DrawPlayback(s);
+    if (playing()) {
+      DrawPlayback(s, jobs);
       return;
     }
     if (!active()) {
@@ -119,23 +121,22 @@ class TeleopPanel : public Panel {
   double JointStep() const { return joint_step_deg_ * M_PI / 180.0; }
   bool active() const { return world_ && world_->teleop; }
   bool recording() const { return world_ && world_->recorder; }
+  bool playing() const { return play_world_ != nullptr; }
 
   // the view the panel draws, taken from the teleop world whenever no job uses it
   void Refresh(const JobQueue& jobs) {
     if (active() && !jobs.busy(kJob)) view_ = ViewOf(*world_->teleop, world_->recorder.get());
   }
 
-  // pushes run through the default push executor: on the studio's observer on the ui thread
-  // (playback), on the job's own gl inside a teleop job (CurrentTeleopJobGl)
-  void MakeContext(StudioState& s) {
+  // pushes (manual ones and played back ones) run only in teleop jobs, through the default push
+  // executor on the job's own gl (CurrentTeleopJobGl)
+  void MakeContext(StudioState&) {
     if (context_.pusher) return;
     context_.motion = motion::DefaultMotionConfig();
-    context_.pusher = [this, &s]() -> push::PushExecutor& {
-      if (TeleopWorkerGl* gl = CurrentTeleopJobGl()) return gl->executor();
-      if (!executor_) {
-        executor_ = std::make_unique<push::PushExecutor>(s.robot, *s.observer, push::DefaultPushConfig(), context_.motion);
-      }
-      return *executor_;
+    context_.pusher = []() -> push::PushExecutor& {
+      TeleopWorkerGl* gl = CurrentTeleopJobGl();
+      if (!gl) throw Error("teleop: internal: a push outside a teleop job");
+      return gl->executor();
     };
   }
 
@@ -226,6 +227,8 @@ class TeleopPanel : public Panel {
     if (&world != world_.get()) return;  // stopped meanwhile (the controls are disabled: not expected)
     view_ = r.view;
     const std::string what = Describe(action);
+    const bool cancelling = cancelling_;
+    cancelling_ = false;
     if (!r.error.empty()) {
       s.log.Error("teleop: " + r.error);
       return;
@@ -235,6 +238,7 @@ class TeleopPanel : public Panel {
                  (world.recorder ? " (recorded as a set_state)" : ""));
       return;
     }
+    if (cancelling) s.log.Info("teleop: the cancel came after " + what + " had ended: it stays");
     if (!r.move.ok) s.log.Warning("teleop " + action.value("type", std::string()) + ": " + r.move.reason);
     if (s.scene_version != scene_version_) {
       // the scene changed elsewhere while it ran: the studio's scene stays, the teleop world
@@ -459,54 +463,74 @@ class TeleopPanel : public Panel {
 
   void StartPlayback(StudioState& s) {
     try {
-      player_ = std::make_unique<record::Player>(record::ReadRecording(path_, s.robot), s.robot, context_);
       MakeContext(s);
-      play_status_ = player_->initialize();
+      auto player = std::make_unique<record::Player>(record::ReadRecording(path_, s.robot), s.robot, context_);
+      play_status_ = player->initialize();
+      play_next_ = player->next_step();
+      play_report_ = player->report();
+      s.robot_q = player->teleop().q();
+      s.SetScene(player->teleop().Scene(), "playback start", false);
+      s.log.Info(std::string("teleop: playing ") + path_ + " (" + std::to_string(player->recording().actions.size()) + " steps)");
       world_.reset();
-      ShowPlayer(s);
-      s.log.Info(std::string("teleop: playing ") + path_ + " (" + std::to_string(player_->recording().actions.size()) + " steps)");
+      play_world_ = std::make_shared<TeleopWorld>(s.robot, s.observer->config());
+      play_world_->player = std::move(player);
     } catch (const std::exception& e) {
-      player_.reset();
       s.log.Error(std::string("teleop: cannot play: ") + e.what());
     }
   }
 
-  void ShowPlayer(StudioState& s) {
-    s.robot_q = player_->teleop().q();
-    s.SetScene(player_->teleop().Scene(), "playback step " + std::to_string(player_->next_step()), false);
-  }
-
-  // one recorded action per frame; the verdict once done
-  void DrawPlayback(StudioState& s) {
-    const record::ReplayReport& r = player_->report();
-    if (play_status_ == StepStatus::IN_PROGRESS) {
-      try {
-        play_status_ = player_->step();
-        ShowPlayer(s);
-        if (play_status_ != StepStatus::IN_PROGRESS) {
-          s.log.Info(std::string("replay: ") + (r.reproduced ? "every snapshot reproduced" : "NOT reproduced: " + r.first_mismatch_what));
-        }
-      } catch (const std::exception& e) {
-        play_status_ = StepStatus::FAILED;
-        s.log.Error(std::string("replay: ") + e.what());
-      }
+  // one recorded action at a time as a job (a push takes its ~0.4 s on the worker), the next
+  // once the last one's result is shown; the verdict once done
+  void DrawPlayback(StudioState& s, JobQueue& jobs) {
+    const bool busy = jobs.busy(kJob);
+    if (!busy && play_status_ == StepStatus::IN_PROGRESS) {
+      const std::shared_ptr<TeleopWorld> world = play_world_;
+      const motion::MotionConfig motion = context_.motion;
+      jobs.Submit(kJob, [this, world, motion](const CancelFlag&) -> JobQueue::Apply {
+        auto r = std::make_shared<const PlaybackStepResult>(RunPlaybackStep(*world, motion));
+        return [this, world, r](StudioState& st) { FinishPlaybackStep(st, *world, *r); };
+      });
     }
-    ImGui::Text("playing %s: step %d of %d", path_, player_->next_step(), r.total_steps);
+    const record::ReplayReport& r = play_report_;
+    ImGui::Text("playing %s: step %d of %d%s", path_, play_next_, r.total_steps,
+                busy ? " (the next one running in the background)" : "");
+    RecordWidget(s, "teleop.playing");
     if (play_status_ != StepStatus::IN_PROGRESS) {
       StatusText(s, r.reproduced, r.reproduced ? "every recorded snapshot reproduced"
                                                : "not reproduced: step " + std::to_string(r.first_mismatch) + ": " +
                                                      r.first_mismatch_what);
     }
-    if (ImGui::Button("Close playback")) player_.reset();
-    RecordWidget(s, "teleop.close_playback");
+    // the player is the job's while a step runs
+    ImGui::BeginDisabled(busy);
+    if (ImGui::Button("Close playback")) play_world_.reset();
+    ImGui::EndDisabled();
+    RecordWidget(s, "teleop.close_playback", !busy);
+  }
+
+  void FinishPlaybackStep(StudioState& s, const TeleopWorld& world, const PlaybackStepResult& r) {
+    if (&world != play_world_.get()) return;
+    play_status_ = r.status;
+    play_next_ = r.next_step;
+    play_report_ = r.report;
+    if (!r.error.empty()) {
+      s.log.Error("replay: " + r.error);
+      return;
+    }
+    s.robot_q = r.q;
+    s.SetScene(r.scene, "playback step " + std::to_string(r.next_step), false);
+    if (play_status_ != StepStatus::IN_PROGRESS) {
+      s.log.Info(std::string("replay: ") + (r.report.reproduced ? "every snapshot reproduced" : "NOT reproduced: " + r.report.first_mismatch_what));
+    }
   }
 
   // the teleop world and its recorder; a job in flight holds it too
   std::shared_ptr<TeleopWorld> world_;
   TeleopView view_;
   record::ActionContext context_;
-  std::unique_ptr<push::PushExecutor> executor_;  // on the studio's observer (ui thread)
-  std::unique_ptr<record::Player> player_;
+  // a recording played back; a playback step in flight holds it too
+  std::shared_ptr<TeleopWorld> play_world_;
+  int play_next_ = 0;
+  record::ReplayReport play_report_;
   std::string in_flight_;  // what the job in flight does
   bool refused_ = false, cancelling_ = false;
   bool follow_as_state_ = false;  // the scene changed elsewhere while a job ran

@@ -66,9 +66,18 @@ TeleopWorld::~TeleopWorld() {
 
 TeleopWorkerGl* CurrentTeleopJobGl() { return t_job_gl; }
 
+namespace {
+
+TeleopWorkerGl& Gl(TeleopWorld& world, const motion::MotionConfig& motion) {
+  if (!world.gl) world.gl = std::make_unique<TeleopWorkerGl>(world.robot, world.observation, motion);
+  return *world.gl;
+}
+
+}  // namespace
+
 TeleopJobResult RunTeleopJob(TeleopWorld& world, const nlohmann::json& action, record::ActionContext& context,
                              const CancelFlag& cancel) {
-  if (!world.gl) world.gl = std::make_unique<TeleopWorkerGl>(world.robot, world.observation, context.motion);
+  Gl(world, context.motion);
   TeleopJobResult out;
   {
     const JobGlScope scope(*world.gl);
@@ -95,6 +104,25 @@ TeleopJobResult RunTeleopJob(TeleopWorld& world, const nlohmann::json& action, r
   out.scene = world.teleop->Scene();
   out.q = world.teleop->q();
   out.view = ViewOf(*world.teleop, world.recorder.get());
+  return out;
+}
+
+PlaybackStepResult RunPlaybackStep(TeleopWorld& world, const motion::MotionConfig& motion) {
+  record::Player& player = *world.player;
+  PlaybackStepResult out;
+  {
+    const JobGlScope scope(Gl(world, motion));
+    try {
+      out.status = player.step();
+    } catch (const std::exception& e) {
+      out.status = StepStatus::FAILED;
+      out.error = e.what();
+    }
+  }
+  out.scene = player.teleop().Scene();
+  out.q = player.teleop().q();
+  out.next_step = player.next_step();
+  out.report = player.report();
   return out;
 }
 

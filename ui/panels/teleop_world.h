@@ -14,6 +14,7 @@
 #include "engine/perception/observer.h"
 #include "engine/push/push_executor.h"
 #include "engine/record/recorder.h"
+#include "engine/record/replay.h"
 #include "engine/render/egl_context.h"
 #include "engine/teleop/teleop.h"
 #include "ui/jobs.h"
@@ -64,6 +65,7 @@ struct TeleopWorld {
   perception::ObservationConfig observation;
   std::unique_ptr<teleop::Teleop> teleop;
   std::unique_ptr<record::Recorder> recorder;  // when recording
+  std::unique_ptr<record::Player> player;      // when playing a recording back (then no teleop)
   std::unique_ptr<TeleopWorkerGl> gl;          // made by the first job
 };
 
@@ -84,6 +86,19 @@ struct TeleopJobResult {
 // replay stays exact).
 TeleopJobResult RunTeleopJob(TeleopWorld& world, const nlohmann::json& action, record::ActionContext& context,
                              const CancelFlag& cancel);
+
+// what a playback step hands back to the ui thread
+struct PlaybackStepResult {
+  StepStatus status = StepStatus::FAILED;
+  std::string error;  // what it threw, if it did
+  scene::Scene scene;
+  Eigen::VectorXd q;
+  int next_step = 0;
+  record::ReplayReport report;
+};
+
+// the player's next recorded action on a worker, with the world's gl current
+PlaybackStepResult RunPlaybackStep(TeleopWorld& world, const motion::MotionConfig& motion);
 
 // the gl of the teleop job this thread runs; nullptr on any other thread (the ui's)
 TeleopWorkerGl* CurrentTeleopJobGl();
