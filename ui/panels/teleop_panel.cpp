@@ -116,7 +116,6 @@ class TeleopPanel : public Panel {
     ImGui::EndDisabled();
   }
 
-
  private:
   double JointStep() const { return joint_step_deg_ * M_PI / 180.0; }
   bool active() const { return world_ && world_->teleop; }
