@@ -247,85 +247,111 @@ bool SameBlocks(const pushtamp::scene::Scene& a, const pushtamp::scene::Scene& b
   return true;
 }
 
-TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
-  using namespace pushtamp;
-  using ui::WidgetRect;
-  const fs::path dir = testing_support::TestTempDir();
-  const fs::path bag = dir / "pushtamp_teleop_job.bag";
-  const ui::StudioConfig config = ui::DefaultStudioConfig();
-  ui::HeadlessDriver driver(config.width_px, config.height_px);
-  ui::Studio studio(config, kScene);
-  auto gate = std::make_shared<Gate>();
-  // whatever happens below, the worker is let go before the studio joins it
+// an in-process headless studio recording to `bag` from its first frame (as --record), whose
+// teleop jobs wait at the gate until the test opens it
+struct JobRig {
+  pushtamp::ui::StudioConfig config = pushtamp::ui::DefaultStudioConfig();
+  pushtamp::ui::HeadlessDriver driver{config.width_px, config.height_px};
+  pushtamp::ui::Studio studio{config, kScene};
+  std::shared_ptr<Gate> gate = std::make_shared<Gate>();
+  // destroyed first: whatever happened, the worker is let go before the studio joins it
   struct OpenAtExit {
     std::shared_ptr<Gate> gate;
     ~OpenAtExit() { gate->Open(); }
   } open_at_exit{gate};
-  studio.jobs().SetBeforeWork([gate](const std::string& name) {
-    if (name == "teleop") gate->Hold();
-  });
-  ui::StudioState& s = studio.state();
-  s.record_path = bag.string();  // as --record: teleoperation and recording from the first frame
-  auto play = [&](const std::string& json) {
-    ui::RunScript(ui::ParseScript(nlohmann::json::parse(json), "teleop_job.json"), driver, studio);
-  };
-  auto frame = [&] { driver.RunFrame(studio); };
-  // the drag of AScriptedSessionIsRecordedAndReplays, by hand: the script's drag step would wait
-  auto drag = [&](float from, float to) {
-    const WidgetRect g = *studio.widgets().Find("teleop.grid");
+
+  explicit JobRig(const fs::path& bag) {
+    studio.jobs().SetBeforeWork([g = gate](const std::string& name) {
+      if (name == "teleop") g->Hold();
+    });
+    studio.state().record_path = bag.string();
+  }
+  void Play(const std::string& json) {
+    pushtamp::ui::RunScript(pushtamp::ui::ParseScript(nlohmann::json::parse(json), "teleop_job.json"), driver, studio);
+  }
+  void Frame() { driver.RunFrame(studio); }
+  std::optional<pushtamp::ui::WidgetRect> Widget(const std::string& name) {
+    const pushtamp::ui::WidgetRect* w = studio.widgets().Find(name);
+    return w ? std::optional<pushtamp::ui::WidgetRect>(*w) : std::nullopt;
+  }
+  // the drag of AScriptedSessionIsRecordedAndReplays along the grid's middle row, by hand (the
+  // script's drag step would wait for the job)
+  void Drag(float from, float to) {
+    const pushtamp::ui::WidgetRect g = *Widget("teleop.grid");
     const float y = g.y0 + 0.5f * (g.y1 - g.y0);
     auto x = [&](float f) { return g.x0 + f * (g.x1 - g.x0); };
     driver.MoveMouse(x(from), y);
-    frame();
+    Frame();
     driver.SetMouseButton(0, true);
-    frame();
+    Frame();
     for (int k = 1; k <= 8; ++k) {
       driver.MoveMouse(x(from + (to - from) * k / 8), y);
-      frame();
+      Frame();
     }
     driver.SetMouseButton(0, false);
-    frame();
-  };
-  auto widget = [&](const std::string& name) {
-    const WidgetRect* w = studio.widgets().Find(name);
-    return w ? std::optional<WidgetRect>(*w) : std::nullopt;
-  };
-  play(R"({"steps": [{"do": "show_panel", "title": "Teleop"}]})");
-  ASSERT_TRUE(widget("teleop.grid") && widget("teleop.grid")->enabled);
-  EXPECT_FALSE(widget("teleop.cancel"));
+    Frame();
+  }
+  // a click by hand (a script's click would wait for the job), then the frame the panel acts in
+  void ClickByHand(const std::string& name) {
+    Frame();
+    const pushtamp::ui::WidgetRect w = *Widget(name);
+    driver.MoveMouse(w.cx(), w.cy());
+    Frame();
+    driver.SetMouseButton(0, true);
+    Frame();
+    driver.SetMouseButton(0, false);
+    Frame();
+    Frame();
+  }
+  std::string Log() const {
+    std::string text;
+    for (const auto& line : studio.log().lines()) text += line.text + "\n";
+    return text;
+  }
+};
+
+TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
+  using namespace pushtamp;
+  using ui::WidgetRect;
+  const fs::path bag = testing_support::TestTempDir() / "pushtamp_teleop_job.bag";
+  JobRig r(bag);
+  ui::StudioState& s = r.studio.state();
+  r.Play(R"({"steps": [{"do": "show_panel", "title": "Teleop"}]})");
+  ASSERT_TRUE(r.Widget("teleop.grid") && r.Widget("teleop.grid")->enabled);
+  EXPECT_FALSE(r.Widget("teleop.cancel"));
   const scene::Scene before = s.scene;
   const long version = s.scene_version;
 
   // the push is held on its worker: frames go on, the scene and the robot stay as they were, the
   // panel says what runs and refuses input
-  drag(0.15f, 0.5f);
-  ASSERT_TRUE(gate->WaitHeld()) << "no teleop job started";
+  r.Drag(0.15f, 0.5f);
+  ASSERT_TRUE(r.gate->WaitHeld()) << "no teleop job started";
   const Eigen::VectorXd q_before = s.robot_q;
-  const int frames_before = driver.frames();
+  const int frames_before = r.driver.frames();
   for (int k = 0; k < 5; ++k) {
-    frame();
-    ASSERT_TRUE(studio.jobs().busy("teleop"));
+    r.Frame();
+    ASSERT_TRUE(r.studio.jobs().busy("teleop"));
     EXPECT_EQ(s.scene_version, version);
     EXPECT_TRUE(SameBlocks(s.scene, before, 0.0));
     EXPECT_TRUE(s.robot_q == q_before);
   }
-  EXPECT_EQ(driver.frames() - frames_before, 5);
-  ASSERT_TRUE(widget("teleop.running"));
-  ASSERT_TRUE(widget("teleop.cancel"));
-  EXPECT_TRUE(widget("teleop.cancel")->enabled);
-  EXPECT_FALSE(widget("teleop.tool.z-")->enabled);
-  EXPECT_FALSE(widget("teleop.grid")->enabled);
+  EXPECT_EQ(r.driver.frames() - frames_before, 5);
+  ASSERT_TRUE(r.Widget("teleop.running"));
+  ASSERT_TRUE(r.Widget("teleop.cancel"));
+  EXPECT_TRUE(r.Widget("teleop.cancel")->enabled);
+  EXPECT_FALSE(r.Widget("teleop.tool.z-")->enabled);
+  EXPECT_FALSE(r.Widget("teleop.grid")->enabled);
   // a key jog is refused with a warning saying why; a script's click on a button fails
   bool ctrl = false;
-  driver.SetKey(ui::keys::KeyFromName("i", &ctrl), true);
-  frame();
-  driver.SetKey(ui::keys::KeyFromName("i", &ctrl), false);
-  frame();
+  r.driver.SetKey(ui::keys::KeyFromName("i", &ctrl), true);
+  r.Frame();
+  r.driver.SetKey(ui::keys::KeyFromName("i", &ctrl), false);
+  r.Frame();
   bool refused = false;
   for (const auto& line : s.log.lines()) refused |= line.text.find("refused: push (") != std::string::npos;
   EXPECT_TRUE(refused);
   try {
-    play(R"({"steps": [{"do": "click", "widget": "teleop.tool.z-"}]})");
+    r.Play(R"({"steps": [{"do": "click", "widget": "teleop.tool.z-"}]})");
     ADD_FAILURE() << "a click on a jog button went through while the push ran";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("'teleop.tool.z-' is disabled"), std::string::npos) << e.what();
@@ -333,32 +359,24 @@ TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
   EXPECT_EQ(s.scene_version, version);
 
   // let it finish: the result lands, the panel is free again
-  gate->Open();
-  play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
+  r.gate->Open();
+  r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
   EXPECT_NE(s.scene_version, version);
-  EXPECT_TRUE(widget("teleop.grid")->enabled);
-  EXPECT_FALSE(widget("teleop.cancel"));
+  EXPECT_TRUE(r.Widget("teleop.grid")->enabled);
+  EXPECT_FALSE(r.Widget("teleop.cancel"));
   const scene::Scene pushed = s.scene;
 
   // a second push, cancelled while it runs: undone once it ends, the scene as it was
-  gate->Close();
-  drag(0.5f, 0.15f);
-  ASSERT_TRUE(gate->WaitHeld());
-  frame();
-  const WidgetRect cancel = *widget("teleop.cancel");
-  driver.MoveMouse(cancel.cx(), cancel.cy());
-  frame();
-  driver.SetMouseButton(0, true);
-  frame();
-  driver.SetMouseButton(0, false);
-  frame();
-  frame();
-  EXPECT_FALSE(widget("teleop.cancel")->enabled);  // asked once
-  gate->Open();
-  play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
+  r.gate->Close();
+  r.Drag(0.5f, 0.15f);
+  ASSERT_TRUE(r.gate->WaitHeld());
+  r.ClickByHand("teleop.cancel");
+  EXPECT_FALSE(r.Widget("teleop.cancel")->enabled);  // asked once
+  r.gate->Open();
+  r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
   EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
   s.record_path.clear();  // the bag is closed
-  play(R"({"steps": [{"do": "frames", "count": 2}]})");
+  r.Play(R"({"steps": [{"do": "frames", "count": 2}]})");
   EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
 
   // the bag: the push, then the cancelled one as a set_state back to the state before it
@@ -375,58 +393,73 @@ TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
   ASSERT_TRUE(record::Apply(sync, rec.actions[0]["action"], "test", actions.context()).ok);
   EXPECT_FALSE(SameBlocks(sync.Scene(), before, 1e-3));
   EXPECT_TRUE(SameBlocks(pushed, sync.Scene(), 1e-12));
-  const record::ReplayReport r = record::Replay(bag, model, actions.context());
-  EXPECT_TRUE(r.reproduced) << r.ToJson().dump();
-  EXPECT_EQ(r.steps, 2);
+  const record::ReplayReport report = record::Replay(bag, model, actions.context());
+  EXPECT_TRUE(report.reproduced) << report.ToJson().dump();
+  EXPECT_EQ(report.steps, 2);
 
   // played back in the panel: each recorded action is a job too; the push held on its worker
   // while frames go on, then every snapshot reproduced
-  gate->Close();
-  auto click_by_hand = [&](const std::string& name) {  // a script's click would wait for the job
-    frame();
-    const WidgetRect w = *widget(name);
-    ASSERT_TRUE(w.enabled) << name;
-    driver.MoveMouse(w.cx(), w.cy());
-    frame();
-    driver.SetMouseButton(0, true);
-    frame();
-    driver.SetMouseButton(0, false);
-    frame();
-    frame();  // the panel's next frame starts the first step
-  };
+  r.gate->Close();
   // the playback controls are below the fold of the panel: scroll down over its grid first
-  const WidgetRect g = *widget("teleop.grid");
-  driver.MoveMouse(g.cx(), g.cy());
-  frame();
-  driver.Wheel(-20.0f);
-  frame();
-  frame();
-  click_by_hand("teleop.play");
-  ASSERT_TRUE(gate->WaitHeld()) << "no playback job started; log: " << [&] {
-    std::string text;
-    for (const auto& line : s.log.lines()) text += line.text + "\n";
-    return text;
-  }();
+  const WidgetRect g = *r.Widget("teleop.grid");
+  r.driver.MoveMouse(g.cx(), g.cy());
+  r.Frame();
+  r.driver.Wheel(-20.0f);
+  r.Frame();
+  r.Frame();
+  r.ClickByHand("teleop.play");
+  ASSERT_TRUE(r.gate->WaitHeld()) << "no playback job started; log: " << r.Log();
   const long playback_version = s.scene_version;
   for (int k = 0; k < 3; ++k) {
-    frame();
-    ASSERT_TRUE(studio.jobs().busy("teleop"));
+    r.Frame();
+    ASSERT_TRUE(r.studio.jobs().busy("teleop"));
     EXPECT_EQ(s.scene_version, playback_version);
   }
-  ASSERT_TRUE(widget("teleop.playing"));
-  EXPECT_FALSE(widget("teleop.close_playback")->enabled);
-  gate->Open();
+  ASSERT_TRUE(r.Widget("teleop.playing"));
+  EXPECT_FALSE(r.Widget("teleop.close_playback")->enabled);
+  r.gate->Open();
   auto replayed = [&] {
     for (const auto& line : s.log.lines()) {
       if (line.text.rfind("replay: ", 0) == 0) return line.text;
     }
     return std::string();
   };
-  for (int k = 0; k < 2000 && replayed().empty(); ++k) frame();
+  for (int k = 0; k < 2000 && replayed().empty(); ++k) r.Frame();
   EXPECT_EQ(replayed(), "replay: every snapshot reproduced");
   EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
-  play(R"({"steps": [{"do": "click", "widget": "teleop.close_playback"}]})");
+  r.Play(R"({"steps": [{"do": "click", "widget": "teleop.close_playback"}]})");
   EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
+  fs::remove(bag);
+}
+
+// a scene change made elsewhere while a teleop push runs wins: the push's result does not land,
+// the teleop world follows the new scene, and the bag says so with a set_state that replays
+TEST(TeleopPanel, ASceneChangedWhileATeleopPushRunsWins) {
+  using namespace pushtamp;
+  const fs::path bag = testing_support::TestTempDir() / "pushtamp_teleop_job_elsewhere.bag";
+  JobRig r(bag);
+  ui::StudioState& s = r.studio.state();
+  r.Play(R"({"steps": [{"do": "show_panel", "title": "Teleop"}]})");
+  r.Drag(0.15f, 0.5f);
+  ASSERT_TRUE(r.gate->WaitHeld()) << "no teleop job started";
+  ASSERT_TRUE(r.studio.GenerateScene("uniform", 3, 7));
+  const scene::Scene generated = s.scene;
+  r.gate->Open();
+  r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}, {"do": "frames", "count": 2}]})");
+  EXPECT_TRUE(SameBlocks(s.scene, generated, 0.0));
+  EXPECT_NE(r.Log().find("finished after the scene changed elsewhere"), std::string::npos) << r.Log();
+  s.record_path.clear();
+  r.Play(R"({"steps": [{"do": "frames", "count": 2}]})");
+  EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
+  const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  const record::Recording rec = record::ReadRecording(bag, model);
+  ASSERT_EQ(rec.actions.size(), 2u);
+  EXPECT_EQ(rec.actions[0]["action"]["type"], "push");
+  EXPECT_EQ(rec.actions[1]["action"]["type"], "set_state");
+  EXPECT_TRUE(SameBlocks(rec.snapshots[1].scene, generated, 1e-12));
+  record::DefaultActions actions(model);
+  const record::ReplayReport report = record::Replay(bag, model, actions.context());
+  EXPECT_TRUE(report.reproduced) << report.ToJson().dump();
   fs::remove(bag);
 }
 
