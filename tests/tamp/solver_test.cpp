@@ -207,18 +207,31 @@ TEST(Solver, SteppingExposesTheOptimisticPlanStreamPlanAndBindings) {
   EXPECT_FALSE(session->result().pddl_plan.empty());
 }
 
-TEST(Solver, ASceneSolvableOnlyWithAGraspOffsetIsSolved) {
-  // uniform, 5 cubes, seed 0, footprints in a 0.17 m square (check-verdicts found it: the old
-  // centred-only grasps gave FAILED, the reference solved it)
+// a uniform 5-cube scene with its footprints in a 0.17 m square (check-verdicts' square for 5)
+scene::Scene Dense5(unsigned long long seed) {
   auto cfg = scene::DefaultGeneratorConfig();
   cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
-  const scene::Scene s = scene::GenerateUniform(5, 0, cfg);
+  return scene::GenerateUniform(5, seed, cfg);
+}
+
+// the default solver's plan for s, which must execute with every cube on the plate
+SolveResult SolvedAndExecuted(const scene::Scene& s) {
   const SolveResult r = TheSolver().solve(s, 20.0);
-  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  EXPECT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  if (r.status != Status::SOLVED) return r;
   const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
   for (const auto& p : e.problems) ADD_FAILURE() << p;
   EXPECT_EQ(e.collisions, 0);
-  EXPECT_EQ(e.blocks_on_plate, 5);
+  EXPECT_EQ(e.blocks_on_plate, static_cast<int>(s.blocks.size()));
+  return r;
+}
+
+TEST(Solver, ASceneSolvableOnlyWithAGraspOffsetIsSolved) {
+  // seed 0 (check-verdicts found it: the old centred-only grasps gave FAILED, the reference
+  // solved it)
+  const scene::Scene s = Dense5(0);
+  const SolveResult r = SolvedAndExecuted(s);
+  ASSERT_EQ(r.status, Status::SOLVED);
   // some pick holds its cube off-centre (the tool's origin is not above the cube's centre)
   int off_centre = 0;
   for (const PlanStep& step : r.steps) off_centre += step.X_TB.inverse().translation().head<2>().norm() > 1e-6;
@@ -239,17 +252,11 @@ double HandTurnRad(const PlanStep& step) {
 }
 
 TEST(Solver, ASceneSolvableOnlyWithATurnedHandIsSolved) {
-  // uniform, 5 cubes, seed 1042, footprints in a 0.17 m square: check-verdicts found it (the
-  // default with offsets but no hand yaws said FAILED, the reference solved it)
-  auto cfg = scene::DefaultGeneratorConfig();
-  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
-  const scene::Scene s = scene::GenerateUniform(5, 1042, cfg);
-  const SolveResult r = TheSolver().solve(s, 20.0);
-  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
-  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig());
-  for (const auto& p : e.problems) ADD_FAILURE() << p;
-  EXPECT_EQ(e.collisions, 0);
-  EXPECT_EQ(e.blocks_on_plate, 5);
+  // seed 1042: check-verdicts found it (the default with offsets but no hand yaws said FAILED,
+  // the reference solved it)
+  const scene::Scene s = Dense5(1042);
+  const SolveResult r = SolvedAndExecuted(s);
+  ASSERT_EQ(r.status, Status::SOLVED);
   int turned = 0;
   for (const PlanStep& step : r.steps) turned += step.action == "pick" && HandTurnRad(step) > 0.05;
   EXPECT_GT(turned, 0);
@@ -264,11 +271,9 @@ TEST(Solver, LeavingOutDominatedGraspsKeepsTheVerdictsAndSamplesLess) {
   // the turned-hand scene above, an interlock and a dense 7-cube scene: the same verdict with and
   // without the pruning (docs/tamp.md), and fewer stream calls with it where grasps beyond the
   // centred ones are asked for
-  auto cfg = scene::DefaultGeneratorConfig();
-  cfg.centre_region_m = Eigen::Vector2d(0.17, 0.17);
   auto dense = scene::DefaultGeneratorConfig();
   dense.centre_region_m = Eigen::Vector2d(0.19, 0.19);
-  const std::vector<scene::Scene> scenes = {scene::GenerateUniform(5, 1042, cfg), scene::GenerateInterlock(5, 3, scene::DefaultGeneratorConfig()),
+  const std::vector<scene::Scene> scenes = {Dense5(1042), scene::GenerateInterlock(5, 3, scene::DefaultGeneratorConfig()),
                                             scene::GenerateUniform(7, 1001, dense)};
   TampConfig all = DefaultTampConfig();
   ASSERT_TRUE(all.grasp_prune_dominated);
