@@ -22,6 +22,7 @@
 #include "engine/record/default_actions.h"
 #include "engine/record/replay.h"
 #include "tests/support/test_support.h"
+#include "tests/support/worker_gate.h"
 #include "ui/headless.h"
 #include "ui/keys.h"
 #include "ui/script.h"
@@ -204,38 +205,7 @@ TEST(TeleopPanel, AGamepadJogsGraspsAndReleases) {
 }
 
 // holds the teleop job on its worker until the test opens the gate, so what the ui does
-// meanwhile does not depend on the machine's speed
-struct Gate {
-  std::mutex m;
-  std::condition_variable cv;
-  bool open = false;
-  std::atomic<bool> held{false};
-  void Hold() {
-    std::unique_lock<std::mutex> lock(m);
-    held = true;
-    cv.wait(lock, [&] { return open; });
-  }
-  void Open() {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      open = true;
-    }
-    cv.notify_all();
-  }
-  void Close() {
-    std::lock_guard<std::mutex> lock(m);
-    open = false;
-    held = false;
-  }
-  // until the job waits in Hold (its worker starts at once; 60 s only guards against a hang)
-  bool WaitHeld() const {
-    const auto start = std::chrono::steady_clock::now();
-    while (!held && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    return held;
-  }
-};
+using Gate = pushtamp::testing_support::WorkerGate;
 
 bool SameBlocks(const pushtamp::scene::Scene& a, const pushtamp::scene::Scene& b, double tol) {
   if (a.blocks.size() != b.blocks.size()) return false;

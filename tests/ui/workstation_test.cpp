@@ -22,6 +22,7 @@
 #include "ui/script.h"
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
+#include "tests/support/worker_gate.h"
 
 namespace pushtamp::ui {
 namespace {
@@ -146,24 +147,7 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
 #endif
 
 // holds a solve mid-way: the worker waits in Hold until the test opens the gate
-struct Gate {
-  std::mutex m;
-  std::condition_variable cv;
-  bool open = false;
-  std::atomic<bool> held{false};
-  void Hold() {
-    std::unique_lock<std::mutex> lock(m);
-    held = true;
-    cv.wait(lock, [&] { return open; });
-  }
-  void Open() {
-    {
-      std::lock_guard<std::mutex> lock(m);
-      open = true;
-    }
-    cv.notify_all();
-  }
-};
+using Gate = pushtamp::testing_support::WorkerGate;
 
 // the engine's plan backend, paused at the start of the step after the first one that left an
 // optimistic plan (so that plan has been handed to the panel) until the gate opens: the panel
