@@ -291,7 +291,7 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
       const uint64_t bits = blockers(X_TB_all[i], wall);
       // a wall in the way at the initial pose: the cube can never be picked with it
       if (wall) continue;
-      // an earlier grasp of the same hand turn that reaches the cube and meets no other cube
+      // dominated: an earlier grasp of the same hand turn reaches the cube and meets only cubes this one meets
       bool dominated = false;
       for (Kept& k : kept) {
         if (k.turn != turn || (k.bits & ~bits) != 0) continue;
