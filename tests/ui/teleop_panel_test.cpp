@@ -273,6 +273,12 @@ struct JobRig {
     Frame();
     Frame();
   }
+  // stops recording (the bag is closed) and checks that nothing logged an error meanwhile
+  void CloseBag() {
+    studio.state().record_path.clear();
+    Play(R"({"steps": [{"do": "frames", "count": 2}]})");
+    EXPECT_EQ(studio.state().log.num_errors(), 0) << studio.state().log.last_error();
+  }
   std::string Log() const {
     std::string text;
     for (const auto& line : studio.log().lines()) text += line.text + "\n";
@@ -345,9 +351,7 @@ TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
   r.gate->Open();
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
   EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
-  s.record_path.clear();  // the bag is closed
-  r.Play(R"({"steps": [{"do": "frames", "count": 2}]})");
-  EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
+  r.CloseBag();
 
   // the bag: the push, then the cancelled one as a set_state back to the state before it
   const robot::RobotModel model = robot::RobotModel::LoadDefault();
@@ -418,9 +422,7 @@ TEST(TeleopPanel, ASceneChangedWhileATeleopPushRunsWins) {
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}, {"do": "frames", "count": 2}]})");
   EXPECT_TRUE(SameBlocks(s.scene, generated, 0.0));
   EXPECT_NE(r.Log().find("finished after the scene changed elsewhere"), std::string::npos) << r.Log();
-  s.record_path.clear();
-  r.Play(R"({"steps": [{"do": "frames", "count": 2}]})");
-  EXPECT_EQ(s.log.num_errors(), 0) << s.log.last_error();
+  r.CloseBag();
   const robot::RobotModel model = robot::RobotModel::LoadDefault();
   const record::Recording rec = record::ReadRecording(bag, model);
   ASSERT_EQ(rec.actions.size(), 2u);
