@@ -8,6 +8,7 @@
 #include "engine/common/error.h"
 #include "engine/render/gl.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 
 namespace pushtamp::ui {
@@ -27,7 +28,7 @@ Studio::Studio(StudioConfig config, const std::string& scene_path, const PushBac
     s.SetScene(scene, "loaded " + scene_path, true);
   } else {
     const scene::Scene scene =
-        scene::Generate(s.generator, s.generator_blocks, s.generator_seed, scene::DefaultGeneratorConfig());
+        sim::GenerateScene(s.generator, s.generator_blocks, s.generator_seed, scene::DefaultGeneratorConfig());
     s.scene_path = "scene.json";
     s.SetScene(scene, "generated default scene: " + s.generator + ", " + std::to_string(s.generator_blocks) +
                           " blocks, seed " + std::to_string(s.generator_seed),

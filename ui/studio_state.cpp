@@ -8,6 +8,7 @@
 #include "engine/common/error.h"
 #include "engine/render/gl.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 #include "ui/jobs.h"
 
@@ -133,7 +134,7 @@ bool StudioState::SaveScene(const std::string& path) {
 bool StudioState::GenerateScene(const std::string& gen, int num_blocks, int seed) {
   try {
     const scene::Scene s =
-        scene::Generate(gen, num_blocks, static_cast<std::uint64_t>(seed), scene::DefaultGeneratorConfig());
+        sim::GenerateScene(gen, num_blocks, static_cast<std::uint64_t>(seed), scene::DefaultGeneratorConfig());
     // the scene panel shows what made the scene
     generator = gen;
     generator_blocks = num_blocks;

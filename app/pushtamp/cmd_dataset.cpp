@@ -18,6 +18,7 @@
 #include "engine/common/json_reader.h"
 #include "engine/distributed/group.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 #include "engine/tamp/solver.h"
 
@@ -170,7 +171,7 @@ class SceneWorkers {
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         int code = 0;
         try {
-          const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
+          const scene::Scene s = sim::GenerateScene(a.generator, a.blocks, seed, gen);
           const tamp::SolveResult r = solver.solve(s, limit);
           const nlohmann::json j = {
               {"status", static_cast<int>(r.status)}, {"stats", LineStats(r.stats)}, {"total_s", r.stats.total_s}};
@@ -201,7 +202,7 @@ std::string SceneLine(const DatasetArgs& a, const scene::GeneratorConfig& gen, d
                       const SceneResult& r) {
   const bool solved = r.status == tamp::Status::SOLVED;
   if (solved && !a.keep_solvable) return "";
-  const scene::Scene s = scene::Generate(a.generator, a.blocks, seed, gen);
+  const scene::Scene s = sim::GenerateScene(a.generator, a.blocks, seed, gen);
   const nlohmann::json line = {{"seed", seed},
                                {"generator", a.generator},
                                {"blocks", a.blocks},
@@ -356,8 +357,8 @@ void RegisterDatasetCommand(CLI::App& app) {
   cmd->add_option("--count", args->count, "scenes to generate")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "json lines file (OUT.partial and OUT.progress while it runs; a rerun resumes)")
       ->required();
-  cmd->add_option("--generator", args->generator, "uniform (default) or interlock")
-      ->check(CLI::IsMember({"uniform", "interlock"}));
+  cmd->add_option("--generator", args->generator, "uniform (default), interlock or dropped")
+      ->check(CLI::IsMember({"uniform", "interlock", "dropped"}));
   cmd->add_option("--first-seed", args->first_seed, "seed of the first scene; the others follow");
   cmd->add_option("--time-limit", args->time_limit_s, "seconds per scene (default: tamp.json)")->check(CLI::PositiveNumber);
   cmd->add_option("--region", args->region, "generator centre region X,Y in metres (default scene_defaults.json)");

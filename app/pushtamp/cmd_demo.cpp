@@ -12,6 +12,7 @@
 #include "engine/hybrid/report.h"
 #include "engine/scene/demo_config.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/sim/world.h"
 
 namespace pushtamp::app {
@@ -39,7 +40,7 @@ void RunDemo(const DemoArgs& a) {
 
   // the default scene, settled
   hybrid::HybridWorld world = hybrid::HybridWorld::Default();
-  scene::Scene scene = scene::Generate(generator, num_blocks, seed, scene::DefaultGeneratorConfig());
+  scene::Scene scene = sim::GenerateScene(generator, num_blocks, seed, scene::DefaultGeneratorConfig());
   {
     sim::World sim(scene, &world.model->tree);
     sim.SetRobotPositions(world.oracle->Home(scene));

@@ -19,6 +19,7 @@
 #include "engine/perception/observer.h"
 #include "engine/render/egl_context.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 #include "engine/tamp/solver.h"
 
@@ -127,7 +128,7 @@ void Run(const PerceiveArgs& a) {
       const int span = static_cast<int>(range[1] - range[0]) + 1;
       const int n = static_cast<int>(range[0]) + i % span;
       const int kind = i % 3;
-      truth = kind == 2 ? TouchingScene(n, a.seed + i, gen) : scene::Generate(kind == 0 ? "interlock" : "uniform", n, a.seed + i, gen);
+      truth = kind == 2 ? TouchingScene(n, a.seed + i, gen) : sim::GenerateScene(kind == 0 ? "interlock" : "uniform", n, a.seed + i, gen);
     }
     const render::Frame frame = observer.CameraFrame(truth);
     const cv::Mat clean = perception::DepthImage(frame);

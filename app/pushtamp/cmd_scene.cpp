@@ -8,6 +8,7 @@
 #include "engine/common/error.h"
 #include "engine/common/rotation.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 
 namespace pushtamp::app {
@@ -57,7 +58,7 @@ void Run(const SceneArgs& a) {
   }
   const scene::GeneratorConfig config =
       a.config.empty() ? scene::DefaultGeneratorConfig() : scene::LoadGeneratorConfig(a.config);
-  const scene::Scene s = scene::Generate(a.generate, a.blocks, a.seed, config);
+  const scene::Scene s = sim::GenerateScene(a.generate, a.blocks, a.seed, config);
   if (!a.out.empty()) scene::SaveScene(s, a.out);
   nlohmann::json result = scene::ToJson(s);
   if (!a.out.empty()) result["written_to"] = a.out;
@@ -72,7 +73,7 @@ void Run(const SceneArgs& a) {
 void RegisterSceneCommand(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
   CLI::App* cmd = app.add_subcommand("scene", "generate a scene (--generate) or show one (--show)");
-  cmd->add_option("--generate", args->generate, "generator: uniform or interlock");
+  cmd->add_option("--generate", args->generate, "generator: uniform, interlock or dropped (cubes released over the bin centre and settled in physics)");
   cmd->add_option("--blocks", args->blocks, "number of cubes")->check(CLI::Range(0, 16));
   cmd->add_option("--seed", args->seed, "random seed (same seed, same scene)");
   cmd->add_option("--out", args->out, "write the scene json here");

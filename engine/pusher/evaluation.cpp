@@ -15,6 +15,7 @@
 #include "engine/pusher/push_episode.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 
 namespace pushtamp::pusher {
 
@@ -77,7 +78,7 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
           seed = next_seed++;
         }
         const auto t_scene = std::chrono::steady_clock::now();
-        const scene::Scene start = scene::Generate(o.generator, o.blocks, seed, generator);
+        const scene::Scene start = sim::GenerateScene(o.generator, o.blocks, seed, generator);
         PushEpisode episode(oracle, *pusher, o.max_pushes, seed);
         Trial trial;
         trial.record.seed = seed;

@@ -15,6 +15,7 @@
 #include "engine/ros/ros_convert.h"
 #include "engine/scene/demo_config.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/world.h"
 
@@ -23,7 +24,7 @@ namespace pushtamp::ros_bridge {
 scene::Scene SimScene(const std::string& which, const robot::RobotModel& model) {
   if (which != "demo") return scene::LoadScene(which);
   const scene::DemoConfig c = scene::DefaultDemoConfig();
-  scene::Scene s = scene::Generate(c.generator, c.blocks, c.seed, scene::DefaultGeneratorConfig());
+  scene::Scene s = sim::GenerateScene(c.generator, c.blocks, c.seed, scene::DefaultGeneratorConfig());
   sim::World world(s, &model.tree);
   world.SetRobotPositions(model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
   world.Settle(c.settle_s);

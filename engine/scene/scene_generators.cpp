@@ -22,6 +22,7 @@ namespace {
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  explicit Rng(std::seed_seq& seq) : engine_(seq) {}
   double Uniform(double lo, double hi) {
     const double u = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
     return lo + (hi - lo) * u;
@@ -140,6 +141,17 @@ GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
   c.interlock_pitch_m = lock.Positive("pitch_m");
   c.interlock_centre_jitter_m = lock.NonNegative("centre_jitter_m");
   c.interlock_others_min_gap_m = lock.NonNegative("others_min_gap_m");
+  const JsonReader drop = root.Object("dropped");
+  c.drop.square_m = drop.Positive("square_m");
+  c.drop.release_gap_m = drop.NonNegative("release_gap_m");
+  c.drop.fall_s = drop.NonNegative("fall_s");
+  c.drop.rest_max_s = drop.NonNegative("rest_max_s");
+  c.drop.tries_per_cube = static_cast<int>(drop.Integer("tries_per_cube"));
+  if (c.drop.tries_per_cube < 1) throw FieldError(source, "dropped.tries_per_cube", "must be >= 1");
+  c.drop.flat_tolerance_m = drop.Positive("flat_tolerance_m");
+  c.drop.tilt_tolerance_rad = drop.Positive("tilt_tolerance_rad");
+  c.drop.wall_tolerance_m = drop.Positive("wall_tolerance_m");
+  if (c.drop.fall_s > 60 || c.drop.rest_max_s > 60) throw FieldError(source, "dropped", "fall_s and rest_max_s must be <= 60");
   c.max_attempts = static_cast<int>(root.Integer("max_attempts"));
   if (c.max_attempts < 1) throw FieldError(source, "max_attempts", "must be >= 1");
   if (c.interlock_pitch_m < c.block_edge_m) {
@@ -191,10 +203,30 @@ Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfi
               std::to_string(c.max_attempts) + " attempts (seed " + std::to_string(seed) + ")");
 }
 
+Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, const GeneratorConfig& c) {
+  // seed_seq's mixing is specified by the standard, so every platform draws the same pose
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(try_index)};
+  Rng rng(seq);
+  const Eigen::Vector2d centre = c.bin.center_xy_m;
+  const double half = c.drop.square_m / 2.0;
+  const Eigen::Vector2d xy(rng.Uniform(centre.x() - half, centre.x() + half),
+                           rng.Uniform(centre.y() - half, centre.y() + half));
+  Box b = MakeBlock(c, index, xy, rng.Uniform(-M_PI / 4, M_PI / 4));
+  // released above every cube whose footprint it shares, so it never starts inside one
+  double floor_z = 0.0;
+  for (const Box& under : s.blocks) {
+    if (FootprintsOverlap(b, under, 0.0)) floor_z = std::max(floor_z, under.p_WB.z() + c.block_edge_m / 2.0);
+  }
+  b.p_WB.z() = floor_z + c.drop.release_gap_m + c.block_edge_m / 2.0;
+  return b;
+}
+
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
   if (generator == "uniform") return GenerateUniform(num_blocks, seed, c);
   if (generator == "interlock") return GenerateInterlock(num_blocks, seed, c);
-  throw Error("unknown scene generator '" + generator + "' (expected uniform or interlock)");
+  if (generator == "dropped") throw Error("the dropped scene generator needs physics: use sim::GenerateScene");
+  throw Error("unknown scene generator '" + generator + "' (expected uniform, interlock or dropped)");
 }
 
 }  // namespace pushtamp::scene

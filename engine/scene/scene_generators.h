@@ -22,6 +22,17 @@ struct GeneratorConfig {
   double interlock_centre_jitter_m = 0.01;
   double interlock_others_min_gap_m = 0.01;
   int max_attempts = 200;  // whole-scene restarts before giving up
+  // "dropped" (engine/sim/dropped_scene.h): cubes released over a centred square and settled
+  struct Drop {
+    double square_m = 0.10;            // side of the square the cube centres are drawn in
+    double release_gap_m = 0.005;      // a cube starts this far above the highest cube under it
+    double fall_s = 0.5;               // physics after each release (the authors' 0.5 s)
+    double rest_max_s = 3.0;           // then until every body is at rest, at most this long
+    int tries_per_cube = 50;           // releases of one cube before the whole scene starts again
+    double flat_tolerance_m = 0.002;   // a kept cube's centre is this close to edge / 2 above the floor
+    double tilt_tolerance_rad = 0.02;  // and a face this close to flat on the floor
+    double wall_tolerance_m = 0.002;   // and no wall moved farther
+  } drop;
 };
 
 GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path);
@@ -37,7 +48,13 @@ Scene GenerateUniform(int num_blocks, std::uint64_t seed, const GeneratorConfig&
 // four cubes on a 2 x 2 lattice at a random yaw near the bin centre, the rest elsewhere
 Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
 
-// by name ("uniform" or "interlock"); throws pushtamp::Error for an unknown name
+// a cube for the "dropped" generator (engine/sim/dropped_scene.h settles it): block_<index> at
+// a uniform random centre in the centred square of side config.drop.square_m, uniform yaw,
+// released config.drop.release_gap_m above the highest cube of `s` whose footprint it shares.
+// each (seed, index, try_index) draws its own pose.
+Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, const GeneratorConfig& config);
+
+// by name ("uniform" or "interlock"; "dropped" needs physics: sim::GenerateScene); throws pushtamp::Error for an unknown name
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
 
 // true if two boxes' footprints come closer than gap_m (separating-axis test on the rectangles)

@@ -40,10 +40,10 @@ class ScenePanel : public Panel {
     if (ImGui::Button("Reset")) s.ResetScene();
     RecordWidget(s, "scene.reset");
     ImGui::Separator();
-    const char* generators[] = {"uniform", "interlock"};
-    int current = s.generator == "uniform" ? 0 : 1;
+    const char* generators[] = {"uniform", "interlock", "dropped"};
+    int current = s.generator == "interlock" ? 1 : s.generator == "dropped" ? 2 : 0;
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("generator", &current, generators, 2)) s.generator = generators[current];
+    if (ImGui::Combo("generator", &current, generators, 3)) s.generator = generators[current];
     RecordWidget(s, "scene.generator");
     ImGui::SetNextItemWidth(110);
     ImGui::InputInt("blocks", &s.generator_blocks);
