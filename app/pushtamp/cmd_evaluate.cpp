@@ -13,7 +13,7 @@ namespace pushtamp::app {
 namespace {
 
 struct EvaluateArgs {
-  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out;
+  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform";
   int scenes = 100, jobs = 1, max_pushes = 10;
   double budget_s = 20.0;
   unsigned long long seed = 0;
@@ -44,6 +44,7 @@ void Run(const EvaluateArgs& a) {
   o.max_pushes = a.max_pushes;
   o.seed = a.seed;
   o.jobs = a.jobs;
+  o.generator = a.generator;
   o.out_dir = a.out;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
@@ -67,7 +68,11 @@ void Run(const EvaluateArgs& a) {
       std::printf("\n");
     }
     std::printf("%-10s", "region m");
-    for (int b : o.blocks) std::printf("%8.2f", r["regions_m"][std::to_string(b)].get<double>());
+    for (int b : o.blocks) {
+      const auto& side = r["regions_m"][std::to_string(b)];
+      if (side.is_null()) std::printf("%8s", "-");
+      else std::printf("%8.2f", side.get<double>());
+    }
     std::printf("\n%.1f s; %s\n", r["seconds"].get<double>(), r["files"]["plot"].get<std::string>().c_str());
   });
   const int capped = r["wall_capped_runs"].get<int>();
@@ -89,6 +94,10 @@ void RegisterEvaluateCommand(CLI::App& app) {
   cmd->add_option("--budget", args->budget_s, "seconds per scene for everything")->check(CLI::PositiveNumber);
   cmd->add_option("--max-pushes", args->max_pushes, "most pushes per scene")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "seed of the scenes");
+  cmd->add_option("--generator", args->generator,
+                  "uniform (default: apart, in the smallest square that holds them), dropped (the authors': released "
+                  "over the 0.10 m square and settled) or cluster (side by side)")
+      ->check(CLI::IsMember({"uniform", "dropped", "cluster"}));
   cmd->add_option("--jobs", args->jobs, "worker processes (under mpirun: 1 per rank, use -np)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");

@@ -73,7 +73,7 @@ void Run(const SceneArgs& a) {
 void RegisterSceneCommand(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
   CLI::App* cmd = app.add_subcommand("scene", "generate a scene (--generate) or show one (--show)");
-  cmd->add_option("--generate", args->generate, "generator: uniform, interlock or dropped (cubes released over the bin centre and settled in physics)");
+  cmd->add_option("--generate", args->generate, "generator: uniform, interlock, cluster (cubes side by side) or dropped (cubes released over the bin centre and settled in physics)");
   cmd->add_option("--blocks", args->blocks, "number of cubes")->check(CLI::Range(0, 16));
   cmd->add_option("--seed", args->seed, "random seed (same seed, same scene)");
   cmd->add_option("--out", args->out, "write the scene json here");

@@ -22,6 +22,7 @@
 #include "engine/plot/plot.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/dropped_scene.h"
 #include "engine/sim/world.h"
 
 namespace pushtamp::hybrid {
@@ -85,11 +86,14 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
   return rows;
 }
 
-// the scene of an item: uniform cubes in the centred square, settled in physics
+// the scene of an item from the run's generator, settled in physics with the robot at home
 scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridWorld& world) {
   scene::GeneratorConfig g = scene::DefaultGeneratorConfig();
   g.centre_region_m = {item.region_m, item.region_m};
-  scene::Scene s = scene::GenerateUniform(item.cubes, item.seed, g);
+  g.drop.square_m = item.region_m;
+  scene::Scene s = o.generator == "cluster" ? scene::GenerateCluster(item.cubes, item.seed, scene::DefaultGeneratorConfig())
+                   : o.generator == "dropped" ? sim::GenerateDropped(item.cubes, item.seed, g)
+                                              : scene::GenerateUniform(item.cubes, item.seed, g);
   sim::World sim(s, &world.model->tree);
   sim.SetRobotPositions(world.oracle->Home(s));
   sim.Settle(o.settle_s);
@@ -178,6 +182,40 @@ const std::map<int, std::pair<int, int>>& AuthorsFig9() {
   return fig9;
 }
 
+namespace internal {
+
+nlohmann::json RunOptions(const EvaluateOptions& o) {
+  return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
+          {"start_region_m", o.start_region_m}, {"settle_s", o.settle_s}};
+}
+
+void CheckRunOptions(const EvaluateOptions& o) {
+  // rows in the shards are keyed by (cubes, seed, method) alone: a rerun with other options into
+  // the same folder would mix two runs' results in one table
+  const fs::path path = o.out_dir / "options.json";
+  const nlohmann::json mine = RunOptions(o);
+  if (fs::exists(path)) {
+    nlohmann::json theirs;
+    try {
+      std::ifstream in(path);
+      theirs = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw FileError(path.string(), std::string("not a json object of run options: ") + e.what());
+    }
+    for (const auto& [key, value] : mine.items()) {
+      if (!theirs.contains(key) || theirs[key] != value) {
+        throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
+                                           (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
+                                           value.dump() + "): give another --out, or remove the folder");
+      }
+    }
+    return;
+  }
+  if (distributed::Group::World().is_root()) WriteTextFileAtomic(path, mine.dump(2) + "\n");
+}
+
+}  // namespace internal
+
 uint64_t SceneSeed(uint64_t seed, int cubes, int index) {
   return seed * 1000000ULL + static_cast<uint64_t>(cubes) * 10000ULL + static_cast<uint64_t>(index);
 }
@@ -214,6 +252,9 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
     if (!kMethods.count(m)) throw Error("evaluate: unknown method '" + m + "' (expected solver, learned, random, heuristic)");
   }
   if (o.out_dir.empty()) throw Error("evaluate: --out is required");
+  if (o.generator != "uniform" && o.generator != "dropped" && o.generator != "cluster") {
+    throw Error("evaluate: unknown --generator '" + o.generator + "' (expected uniform, dropped or cluster)");
+  }
   const distributed::Group& group = distributed::Group::World();
   if (group.size() > 1 && o.jobs != 1) {
     throw Error("evaluate: under mpirun every rank is one worker: leave --jobs at 1 and choose the ranks with -np");
@@ -237,14 +278,18 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   for (int cubes : o.blocks) {
     std::vector<uint64_t> seeds;
     for (int i = 0; i < o.scenes; ++i) seeds.push_back(SceneSeed(o.seed, cubes, i));
-    const double region = RegionFor(cubes, seeds, o.start_region_m);
-    regions[std::to_string(cubes)] = region;
+    // the cluster generator has no region: its shape decides the extent
+    const double region = o.generator == "uniform" ? RegionFor(cubes, seeds, o.start_region_m)
+                          : o.generator == "dropped" ? o.start_region_m
+                                                     : 0.0;
+    regions[std::to_string(cubes)] = o.generator == "cluster" ? nlohmann::json(nullptr) : nlohmann::json(region);
     for (int i = 0; i < o.scenes; ++i) {
       for (const std::string& m : o.methods) items.push_back({cubes, i, seeds[static_cast<size_t>(i)], region, m});
     }
   }
   const fs::path shards = o.out_dir / "shards";
   fs::create_directories(shards);
+  internal::CheckRunOptions(o);
   std::set<std::string> done;
   for (const auto& [key, row] : ReadShards(shards)) done.insert(key);
   int already = 0;
@@ -253,7 +298,9 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   std::ostream& progress = o.progress_out ? *o.progress_out : std::cerr;
   if (o.progress && o.progress_out && group.is_root()) {
     progress << "evaluate: " << items.size() << " runs (" << already << " done before), regions:";
-    for (const auto& [cubes, side] : regions.items()) progress << ' ' << cubes << " cubes " << side.get<double>() << " m";
+    for (const auto& [cubes, side] : regions.items()) {
+      progress << ' ' << cubes << " cubes " << (side.is_null() ? std::string("-") : std::to_string(side.get<double>()) + " m");
+    }
     progress << '\n';
   }
   const int64_t bar_total = static_cast<int64_t>(items.size()) - already;
@@ -399,6 +446,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   summary["success_95ci"] = intervals;
   summary["mean_pushes_when_successful"] = pushes;
   summary["regions_m"] = regions;
+  summary["generator"] = o.generator;
   summary["scenes"] = o.scenes;
   summary["blocks"] = o.blocks;
   summary["methods"] = o.methods;

@@ -25,7 +25,11 @@ struct EvaluateOptions {
   int max_pushes = 10;
   uint64_t seed = 0;
   int jobs = 1;              // worker processes
-  double start_region_m = 0.10;  // the authors' centred square; grown by 0.01 where it cannot hold the cubes
+  // the scenes: "uniform" (placed apart in the smallest centred square from start_region_m up that
+  // holds every seed's cubes), "dropped" (released over the start_region_m square and settled, as
+  // the authors did: engine/sim/dropped_scene.h) or "cluster" (side by side, millimetre gaps)
+  std::string generator = "uniform";
+  double start_region_m = 0.10;  // the authors' centred square
   double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
   std::filesystem::path out_dir;
   bool progress = true;
@@ -52,6 +56,13 @@ uint64_t SceneSeed(uint64_t seed, int cubes, int index);
 
 // throws pushtamp::Error for bad options (naming them); returns the summary json
 nlohmann::json Evaluate(const EvaluateOptions& options);
+
+namespace internal {
+// the options a folder's rows depend on; the first run writes them to DIR/options.json and a rerun
+// (a resume) must have the same, or it throws naming the file and the option
+nlohmann::json RunOptions(const EvaluateOptions& options);
+void CheckRunOptions(const EvaluateOptions& options);
+}  // namespace internal
 
 // the authors' fig. 9 (successes out of 100), for the plot and the summary
 const std::map<int, std::pair<int, int>>& AuthorsFig9();

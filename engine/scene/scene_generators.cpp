@@ -141,6 +141,13 @@ GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
   c.interlock_pitch_m = lock.Positive("pitch_m");
   c.interlock_centre_jitter_m = lock.NonNegative("centre_jitter_m");
   c.interlock_others_min_gap_m = lock.NonNegative("others_min_gap_m");
+  const JsonReader cluster = root.Object("cluster");
+  const Eigen::VectorXd gap = cluster.Numbers("gap_m", 2);
+  c.cluster.gap_min_m = gap[0];
+  c.cluster.gap_max_m = gap[1];
+  if (!(gap[0] >= 0 && gap[1] >= gap[0])) throw FieldError(source, "cluster.gap_m", "must be [min, max] with 0 <= min <= max");
+  c.cluster.centre_jitter_m = cluster.NonNegative("centre_jitter_m");
+  c.cluster.yaw_jitter_rad = cluster.NonNegative("yaw_jitter_rad");
   const JsonReader drop = root.Object("dropped");
   c.drop.square_m = drop.Positive("square_m");
   c.drop.release_gap_m = drop.NonNegative("release_gap_m");
@@ -203,6 +210,51 @@ Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfi
               std::to_string(c.max_attempts) + " attempts (seed " + std::to_string(seed) + ")");
 }
 
+Scene GenerateCluster(int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
+  CheckCount(num_blocks, 1, "cluster");
+  Rng rng(seed);
+  const int dx[4] = {1, 0, -1, 0}, dy[4] = {0, 1, 0, -1};
+  for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
+    // the shape: grown one free neighbour cell at a time
+    std::vector<Eigen::Vector2i> cells{{0, 0}};
+    while (static_cast<int>(cells.size()) < num_blocks) {
+      std::vector<Eigen::Vector2i> frontier;
+      for (const Eigen::Vector2i& cell : cells) {
+        for (int k = 0; k < 4; ++k) {
+          const Eigen::Vector2i n(cell.x() + dx[k], cell.y() + dy[k]);
+          if (std::find(cells.begin(), cells.end(), n) == cells.end() &&
+              std::find(frontier.begin(), frontier.end(), n) == frontier.end()) {
+            frontier.push_back(n);
+          }
+        }
+      }
+      const auto pick = static_cast<size_t>(rng.Uniform(0, static_cast<double>(frontier.size())));
+      cells.push_back(frontier[std::min(pick, frontier.size() - 1)]);
+    }
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2i& cell : cells) mean += cell.cast<double>() / num_blocks;
+    // the lattice, turned and placed as one
+    const double pitch = c.block_edge_m + rng.Uniform(c.cluster.gap_min_m, c.cluster.gap_max_m);
+    const double yaw = rng.Uniform(-M_PI / 4, M_PI / 4);
+    const double j = c.cluster.centre_jitter_m;
+    const Eigen::Vector2d centre = c.bin.center_xy_m + Eigen::Vector2d(rng.Uniform(-j, j), rng.Uniform(-j, j));
+    const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+    Scene s = EmptyScene(c);
+    s.provenance = {"cluster", seed};
+    bool fits = true;
+    for (int i = 0; i < num_blocks && fits; ++i) {
+      const Eigen::Vector2d xy = centre + R * ((cells[i].cast<double>() - mean) * pitch);
+      const double yj = c.cluster.yaw_jitter_rad;
+      const Box b = MakeBlock(c, i, xy, yaw + rng.Uniform(-yj, yj));
+      fits = InsideRegion(b, c.bin.center_xy_m, c.centre_region_m) && Clear(b, s.blocks, 0, s.blocks.size(), 0.0);
+      s.blocks.push_back(b);
+    }
+    if (fits) return s;
+  }
+  throw Error("cluster generator: could not place " + std::to_string(num_blocks) + " blocks after " +
+              std::to_string(c.max_attempts) + " attempts (seed " + std::to_string(seed) + ")");
+}
+
 Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, const GeneratorConfig& c) {
   // seed_seq's mixing is specified by the standard, so every platform draws the same pose
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
@@ -225,8 +277,9 @@ Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, 
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
   if (generator == "uniform") return GenerateUniform(num_blocks, seed, c);
   if (generator == "interlock") return GenerateInterlock(num_blocks, seed, c);
+  if (generator == "cluster") return GenerateCluster(num_blocks, seed, c);
   if (generator == "dropped") throw Error("the dropped scene generator needs physics: use sim::GenerateScene");
-  throw Error("unknown scene generator '" + generator + "' (expected uniform, interlock or dropped)");
+  throw Error("unknown scene generator '" + generator + "' (expected uniform, interlock, cluster or dropped)");
 }
 
 }  // namespace pushtamp::scene

@@ -22,6 +22,13 @@ struct GeneratorConfig {
   double interlock_centre_jitter_m = 0.01;
   double interlock_others_min_gap_m = 0.01;
   int max_attempts = 200;  // whole-scene restarts before giving up
+  // "cluster": the cubes side by side on a square lattice, a connected shape grown at random
+  struct Cluster {
+    double gap_min_m = 0.001;          // the lattice pitch is the edge plus a gap drawn in [min, max]
+    double gap_max_m = 0.004;
+    double centre_jitter_m = 0.01;     // the shape's centre, around the bin centre
+    double yaw_jitter_rad = 0.03;      // each cube turned this much at most from the lattice
+  } cluster;
   // "dropped" (engine/sim/dropped_scene.h): cubes released over a centred square and settled
   struct Drop {
     double square_m = 0.10;            // side of the square the cube centres are drawn in
@@ -48,13 +55,18 @@ Scene GenerateUniform(int num_blocks, std::uint64_t seed, const GeneratorConfig&
 // four cubes on a 2 x 2 lattice at a random yaw near the bin centre, the rest elsewhere
 Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
 
+// n cubes packed side by side: a connected shape of n cells of a square lattice (each new cell a
+// uniformly drawn free neighbour of the shape) with millimetre gaps, at a random yaw near the bin
+// centre (config.cluster); footprints stay inside the centre region and apart
+Scene GenerateCluster(int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
+
 // a cube for the "dropped" generator (engine/sim/dropped_scene.h settles it): block_<index> at
 // a uniform random centre in the centred square of side config.drop.square_m, uniform yaw,
 // released config.drop.release_gap_m above the highest cube of `s` whose footprint it shares.
 // each (seed, index, try_index) draws its own pose.
 Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, const GeneratorConfig& config);
 
-// by name ("uniform" or "interlock"; "dropped" needs physics: sim::GenerateScene); throws pushtamp::Error for an unknown name
+// by name ("uniform", "interlock" or "cluster"; "dropped" needs physics: sim::GenerateScene); throws pushtamp::Error for an unknown name
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
 
 // true if two boxes' footprints come closer than gap_m (separating-axis test on the rectangles)

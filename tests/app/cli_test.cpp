@@ -361,6 +361,22 @@ TEST(Cli, EvaluateRefusesBadInput) {
   const CliRun policy = Cli("evaluate --methods learned --policy /nonexistent/p.pt --scenes 1" + out);
   EXPECT_NE(policy.code, 0);
   EXPECT_NE(policy.out.find("/nonexistent/p.pt"), std::string::npos) << policy.out;
+  // a folder's rows belong to one set of options: a rerun with another generator is refused, and
+  // what the first run wrote is still there
+  const std::string folder = (pushtamp::testing_support::ProcessTempDir("pushtamp_cli_evaluate_") / "one_run").string();
+  fs::remove_all(folder);
+  const CliRun first = Cli("evaluate --blocks 4 --scenes 1 --methods solver --generator cluster --no-progress --out " + folder);
+  ASSERT_EQ(first.code, 0) << first.out;
+  const CliRun other = Cli("evaluate --blocks 4 --scenes 1 --methods solver --no-progress --out " + folder);
+  EXPECT_NE(other.code, 0);
+  EXPECT_NE(other.out.find("options.json"), std::string::npos) << other.out;
+  EXPECT_NE(other.out.find("another generator (\"cluster\", now \"uniform\")"), std::string::npos) << other.out;
+  EXPECT_TRUE(fs::exists(fs::path(folder) / "results.csv"));
+  const CliRun same = Cli("evaluate --blocks 4 --scenes 1 --methods solver --generator cluster --no-progress --out " + folder);
+  EXPECT_EQ(same.code, 0) << same.out;
+  const CliRun unknown = Cli("evaluate --generator spiral --scenes 1" + out);
+  EXPECT_NE(unknown.code, 0);
+  EXPECT_NE(unknown.out.find("spiral"), std::string::npos) << unknown.out;
 }
 
 // a tiny pusher training (narrow cnn, short rollouts) over two interlock scenes

@@ -1,5 +1,6 @@
 #include "engine/scene/scene_generators.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -25,7 +26,7 @@ void ExpectNoOverlaps(const Scene& s) {
 }
 
 TEST(Generators, SameSeedSameSceneOtherSeedOtherScene) {
-  for (const std::string g : {"uniform", "interlock"}) {
+  for (const std::string g : {"uniform", "interlock", "cluster"}) {
     const std::string a = ToJson(Generate(g, 6, 42, Config())).dump();
     EXPECT_EQ(a, ToJson(Generate(g, 6, 42, Config())).dump()) << g;
     EXPECT_NE(a, ToJson(Generate(g, 6, 43, Config())).dump()) << g;
@@ -76,7 +77,40 @@ TEST(Generators, InterlockIsATwoByTwoLatticeWithCentimetreGaps) {
   }
 }
 
+TEST(Generators, ClusterCubesSitSideBySideOnOneLatticeWithMillimetreGaps) {
+  const GeneratorConfig& c = Config();
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    const Scene s = Generate("cluster", 6, seed, c);
+    ASSERT_EQ(s.blocks.size(), 6u);
+    EXPECT_EQ(s.provenance.generator, "cluster");
+    ExpectNoOverlaps(s);
+    // connected: every cube has a neighbour within the widest gap (grown by the yaw jitter's corners)
+    const double reach_m = c.cluster.gap_max_m + c.block_edge_m * c.cluster.yaw_jitter_rad + 1e-9;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    std::vector<int> seen{0}, todo{0};
+    while (!todo.empty()) {
+      const int i = todo.back();
+      todo.pop_back();
+      for (int j = 0; j < 6; ++j) {
+        if (std::find(seen.begin(), seen.end(), j) == seen.end() && FootprintsOverlap(s.blocks[i], s.blocks[j], reach_m)) {
+          seen.push_back(j);
+          todo.push_back(j);
+        }
+      }
+    }
+    EXPECT_EQ(seen.size(), 6u) << "seed " << seed;
+    for (const Box& b : s.blocks) {
+      centre += b.p_WB.head<2>() / 6.0;
+      EXPECT_DOUBLE_EQ(b.p_WB.z(), c.block_edge_m / 2.0);
+    }
+    EXPECT_LE((centre - c.bin.center_xy_m).cwiseAbs().maxCoeff(), c.cluster.centre_jitter_m + 1e-12) << seed;
+  }
+  EXPECT_EQ(ToJson(Generate("cluster", 5, 3, c)).dump(), ToJson(GenerateCluster(5, 3, c)).dump());
+  EXPECT_NE(ToJson(GenerateCluster(5, 3, c)).dump(), ToJson(GenerateCluster(5, 4, c)).dump());
+}
+
 TEST(Generators, BadArgumentsAreClearErrors) {
+  EXPECT_THROW(GenerateCluster(0, 0, Config()), Error);
   EXPECT_THROW(GenerateInterlock(3, 0, Config()), Error);
   EXPECT_THROW(GenerateUniform(40, 0, Config()), Error);
   try {

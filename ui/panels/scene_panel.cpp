@@ -40,10 +40,13 @@ class ScenePanel : public Panel {
     if (ImGui::Button("Reset")) s.ResetScene();
     RecordWidget(s, "scene.reset");
     ImGui::Separator();
-    const char* generators[] = {"uniform", "interlock", "dropped"};
-    int current = s.generator == "interlock" ? 1 : s.generator == "dropped" ? 2 : 0;
+    const char* generators[] = {"uniform", "interlock", "cluster", "dropped"};
+    int current = 0;
+    for (int k = 1; k < 4; ++k) {
+      if (s.generator == generators[k]) current = k;
+    }
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("generator", &current, generators, 3)) s.generator = generators[current];
+    if (ImGui::Combo("generator", &current, generators, 4)) s.generator = generators[current];
     RecordWidget(s, "scene.generator");
     ImGui::SetNextItemWidth(110);
     ImGui::InputInt("blocks", &s.generator_blocks);
