@@ -244,7 +244,8 @@ Scene GenerateCluster(int num_blocks, std::uint64_t seed, const GeneratorConfig&
     bool fits = true;
     for (int i = 0; i < num_blocks && fits; ++i) {
       const Eigen::Vector2d xy = centre + R * ((cells[i].cast<double>() - mean) * pitch);
-      const double yj = c.cluster.yaw_jitter_rad;
+      // a cube turned by t reaches about edge / 2 * t farther: at most half the gap, so no overlap
+      const double yj = std::min(c.cluster.yaw_jitter_rad, (pitch - c.block_edge_m) / c.block_edge_m);
       const Box b = MakeBlock(c, i, xy, yaw + rng.Uniform(-yj, yj));
       fits = InsideRegion(b, c.bin.center_xy_m, c.centre_region_m) && Clear(b, s.blocks, 0, s.blocks.size(), 0.0);
       s.blocks.push_back(b);

@@ -27,7 +27,7 @@ struct GeneratorConfig {
     double gap_min_m = 0.001;          // the lattice pitch is the edge plus a gap drawn in [min, max]
     double gap_max_m = 0.004;
     double centre_jitter_m = 0.01;     // the shape's centre, around the bin centre
-    double yaw_jitter_rad = 0.03;      // each cube turned this much at most from the lattice
+    double yaw_jitter_rad = 0.03;      // each cube turned this much at most from the lattice (and at most gap / edge)
   } cluster;
   // "dropped" (engine/sim/dropped_scene.h): cubes released over a centred square and settled
   struct Drop {
