@@ -130,10 +130,17 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   config.budget_s = o.budget_s;
   config.max_pushes = o.max_pushes;
   int written = 0;
+  // the methods of one scene come one after another: its scene is made once (a dropped scene
+  // costs up to a second of physics); the scene depends only on the item's count and seed
+  std::pair<uint64_t, int> made_for{0, -1};
+  scene::Scene s;
   for (size_t i = static_cast<size_t>(k); i < items.size(); i += static_cast<size_t>(n)) {
     const Item& item = items[i];
     if (done.count(item.key())) continue;
-    const scene::Scene s = MakeScene(item, o, world);
+    if (made_for != std::make_pair(item.seed, item.cubes)) {
+      s = MakeScene(item, o, world);
+      made_for = {item.seed, item.cubes};
+    }
     pusher::Pusher* pusher = item.method == "solver" ? nullptr : pushers.at(item.method).get();
     HybridPlanner planner(*world.oracle, pusher, config, item.seed);
     planner.initialize(s);
