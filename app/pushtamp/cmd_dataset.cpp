@@ -13,10 +13,9 @@
 
 #include "app/pushtamp/cli_output.h"
 #include "app/pushtamp/commands.h"
-#include "engine/common/assets.h"
 #include "engine/common/error.h"
-#include "engine/common/json_reader.h"
 #include "engine/distributed/group.h"
+#include "engine/pusher/dataset_progress.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/tamp/solver.h"
@@ -42,39 +41,6 @@ nlohmann::json Fingerprint(const DatasetArgs& a, double limit) {
   return {{"blocks", a.blocks},       {"count", a.count},   {"generator", a.generator},
           {"first_seed", a.first_seed}, {"time_limit_s", limit}, {"keep_solvable", a.keep_solvable},
           {"region", a.region}};
-}
-
-// a run's progress: the scenes done, the counters and the length of the partial file that holds
-// their lines. written atomically after each scene, so a kill loses at most the scene in flight.
-struct Progress {
-  int next = 0;
-  std::uintmax_t bytes = 0;
-  int unsolvable = 0, solved = 0, timeouts = 0;
-  double solver_s = 0;
-};
-
-void SaveProgress(const std::filesystem::path& path, const nlohmann::json& fingerprint, const Progress& p) {
-  const nlohmann::json j = {{"arguments", fingerprint}, {"next", p.next},         {"bytes", p.bytes},
-                            {"unsolvable", p.unsolvable}, {"solved", p.solved}, {"timeouts", p.timeouts},
-                            {"solver_s", p.solver_s}};
-  WriteTextFileAtomic(path, j.dump(2) + "\n");
-}
-
-Progress LoadProgress(const std::filesystem::path& path, const nlohmann::json& fingerprint) {
-  const nlohmann::json j = ParseJsonFile(path.string());
-  const JsonReader r(j, "", path.string());
-  if (r.Get("arguments") != fingerprint) {
-    throw FileError(path.string(), "an interrupted dataset run with other arguments (" + r.Get("arguments").dump() +
-                                       "); rerun it with those, or delete this file and its .partial to start over");
-  }
-  Progress p;
-  p.next = static_cast<int>(r.Integer("next"));
-  p.bytes = static_cast<std::uintmax_t>(r.Integer("bytes"));
-  p.unsolvable = static_cast<int>(r.Integer("unsolvable"));
-  p.solved = static_cast<int>(r.Integer("solved"));
-  p.timeouts = static_cast<int>(r.Integer("timeouts"));
-  p.solver_s = r.Number("solver_s");
-  return p;
 }
 
 // the stats of a line without wall times: a line depends on the seed and arguments only, so a
@@ -227,7 +193,7 @@ void Run(const DatasetArgs& a) {
   // a rerun with the same arguments continues after the last scene the progress file names.
   const fs::path out_path = a.out, partial = a.out + ".partial", progress_path = a.out + ".progress";
   const nlohmann::json fingerprint = Fingerprint(a, limit);
-  Progress p;
+  pusher::DatasetProgress p;
   // the summary, also for a run that had completed but for removing its progress file
   auto report = [&] {
     nlohmann::json result = {{"out", a.out},           {"count", a.count},         {"blocks", a.blocks},
@@ -246,14 +212,14 @@ void Run(const DatasetArgs& a) {
     try {
       bool fresh = true;
       if (fs::exists(progress_path)) {
-        p = LoadProgress(progress_path, fingerprint);
+        p = pusher::LoadDatasetProgress(progress_path, fingerprint);
         if (p.next >= a.count && !fs::exists(partial)) {
           // killed between the final rename and the removal of the progress file: complete
           if (fs::exists(out_path)) {
             fs::remove(progress_path);
             start = -1;
           } else {
-            p = Progress{};  // complete, but the dataset was deleted since: start over
+            p = pusher::DatasetProgress{};  // complete, but the dataset was deleted since: start over
           }
         } else {
           fresh = false;
@@ -268,7 +234,7 @@ void Run(const DatasetArgs& a) {
       }
       if (fresh && start == 0) {
         std::ofstream(partial, std::ios::trunc);
-        SaveProgress(progress_path, fingerprint, p);
+        pusher::SaveDatasetProgress(progress_path, fingerprint, p);
       }
       if (start == 0) start = p.next;
     } catch (const std::exception& e) {
@@ -330,7 +296,7 @@ void Run(const DatasetArgs& a) {
         p.bytes = fs::file_size(partial);
       }
       p.next = i + 1;
-      SaveProgress(progress_path, fingerprint, p);
+      pusher::SaveDatasetProgress(progress_path, fingerprint, p);
       // progress bar on stderr
       const int width = 30, done = (i + 1) * width / a.count;
       std::fprintf(stderr, "\r[%s%s] %d/%d  unsolvable %d  solved %d", std::string(done, '#').c_str(),

@@ -1,7 +1,6 @@
 // pushtamp teleop: a scripted teleoperation session on a scene (one json action per line, see
 // engine/record/action.h), optionally recorded to a ros bag
 #include <cstdio>
-#include <fstream>
 
 #include "app/pushtamp/cli_output.h"
 #include "app/pushtamp/commands.h"
@@ -9,6 +8,7 @@
 #include "engine/record/default_actions.h"
 #include "engine/record/recorder.h"
 #include "engine/scene/scene_json.h"
+#include "engine/teleop/teleop_script.h"
 
 namespace pushtamp::app {
 
@@ -19,28 +19,15 @@ struct TeleopArgs {
   bool observe = false, json = false;
 };
 
-// the script's actions: one json object per line; blank lines and lines starting with # skipped
-std::vector<std::pair<int, nlohmann::json>> ReadScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw FileError(path, "cannot open the script");
-  std::vector<std::pair<int, nlohmann::json>> out;
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const size_t start = line.find_first_not_of(" \t\r");
-    if (start == std::string::npos || line[start] == '#') continue;
-    try {
-      out.emplace_back(n, nlohmann::json::parse(line));
-    } catch (const nlohmann::json::parse_error& e) {
-      throw FileError(path, std::string("not a json action: ") + e.what(), n);
-    }
-  }
-  return out;
-}
-
 void Run(const TeleopArgs& a) {
   const robot::RobotModel model = robot::RobotModel::LoadDefault();
   const scene::Scene scene = scene::LoadScene(a.scene);
-  const auto script = ReadScript(a.script);
+  const std::vector<teleop::ScriptLine> script = teleop::ReadScript(a.script);
+  // every action's fields checked before any runs (errors name script:line), so a bad line leaves
+  // no half-made recording; what needs the world is checked as each action runs
+  for (const auto& [line, action] : script) {
+    record::ParseAction(action, a.script + ":" + std::to_string(line), static_cast<int>(model.arm.size()));
+  }
   record::DefaultActions actions(model);
   teleop::Teleop t(model, scene);
   std::unique_ptr<record::Recorder> recorder;
@@ -51,8 +38,17 @@ void Run(const TeleopArgs& a) {
   nlohmann::json refused = nlohmann::json::array();
   for (const auto& [line, action] : script) {
     const std::string source = a.script + ":" + std::to_string(line);
-    const teleop::MoveResult r =
-        recorder ? recorder->Apply(action) : record::Apply(t, action, source, actions.context());
+    teleop::MoveResult r;
+    if (!recorder) {
+      r = record::Apply(t, action, source, actions.context());
+    } else {
+      // the recorder's errors name its action number; the script's line is added
+      try {
+        r = recorder->Apply(action);
+      } catch (const Error& e) {
+        throw Error(source + ": " + e.what());
+      }
+    }
     if (!r.ok) refused.push_back({{"line", line}, {"action", action}, {"reason", r.reason}});
   }
   if (recorder) recorder->Close();

@@ -4,6 +4,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 add_library(pushtamp_pusher
+  dataset_progress.cpp
   evaluation.cpp
   heuristic_pusher.cpp
   learned_pusher.cpp

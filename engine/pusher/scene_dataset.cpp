@@ -30,9 +30,19 @@ std::vector<DatasetScene> LoadSceneDataset(const std::filesystem::path& path) {
           throw FileError(path.string(), std::string("malformed dataset line: no field '") + field + "'", number);
         }
       }
+      // integers checked before nlohmann's casts (a float beyond the type's range does not convert)
+      if (!j.at("seed").is_number_unsigned()) {
+        throw FileError(path.string(), "malformed dataset line: field 'seed': expected an integer >= 0", number);
+      }
       d.seed = j.at("seed").get<std::uint64_t>();
       d.generator = j.value("generator", "");
-      d.blocks = j.value("blocks", 0);
+      if (j.contains("blocks")) {
+        const nlohmann::json& b = j.at("blocks");
+        if (!b.is_number_integer() || b.get<long long>() < 0 || b.get<long long>() > 1000) {
+          throw FileError(path.string(), "malformed dataset line: field 'blocks': expected an integer 0 .. 1000", number);
+        }
+        d.blocks = b.get<int>();
+      }
       d.status = j.value("status", "");
     } catch (const nlohmann::json::exception& e) {
       throw FileError(path.string(), std::string("malformed dataset line: ") + e.what(), number);
@@ -58,7 +68,11 @@ std::vector<DatasetScene> LoadSceneDatasets(const std::vector<std::string>& path
       all.push_back(std::move(d));
     }
   }
-  if (all.empty()) throw Error("scene datasets hold no scene");
+  if (all.empty()) {
+    std::string files;
+    for (const std::string& p : paths) files += (files.empty() ? "" : ", ") + p;
+    throw Error("scene datasets hold no scene: " + (files.empty() ? std::string("(no file given)") : files));
+  }
   return all;
 }
 

@@ -22,6 +22,7 @@
 
 #include "engine/motion/motion_config.h"
 #include "engine/push/push_config.h"
+#include "engine/record/action_parse.h"
 #include "engine/tamp/solver.h"
 #include "engine/teleop/teleop.h"
 
@@ -49,11 +50,9 @@ nlohmann::json PushAction(const push::PushAction& action, bool from_home = false
 nlohmann::json ExecutePlanAction(const tamp::SolveResult& plan);
 nlohmann::json SetStateAction(const teleop::Snapshot& snapshot);
 
-// the plan an execute_plan action carries (only what tamp::ExecutePlan reads); errors name source
-tamp::SolveResult PlanFromJson(const nlohmann::json& plan, const std::string& source);
-
-// applies one action; a malformed action throws pushtamp::Error naming source and the field, an
-// action the robot cannot do returns !ok with the reason
+// applies one action (ParseAction, then the checks that need the world, then the move); a
+// malformed action throws pushtamp::Error naming source and the field, an action the robot cannot
+// do returns !ok with the reason
 teleop::MoveResult Apply(teleop::Teleop& teleop, const nlohmann::json& action, const std::string& source,
                          ActionContext& context);
 

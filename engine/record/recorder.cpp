@@ -45,36 +45,6 @@ std::vector<std::uint8_t> Mono8(const cv::Mat& binary) {
 
 }  // namespace
 
-json ToJson(const teleop::TeleopOptions& o) {
-  return {{"speed_fraction", o.speed_fraction},       {"settle_steps", o.settle_steps},
-          {"max_ik_joint_step_rad", o.max_ik_joint_step_rad}, {"min_pad_overlap_m", o.min_pad_overlap_m},
-          {"open_finger_m", o.open_finger_m},         {"release_settle_s", o.release_settle_s},
-          {"ik", {{"max_attempts", o.ik.max_attempts}, {"max_iterations", o.ik.max_iterations},
-                  {"position_tolerance_m", o.ik.position_tolerance_m},
-                  {"rotation_tolerance_rad", o.ik.rotation_tolerance_rad},
-                  {"rotation_weight_m_per_rad", o.ik.rotation_weight_m_per_rad}, {"seed", o.ik.seed}}}};
-}
-
-teleop::TeleopOptions TeleopOptionsFromJson(const json& j, const std::string& source) {
-  const JsonReader r(j, "teleop_options", source);
-  teleop::TeleopOptions o;
-  o.speed_fraction = r.Positive("speed_fraction");
-  o.settle_steps = static_cast<int>(r.Integer("settle_steps"));
-  o.max_ik_joint_step_rad = r.Positive("max_ik_joint_step_rad");
-  o.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
-  o.open_finger_m = r.NonNegative("open_finger_m");
-  o.release_settle_s = r.NonNegative("release_settle_s");
-  const JsonReader ik = r.Object("ik");
-  o.ik.max_attempts = static_cast<int>(ik.Integer("max_attempts"));
-  o.ik.max_iterations = static_cast<int>(ik.Integer("max_iterations"));
-  o.ik.position_tolerance_m = ik.Positive("position_tolerance_m");
-  o.ik.rotation_tolerance_rad = ik.Positive("rotation_tolerance_rad");
-  o.ik.rotation_weight_m_per_rad = ik.Positive("rotation_weight_m_per_rad");
-  o.ik.seed = static_cast<std::uint64_t>(ik.Integer("seed"));
-  if (o.settle_steps < 0) throw FieldError(source, "teleop_options.settle_steps", "must be >= 0");
-  return o;
-}
-
 Recorder::Recorder(const std::filesystem::path& path, teleop::Teleop& teleop, ActionContext& context,
                    ObserveFn observe, const RecorderOptions& options)
     : writer_(path, options.compression), teleop_(teleop), context_(context), observe_(std::move(observe)), options_(options) {

@@ -18,6 +18,7 @@
 
 #include "engine/record/action.h"
 #include "engine/record/bag.h"
+#include "engine/record/recording.h"
 #include "engine/teleop/teleop.h"
 
 namespace pushtamp::perception {
@@ -25,14 +26,6 @@ struct Observation;
 }  // namespace pushtamp::perception
 
 namespace pushtamp::record {
-
-inline constexpr int kFormatVersion = 1;
-inline constexpr const char* kInfoTopic = "/pushtamp/info";
-inline constexpr const char* kActionTopic = "/pushtamp/actions";
-inline constexpr const char* kSceneTopic = "/pushtamp/scene";
-inline constexpr const char* kJointTopic = "/joint_states";
-inline constexpr const char* kObservationTopic = "/pushtamp/observation";
-inline constexpr const char* kBinObservationTopic = "/pushtamp/observation_bin";
 
 struct RecorderOptions {
   BagCompression compression = BagCompression::kLz4;
@@ -42,9 +35,6 @@ struct RecorderOptions {
   // the wall-clock start of the stamps; 0: now
   double start_stamp_s = 0.0;
 };
-
-nlohmann::json ToJson(const teleop::TeleopOptions& options);
-teleop::TeleopOptions TeleopOptionsFromJson(const nlohmann::json& json, const std::string& source);
 
 // renders a scene's binary observation (e.g. perception::Observer::Observe with its gl context current)
 using ObserveFn = std::function<perception::Observation(const scene::Scene&)>;

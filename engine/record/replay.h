@@ -12,23 +12,10 @@
 
 #include "engine/common/step_status.h"
 #include "engine/record/action.h"
+#include "engine/record/recording.h"
 #include "engine/teleop/teleop.h"
 
 namespace pushtamp::record {
-
-// a recording read and checked: the info, the start state, the actions and the states they left
-struct Recording {
-  std::string file;
-  nlohmann::json info;
-  teleop::TeleopOptions options;
-  teleop::Snapshot start;
-  std::vector<nlohmann::json> actions;       // actions[k] is seq k + 1 as recorded ({"action", "ok", ...})
-  std::vector<teleop::Snapshot> snapshots;   // snapshots[k]: the state after actions[k]
-  int joint_states = 0, observations = 0;    // messages on those topics
-};
-// throws pushtamp::Error naming the file (and the message and field) for a missing or unreadable
-// bag, one that is not a pushtamp recording, or a malformed message
-Recording ReadRecording(const std::filesystem::path& path, const robot::RobotModel& model);
 
 // bullet runs the same way on the same build: a replay is expected to reproduce the snapshots
 // exactly; these tolerances only absorb last-digit differences

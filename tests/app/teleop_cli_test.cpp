@@ -108,7 +108,15 @@ TEST(TeleopCli, BadInputNamesTheFile) {
   r = Cli("teleop " + scene.string() + " --script " + script.string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find(script.string() + ":2"), std::string::npos) << r.out;
-  for (const auto& p : {junk, scene, script}) fs::remove(p);
+  // a malformed action is found before any runs: recorded too, the error names the line, no bag
+  const fs::path later = Temp("bad_later.jsonl"), bag = Temp("bad_later.bag");
+  std::ofstream(later) << R"({"type": "jog_joint", "joint": 0, "delta_rad": 0.1})" << "\n"
+                       << R"({"type": "jog_joint", "joint": 9, "delta_rad": 0.1})" << "\n";
+  r = Cli("teleop " + scene.string() + " --script " + later.string() + " --record " + bag.string());
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find(later.string() + ":2: field 'joint'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(bag));
+  for (const auto& p : {junk, scene, script, later}) fs::remove(p);
 }
 
 }  // namespace

@@ -45,3 +45,25 @@ pushtamp_add_fuzz(bag SOURCES ${src}/engine/record/bag.cpp ${src}/engine/record/
 target_include_directories(fuzz_bag SYSTEM PRIVATE
   ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
   ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})
+# the teleop scripts: the json lines, then each action's fields (no world)
+pushtamp_add_fuzz(teleop
+  SOURCES ${src}/engine/teleop/teleop_script.cpp ${src}/engine/record/action_parse.cpp ${src}/engine/teleop/snapshot.cpp
+  LIBS pushtamp_scene)
+# pushtamp dataset's progress file and the dataset's json lines
+pushtamp_add_fuzz(dataset
+  SOURCES ${src}/engine/pusher/dataset_progress.cpp ${src}/engine/pusher/scene_dataset.cpp
+  LIBS pushtamp_scene)
+# demo recordings: the bag reader as for fuzz_bag, then the recording's messages and actions
+pushtamp_add_fuzz(recording
+  SOURCES ${src}/engine/record/bag.cpp ${src}/engine/record/bag_check.cpp ${src}/engine/record/recording.cpp
+          ${src}/engine/record/action_parse.cpp ${src}/engine/teleop/snapshot.cpp
+  LIBS pushtamp_scene pushtamp_robot ${ROSBAG_STORAGE_LIBRARY} ${ROSCPP_SERIALIZATION_LIBRARY} ${ROSTIME_LIBRARY}
+       ${CPP_COMMON_LIBRARY} ${CONSOLE_BRIDGE_LIBRARY} ${ROSLZ4_LIBRARY} BZip2::BZip2)
+target_include_directories(fuzz_recording SYSTEM PRIVATE
+  ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
+  ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})
+# the generator of corpus/recording/ (normal build, on demand: it links the recorder)
+if(NOT PUSHTAMP_FUZZ)
+  add_executable(fuzz_recording_corpus EXCLUDE_FROM_ALL make_recording_corpus.cpp)
+  target_link_libraries(fuzz_recording_corpus PRIVATE pushtamp_record)
+endif()

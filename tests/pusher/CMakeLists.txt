@@ -1,5 +1,6 @@
 pushtamp_add_test(test_pusher
   SOURCES
+    dataset_progress_test.cpp
     evaluation_test.cpp
     heuristic_pusher_test.cpp
     learned_pusher_test.cpp

@@ -96,5 +96,28 @@ TEST(Action, PlanRoundTripsThroughJson) {
   }
 }
 
+// the fields of every action are read without a world (the cli checks a whole script before it
+// runs any line); what the builders write reads back
+TEST(Action, ParseActionReadsWhatTheBuildersWrite) {
+  const int arm = static_cast<int>(Model().arm.size());
+  EXPECT_EQ(ParseAction(JogJointAction(2, 0.1), "s", arm).joint, 2);
+  EXPECT_EQ(ParseAction(JogToolAction({0.01, 0.0, -0.02}, 0.1), "s", arm).dp_W, Eigen::Vector3d(0.01, 0.0, -0.02));
+  EXPECT_EQ(ParseAction(MoveArmAction(Eigen::VectorXd::Constant(arm, 0.1)), "s", arm).q_arm.size(), arm);
+  EXPECT_EQ(ParseAction(GripperAction(0.03), "s", arm).finger_m, 0.03);
+  EXPECT_EQ(ParseAction(GraspAction(), "s", arm).type, "grasp");
+  EXPECT_EQ(ParseAction(ReleaseAction(), "s", arm).type, "release");
+  EXPECT_EQ(ParseAction(WaitAction(12), "s", arm).steps, 12);
+  const ParsedAction push = ParseAction(PushAction({1, 2, 3, 4}, true), "s", arm);
+  EXPECT_EQ(push.cells, (push::PushAction{1, 2, 3, 4}));
+  EXPECT_TRUE(push.home);
+  try {
+    ParseAction(JogJointAction(arm, 0.1), "script.jsonl:4", arm);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("script.jsonl:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace pushtamp::record

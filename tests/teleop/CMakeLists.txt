@@ -1,1 +1,1 @@
-pushtamp_add_test(test_teleop SOURCES teleop_test.cpp LIBS pushtamp_teleop)
+pushtamp_add_test(test_teleop SOURCES teleop_test.cpp teleop_script_test.cpp LIBS pushtamp_teleop)
