@@ -20,7 +20,8 @@ json ParseText(const std::string& file, const BagMessage& m, int index) {
     json j = json::parse(m.text);
     if (!j.is_object()) throw FileError(file, where + ": expected a json object");
     return j;
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // a syntax error, and also a number beyond double's range (out_of_range)
     throw FileError(file, where + ": not json: " + e.what());
   }
 }

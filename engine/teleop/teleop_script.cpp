@@ -16,7 +16,8 @@ std::vector<ScriptLine> ReadScript(const std::string& path) {
     if (start == std::string::npos || line[start] == '#') continue;
     try {
       out.push_back({n, nlohmann::json::parse(line)});
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+      // a syntax error, and also a number beyond double's range (out_of_range)
       throw FileError(path, std::string("not a json action: ") + e.what(), n);
     }
   }
