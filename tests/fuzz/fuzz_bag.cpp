@@ -10,19 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace pushtamp;
   const auto path = fuzz::WriteInput(fuzz::Text(data, size), ".bag");
-  try {
-    record::ReadBag(path);
-  } catch (const Error& e) {
-    // the rejection must name the bag
-    if (std::string(e.what()).find(path.string()) == std::string::npos) {
-      std::fprintf(stderr, "fuzz: a bag's error does not name the file: %s\n", e.what());
-      std::abort();
-    }
-    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
-    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fuzz: a %s escaped ReadBag: %s\n", typeid(e).name(), e.what());
-    std::abort();
-  }
+  // the rejection must name the bag
+  fuzz::LoadNamed(path.string(), [&] { record::ReadBag(path); });
   return 0;
 }

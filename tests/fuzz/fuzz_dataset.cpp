@@ -20,21 +20,7 @@ namespace {
 
 using namespace pushtamp;
 
-void Named(const std::string& path, const std::function<void()>& load) {
-  try {
-    load();
-  } catch (const Error& e) {
-    if (std::string(e.what()).find(path) == std::string::npos) {
-      std::fprintf(stderr, "fuzz: a dataset file's error does not name the file: %s\n", e.what());
-      std::abort();
-    }
-    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
-    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fuzz: a %s escaped the dataset loader: %s\n", typeid(e).name(), e.what());
-    std::abort();
-  }
-}
+void Named(const std::string& path, const std::function<void()>& load) { fuzz::LoadNamed(path, load); }
 
 void Progress(const std::string& path, const std::string& text) {
   // the arguments of `pushtamp dataset --out x` with the defaults (tamp.json: 20 s)

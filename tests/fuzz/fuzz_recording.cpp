@@ -14,22 +14,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace pushtamp;
   static const robot::RobotModel model = robot::RobotModel::LoadDefault();
   const auto path = fuzz::WriteInput(fuzz::Text(data, size), ".bag");
-  try {
+  fuzz::LoadNamed(path.string(), [&] {
     const record::Recording rec = record::ReadRecording(path, model);
     for (size_t k = 0; k < rec.actions.size(); ++k) {
       record::ParseAction(rec.actions[k].at("action"), rec.file + ": action " + std::to_string(k + 1),
                           static_cast<int>(model.arm.size()));
     }
-  } catch (const Error& e) {
-    if (std::string(e.what()).find(path.string()) == std::string::npos) {
-      std::fprintf(stderr, "fuzz: a recording's error does not name the file: %s\n", e.what());
-      std::abort();
-    }
-    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
-    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fuzz: a %s escaped ReadRecording: %s\n", typeid(e).name(), e.what());
-    std::abort();
-  }
+  });
   return 0;
 }

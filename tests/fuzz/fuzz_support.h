@@ -33,6 +33,22 @@ void Load(F&& load) {
   }
 }
 
+// Load, and the rejection must also name the file (a path or anything printed as one)
+template <class F>
+void LoadNamed(const std::string& path, F&& load) {
+  Load([&] {
+    try {
+      load();
+    } catch (const pushtamp::Error& e) {
+      if (std::string(e.what()).find(path) == std::string::npos) {
+        std::fprintf(stderr, "fuzz: an error does not name the file %s: %s\n", path.c_str(), e.what());
+        std::abort();
+      }
+      throw;
+    }
+  });
+}
+
 inline std::string Text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }

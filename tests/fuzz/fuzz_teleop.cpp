@@ -15,20 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = fuzz::WriteInput(fuzz::Text(data, size), ".jsonl").string();
   // the arm of the default robot (assets/robots/panda)
   constexpr int kArmJoints = 7;
-  try {
+  fuzz::LoadNamed(path, [&] {
     for (const teleop::ScriptLine& s : teleop::ReadScript(path)) {
       record::ParseAction(s.action, path + ":" + std::to_string(s.line), kArmJoints);
     }
-  } catch (const Error& e) {
-    if (std::string(e.what()).find(path) == std::string::npos) {
-      std::fprintf(stderr, "fuzz: a script's error does not name the file: %s\n", e.what());
-      std::abort();
-    }
-    static const bool verbose = std::getenv("PUSHTAMP_FUZZ_VERBOSE") != nullptr;
-    if (verbose) std::fprintf(stderr, "fuzz: rejected: %s\n", e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "fuzz: a %s escaped the script loader: %s\n", typeid(e).name(), e.what());
-    std::abort();
-  }
+  });
   return 0;
 }
