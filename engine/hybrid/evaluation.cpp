@@ -439,7 +439,8 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   paper_solver.dashed = paper_hybrid.dashed = true;
   series.push_back(paper_solver);
   series.push_back(paper_hybrid);
-  plot::Panel panel{"success ratio (" + std::to_string(o.scenes) + " scenes per count, 95 % wilson intervals)",
+  plot::Panel panel{"success ratio, " + o.generator + " scenes (" + std::to_string(o.scenes) +
+                        " per count, 95 % wilson intervals)",
                     "cubes in the bin", "success ratio (every cube on the plate)", series};
   panel.x_lo = *std::min_element(o.blocks.begin(), o.blocks.end()) - 0.4;
   panel.x_hi = *std::max_element(o.blocks.begin(), o.blocks.end()) + 0.4;
