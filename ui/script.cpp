@@ -102,11 +102,14 @@ class Player {
     Frame();
   }
 
-  // a teleop panel action started by the step (a dragged push runs as the "teleop" job): frames
-  // until its result is applied, so the next step sees it; nothing when none runs
-  void WaitForTeleop(const ScriptStep& step) {
-    if (!studio_.jobs().busy("teleop")) return;
-    WaitUntil(step, [&] { return !studio_.jobs().busy("teleop"); }, "the teleop action");
+  // a job a click, key or drag may start (a teleop panel action: "teleop"; Generate on a dropped
+  // scene: "scene.generate"): frames until its result is applied, so the next step sees it;
+  // nothing when none runs
+  void WaitForStartedJobs(const ScriptStep& step) {
+    for (const char* job : {"teleop", "scene.generate"}) {
+      if (!studio_.jobs().busy(job)) continue;
+      WaitUntil(step, [&] { return !studio_.jobs().busy(job); }, std::string("the ") + job + " job");
+    }
   }
 
   void Show(const ScriptStep& step, const std::string& title) {
@@ -151,7 +154,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.SetShift(shift);
       p.ClickWidget(step, f["widget"].get<std::string>(), ButtonIndex(step));
       driver.SetShift(false);
-      p.WaitForTeleop(step);
+      p.WaitForStartedJobs(step);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "click_cell") {
       const int ix = f["cell"][0].get<int>(), iy = f["cell"][1].get<int>();
@@ -186,7 +189,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       driver.SetKey(key, false);
       driver.SetCtrl(false);
       p.Frame();
-      p.WaitForTeleop(step);
+      p.WaitForStartedJobs(step);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "drag") {
       p.Frame();
@@ -208,7 +211,7 @@ ScriptResult RunScript(const Script& script, HeadlessDriver& driver, Studio& stu
       }
       driver.SetMouseButton(button, false);
       p.Frame();
-      p.WaitForTeleop(step);
+      p.WaitForStartedJobs(step);
       p.CheckNoNewError(step, errors_before);
     } else if (step.action == "wheel") {
       p.Frame();

@@ -131,16 +131,19 @@ bool StudioState::SaveScene(const std::string& path) {
   }
 }
 
+void StudioState::AdoptGeneratedScene(const scene::Scene& s, const std::string& gen, int num_blocks, int seed) {
+  // the scene panel shows what made the scene
+  generator = gen;
+  generator_blocks = num_blocks;
+  generator_seed = seed;
+  SetScene(s, "generated " + gen + ", " + std::to_string(num_blocks) + " blocks, seed " + std::to_string(seed), true);
+}
+
 bool StudioState::GenerateScene(const std::string& gen, int num_blocks, int seed) {
   try {
-    const scene::Scene s =
-        sim::GenerateScene(gen, num_blocks, static_cast<std::uint64_t>(seed), scene::DefaultGeneratorConfig());
-    // the scene panel shows what made the scene
-    generator = gen;
-    generator_blocks = num_blocks;
-    generator_seed = seed;
-    SetScene(s, "generated " + gen + ", " + std::to_string(num_blocks) + " blocks, seed " + std::to_string(seed),
-             true);
+    AdoptGeneratedScene(
+        sim::GenerateScene(gen, num_blocks, static_cast<std::uint64_t>(seed), scene::DefaultGeneratorConfig()), gen,
+        num_blocks, seed);
     return true;
   } catch (const std::exception& e) {
     log.Error(std::string("generate failed: ") + e.what());

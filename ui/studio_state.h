@@ -149,6 +149,8 @@ class StudioState {
   bool LoadScene(const std::string& path);
   bool SaveScene(const std::string& path);
   bool GenerateScene(const std::string& generator, int num_blocks, int seed);
+  // shows a scene made by `generator` (GenerateScene, or a job that made it off the ui thread)
+  void AdoptGeneratedScene(const scene::Scene& scene, const std::string& generator, int num_blocks, int seed);
   void ResetScene();
   void ClickCell(int ix, int iy);  // start, then end, then start again
   void ClearCells();

@@ -14,10 +14,12 @@
 #include "engine/common/error.h"
 #include "engine/perception/images.h"
 #include "engine/scene/scene_json.h"
+#include "engine/sim/dropped_scene.h"
 #include "ui/headless.h"
 #include "ui/script.h"
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
+#include "tests/support/worker_gate.h"
 
 namespace pushtamp::ui {
 namespace {
@@ -274,6 +276,49 @@ TEST(HeadlessStudio, KeyboardResetsAndSaves) {
   Play(R"({"steps": [{"do": "key", "key": "space"}, {"do": "key", "key": "right"}]})");
   EXPECT_FALSE(s.studio->playing());
   EXPECT_EQ(s.studio->log().num_errors(), errors);
+}
+
+TEST(HeadlessStudio, GenerateOnADroppedSceneRunsAsAJobWhileFramesGoOn) {
+  Shared& s = Get();
+  StudioState& state = s.studio->state();
+  state.generator = "dropped";
+  state.generator_blocks = 4;
+  state.generator_seed = 3;
+  // the job is held on its worker until the test lets it go
+  auto gate = std::make_shared<testing_support::WorkerGate>();
+  s.studio->jobs().SetBeforeWork([gate](const std::string& name) {
+    if (name == "scene.generate") gate->Hold();
+  });
+  struct Restore {
+    Shared& s;
+    std::shared_ptr<testing_support::WorkerGate> gate;
+    ~Restore() {
+      gate->Open();
+      s.studio->jobs().SetBeforeWork(nullptr);
+      s.studio->state().generator = "interlock";
+    }
+  } restore{s, gate};
+  const std::string before = scene::ToJson(s.studio->scene()).dump();
+  // a click by hand (a script's click waits for the job)
+  const WidgetRect button = *s.studio->widgets().Find("scene.generate");
+  s.driver->MoveMouse(button.cx(), button.cy());
+  s.driver->RunFrame(*s.studio);
+  s.driver->SetMouseButton(0, true);
+  s.driver->RunFrame(*s.studio);
+  s.driver->SetMouseButton(0, false);
+  s.driver->RunFrame(*s.studio);
+  ASSERT_TRUE(gate->WaitHeld()) << "no scene.generate job started";
+  for (int k = 0; k < 3; ++k) {
+    s.driver->RunFrame(*s.studio);
+    EXPECT_TRUE(s.studio->jobs().busy("scene.generate"));
+    EXPECT_EQ(scene::ToJson(s.studio->scene()).dump(), before);
+    EXPECT_FALSE(s.studio->widgets().Find("scene.generate")->enabled);
+  }
+  gate->Open();
+  Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}, {"do": "frames", "count": 1}]})");
+  const scene::Scene expected = sim::GenerateScene("dropped", 4, 3, scene::DefaultGeneratorConfig());
+  EXPECT_EQ(scene::ToJson(s.studio->scene()).dump(), scene::ToJson(expected).dump());
+  EXPECT_TRUE(s.studio->widgets().Find("scene.generate")->enabled);
 }
 
 TEST(HeadlessStudio, BadScriptsFailClearlyAndLeaveTheStudioWorking) {

@@ -1,7 +1,9 @@
 // the scene panel: load, save, reset, generate; what the scene is and what is selected
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
+#include "engine/sim/dropped_scene.h"
 #include "ui/keys.h"
 #include "ui/panel.h"
 
@@ -22,7 +24,7 @@ class ScenePanel : public Panel {
     if (ImGui::IsKeyPressed(keys::kR, false)) s.ResetScene();
   }
 
-  void Draw(StudioState& s, JobQueue&) override {
+  void Draw(StudioState& s, JobQueue& jobs) override {
     // the field follows the state's path unless the user is typing in it
     if (s.scene_path != shown_path_) {
       shown_path_ = s.scene_path;
@@ -56,8 +58,11 @@ class ScenePanel : public Panel {
     ImGui::InputInt("seed", &s.generator_seed);
     s.generator_seed = std::max(s.generator_seed, 0);
     RecordWidget(s, "scene.seed");
-    if (ImGui::Button("Generate")) s.GenerateScene(s.generator, s.generator_blocks, s.generator_seed);
-    RecordWidget(s, "scene.generate");
+    const bool making = jobs.busy("scene.generate");
+    ImGui::BeginDisabled(making);
+    if (ImGui::Button(making ? "Dropping..." : "Generate")) Generate(s, jobs);
+    ImGui::EndDisabled();
+    RecordWidget(s, "scene.generate", !making);
     ImGui::Separator();
     ImGui::Text("%d blocks, %s seed %llu", static_cast<int>(s.scene.blocks.size()),
                 s.scene.provenance.generator.empty() ? "hand-made" : s.scene.provenance.generator.c_str(),
@@ -68,6 +73,27 @@ class ScenePanel : public Panel {
     } else {
       ImGui::Text("selected: %s", s.selected.c_str());
     }
+  }
+
+  // a dropped scene settles in bullet (up to a second or two for 8 cubes): a job, so frames go
+  // on; the other generators take microseconds
+  static void Generate(StudioState& s, JobQueue& jobs) {
+    if (s.generator != "dropped") {
+      s.GenerateScene(s.generator, s.generator_blocks, s.generator_seed);
+      return;
+    }
+    const std::string gen = s.generator;
+    const int n = s.generator_blocks, seed = s.generator_seed;
+    jobs.Submit("scene.generate", [gen, n, seed](const CancelFlag&) -> JobQueue::Apply {
+      try {
+        auto made = std::make_shared<const scene::Scene>(
+            sim::GenerateScene(gen, n, static_cast<std::uint64_t>(seed), scene::DefaultGeneratorConfig()));
+        return [made, gen, n, seed](StudioState& st) { st.AdoptGeneratedScene(*made, gen, n, seed); };
+      } catch (const std::exception& e) {
+        const std::string what = e.what();
+        return [what](StudioState& st) { st.log.Error("generate failed: " + what); };
+      }
+    });
   }
 
  private:
