@@ -298,8 +298,10 @@ TEST(HeadlessStudio, GenerateOnADroppedSceneRunsAsAJobWhileFramesGoOn) {
       s.studio->state().generator = "interlock";
     }
   } restore{s, gate};
+  Play(R"({"steps": [{"do": "frames", "count": 2}]})");
   const std::string before = scene::ToJson(s.studio->scene()).dump();
   // a click by hand (a script's click waits for the job)
+  ASSERT_NE(s.studio->widgets().Find("scene.generate"), nullptr);
   const WidgetRect button = *s.studio->widgets().Find("scene.generate");
   s.driver->MoveMouse(button.cx(), button.cy());
   s.driver->RunFrame(*s.studio);
