@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/json_output.h"
 #include "tests/support/test_support.h"
 #include "tests/support/tiny_pusher_config.h"
 
@@ -322,7 +323,8 @@ TEST(Cli, EvaluateUnderMpirunGivesTheSingleProcessTable) {
       " -np 2 --oversubscribe " + PUSHTAMP_CLI + " evaluate --out " + (dir / "mpi").string() + args);
   ASSERT_EQ(mpi.exit_code(), 0) << mpi.output;
   // only rank 0 prints, once
-  const nlohmann::json j = nlohmann::json::parse(mpi.output.substr(mpi.output.find('{')));
+  const nlohmann::json j = pushtamp::testing_support::JsonLineOf(mpi.output);
+  ASSERT_TRUE(j.is_object());
   EXPECT_EQ(mpi.output.find("\"files\"", mpi.output.find("\"files\"") + 1), std::string::npos) << mpi.output;
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir / "mpi" / "summary.json"));
   EXPECT_EQ(summary["ranks"], 2);

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/json_output.h"
 #include "tests/support/test_support.h"
 
 namespace {
@@ -193,7 +194,8 @@ TEST(DatasetMpi, TwoRanksWriteTheSingleProcessFile) {
       std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + PUSHTAMP_MPIRUN +
       " -np 2 --oversubscribe " + PUSHTAMP_CLI + args + (dir / "mpi.jsonl").string());
   ASSERT_EQ(mpi.exit_code(), 0) << mpi.output;
-  const nlohmann::json j = nlohmann::json::parse(mpi.output.substr(mpi.output.find('{')));
+  const nlohmann::json j = pushtamp::testing_support::JsonLineOf(mpi.output);
+  ASSERT_TRUE(j.is_object());
   EXPECT_EQ(j["ranks"], 2);
   EXPECT_EQ(j["unsolvable"].get<int>() + j["solved"].get<int>(), 5);
   EXPECT_EQ(Read(dir / "one.jsonl"), Read(dir / "mpi.jsonl"));
