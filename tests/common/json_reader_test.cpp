@@ -13,14 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::ErrorOf;
 
 TEST(JsonReader, NamesFileAndFieldPath) {
   const json j = json::parse(R"({"a": {"b": [1, "x", 3]}, "n": "five"})");

@@ -20,14 +20,7 @@ fs::path Dir() { return testing_support::ProcessTempDir("pushtamp_dataset_progre
 const json kArguments = {{"blocks", 3}, {"count", 10}, {"generator", "uniform"}, {"first_seed", 7},
                          {"time_limit_s", 5.0}, {"keep_solvable", false}, {"region", ""}};
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing_support::ErrorOf;
 
 TEST(DatasetProgress, SavedProgressLoadsBack) {
   const fs::path p = Dir() / "a.progress";

@@ -13,18 +13,12 @@
 #include "engine/robot/inverse_kinematics.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::record::testing {
 
 // what the pushtamp::Error f throws says, or "" when it throws none
-inline std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using pushtamp::testing_support::ErrorOf;
 
 inline const robot::RobotModel& Model() {
   static const robot::RobotModel model = robot::RobotModel::LoadDefault();

@@ -9,11 +9,14 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 #include <gtest/gtest.h>
+
+#include "engine/common/error.h"
 
 namespace pushtamp::testing_support {
 
@@ -60,6 +63,16 @@ inline std::filesystem::path ProcessTempDir(const std::string& prefix) {
   const std::filesystem::path d = TestTempDir() / prefix;
   std::filesystem::create_directories(d);
   return d;
+}
+
+// the message of the pushtamp::Error that f throws, or "" when it throws none
+inline std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const pushtamp::Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace pushtamp::testing_support
