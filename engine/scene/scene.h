@@ -51,7 +51,7 @@ struct RobotStart {
 
 // how a scene was made, kept for reproducibility
 struct Provenance {
-  std::string generator;  // "uniform", "interlock", or "" for hand-made
+  std::string generator;  // "uniform", "interlock", "cluster", "dropped", or "" for hand-made
   unsigned long long seed = 0;
 };
 

@@ -82,8 +82,9 @@ scene::Scene GenerateDropped(int num_blocks, std::uint64_t seed, const scene::Ge
     bool complete = true;
     for (int i = 0; i < num_blocks && complete; ++i) complete = DropOne(s, empty, i, seed, attempt, c, r);
     if (!complete) continue;
+    // the walls stay where the physics left them (within the tolerance of nominal): set back, a
+    // wall could overlap a cube resting against it
     for (scene::Box& b : s.blocks) SnapFlat(b, c);
-    s.walls = empty.walls;
     if (report) *report = r;
     return s;
   }

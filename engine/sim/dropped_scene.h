@@ -22,8 +22,9 @@ struct DropReport {
 // everything rests. a release is kept when every cube then lies flat on the floor inside the bin
 // and no wall moved; otherwise that cube is released again elsewhere, and after
 // config.drop.tries_per_cube refused releases the scene starts again. the cubes are finally
-// snapped exactly flat (they were within the tolerances) and the walls set back to their nominal
-// poses. the same seed and config give the same scene. throws after max_attempts scenes.
+// snapped exactly flat (they were within the tolerances); the walls keep the poses the physics
+// left them in (within config.drop.wall_tolerance_m of nominal). the same seed and config give the
+// same scene. throws after max_attempts scenes.
 scene::Scene GenerateDropped(int num_blocks, std::uint64_t seed, const scene::GeneratorConfig& config,
                              DropReport* report = nullptr);
 

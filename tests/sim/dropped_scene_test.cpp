@@ -41,7 +41,12 @@ TEST(DroppedScene, EveryCubeLiesFlatOnTheFloorInsideTheBinApartFromTheOthers) {
         EXPECT_FALSE(scene::FootprintsOverlap(s.blocks[i], s.blocks[j], -0.002)) << seed << ": " << i << "/" << j;
       }
     }
-    EXPECT_EQ(scene::ToJson(s)["walls"], scene::ToJson(scene::EmptyScene(Config()))["walls"]);
+    // no wall was shoved: each within the tolerance of its nominal pose
+    const scene::Scene empty = scene::EmptyScene(Config());
+    ASSERT_EQ(s.walls.size(), empty.walls.size());
+    for (size_t i = 0; i < s.walls.size(); ++i) {
+      EXPECT_LE((s.walls[i].p_WB - empty.walls[i].p_WB).norm(), Config().drop.wall_tolerance_m) << s.walls[i].name;
+    }
   }
 }
 
