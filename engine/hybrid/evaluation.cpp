@@ -88,12 +88,18 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
 
 // the scene of an item from the run's generator, settled in physics with the robot at home
 scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridWorld& world) {
+  // the item's region is the uniform generator's centred square, or the square cubes are dropped over
   scene::GeneratorConfig g = scene::DefaultGeneratorConfig();
-  g.centre_region_m = {item.region_m, item.region_m};
-  g.drop.square_m = item.region_m;
-  scene::Scene s = o.generator == "cluster" ? scene::GenerateCluster(item.cubes, item.seed, scene::DefaultGeneratorConfig())
-                   : o.generator == "dropped" ? sim::GenerateDropped(item.cubes, item.seed, g)
-                                              : scene::GenerateUniform(item.cubes, item.seed, g);
+  scene::Scene s;
+  if (o.generator == "cluster") {
+    s = scene::GenerateCluster(item.cubes, item.seed, g);
+  } else if (o.generator == "dropped") {
+    g.drop.square_m = item.region_m;
+    s = sim::GenerateDropped(item.cubes, item.seed, g);
+  } else {
+    g.centre_region_m = {item.region_m, item.region_m};
+    s = scene::GenerateUniform(item.cubes, item.seed, g);
+  }
   sim::World sim(s, &world.model->tree);
   sim.SetRobotPositions(world.oracle->Home(s));
   sim.Settle(o.settle_s);
