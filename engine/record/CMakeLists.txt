@@ -20,7 +20,7 @@ find_package(BZip2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core)
 
 add_library(pushtamp_record action.cpp action_parse.cpp bag.cpp bag_check.cpp default_actions.cpp recorder.cpp recording.cpp replay.cpp)
-set_source_files_properties(bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
+set_source_files_properties(bag.cpp PROPERTIES COMPILE_OPTIONS "-std=gnu++17" SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(pushtamp_record SYSTEM PRIVATE
   ${ROSBAG_INCLUDE_DIR} ${SENSOR_MSGS_INCLUDE_DIR} ${PLUGINLIB_INCLUDE_DIR} ${CLASS_LOADER_INCLUDE_DIR}
   ${RCPPUTILS_INCLUDE_DIR} ${RCUTILS_INCLUDE_DIR} ${AMENT_INDEX_CPP_INCLUDE_DIR})

@@ -6,3 +6,4 @@ find_program(PUSHTAMP_MPIRUN mpirun REQUIRED)
 target_compile_definitions(test_cli PRIVATE PUSHTAMP_CLI="$<TARGET_FILE:pushtamp>" PUSHTAMP_MPIRUN="${PUSHTAMP_MPIRUN}")
 add_dependencies(test_cli pushtamp)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+set_target_properties(test_cli PROPERTIES UNITY_BUILD OFF)  # its test files share helper names

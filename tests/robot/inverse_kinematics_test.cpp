@@ -11,20 +11,20 @@
 namespace pushtamp::robot {
 namespace {
 
-const RobotModel& Panda() {
+const RobotModel& PandaModel() {
   static const RobotModel m = RobotModel::LoadDefault();
   return m;
 }
 
 Eigen::VectorXd StartSeed() {
   const Eigen::VectorXd q_arm = (Eigen::VectorXd(7) << 0, 0, 0, -0.5, 0, 0.5, 0).finished();
-  return Panda().FullPositions(q_arm, 0.0);
+  return PandaModel().FullPositions(q_arm, 0.0);
 }
 
 // 1000 random top-down tool poses over the bin interior; the gripper is symmetric under a half
 // turn, so yaws in [-pi/2, pi/2] cover every distinct top grasp
 TEST(InverseKinematics, TopDownPosesOverTheBin) {
-  const RobotModel& m = Panda();
+  const RobotModel& m = PandaModel();
   const InverseKinematics ik(m.tree, m.base_link, m.tool_link);
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> ux(0.39, 0.61), uy(-0.17, 0.17), uz(0.02, 0.20), uyaw(-M_PI / 2, M_PI / 2);
@@ -55,7 +55,7 @@ TEST(InverseKinematics, TopDownPosesOverTheBin) {
 }
 
 TEST(InverseKinematics, UnreachablePoseFails) {
-  const RobotModel& m = Panda();
+  const RobotModel& m = PandaModel();
   const InverseKinematics ik(m.tree, m.base_link, m.tool_link);
   IkOptions options;
   options.max_attempts = 5;
@@ -66,7 +66,7 @@ TEST(InverseKinematics, UnreachablePoseFails) {
 }
 
 TEST(InverseKinematics, SameSeedSameAnswer) {
-  const RobotModel& m = Panda();
+  const RobotModel& m = PandaModel();
   const InverseKinematics ik(m.tree, m.base_link, m.tool_link);
   IkOptions options;
   options.seed = 9;

@@ -18,7 +18,7 @@ std::filesystem::path Write(const std::string& name, const std::string& text) {
 }
 
 // the message of the error the file gives, "" when it loads
-std::string ErrorOf(const std::string& text) {
+std::string DemoConfigErrorOf(const std::string& text) {
   try {
     LoadDemoConfig(Write("demo.json", text));
   } catch (const Error& e) {
@@ -46,14 +46,14 @@ TEST(DemoConfig, BudgetIsOptional) {
 
 TEST(DemoConfig, BadFieldsAreNamed) {
   const std::string ok = R"("generator": "interlock", "settle_s": 1.0)";
-  EXPECT_NE(ErrorOf(R"({"generator": "spiral", "blocks": 5, "seed": 0, "settle_s": 1.0})").find("'generator'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{" + ok + R"(, "blocks": 0, "seed": 0})").find("'blocks'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{" + ok + R"(, "blocks": 4294967301, "seed": 0})").find("'blocks'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{" + ok + R"(, "blocks": 5, "seed": -1})").find("'seed'"), std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"generator": "interlock", "blocks": 5, "seed": 0, "settle_s": 1e9})").find("'settle_s'"),
+  EXPECT_NE(DemoConfigErrorOf(R"({"generator": "spiral", "blocks": 5, "seed": 0, "settle_s": 1.0})").find("'generator'"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf("{" + ok + R"(, "blocks": 0, "seed": 0})").find("'blocks'"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf("{" + ok + R"(, "blocks": 4294967301, "seed": 0})").find("'blocks'"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf("{" + ok + R"(, "blocks": 5, "seed": -1})").find("'seed'"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf(R"({"generator": "interlock", "blocks": 5, "seed": 0, "settle_s": 1e9})").find("'settle_s'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("{" + ok + R"(, "blocks": 5, "seed": 0, "budget_s": 0})").find("'budget_s'"), std::string::npos);
-  EXPECT_NE(ErrorOf("{" + ok + R"(, "blocks": 5})").find("demo.json"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf("{" + ok + R"(, "blocks": 5, "seed": 0, "budget_s": 0})").find("'budget_s'"), std::string::npos);
+  EXPECT_NE(DemoConfigErrorOf("{" + ok + R"(, "blocks": 5})").find("demo.json"), std::string::npos);
 }
 
 }  // namespace
