@@ -53,12 +53,20 @@ class BasicJobQueue {
   void CancelAll();
   // running or finished but not yet applied
   bool busy(const std::string& name) const;
+  // finished (its work returned or threw) but not yet applied
+  bool finished(const std::string& name) const;
   bool idle() const;
   std::vector<std::string> Busy() const;
   // called on a job's worker before its work, with the job's name (tests hold a job in flight
   // with it, so that what the ui does meanwhile does not depend on the machine's speed); set it
   // before submitting, nullptr clears it
   void SetBeforeWork(std::function<void(const std::string&)> hook);
+  // called on a job's worker where its work passes a named point (the hybrid panel's job:
+  // "optimistic plan", each time the solver has one), with the job's and the point's names, so
+  // that a test can hold the job there as with SetBeforeWork; nullptr clears it
+  void SetAtPoint(std::function<void(const std::string& job, const std::string& point)> hook);
+  // on a job's worker: runs the at-point hook, if one is set
+  void AtPoint(const std::string& job, const std::string& point) const;
   // applies finished jobs' results in the order they finished (ui thread, once a frame);
   // returns how many were applied
   int ApplyFinished(State& state);
@@ -76,6 +84,7 @@ class BasicJobQueue {
   std::vector<std::unique_ptr<Job>> jobs_;
   long finished_ = 0;
   std::function<void(const std::string&)> before_work_;  // guarded by mutex_
+  std::function<void(const std::string&, const std::string&)> at_point_;  // guarded by mutex_
 };
 
 // the studio's queue: results are applied to its state, a job's failure goes to its log
@@ -149,6 +158,32 @@ bool BasicJobQueue<State>::busy(const std::string& name) const {
     if (job->name == name) return true;
   }
   return false;
+}
+
+template <class State>
+bool BasicJobQueue<State>::finished(const std::string& name) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& job : jobs_) {
+    if (job->name == name && job->done) return true;
+  }
+  return false;
+}
+
+template <class State>
+void BasicJobQueue<State>::SetAtPoint(std::function<void(const std::string&, const std::string&)> hook) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  at_point_ = std::move(hook);
+}
+
+template <class State>
+void BasicJobQueue<State>::AtPoint(const std::string& job, const std::string& point) const {
+  // called outside the lock: the hook may wait
+  std::function<void(const std::string&, const std::string&)> hook;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    hook = at_point_;
+  }
+  if (hook) hook(job, point);
 }
 
 template <class State>

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "tests/support/worker_gate.h"
 
 namespace pushtamp::ui {
 namespace {
@@ -22,6 +25,7 @@ struct FakeState {
   std::vector<std::string> applied;
 };
 using Queue = BasicJobQueue<FakeState>;
+using Gate = pushtamp::testing_support::WorkerGate;
 
 // applies finished jobs until `n` have been applied in all; fails after 30 s
 void ApplyUntil(Queue& q, FakeState& s, int n) {
@@ -136,25 +140,92 @@ TEST(JobQueue, CancelStopsAJobThatChecksItsFlag) {
 }
 
 TEST(JobQueue, ManyJobsAtOnceEachAppliedOnceInFinishingOrder) {
+  std::atomic<int> ran{0};  // outlives the queue's jobs
   Queue q;
   FakeState s;
-  std::atomic<int> ran{0};
   constexpr int kJobs = 16;
+  // each job waits at a gate of its own; destroyed before the queue, so the queue never joins a
+  // job that still waits
+  struct Gates {
+    std::vector<std::shared_ptr<Gate>> g;
+    ~Gates() {
+      for (auto& x : g) x->Open();
+    }
+  } gates;
   for (int i = 0; i < kJobs; ++i) {
     const std::string name = "job" + std::to_string(i);
-    ASSERT_TRUE(q.Submit(name, [&ran, name](const CancelFlag&) -> Queue::Apply {
+    auto gate = std::make_shared<Gate>();
+    gates.g.push_back(gate);
+    ASSERT_TRUE(q.Submit(name, [&ran, gate, name](const CancelFlag&) -> Queue::Apply {
+      gate->Hold();
       ++ran;
       return [name](FakeState& st) { st.applied.push_back(name); };
     }));
-    // apply some while others are still being submitted
-    if (i % 4 == 3) q.ApplyFinished(s);
   }
-  ApplyUntil(q, s, kJobs - static_cast<int>(s.applied.size()));
+  // let them go one by one in an order unlike the submission order, each once the one before has
+  // finished; half of them are applied in one call while the rest still wait, then the rest in one
+  const std::vector<int> order = {5, 11, 0, 15, 3, 8, 14, 1, 9, 6, 12, 2, 10, 7, 13, 4};
+  std::vector<std::string> finishing;
+  for (int k = 0; k < kJobs; ++k) {
+    const std::string name = "job" + std::to_string(order[k]);
+    EXPECT_FALSE(q.finished(name));
+    gates.g[order[k]]->Open();
+    const auto start = std::chrono::steady_clock::now();
+    while (!q.finished(name)) {
+      ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30)) << name << " did not finish";
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    finishing.push_back(name);
+    if (k == kJobs / 2 - 1) {
+      EXPECT_EQ(q.ApplyFinished(s), kJobs / 2);
+      EXPECT_EQ(s.applied, finishing);
+      EXPECT_FALSE(q.finished(name));  // applied: gone from the queue
+    }
+  }
+  EXPECT_EQ(q.ApplyFinished(s), kJobs / 2);
+  EXPECT_EQ(s.applied, finishing);
   EXPECT_EQ(ran.load(), kJobs);
-  std::vector<std::string> sorted = s.applied;
-  std::sort(sorted.begin(), sorted.end());
-  EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  EXPECT_EQ(s.applied.size(), static_cast<size_t>(kJobs));
+  EXPECT_TRUE(q.idle());
+}
+
+// the at-point hook: on the job's worker, with the names the job passes, where the work passes
+// them; a job held there has not finished
+TEST(JobQueue, TheAtPointHookHoldsAJobWhereItsWorkSaysSo) {
+  std::atomic<bool> hooked_elsewhere{false}, before_point{false}, after_point{false};  // outlive the job
+  const std::thread::id ui = std::this_thread::get_id();
+  Queue q;
+  FakeState s;
+  auto gate = std::make_shared<Gate>();
+  // destroyed before the queue: whatever happens, the job is let go before it is joined
+  struct OpenAtExit {
+    std::shared_ptr<Gate> gate;
+    ~OpenAtExit() { gate->Open(); }
+  } open_at_exit{gate};
+  q.SetAtPoint([&, gate](const std::string& job, const std::string& point) {
+    if (job != "solve" || point != "plan") return;
+    hooked_elsewhere = std::this_thread::get_id() != ui;
+    gate->Hold();
+  });
+  ASSERT_TRUE(q.Submit("solve", [&q, &before_point, &after_point](const CancelFlag&) -> Queue::Apply {
+    before_point = true;
+    q.AtPoint("solve", "other");
+    q.AtPoint("solve", "plan");
+    after_point = true;
+    return [](FakeState& st) { st.applied.push_back("solve"); };
+  }));
+  ASSERT_TRUE(gate->WaitHeld());
+  EXPECT_TRUE(hooked_elsewhere);
+  EXPECT_TRUE(before_point);
+  EXPECT_FALSE(after_point);
+  EXPECT_FALSE(q.finished("solve"));
+  EXPECT_EQ(q.ApplyFinished(s), 0);
+  gate->Open();
+  ApplyUntil(q, s, 1);
+  EXPECT_TRUE(after_point);
+  EXPECT_EQ(s.applied, std::vector<std::string>{"solve"});
+  // cleared: AtPoint does nothing
+  q.SetAtPoint(nullptr);
+  q.AtPoint("solve", "plan");
 }
 
 TEST(JobQueue, ShutdownCancelsAndWaitsAndDropsResults) {
