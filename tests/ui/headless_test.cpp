@@ -1,8 +1,11 @@
 // the studio's ui run headless (egl + imgui's opengl3 backend) with scripted mouse and keys.
 // the golden crop of the push panel is rewritten with PUSHTAMP_UPDATE_GOLDENS=1.
+#include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include <unistd.h>
 
@@ -180,20 +183,39 @@ TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
 #endif
   ASSERT_TRUE(s.studio->push_backend().available()) << s.studio->push_backend().status();
   const scene::Scene before = s.studio->scene();
-  // Execute runs the push on a worker: frames go on meanwhile and the scene stays as it was
-  // until the result is applied
+  // Execute runs the push on a worker, held there until the test lets it go: frames go on
+  // meanwhile, the button is disabled and the scene stays as it was until the result is applied
+  auto gate = std::make_shared<testing_support::WorkerGate>();
+  s.studio->jobs().SetBeforeWork([gate](const std::string& name) {
+    if (name == "push.execute") gate->Hold();
+  });
+  struct Release {
+    Shared& s;
+    std::shared_ptr<testing_support::WorkerGate> gate;
+    ~Release() {
+      gate->Open();
+      s.studio->jobs().SetBeforeWork(nullptr);
+    }
+  } release{s, gate};
   Play(R"({"steps": [{"do": "click", "widget": "push.execute"}]})");
-  int frames_while_executing = 0;
-  while (s.studio->state().executing_push()) {
+  ASSERT_TRUE(gate->WaitHeld()) << "no push.execute job started";
+  const int frames = s.driver->frames();
+  for (int k = 0; k < 5; ++k) {
+    Play(R"({"steps": [{"do": "frames", "count": 1}]})");
+    ASSERT_TRUE(s.studio->state().executing_push());
     EXPECT_EQ(s.studio->num_pushes(), 0);
     for (size_t i = 0; i < before.blocks.size(); ++i) {
       EXPECT_TRUE(s.studio->scene().blocks[i].p_WB.isApprox(before.blocks[i].p_WB, 1e-12));
     }
     ASSERT_FALSE(s.studio->widgets().Find("push.execute")->enabled);
-    Play(R"({"steps": [{"do": "frames", "count": 1}]})");
-    ++frames_while_executing;
   }
-  EXPECT_GT(frames_while_executing, 0);
+  EXPECT_EQ(s.driver->frames(), frames + 5);
+  // let it go (and the pushes below run unheld): its result lands
+  s.studio->jobs().SetBeforeWork(nullptr);
+  gate->Open();
+  Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 120}]})");
+  EXPECT_FALSE(s.studio->state().executing_push());
+  EXPECT_TRUE(s.studio->widgets().Find("push.execute")->enabled);
   ASSERT_EQ(s.studio->num_pushes(), 1);
   const PushOutcome first = *s.studio->last_push();
   // the script step waits for it; the same push from the same scene gives the same result
@@ -437,32 +459,98 @@ TEST(HeadlessStudio, PlanPanelListsStepsAndPlaysATrajectory) {
 namespace pushtamp::ui {
 namespace {
 
-// the real solver (engine/tamp) through the panel: the solve finishes while frames keep coming,
-// and the plan of a scene it solves (uniform, 4 blocks, seed 1: solved by the cli too) alternates
-// pick and place with trajectories. no plan is a failure.
+// what the held plan backend below shares with its test
+struct SolveWatch {
+  testing_support::WorkerGate gate;
+  const std::thread::id ui = std::this_thread::get_id();  // the test's thread draws the frames
+  std::atomic<bool> started{false}, on_ui_thread{false};
+};
+
+// the engine's plan backend, held at the start of its solve until the gate opens; it notes a
+// call on the ui thread instead of holding there (a solve there would block the frames)
+class HeldPlanBackend : public PlanBackend {
+ public:
+  HeldPlanBackend(std::unique_ptr<PlanBackend> inner, std::shared_ptr<SolveWatch> watch)
+      : inner_(std::move(inner)), watch_(std::move(watch)) {}
+  bool available() const override { return inner_->available(); }
+  std::string status() const override { return inner_->status(); }
+  double time_limit_s() const override { return inner_->time_limit_s(); }
+  void Start(const scene::Scene& scene) override {
+    if (std::this_thread::get_id() == watch_->ui) watch_->on_ui_thread = true;
+    watch_->started = true;
+    if (!watch_->on_ui_thread) watch_->gate.Hold();
+    inner_->Start(scene);
+  }
+  bool Step() override {
+    if (std::this_thread::get_id() == watch_->ui) watch_->on_ui_thread = true;
+    return inner_->Step();
+  }
+  Plan Result() override { return inner_->Result(); }
+  std::string Progress() const override { return inner_->Progress(); }
+  void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
+                  std::vector<std::string>* bindings) const override {
+    inner_->Introspect(optimistic_plan, stream_plan, bindings);
+  }
+
+ private:
+  std::unique_ptr<PlanBackend> inner_;
+  std::shared_ptr<SolveWatch> watch_;
+};
+
+// the real solver (engine/tamp) through the panel: the solve runs on a worker (held there, the
+// ui draws frames and says it solves), and the plan of a scene it solves (uniform, 4 blocks,
+// seed 1: solved by the cli too) alternates pick and place with trajectories. no plan is a failure.
 TEST(HeadlessStudio, PlanPanelRunsTheTampSolver) {
-  Shared& s = Get();
+  Shared& shared = Get();
 #ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
-  ASSERT_FALSE(s.studio->plan_backend().available());
+  ASSERT_FALSE(shared.studio->plan_backend().available());
   return;
 #endif
-  ASSERT_TRUE(s.studio->plan_backend().available()) << s.studio->plan_backend().status();
-  const int frames = s.driver->frames();
-  Play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
-           {"do": "click", "widget": "plan.solve"}, {"do": "wait_plan", "timeout_s": 90}]})");
-  EXPECT_FALSE(s.studio->solving());
-  EXPECT_GT(s.driver->frames(), frames + 5);
-  ASSERT_FALSE(s.studio->plan().actions.empty()) << "solver found no plan: " << s.studio->plan().summary;
-  const Plan& plan = s.studio->plan();
+  // a studio of its own over the held backend
+  auto watch = std::make_shared<SolveWatch>();
+  Studio studio(DefaultStudioConfig(), kScene, MakePushBackend, [watch](const robot::RobotModel& robot) {
+    return std::make_unique<HeldPlanBackend>(MakePlanBackend(robot), watch);
+  });
+  // whatever happens below, the worker is let go before the studio joins it
+  struct OpenAtExit {
+    std::shared_ptr<SolveWatch> watch;
+    ~OpenAtExit() { watch->gate.Open(); }
+  } open_at_exit{watch};
+  auto play = [&](const std::string& json) {
+    RunScript(ParseScript(nlohmann::json::parse(json), "tamp.json"), *shared.driver, studio);
+  };
+  ASSERT_TRUE(studio.plan_backend().available()) << studio.plan_backend().status();
+  play(R"({"steps": [{"do": "generate", "generator": "uniform", "blocks": 4, "seed": 1},
+           {"do": "show_panel", "title": "Plan"}, {"do": "click", "widget": "plan.solve"}]})");
+  // the solve waits at its start, on a worker: the ui thread's frames go on and show it solving
+  const auto start = std::chrono::steady_clock::now();
+  while (!watch->started && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(watch->started) << "the click started no solve";
+  ASSERT_FALSE(watch->on_ui_thread) << "the solve ran on the ui thread";
+  ASSERT_TRUE(watch->gate.WaitHeld());
+  const int frames = shared.driver->frames();
+  play(R"({"steps": [{"do": "frames", "count": 10}]})");
+  EXPECT_EQ(shared.driver->frames(), frames + 10);
+  EXPECT_TRUE(studio.solving());
+  EXPECT_NE(studio.widgets().Find("plan.cancel"), nullptr) << "the plan panel does not say it solves";
+  EXPECT_TRUE(studio.plan().actions.empty());
+  watch->gate.Open();
+  play(R"({"steps": [{"do": "wait_plan", "timeout_s": 90}]})");
+  EXPECT_FALSE(studio.solving());
+  EXPECT_FALSE(watch->on_ui_thread) << "a solver step ran on the ui thread";
+  ASSERT_FALSE(studio.plan().actions.empty()) << "solver found no plan: " << studio.plan().summary;
+  const Plan& plan = studio.plan();
   EXPECT_EQ(plan.actions.size(), 8u);
   for (size_t i = 0; i < plan.actions.size(); ++i) {
     EXPECT_EQ(plan.actions[i].name, i % 2 == 0 ? "pick" : "place");
     EXPECT_FALSE(plan.actions[i].trajectory.empty());
   }
-  const Eigen::VectorXd q0 = s.studio->DisplayedRobotPositions();
-  Play(R"({"steps": [{"do": "step_plan", "count": 3}]})");
-  EXPECT_EQ(s.studio->plan_step(), 3);
-  EXPECT_GT((s.studio->DisplayedRobotPositions() - q0).norm(), 1e-6);
+  const Eigen::VectorXd q0 = studio.DisplayedRobotPositions();
+  play(R"({"steps": [{"do": "step_plan", "count": 3}]})");
+  EXPECT_EQ(studio.plan_step(), 3);
+  EXPECT_GT((studio.DisplayedRobotPositions() - q0).norm(), 1e-6);
 }
 
 }  // namespace
