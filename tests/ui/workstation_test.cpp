@@ -99,12 +99,14 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
   EXPECT_EQ(r.studio->num_pushes(), 0);
   ASSERT_NE(r.studio->widgets().Find("pusher.verdict"), nullptr);
 
-  // apply commits exactly the previewed scene
+  // apply commits exactly the previewed scene (and resets the preview: `p` dangles after it)
   const scene::Scene previewed = p.push.after;
+  const bool previewed_valid = p.push.valid;
   r.Play(R"({"steps": [{"do": "pusher.apply"}, {"do": "frames", "count": 2}]})");
+  EXPECT_FALSE(s.pusher.preview.has_value());
   EXPECT_EQ(r.studio->num_pushes(), 1);
   EXPECT_TRUE(SameBlocks(s.scene, previewed));
-  if (p.push.valid) {
+  if (previewed_valid) {
     EXPECT_FALSE(SameBlocks(s.scene, before));
   }
   // and undo in the push panel takes it back
