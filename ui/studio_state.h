@@ -62,6 +62,7 @@ struct PlanView {
   int total_steps() const;
 };
 
+struct MetricsTable;  // ui/metrics_csv.h
 class StudioState;
 template <class State>
 class BasicJobQueue;
@@ -124,6 +125,8 @@ class StudioState {
   } hybrid_settings;
 
   std::string metrics_path;  // the training monitor's metrics.csv
+  // the table the training monitor shows: its last read of the file (null before the first)
+  std::shared_ptr<const MetricsTable> metrics;
 
   // the studio's job queue (set by the Studio)
   JobQueue* jobs = nullptr;

@@ -242,14 +242,22 @@ TEST(Workstation, TrainingMonitorReadsAGrowingMetricsFile) {
   }
   r.Play(R"({"steps": [{"do": "monitor.open", "path": ")" + csv.string() + R"("}, {"do": "frames", "count": 2}]})");
   ASSERT_NE(r.studio->widgets().Find("monitor.plot.mean_return"), nullptr);
-  EXPECT_EQ(ReadMetricsCsv(csv).rows(), 2);  // the unfinished row is left out
+  // what the panel shows: the unfinished row is left out
+  const StudioState& s = r.studio->state();
+  ASSERT_TRUE(s.metrics);
+  ASSERT_EQ(s.metrics->rows(), 2);
+  EXPECT_FLOAT_EQ(s.metrics->columns[s.metrics->Find("success_rate")].back(), 0.6F);
+  ASSERT_NE(r.studio->widgets().Find("monitor.rows"), nullptr);
   {
     std::ofstream out(csv, std::ios::app);
     out << ",-1.0,0.7\n4,400,0.5,0.9\n";
   }
+  // the panel stats the file every 0.5 s of studio time (40 frames: 0.67 s) and reads it again
   r.Play(R"({"steps": [{"do": "frames", "count": 40}, {"do": "wait_idle", "timeout_s": 10}]})");
-  const MetricsTable t = ReadMetricsCsv(csv);
-  EXPECT_EQ(t.rows(), 4);
+  ASSERT_TRUE(s.metrics);
+  const MetricsTable& t = *s.metrics;
+  ASSERT_EQ(t.rows(), 4);
+  EXPECT_FLOAT_EQ(t.columns[t.Find("mean_return")][2], -1.0F);
   EXPECT_FLOAT_EQ(t.columns[t.Find("success_rate")].back(), 0.9F);
   EXPECT_THROW(ReadMetricsCsv(dir / "missing.csv"), Error);
 }

@@ -36,19 +36,20 @@ class MonitorPanel : public Panel {
     RecordWidget(s, "monitor.reload");
     Poll(s, jobs);
     if (!error_.empty()) StatusText(s, false, error_);
-    if (!table_ || table_->rows() == 0) {
+    const std::shared_ptr<const MetricsTable> table = s.metrics;
+    if (!table || table->rows() == 0) {
       ImGui::TextDisabled(path_[0] ? "no rows yet" : "the path of a run's metrics.csv (pushtamp train-pusher --out DIR)");
       return;
     }
-    ImGui::Text("%d updates", table_->rows());
+    ImGui::Text("%d updates", table->rows());
     RecordWidget(s, "monitor.rows");
     ImGui::BeginChild("##plots");
     const float width = std::max(ImGui::GetContentRegionAvail().x * 0.5f - 8.0f, 60.0f);
     int shown = 0;
-    for (size_t c = 0; c < table_->names.size(); ++c) {
-      const std::string& name = table_->names[c];
+    for (size_t c = 0; c < table->names.size(); ++c) {
+      const std::string& name = table->names[c];
       if (name == "update" || name == "global_step") continue;
-      const std::vector<float>& col = table_->columns[c];
+      const std::vector<float>& col = table->columns[c];
       float lo = INFINITY, hi = -INFINITY;
       for (float x : col) {
         if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
@@ -80,9 +81,9 @@ class MonitorPanel : public Panel {
     loaded_size_ = static_cast<long long>(size);
     jobs.Submit("monitor", [this, path](const CancelFlag&) -> JobQueue::Apply {
       try {
-        auto table = std::make_shared<MetricsTable>(ReadMetricsCsv(path));
-        return [this, table](StudioState&) {
-          table_ = table;
+        auto table = std::make_shared<const MetricsTable>(ReadMetricsCsv(path));
+        return [this, table](StudioState& st) {
+          st.metrics = table;
           error_.clear();
         };
       } catch (const std::exception& e) {
@@ -97,7 +98,6 @@ class MonitorPanel : public Panel {
   std::string shown_path_;
   long long loaded_size_ = -1;
   double last_poll_s_ = -1.0;
-  std::shared_ptr<MetricsTable> table_;
   std::string error_;
 };
 
