@@ -190,8 +190,7 @@ class GatedPlanBackend : public PlanBackend {
 // the plan panel's solve runs on a worker: frames keep coming and the live solver is shown
 TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
 #ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
-  Rig& r = Get();
-  ASSERT_FALSE(r.studio->plan_backend().available());
+  ASSERT_FALSE(Get().studio->plan_backend().available());
   return;
 #endif
   // a studio of its own over the gated backend
