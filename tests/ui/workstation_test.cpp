@@ -58,10 +58,28 @@ bool SameBlocks(const scene::Scene& a, const scene::Scene& b) {
   return true;
 }
 
-#ifdef PUSHTAMP_TEST_UI_HAVE_PUSHER
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+// built without engine/pusher and engine/hybrid (PUSHTAMP_TEST_UI_HAVE_PUSHER unset: see
+// tests/ui/CMakeLists.txt): the studio has neither panel and a script step aimed at one fails
+// saying so; the test checks that much and ends as not run, so the absence shows in every run
+void ExpectNoPusherPanels(Rig& r) {
+  EXPECT_FALSE(r.studio->ShowPanel("Pusher"));
+  EXPECT_FALSE(r.studio->ShowPanel("Hybrid"));
+  try {
+    r.Play(R"({"steps": [{"do": "pusher.select", "kind": "heuristic"}]})");
+    ADD_FAILURE() << "pusher.select went through without a pusher panel";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no panel 'Pusher'"), std::string::npos) << e.what();
+  }
+}
+#endif
 
 TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
   Rig& r = Get();
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+  ExpectNoPusherPanels(r);
+  GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
+#endif
   r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "pusher.select", "kind": "learned", "timeout_s": 300},
            {"do": "pusher.propose", "timeout_s": 300}]})");
@@ -116,6 +134,10 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
 
 TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   Rig& r = Get();
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+  ExpectNoPusherPanels(r);
+  GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
+#endif
   r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "hybrid.start", "pusher": "heuristic", "budget_s": 600, "timeout_s": 300}]})");
   const StudioState& s = r.studio->state();
@@ -145,8 +167,6 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   EXPECT_FALSE(SameBlocks(s.scene, initial));
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
 }
-
-#endif
 
 // holds a solve mid-way: the worker waits in Hold until the test opens the gate
 using Gate = pushtamp::testing_support::WorkerGate;
