@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -37,6 +38,22 @@ struct Rig {
   void Play(const std::string& json) {
     RunScript(ParseScript(nlohmann::json::parse(json), "workstation.json"), *driver, *studio);
   }
+  void Frame() { driver->RunFrame(*studio); }
+  // a click by hand (a script's click may wait for the job it starts), then the frame the panel
+  // acts in
+  void ClickByHand(const std::string& name) {
+    Frame();
+    const WidgetRect* w = studio->widgets().Find(name);
+    ASSERT_NE(w, nullptr) << name;
+    ASSERT_TRUE(w->enabled) << name;
+    driver->MoveMouse(w->cx(), w->cy());
+    Frame();
+    driver->SetMouseButton(0, true);
+    Frame();
+    driver->SetMouseButton(0, false);
+    Frame();
+    Frame();
+  }
 };
 
 Rig& Get() {
@@ -57,6 +74,9 @@ bool SameBlocks(const scene::Scene& a, const scene::Scene& b) {
   }
   return true;
 }
+
+// holds a job mid-way: the worker waits in Hold until the test opens the gate
+using Gate = pushtamp::testing_support::WorkerGate;
 
 #ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
 // built without engine/pusher and engine/hybrid (PUSHTAMP_TEST_UI_HAVE_PUSHER unset: see
@@ -143,33 +163,65 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   const StudioState& s = r.studio->state();
   ASSERT_TRUE(s.hybrid.started);
   EXPECT_EQ(s.hybrid.next_stage, "solve");
+  // the first time the solver has an optimistic plan, the run is held there (on its worker, in
+  // the solve) until the panel has been seen to show it, whatever the machine's speed
+  auto gate = std::make_shared<Gate>();
+  r.studio->jobs().SetAtPoint([gate](const std::string& job, const std::string& point) {
+    if (job == "hybrid" && point == "optimistic plan" && !gate->held) gate->Hold();
+  });
+  struct Release {
+    Rig& r;
+    std::shared_ptr<Gate> gate;
+    ~Release() {
+      gate->Open();
+      r.studio->jobs().SetAtPoint(nullptr);
+    }
+  } release{r, gate};
   const scene::Scene initial = s.scene;
-  // one stage per step until the run ends (the interlock needs at least one push)
+  // one stage per step until the run ends (the interlock needs at least one push); clicked by
+  // hand, as a script's hybrid.step would wait for the held job
   int steps = 0;
+  bool seen_held = false;
   while (!s.hybrid.done && steps < 40) {
     const std::string next = s.hybrid.next_stage;
-    r.Play(R"({"steps": [{"do": "hybrid.step", "timeout_s": 300}]})");
+    r.ClickByHand("hybrid.step");
+    if (HasFatalFailure()) return;
     ++steps;
+    const auto start = std::chrono::steady_clock::now();
+    while (r.studio->jobs().busy("hybrid")) {
+      ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(300)) << "the hybrid step " << next;
+      if (gate->held && !seen_held) {
+        // held with the plan in the live box: every frame shows it
+        seen_held = true;
+        const int before = s.hybrid.live_frames_with_plan;
+        for (int k = 0; k < 3; ++k) r.Frame();
+        EXPECT_EQ(s.hybrid.live_frames_with_plan, before + 3) << "stage " << next;
+        const WidgetRect* shown = r.studio->widgets().Find("live.optimistic_plan");
+        ASSERT_NE(shown, nullptr) << "the hybrid panel draws no live optimistic plan while the solve is held";
+        EXPECT_TRUE(shown->enabled) << "the live optimistic plan is empty while the solver has one";
+        gate->Open();
+      }
+      // at most 20 frames a second while the worker works (as a script's waiting frames)
+      r.Frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    r.Frame();
     EXPECT_EQ(s.hybrid.last_stage, next);
   }
   ASSERT_TRUE(s.hybrid.done);
+  EXPECT_TRUE(seen_held) << "no solve of the run had an optimistic plan";
   EXPECT_TRUE(s.hybrid.success) << s.hybrid.outcome;
   EXPECT_EQ(s.hybrid.blocks_on_plate, static_cast<int>(initial.blocks.size())) << s.hybrid.outcome;
   EXPECT_EQ(s.hybrid.num_blocks, static_cast<int>(initial.blocks.size()));
   EXPECT_GE(s.hybrid.pushes.size(), 1u);
   EXPECT_EQ(s.hybrid.stages.front(), "start");
   EXPECT_EQ(s.hybrid.stages.back(), "execute");
-  // the solver's optimistic plan reached the panel while it solved
-  EXPECT_GT(s.hybrid.live_frames_with_plan, 0);
   // the final plan plays in the 3d view over the scene the pushes left
   EXPECT_FALSE(r.studio->plan().actions.empty());
   EXPECT_TRUE(r.studio->playing());
   EXPECT_FALSE(SameBlocks(s.scene, initial));
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
 }
-
-// holds a solve mid-way: the worker waits in Hold until the test opens the gate
-using Gate = pushtamp::testing_support::WorkerGate;
 
 // the engine's plan backend, paused at the start of the step after the first one that left an
 // optimistic plan (so that plan has been handed to the panel) until the gate opens: the panel

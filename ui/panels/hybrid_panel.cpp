@@ -205,12 +205,13 @@ class HybridPanel : public Panel {
     std::shared_ptr<LiveSolverBox> live = live_;
     s.log.Info("hybrid: starting on a copy of the scene (" + kind + " pusher, " + std::to_string(config.budget_s).substr(0, 4) +
                " s budget)");
-    jobs.Submit("hybrid", [run, keep, kind, scene, config, live](const CancelFlag& cancel) -> JobQueue::Apply {
+    JobQueue* queue = &jobs;  // outlives its jobs (it joins them)
+    jobs.Submit("hybrid", [run, keep, kind, scene, config, live, queue](const CancelFlag& cancel) -> JobQueue::Apply {
       run->world = keep ? keep : MakePusherWorld(kind == "none" ? "random" : kind, "");
       run->pusher_kind = kind;
       run->planner = std::make_unique<hybrid::HybridPlanner>(*run->world->world.oracle,
                                                              kind == "none" ? nullptr : run->world->pusher.get(), config, 1);
-      run->planner->set_solve_watcher([live, cancel](const tamp::StreamSolver& solver) {
+      run->planner->set_solve_watcher([live, cancel, queue](const tamp::StreamSolver& solver) {
         LiveSolver l;
         l.active = true;
         l.optimistic_plan = solver.optimistic_plan();
@@ -218,7 +219,10 @@ class HybridPanel : public Panel {
         l.bindings = solver.bindings();
         const tamp::Statistics& st = solver.statistics();
         l.progress = std::to_string(st.iterations) + " iterations, " + std::to_string(st.searches) + " searches";
+        const bool has_plan = !l.optimistic_plan.empty();
         live->Set(std::move(l));
+        // the live box holds an optimistic plan: a test may hold the solve here (JobQueue::SetAtPoint)
+        if (has_plan) queue->AtPoint("hybrid", "optimistic plan");
         return !cancel.cancelled();
       });
       run->planner->initialize(scene);
