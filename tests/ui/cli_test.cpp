@@ -89,7 +89,7 @@ TEST(StudioCli, ScriptWithUnknownActionFailsBeforeAnyGl) {
   EXPECT_NE(r.output.find("steps[0].do"), std::string::npos) << r.output;
 }
 
-// ci: the windowed app under a virtual x server renders at least 30 frames
+// ci: the windowed app under a virtual x server renders the 30 frames asked for
 TEST(StudioCli, WindowUnderXvfbRendersThirtyFrames) {
   REQUIRE_STUDIO();
   ASSERT_EQ(RunShell("command -v xvfb-run").status, 0) << "xvfb-run not installed (scripts/setup installs it)";
@@ -99,7 +99,7 @@ TEST(StudioCli, WindowUnderXvfbRendersThirtyFrames) {
                               " --frames 30 --no-vsync --json --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = LastJsonLine(r.output);
-  EXPECT_GE(j["frames"].get<int>(), 30) << r.output;
+  EXPECT_EQ(j["frames"].get<int>(), 30) << r.output;
   const cv::Mat img = cv::imread(shot.string());
   ASSERT_FALSE(img.empty());
   // not a blank window: the panels put many distinct colours on screen
