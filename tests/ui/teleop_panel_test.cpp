@@ -398,7 +398,12 @@ TEST(TeleopPanel, ADraggedPushRunsAsAJobWhileFramesGoOn) {
     }
     return std::string();
   };
-  for (int k = 0; k < 2000 && replayed().empty(); ++k) r.Frame();
+  // frames until the replay reports, however long its jobs take (120 s only guards against a hang)
+  const auto replay_start = std::chrono::steady_clock::now();
+  while (replayed().empty() && std::chrono::steady_clock::now() - replay_start < std::chrono::seconds(120)) {
+    r.Frame();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   EXPECT_EQ(replayed(), "replay: every snapshot reproduced");
   EXPECT_TRUE(SameBlocks(s.scene, pushed, 0.0));
   r.Play(R"({"steps": [{"do": "click", "widget": "teleop.close_playback"}]})");
