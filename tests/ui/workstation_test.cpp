@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -37,6 +38,22 @@ struct Rig {
   void Play(const std::string& json) {
     RunScript(ParseScript(nlohmann::json::parse(json), "workstation.json"), *driver, *studio);
   }
+  void Frame() { driver->RunFrame(*studio); }
+  // a click by hand (a script's click may wait for the job it starts), then the frame the panel
+  // acts in
+  void ClickByHand(const std::string& name) {
+    Frame();
+    const WidgetRect* w = studio->widgets().Find(name);
+    ASSERT_NE(w, nullptr) << name;
+    ASSERT_TRUE(w->enabled) << name;
+    driver->MoveMouse(w->cx(), w->cy());
+    Frame();
+    driver->SetMouseButton(0, true);
+    Frame();
+    driver->SetMouseButton(0, false);
+    Frame();
+    Frame();
+  }
 };
 
 Rig& Get() {
@@ -58,10 +75,31 @@ bool SameBlocks(const scene::Scene& a, const scene::Scene& b) {
   return true;
 }
 
-#ifdef PUSHTAMP_TEST_UI_HAVE_PUSHER
+// holds a job mid-way: the worker waits in Hold until the test opens the gate
+using Gate = pushtamp::testing_support::WorkerGate;
+
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+// built without engine/pusher and engine/hybrid (PUSHTAMP_TEST_UI_HAVE_PUSHER unset: see
+// tests/ui/CMakeLists.txt): the studio has neither panel and a script step aimed at one fails
+// saying so; the test checks that much and ends as not run, so the absence shows in every run
+void ExpectNoPusherPanels(Rig& r) {
+  EXPECT_FALSE(r.studio->ShowPanel("Pusher"));
+  EXPECT_FALSE(r.studio->ShowPanel("Hybrid"));
+  try {
+    r.Play(R"({"steps": [{"do": "pusher.select", "kind": "heuristic"}]})");
+    ADD_FAILURE() << "pusher.select went through without a pusher panel";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no panel 'Pusher'"), std::string::npos) << e.what();
+  }
+}
+#endif
 
 TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
   Rig& r = Get();
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+  ExpectNoPusherPanels(r);
+  GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
+#endif
   r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "pusher.select", "kind": "learned", "timeout_s": 300},
            {"do": "pusher.propose", "timeout_s": 300}]})");
@@ -99,12 +137,14 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
   EXPECT_EQ(r.studio->num_pushes(), 0);
   ASSERT_NE(r.studio->widgets().Find("pusher.verdict"), nullptr);
 
-  // apply commits exactly the previewed scene
+  // apply commits exactly the previewed scene (and resets the preview: `p` dangles after it)
   const scene::Scene previewed = p.push.after;
+  const bool previewed_valid = p.push.valid;
   r.Play(R"({"steps": [{"do": "pusher.apply"}, {"do": "frames", "count": 2}]})");
+  EXPECT_FALSE(s.pusher.preview.has_value());
   EXPECT_EQ(r.studio->num_pushes(), 1);
   EXPECT_TRUE(SameBlocks(s.scene, previewed));
-  if (p.push.valid) {
+  if (previewed_valid) {
     EXPECT_FALSE(SameBlocks(s.scene, before));
   }
   // and undo in the push panel takes it back
@@ -114,40 +154,74 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
 
 TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   Rig& r = Get();
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+  ExpectNoPusherPanels(r);
+  GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
+#endif
   r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
            {"do": "hybrid.start", "pusher": "heuristic", "budget_s": 600, "timeout_s": 300}]})");
   const StudioState& s = r.studio->state();
   ASSERT_TRUE(s.hybrid.started);
   EXPECT_EQ(s.hybrid.next_stage, "solve");
+  // the first time the solver has an optimistic plan, the run is held there (on its worker, in
+  // the solve) until the panel has been seen to show it, whatever the machine's speed
+  auto gate = std::make_shared<Gate>();
+  r.studio->jobs().SetAtPoint([gate](const std::string& job, const std::string& point) {
+    if (job == "hybrid" && point == "optimistic plan" && !gate->held) gate->Hold();
+  });
+  struct Release {
+    Rig& r;
+    std::shared_ptr<Gate> gate;
+    ~Release() {
+      gate->Open();
+      r.studio->jobs().SetAtPoint(nullptr);
+    }
+  } release{r, gate};
   const scene::Scene initial = s.scene;
-  // one stage per step until the run ends (the interlock needs at least one push)
+  // one stage per step until the run ends (the interlock needs at least one push); clicked by
+  // hand, as a script's hybrid.step would wait for the held job
   int steps = 0;
+  bool seen_held = false;
   while (!s.hybrid.done && steps < 40) {
     const std::string next = s.hybrid.next_stage;
-    r.Play(R"({"steps": [{"do": "hybrid.step", "timeout_s": 300}]})");
+    r.ClickByHand("hybrid.step");
+    if (HasFatalFailure()) return;
     ++steps;
+    const auto start = std::chrono::steady_clock::now();
+    while (r.studio->jobs().busy("hybrid")) {
+      ASSERT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(300)) << "the hybrid step " << next;
+      if (gate->held && !seen_held) {
+        // held with the plan in the live box: every frame shows it
+        seen_held = true;
+        const int before = s.hybrid.live_frames_with_plan;
+        for (int k = 0; k < 3; ++k) r.Frame();
+        EXPECT_EQ(s.hybrid.live_frames_with_plan, before + 3) << "stage " << next;
+        const WidgetRect* shown = r.studio->widgets().Find("live.optimistic_plan");
+        ASSERT_NE(shown, nullptr) << "the hybrid panel draws no live optimistic plan while the solve is held";
+        EXPECT_TRUE(shown->enabled) << "the live optimistic plan is empty while the solver has one";
+        gate->Open();
+      }
+      // at most 20 frames a second while the worker works (as a script's waiting frames)
+      r.Frame();
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    r.Frame();
     EXPECT_EQ(s.hybrid.last_stage, next);
   }
   ASSERT_TRUE(s.hybrid.done);
+  EXPECT_TRUE(seen_held) << "no solve of the run had an optimistic plan";
   EXPECT_TRUE(s.hybrid.success) << s.hybrid.outcome;
   EXPECT_EQ(s.hybrid.blocks_on_plate, static_cast<int>(initial.blocks.size())) << s.hybrid.outcome;
   EXPECT_EQ(s.hybrid.num_blocks, static_cast<int>(initial.blocks.size()));
   EXPECT_GE(s.hybrid.pushes.size(), 1u);
   EXPECT_EQ(s.hybrid.stages.front(), "start");
   EXPECT_EQ(s.hybrid.stages.back(), "execute");
-  // the solver's optimistic plan reached the panel while it solved
-  EXPECT_GT(s.hybrid.live_frames_with_plan, 0);
   // the final plan plays in the 3d view over the scene the pushes left
   EXPECT_FALSE(r.studio->plan().actions.empty());
   EXPECT_TRUE(r.studio->playing());
   EXPECT_FALSE(SameBlocks(s.scene, initial));
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
 }
-
-#endif
-
-// holds a solve mid-way: the worker waits in Hold until the test opens the gate
-using Gate = pushtamp::testing_support::WorkerGate;
 
 // the engine's plan backend, paused at the start of the step after the first one that left an
 // optimistic plan (so that plan has been handed to the panel) until the gate opens: the panel
@@ -188,8 +262,7 @@ class GatedPlanBackend : public PlanBackend {
 // the plan panel's solve runs on a worker: frames keep coming and the live solver is shown
 TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
 #ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
-  Rig& r = Get();
-  ASSERT_FALSE(r.studio->plan_backend().available());
+  ASSERT_FALSE(Get().studio->plan_backend().available());
   return;
 #endif
   // a studio of its own over the gated backend
@@ -240,14 +313,22 @@ TEST(Workstation, TrainingMonitorReadsAGrowingMetricsFile) {
   }
   r.Play(R"({"steps": [{"do": "monitor.open", "path": ")" + csv.string() + R"("}, {"do": "frames", "count": 2}]})");
   ASSERT_NE(r.studio->widgets().Find("monitor.plot.mean_return"), nullptr);
-  EXPECT_EQ(ReadMetricsCsv(csv).rows(), 2);  // the unfinished row is left out
+  // what the panel shows: the unfinished row is left out
+  const StudioState& s = r.studio->state();
+  ASSERT_TRUE(s.metrics);
+  ASSERT_EQ(s.metrics->rows(), 2);
+  EXPECT_FLOAT_EQ(s.metrics->columns[s.metrics->Find("success_rate")].back(), 0.6F);
+  ASSERT_NE(r.studio->widgets().Find("monitor.rows"), nullptr);
   {
     std::ofstream out(csv, std::ios::app);
     out << ",-1.0,0.7\n4,400,0.5,0.9\n";
   }
+  // the panel stats the file every 0.5 s of studio time (40 frames: 0.67 s) and reads it again
   r.Play(R"({"steps": [{"do": "frames", "count": 40}, {"do": "wait_idle", "timeout_s": 10}]})");
-  const MetricsTable t = ReadMetricsCsv(csv);
-  EXPECT_EQ(t.rows(), 4);
+  ASSERT_TRUE(s.metrics);
+  const MetricsTable& t = *s.metrics;
+  ASSERT_EQ(t.rows(), 4);
+  EXPECT_FLOAT_EQ(t.columns[t.Find("mean_return")][2], -1.0F);
   EXPECT_FLOAT_EQ(t.columns[t.Find("success_rate")].back(), 0.9F);
   EXPECT_THROW(ReadMetricsCsv(dir / "missing.csv"), Error);
 }
