@@ -17,4 +17,3 @@ endif()
 if(TARGET test_ui AND PUSHTAMP_UI_WITH_PUSHER AND TARGET pushtamp_hybrid AND PUSHTAMP_UI_WITH_PUSH AND PUSHTAMP_UI_WITH_TAMP)
   target_compile_definitions(test_ui PRIVATE PUSHTAMP_TEST_UI_HAVE_PUSHER=1)
 endif()
-set_target_properties(test_ui PROPERTIES UNITY_BUILD OFF)  # its test files share helper names

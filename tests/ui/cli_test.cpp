@@ -13,16 +13,13 @@
 #include <opencv2/imgproc.hpp>
 #include <sys/wait.h>
 #include "tests/support/test_support.h"
+#include "tests/ui/ui_test_support.h"
 
 namespace {
+using pushtamp::ui::ui_tests::TempDir;
+using pushtamp::ui::ui_tests::kScene;
 
 namespace fs = std::filesystem;
-
-// a folder of this process's own, so parallel test runs do not share files
-fs::path TempDir() {
-  static const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_ui_test_");
-  return dir;
-}
 
 using pushtamp::testing_support::RunShell;
 using pushtamp::testing_support::ShellRun;
@@ -37,8 +34,6 @@ std::string Studio() {
 #define REQUIRE_STUDIO()                                            \
   const std::string studio = Studio();                              \
   ASSERT_FALSE(studio.empty()) << "pushtamp-studio not built (tests/ui/CMakeLists.txt builds it first)"
-
-const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 
 nlohmann::json LastJsonLine(const std::string& output) {
   const size_t start = output.rfind("\n{");

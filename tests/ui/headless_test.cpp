@@ -23,19 +23,15 @@
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
 #include "tests/support/worker_gate.h"
+#include "tests/ui/ui_test_support.h"
 
 namespace pushtamp::ui {
 namespace {
+using ui_tests::TempDir;
+using ui_tests::kScene;
 
 namespace fs = std::filesystem;
 
-// a folder of this process's own, so parallel test runs do not share files
-fs::path TempDir() {
-  static const fs::path dir = testing_support::ProcessTempDir("pushtamp_ui_test_");
-  return dir;
-}
-
-const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 const fs::path kGolden = fs::path(PUSHTAMP_TEST_DATA_DIR) / "golden" / "push_grid.png";
 
 // one driver and studio for the whole binary: llvmpipe start-up and mesh loading are slow

@@ -11,17 +11,13 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "tests/support/test_support.h"
+#include "tests/ui/ui_test_support.h"
 
 namespace pushtamp::ui {
 namespace {
+using ui_tests::TempDir;
 
 namespace fs = std::filesystem;
-
-// a folder of this process's own, so parallel test runs do not share files
-fs::path TempDir() {
-  static const fs::path dir = testing_support::ProcessTempDir("pushtamp_ui_test_");
-  return dir;
-}
 
 nlohmann::json DefaultJson() {
   std::ifstream in(AssetPath("config/studio.json"));

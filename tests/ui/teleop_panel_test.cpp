@@ -23,16 +23,16 @@
 #include "engine/record/replay.h"
 #include "tests/support/test_support.h"
 #include "tests/support/worker_gate.h"
+#include "tests/ui/ui_test_support.h"
 #include "ui/headless.h"
 #include "ui/keys.h"
 #include "ui/script.h"
 #include "ui/studio.h"
 
 namespace {
+using pushtamp::ui::ui_tests::kScene;
 
 namespace fs = std::filesystem;
-
-const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 
 nlohmann::json Click(const std::string& widget) { return {{"do", "click"}, {"widget", widget}}; }
 

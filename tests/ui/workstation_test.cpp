@@ -24,13 +24,13 @@
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
 #include "tests/support/worker_gate.h"
+#include "tests/ui/ui_test_support.h"
 
 namespace pushtamp::ui {
 namespace {
+using ui_tests::kScene;
 
 namespace fs = std::filesystem;
-
-const std::string kScene = std::string(PUSHTAMP_TEST_DATA_DIR) + "/data/scene.json";
 
 struct Rig {
   std::unique_ptr<HeadlessDriver> driver;
@@ -56,7 +56,7 @@ struct Rig {
   }
 };
 
-Rig& Get() {
+Rig& GetRig() {
   static Rig r = [] {
     Rig x;
     const StudioConfig config = DefaultStudioConfig();
@@ -95,7 +95,7 @@ void ExpectNoPusherPanels(Rig& r) {
 #endif
 
 TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
-  Rig& r = Get();
+  Rig& r = GetRig();
 #ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
   ExpectNoPusherPanels(r);
   GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
@@ -153,7 +153,7 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
 }
 
 TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
-  Rig& r = Get();
+  Rig& r = GetRig();
 #ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
   ExpectNoPusherPanels(r);
   GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
@@ -262,7 +262,7 @@ class GatedPlanBackend : public PlanBackend {
 // the plan panel's solve runs on a worker: frames keep coming and the live solver is shown
 TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
 #ifndef PUSHTAMP_TEST_UI_HAVE_TAMP
-  ASSERT_FALSE(Get().studio->plan_backend().available());
+  ASSERT_FALSE(GetRig().studio->plan_backend().available());
   return;
 #endif
   // a studio of its own over the gated backend
@@ -304,7 +304,7 @@ TEST(Workstation, PlanSolveRunsInTheBackgroundAndShowsTheOptimisticPlan) {
 }
 
 TEST(Workstation, TrainingMonitorReadsAGrowingMetricsFile) {
-  Rig& r = Get();
+  Rig& r = GetRig();
   const fs::path dir = testing_support::ProcessTempDir("pushtamp_ui_monitor_");
   const fs::path csv = dir / "metrics.csv";
   {
