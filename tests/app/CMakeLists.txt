@@ -8,4 +8,3 @@ add_dependencies(test_cli pushtamp)
 # the cli's tests hold the suite's longest runs (training and dataset kills, evaluate under mpirun):
 # a higher cost starts them first in a fresh build, so none of them is the run's tail
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES COST 100)
-set_target_properties(test_cli PROPERTIES UNITY_BUILD OFF)  # its test files share helper names

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli_run.h"
 #include "tests/support/json_output.h"
 #include "tests/support/test_support.h"
 #include "tests/support/tiny_pusher_config.h"
@@ -18,15 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = 0;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun Cli(const std::string& args) {
-  const auto run = pushtamp::testing_support::RunShell(std::string(PUSHTAMP_CLI) + " " + args);
-  return {run.exit_code(), run.output};
-}
+using pushtamp::cli_tests::Cli;
+using pushtamp::cli_tests::CliRun;
 
 fs::path Temp(const std::string& name) { return ::pushtamp::testing_support::TestTempDir() / ("pushtamp_cli_" + name); }
 

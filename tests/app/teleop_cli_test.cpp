@@ -6,27 +6,23 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/app/cli_run.h"
 #include "tests/support/test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = 0;
-  std::string out;
-};
+using pushtamp::cli_tests::Cli;
+using pushtamp::cli_tests::CliRun;
 
-CliRun Cli(const std::string& args) {
-  const auto r = pushtamp::testing_support::RunShell(std::string(PUSHTAMP_CLI) + " " + args);
-  return {r.exit_code(), r.output};
+fs::path TeleopTemp(const std::string& name) {
+  return pushtamp::testing_support::TestTempDir() / ("pushtamp_teleop_" + name);
 }
-
-fs::path Temp(const std::string& name) { return pushtamp::testing_support::TestTempDir() / ("pushtamp_teleop_" + name); }
 
 // a scene with one cube at the bin centre
 fs::path OneCubeScene() {
-  const fs::path p = Temp("scene.json");
+  const fs::path p = TeleopTemp("scene.json");
   const CliRun gen = Cli("scene --generate uniform --blocks 1 --seed 2 --out " + p.string());
   EXPECT_EQ(gen.code, 0) << gen.out;
   nlohmann::json j = nlohmann::json::parse(std::ifstream(p));
@@ -37,7 +33,7 @@ fs::path OneCubeScene() {
 
 // jogs, a move over the cube, down, grasp, lift, release, and a push
 fs::path Script() {
-  const fs::path p = Temp("script.jsonl");
+  const fs::path p = TeleopTemp("script.jsonl");
   std::ofstream s(p);
   s << "# open, joint jogs\n"
     << R"({"type": "gripper", "finger_m": 0.04})" << "\n"
@@ -54,7 +50,7 @@ fs::path Script() {
 }
 
 TEST(TeleopCli, ARecordedSessionReplaysAndRosbagReadsIt) {
-  const fs::path scene = OneCubeScene(), script = Script(), bag = Temp("session.bag");
+  const fs::path scene = OneCubeScene(), script = Script(), bag = TeleopTemp("session.bag");
   const CliRun t = Cli("teleop " + scene.string() + " --script " + script.string() + " --record " + bag.string() +
                     " --observe --json");
   ASSERT_EQ(t.code, 0) << t.out;
@@ -77,7 +73,7 @@ TEST(TeleopCli, ARecordedSessionReplaysAndRosbagReadsIt) {
 
 TEST(TeleopCli, ARecordedHybridRunReplays) {
   // the default demo scene (interlock, 5 cubes, seed 0): the solver fails, one push, the plan runs
-  const fs::path scene = Temp("interlock.json"), bag = Temp("hybrid.bag");
+  const fs::path scene = TeleopTemp("interlock.json"), bag = TeleopTemp("hybrid.bag");
   ASSERT_EQ(Cli("scene --generate interlock --blocks 5 --seed 0 --out " + scene.string()).code, 0);
   const CliRun h = Cli("hybrid " + scene.string() + " --record " + bag.string() + " --json");
   ASSERT_EQ(h.code, 0) << h.out;
@@ -94,22 +90,22 @@ TEST(TeleopCli, ARecordedHybridRunReplays) {
 }
 
 TEST(TeleopCli, BadInputNamesTheFile) {
-  const fs::path missing = Temp("missing.bag");
+  const fs::path missing = TeleopTemp("missing.bag");
   CliRun r = Cli("replay " + missing.string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find(missing.string()), std::string::npos) << r.out;
-  const fs::path junk = Temp("junk.bag");
+  const fs::path junk = TeleopTemp("junk.bag");
   std::ofstream(junk) << "#ROSBAG V2.0\nnot really";
   r = Cli("replay " + junk.string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find(junk.string()), std::string::npos) << r.out;
-  const fs::path scene = OneCubeScene(), script = Temp("bad.jsonl");
+  const fs::path scene = OneCubeScene(), script = TeleopTemp("bad.jsonl");
   std::ofstream(script) << R"({"type": "jog_joint", "joint": 0, "delta_rad": 0.1})" << "\n{\"type\": \n";
   r = Cli("teleop " + scene.string() + " --script " + script.string());
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find(script.string() + ":2"), std::string::npos) << r.out;
   // a malformed action is found before any runs: recorded too, the error names the line, no bag
-  const fs::path later = Temp("bad_later.jsonl"), bag = Temp("bad_later.bag");
+  const fs::path later = TeleopTemp("bad_later.jsonl"), bag = TeleopTemp("bad_later.bag");
   std::ofstream(later) << R"({"type": "jog_joint", "joint": 0, "delta_rad": 0.1})" << "\n"
                        << R"({"type": "jog_joint", "joint": 9, "delta_rad": 0.1})" << "\n";
   r = Cli("teleop " + scene.string() + " --script " + later.string() + " --record " + bag.string());

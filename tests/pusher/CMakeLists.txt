@@ -9,4 +9,3 @@ pushtamp_add_test(test_pusher
     scene_dataset_test.cpp
     training_test.cpp
   LIBS pushtamp_pusher)
-set_target_properties(test_pusher PROPERTIES UNITY_BUILD OFF)  # its test files share helper names

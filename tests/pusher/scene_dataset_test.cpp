@@ -12,10 +12,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path Dir() { return testing_support::ProcessTempDir("pushtamp_dataset_test_"); }
+fs::path SceneDatasetDir() { return testing_support::ProcessTempDir("pushtamp_dataset_test_"); }
 
 TEST(SceneDataset, ReadsEveryLineWithItsSeedAndScene) {
-  const fs::path p = testing::WriteDataset(Dir() / "two.jsonl", {testing::Interlock2x2(), testing::OneBlock(0.5, 0.0)});
+  const fs::path p = testing::WriteDataset(SceneDatasetDir() / "two.jsonl", {testing::Interlock2x2(), testing::OneBlock(0.5, 0.0)});
   const std::vector<DatasetScene> d = LoadSceneDataset(p);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_EQ(d[0].seed, 0u);
@@ -26,7 +26,7 @@ TEST(SceneDataset, ReadsEveryLineWithItsSeedAndScene) {
 }
 
 TEST(SceneDataset, MalformedLineNamesFileAndLine) {
-  const fs::path p = Dir() / "bad.jsonl";
+  const fs::path p = SceneDatasetDir() / "bad.jsonl";
   testing::WriteDataset(p, {testing::Interlock2x2()});
   { std::ofstream(p, std::ios::app) << "{\"seed\": 4, \"scene\": \n"; }
   try {
@@ -38,10 +38,10 @@ TEST(SceneDataset, MalformedLineNamesFileAndLine) {
 }
 
 TEST(SceneDataset, LineWithoutSceneOrWithBadSceneIsAnError) {
-  const fs::path p = Dir() / "noscene.jsonl";
+  const fs::path p = SceneDatasetDir() / "noscene.jsonl";
   { std::ofstream(p) << "{\"seed\": 1}\n"; }
   EXPECT_THROW(LoadSceneDataset(p), Error);
-  const fs::path q = Dir() / "badscene.jsonl";
+  const fs::path q = SceneDatasetDir() / "badscene.jsonl";
   { std::ofstream(q) << "{\"seed\": 1, \"scene\": {\"schema_version\": 1}}\n"; }
   try {
     LoadSceneDataset(q);
@@ -61,10 +61,10 @@ TEST(SceneDataset, MissingFileNamesIt) {
 }
 
 TEST(SceneDataset, SameSeedInTwoFilesIsRefused) {
-  const fs::path a = testing::WriteDataset(Dir() / "a.jsonl", {testing::Interlock2x2()});
-  const fs::path b = testing::WriteDataset(Dir() / "b.jsonl", {testing::Interlock2x2(0.3)});
+  const fs::path a = testing::WriteDataset(SceneDatasetDir() / "a.jsonl", {testing::Interlock2x2()});
+  const fs::path b = testing::WriteDataset(SceneDatasetDir() / "b.jsonl", {testing::Interlock2x2(0.3)});
   EXPECT_THROW(LoadSceneDatasets({a.string(), b.string()}), Error);
-  const fs::path c = testing::WriteDataset(Dir() / "c.jsonl", {testing::Interlock2x2(0.3)}, "other");
+  const fs::path c = testing::WriteDataset(SceneDatasetDir() / "c.jsonl", {testing::Interlock2x2(0.3)}, "other");
   EXPECT_EQ(LoadSceneDatasets({a.string(), c.string()}).size(), 2u);
 }
 

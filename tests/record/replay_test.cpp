@@ -21,7 +21,7 @@ using testing::ErrorOf;
 using testing::Cubes;
 using testing::Model;
 
-std::filesystem::path Temp(const std::string& name) { return testing_support::TestTempDir() / name; }
+std::filesystem::path ReplayTemp(const std::string& name) { return testing_support::TestTempDir() / name; }
 
 // the pick session recorded to path, from a state a few jogs into the session
 void RecordPickSession(const std::filesystem::path& path) {
@@ -48,7 +48,7 @@ void CopyBag(const std::filesystem::path& from, const std::filesystem::path& to,
 
 
 TEST(Replay, ATeleoperationDemoReplaysWithEverySnapshotReproduced) {
-  const auto path = Temp("pushtamp_replay_pick.bag");
+  const auto path = ReplayTemp("pushtamp_replay_pick.bag");
   RecordPickSession(path);
   ActionContext context;
   const ReplayReport r = Replay(path, Model(), context);
@@ -73,8 +73,8 @@ TEST(Replay, ATeleoperationDemoReplaysWithEverySnapshotReproduced) {
 }
 
 TEST(Replay, AChangedSnapshotIsReportedAsNotReproduced) {
-  const auto path = Temp("pushtamp_replay_src.bag");
-  const auto tampered = Temp("pushtamp_replay_tampered.bag");
+  const auto path = ReplayTemp("pushtamp_replay_src.bag");
+  const auto tampered = ReplayTemp("pushtamp_replay_tampered.bag");
   RecordPickSession(path);
   // move block_1 by 1 cm in the state after action 5
   CopyBag(path, tampered, [](BagMessage& m) {
@@ -99,7 +99,7 @@ TEST(Replay, AChangedSnapshotIsReportedAsNotReproduced) {
 }
 
 TEST(Replay, BadRecordingsNameTheFile) {
-  const auto path = Temp("pushtamp_replay_bad_src.bag");
+  const auto path = ReplayTemp("pushtamp_replay_bad_src.bag");
   RecordPickSession(path);
   ActionContext context;
   auto expect = [&](const std::filesystem::path& file, const std::string& what) {
@@ -107,29 +107,29 @@ TEST(Replay, BadRecordingsNameTheFile) {
     EXPECT_NE(e.find(file.string()), std::string::npos) << e;
     EXPECT_NE(e.find(what), std::string::npos) << e;
   };
-  expect(Temp("pushtamp_missing.bag"), "no such bag file");
+  expect(ReplayTemp("pushtamp_missing.bag"), "no such bag file");
   // a bag that is not a recording
-  const auto other = Temp("pushtamp_replay_other.bag");
+  const auto other = ReplayTemp("pushtamp_replay_other.bag");
   {
     BagWriter w(other);
     w.WriteText("/chatter", 1.0, "hello");
   }
   expect(other, "not a pushtamp recording");
   // an action dropped: the recording is incomplete
-  const auto dropped = Temp("pushtamp_replay_dropped.bag");
+  const auto dropped = ReplayTemp("pushtamp_replay_dropped.bag");
   CopyBag(path, dropped, [](BagMessage& m) {
     return !(m.topic == kActionTopic && nlohmann::json::parse(m.text)["seq"] == 4);
   });
   expect(dropped, "action 4 is missing");
   // a snapshot that is not json
-  const auto garbled = Temp("pushtamp_replay_garbled.bag");
+  const auto garbled = ReplayTemp("pushtamp_replay_garbled.bag");
   CopyBag(path, garbled, [](BagMessage& m) {
     if (m.topic == kSceneTopic && m.text.find("\"seq\":2") != std::string::npos) m.text = "{\"seq\": 2, \"snapsh";
     return true;
   });
   expect(garbled, "/pushtamp/scene message 2: not json");
   // a bad field in an action, named with its message
-  const auto field = Temp("pushtamp_replay_field.bag");
+  const auto field = ReplayTemp("pushtamp_replay_field.bag");
   CopyBag(path, field, [](BagMessage& m) {
     if (m.topic != kActionTopic) return true;
     nlohmann::json j = nlohmann::json::parse(m.text);
@@ -139,7 +139,7 @@ TEST(Replay, BadRecordingsNameTheFile) {
   });
   expect(field, "action 3: field 'dp_m'");
   // a truncated file
-  const auto cut = Temp("pushtamp_replay_cut.bag");
+  const auto cut = ReplayTemp("pushtamp_replay_cut.bag");
   {
     std::ifstream in(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -155,7 +155,7 @@ TEST(Replay, AManualPushReplaysInBullet) {
   push::PushExecutor executor(Model(), observer, push::DefaultPushConfig(), motion::DefaultMotionConfig());
   ActionContext context;
   context.pusher = [&]() -> push::PushExecutor& { return executor; };
-  const auto path = Temp("pushtamp_replay_push.bag");
+  const auto path = ReplayTemp("pushtamp_replay_push.bag");
   // a cube at the bin centre pushed 6 cm along +y from the cell beside it
   teleop::Teleop t(Model(), Cubes({{0.5, 0.0}}));
   const scene::Scene before = t.Scene();
