@@ -11,9 +11,13 @@
 
 namespace pushtamp::sim {
 
-namespace {
-
+namespace internal {
+// what a bullet body stands for (named here, not in an anonymous namespace: World::Impl holds it)
 enum class Role { kFloor, kWall, kBlock, kPlate, kRobot };
+}  // namespace internal
+using internal::Role;
+
+namespace {
 
 btTransform ToBullet(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.rotation());
