@@ -23,6 +23,7 @@
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
 #include "tests/support/worker_gate.h"
+#include "tests/ui/forwarding_plan_backend.h"
 #include "tests/ui/ui_test_support.h"
 
 namespace pushtamp::ui {
@@ -464,32 +465,22 @@ struct SolveWatch {
 
 // the engine's plan backend, held at the start of its solve until the gate opens; it notes a
 // call on the ui thread instead of holding there (a solve there would block the frames)
-class HeldPlanBackend : public PlanBackend {
+class HeldPlanBackend : public ui_tests::ForwardingPlanBackend {
  public:
   HeldPlanBackend(std::unique_ptr<PlanBackend> inner, std::shared_ptr<SolveWatch> watch)
-      : inner_(std::move(inner)), watch_(std::move(watch)) {}
-  bool available() const override { return inner_->available(); }
-  std::string status() const override { return inner_->status(); }
-  double time_limit_s() const override { return inner_->time_limit_s(); }
+      : ForwardingPlanBackend(std::move(inner)), watch_(std::move(watch)) {}
   void Start(const scene::Scene& scene) override {
     if (std::this_thread::get_id() == watch_->ui) watch_->on_ui_thread = true;
     watch_->started = true;
     if (!watch_->on_ui_thread) watch_->gate.Hold();
-    inner_->Start(scene);
+    ForwardingPlanBackend::Start(scene);
   }
   bool Step() override {
     if (std::this_thread::get_id() == watch_->ui) watch_->on_ui_thread = true;
-    return inner_->Step();
-  }
-  Plan Result() override { return inner_->Result(); }
-  std::string Progress() const override { return inner_->Progress(); }
-  void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
-                  std::vector<std::string>* bindings) const override {
-    inner_->Introspect(optimistic_plan, stream_plan, bindings);
+    return ForwardingPlanBackend::Step();
   }
 
  private:
-  std::unique_ptr<PlanBackend> inner_;
   std::shared_ptr<SolveWatch> watch_;
 };
 

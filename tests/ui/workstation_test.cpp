@@ -24,6 +24,7 @@
 #include "ui/studio.h"
 #include "tests/support/test_support.h"
 #include "tests/support/worker_gate.h"
+#include "tests/ui/forwarding_plan_backend.h"
 #include "tests/ui/ui_test_support.h"
 
 namespace pushtamp::ui {
@@ -227,34 +228,23 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
 // optimistic plan (so that plan has been handed to the panel) until the gate opens: the panel
 // must show it while the solve waits, whatever the machine's speed (a 0.1 s solve may otherwise
 // end before a frame sees it)
-class GatedPlanBackend : public PlanBackend {
+class GatedPlanBackend : public ui_tests::ForwardingPlanBackend {
  public:
   GatedPlanBackend(std::unique_ptr<PlanBackend> inner, std::shared_ptr<Gate> gate)
-      : inner_(std::move(inner)), gate_(std::move(gate)) {}
-  bool available() const override { return inner_->available(); }
-  std::string status() const override { return inner_->status(); }
-  double time_limit_s() const override { return inner_->time_limit_s(); }
-  void Start(const scene::Scene& scene) override { inner_->Start(scene); }
+      : ForwardingPlanBackend(std::move(inner)), gate_(std::move(gate)) {}
   bool Step() override {
     if (hold_next_) {
       hold_next_ = false;
       gate_->Hold();
     }
-    const bool done = inner_->Step();
+    const bool done = ForwardingPlanBackend::Step();
     std::vector<std::string> optimistic, stream, bindings;
-    inner_->Introspect(&optimistic, &stream, &bindings);
+    Introspect(&optimistic, &stream, &bindings);
     if (!optimistic.empty() && !gate_->held) hold_next_ = true;
     return done;
   }
-  Plan Result() override { return inner_->Result(); }
-  std::string Progress() const override { return inner_->Progress(); }
-  void Introspect(std::vector<std::string>* optimistic_plan, std::vector<std::string>* stream_plan,
-                  std::vector<std::string>* bindings) const override {
-    inner_->Introspect(optimistic_plan, stream_plan, bindings);
-  }
 
  private:
-  std::unique_ptr<PlanBackend> inner_;
   std::shared_ptr<Gate> gate_;
   bool hold_next_ = false;
 };
