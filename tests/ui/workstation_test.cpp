@@ -57,16 +57,32 @@ struct Rig {
   }
 };
 
-Rig& GetRig() {
-  static Rig r = [] {
-    Rig x;
-    const StudioConfig config = DefaultStudioConfig();
-    x.driver = std::make_unique<HeadlessDriver>(config.width_px, config.height_px);
-    x.studio = std::make_unique<Studio>(config, kScene);
-    return x;
-  }();
-  return r;
+// the shared rig, made by the first test that asks for it
+std::unique_ptr<Rig>& RigSlot() {
+  static std::unique_ptr<Rig> rig;
+  return rig;
 }
+
+Rig& GetRig() {
+  std::unique_ptr<Rig>& rig = RigSlot();
+  if (!rig) {
+    rig = std::make_unique<Rig>();
+    const StudioConfig config = DefaultStudioConfig();
+    rig->driver = std::make_unique<HeadlessDriver>(config.width_px, config.height_px);
+    rig->studio = std::make_unique<Studio>(config, kScene);
+  }
+  return *rig;
+}
+
+// the shared studio is closed (its jobs cancelled and joined) when the tests end, before the
+// process's exit handlers: libtorch, loaded after the rig was made, is torn down before a static
+// rig would be, and a proposal still running on a worker (the panel proposes again after the last
+// scene change of a test) then crashed inside it (seen under load: a segfault after PASSED)
+class CloseRigAtEnd : public ::testing::Environment {
+ public:
+  void TearDown() override { RigSlot().reset(); }
+};
+[[maybe_unused]] ::testing::Environment* const kCloseRigAtEnd = ::testing::AddGlobalTestEnvironment(new CloseRigAtEnd);
 
 bool SameBlocks(const scene::Scene& a, const scene::Scene& b) {
   if (a.blocks.size() != b.blocks.size()) return false;
