@@ -34,7 +34,7 @@ struct CheckArgs {
 // one solver's verdict on a scene, and what executing its plan gave
 struct Verdict {
   std::string status;
-  bool executed_ok = false;  // SOLVED, and every cube on the plate without a collision
+  bool executed_ok = false;  // SOLVED, and its execution succeeded (tamp::ExecutionResult::succeeded)
   std::string problem;       // the first execution problem
   double cpu_s = 0;
 };
@@ -47,7 +47,7 @@ Verdict Judge(const tamp::Solver& solver, const scene::Scene& s, double limit) {
   v.status = tamp::ToString(r.status);
   if (!r.solved()) return v;
   const tamp::ExecutionResult e = tamp::ExecutePlan(solver.model(), s, r, motion::DefaultMotionConfig());
-  v.executed_ok = e.collisions == 0 && e.all_on_plate();
+  v.executed_ok = e.succeeded();
   if (!e.problems.empty()) v.problem = e.problems.front();
   return v;
 }

@@ -42,21 +42,26 @@ void Run(const SolveArgs& a) {
   }
   if (a.execute && r.solved()) {
     const tamp::ExecutionResult e = tamp::ExecutePlan(solver.model(), s, r, motion::DefaultMotionConfig());
-    result["execution"] = {{"blocks_on_plate", e.blocks_on_plate}, {"collisions", e.collisions}, {"problems", e.problems}};
+    result["execution"] = {{"succeeded", e.succeeded()}, {"blocks_on_plate", e.blocks_on_plate},
+                           {"collisions", e.collisions}, {"problems", e.problems}};
   }
   PrintResult(a.json, result, [&] {
     std::printf("%s (%s, %.3f s, %d searches, %d stream calls)\n", tamp::ToString(r.status), tamp::ToString(algorithm),
                 r.stats.total_s, r.stats.searches, r.stats.stream_calls);
     for (const std::string& step : r.pddl_plan) std::printf("  %s\n", step.c_str());
     if (result.contains("execution")) {
-      std::printf("executed in bullet: %d blocks on the plate, %d colliding samples\n",
+      std::printf("executed in bullet: %s, %d blocks on the plate, %d colliding samples\n",
+                  result["execution"]["succeeded"].get<bool>() ? "succeeded" : "FAILED",
                   result["execution"]["blocks_on_plate"].get<int>(), result["execution"]["collisions"].get<int>());
+      for (const auto& p : result["execution"]["problems"]) std::printf("  problem: %s\n", p.get<std::string>().c_str());
     }
     if (result.contains("plan_written_to")) std::printf("plan written to %s\n", a.plan_out.c_str());
   });
-  // 1: unsolvable (every sampler exhausted), 2: time limit reached
+  // 1: unsolvable (every sampler exhausted), 2: time limit reached, 3: solved, but the plan's
+  // execution in bullet (--execute) did not succeed
   if (r.status == tamp::Status::FAILED) throw ExitStatus{1};
   if (r.status == tamp::Status::TIMEOUT) throw ExitStatus{2};
+  if (result.contains("execution") && !result["execution"]["succeeded"].get<bool>()) throw ExitStatus{3};
 }
 
 }  // namespace

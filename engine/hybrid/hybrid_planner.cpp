@@ -22,9 +22,12 @@ HybridPlanner::HybridPlanner(pusher::PushOracle& oracle, pusher::Pusher* pusher,
 }
 
 double HybridPlanner::elapsed_s() const {
-  const double open =
-      step_started_ ? std::chrono::duration<double>(std::chrono::steady_clock::now() - *step_started_).count() : 0.0;
+  const double open = step_started_ ? std::chrono::duration<double>(Now() - *step_started_).count() : 0.0;
   return worked_s_ + open;
+}
+
+std::chrono::steady_clock::time_point HybridPlanner::Now() const {
+  return clock_ ? clock_() : std::chrono::steady_clock::now();
 }
 
 namespace {
@@ -32,12 +35,13 @@ namespace {
 // counts the time of one initialize() or step() into the planner's worked seconds
 class WorkTimer {
  public:
-  WorkTimer(std::optional<std::chrono::steady_clock::time_point>* started, double* worked)
-      : started_(started), worked_(worked) {
-    *started_ = std::chrono::steady_clock::now();
+  WorkTimer(std::optional<std::chrono::steady_clock::time_point>* started, double* worked,
+            std::function<std::chrono::steady_clock::time_point()> now)
+      : started_(started), worked_(worked), now_(std::move(now)) {
+    *started_ = now_();
   }
   ~WorkTimer() {
-    *worked_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - **started_).count();
+    *worked_ += std::chrono::duration<double>(now_() - **started_).count();
     started_->reset();
   }
   WorkTimer(const WorkTimer&) = delete;
@@ -46,13 +50,14 @@ class WorkTimer {
  private:
   std::optional<std::chrono::steady_clock::time_point>* started_;
   double* worked_;
+  std::function<std::chrono::steady_clock::time_point()> now_;
 };
 
 }  // namespace
 
 StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
   worked_s_ = 0.0;
-  const WorkTimer timer(&step_started_, &worked_s_);
+  const WorkTimer timer(&step_started_, &worked_s_, [this] { return Now(); });
   scene_ = scene;
   pushes_.clear();
   tried_.Clear();
@@ -78,7 +83,7 @@ StepStatus HybridPlanner::Finish(StepStatus status, std::string why) {
 StepStatus HybridPlanner::step() {
   if (!initialized_) throw Error("hybrid planner: step() before initialize()");
   if (status_ != StepStatus::IN_PROGRESS) return status_;
-  const WorkTimer timer(&step_started_, &worked_s_);
+  const WorkTimer timer(&step_started_, &worked_s_, [this] { return Now(); });
   return StepStage();
 }
 
@@ -143,13 +148,15 @@ StepStatus HybridPlanner::StepStage() {
     case Stage::kExecute: {
       execution_ = tamp::ExecutePlan(oracle_.model(), scene_, last_solve_, oracle_.motion());
       scene_ = execution_->scene_after;
-      if (execution_->all_on_plate() && execution_->collisions == 0) {
-        return Finish(StepStatus::SOLVED, "every cube on the plate");
-      }
-      return Finish(StepStatus::FAILED, "the plan's execution left " +
+      // the execution is part of the budget: a run that went over it is no success
+      if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out during the execution");
+      if (execution_->succeeded()) return Finish(StepStatus::SOLVED, "every cube on the plate");
+      const std::string first = execution_->problems.empty() ? "no problem named" : execution_->problems.front();
+      return Finish(StepStatus::FAILED, "the plan's execution failed: " + first + " (" +
                                             std::to_string(scene_.blocks.size() - execution_->blocks_on_plate) +
                                             " cube(s) off the plate, " + std::to_string(execution_->collisions) +
-                                            " colliding sample(s)");
+                                            " colliding sample(s), " + std::to_string(execution_->problems.size()) +
+                                            " problem(s))");
     }
     case Stage::kDone: return status_;
   }

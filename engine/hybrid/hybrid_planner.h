@@ -2,8 +2,9 @@
 
 // the paper's hybrid planner (fig. 2) as a stepping object: solve; while the scene is unsolvable,
 // pushes remain and the budget lasts, ask a pusher for a push, execute it in bullet, observe and
-// solve again; then execute the pick-and-place plan in bullet. SOLVED only when the simulator
-// shows every cube on the plate after execution.
+// solve again; then execute the pick-and-place plan in bullet. SOLVED only when the execution
+// succeeded (tamp::ExecutionResult::succeeded: every cube on the plate, no collision, no
+// problem) within the budget.
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -44,6 +45,11 @@ class HybridPlanner {
   // and ends the run FAILED ("cancelled during the solve"). none by default
   using SolveWatcher = std::function<bool(const tamp::StreamSolver& solver)>;
   void set_solve_watcher(SolveWatcher watcher) { watcher_ = std::move(watcher); }
+  // the clock the budget reads (steady_clock::now by default). for tests: a clock that stands
+  // still or jumps makes a budget's end deterministic. the solver's own deadline (the budget left
+  // when a solve starts) stays on the real clock
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+  void set_clock(Clock clock) { clock_ = std::move(clock); }
   // one stage: a solve, a proposal, a push, or the plan's execution
   StepStatus step();
   // step() until not IN_PROGRESS
@@ -77,6 +83,7 @@ class HybridPlanner {
  private:
   StepStatus Finish(StepStatus status, std::string why);
   double remaining_s() const { return config_.budget_s - elapsed_s(); }
+  std::chrono::steady_clock::time_point Now() const;
 
   pusher::PushOracle& oracle_;
   pusher::Pusher* pusher_;
@@ -101,6 +108,7 @@ class HybridPlanner {
   double worked_s_ = 0.0;
   std::optional<std::chrono::steady_clock::time_point> step_started_;
   SolveWatcher watcher_;
+  Clock clock_;
 };
 
 }  // namespace pushtamp::hybrid

@@ -10,7 +10,8 @@
 
 namespace pushtamp::hybrid {
 
-// success, pushes, invalid_pushes, blocks_on_plate, blocks, seconds, status, outcome, the plan, the pushes
+// success, pushes, invalid_pushes, blocks_on_plate, blocks, seconds, status, outcome, the plan, the
+// execution's collisions and problems, the pushes
 nlohmann::json HybridJson(const HybridPlanner& planner, const std::string& pusher_name);
 
 // dir/push_NN_before.png, push_NN_after.png, final_scene.json, contact_sheet.png; returns their paths

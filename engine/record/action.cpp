@@ -70,7 +70,7 @@ teleop::MoveResult Apply(teleop::Teleop& t, const json& action, const std::strin
     if (plan.home.size() != t.q().size()) throw FieldError(source, "plan.home", "wrong number of joint positions");
     const tamp::ExecutionResult e = tamp::ExecutePlan(t.model(), t.Scene(), plan, context.motion);
     teleop::MoveResult out;
-    out.ok = e.all_on_plate() && e.problems.empty();
+    out.ok = e.succeeded();
     for (const std::string& p : e.problems) out.reason += (out.reason.empty() ? "" : "; ") + p;
     const double dt = t.world().options().time_step_s;
     out.steps = static_cast<int>(std::lround(e.simulated_s / dt));

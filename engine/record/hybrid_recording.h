@@ -51,7 +51,7 @@ inline void HybridRecording::AfterStep(const hybrid::HybridPlanner& planner) {
     action["by"] = "hybrid";
     const tamp::ExecutionResult& e = *planner.execution();
     teleop::MoveResult r;
-    r.ok = e.all_on_plate() && e.problems.empty();
+    r.ok = e.succeeded();
     for (const std::string& s : e.problems) r.reason += (r.reason.empty() ? "" : "; ") + s;
     teleop::Snapshot after = internal::AtHome(t, planner.scene());
     after.q = planner.last_solve().home;

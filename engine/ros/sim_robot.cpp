@@ -76,6 +76,7 @@ void SimRobot::OnTrajectory(const TrajectoryMsg& msg) {
     }
   } catch (const Error& e) {
     RosIo::LogError(std::string("pushtamp-ros-sim: trajectory refused: ") + e.what());
+    problems_.push_back(std::string("trajectory refused: ") + e.what());
   }
 }
 
@@ -95,6 +96,7 @@ void SimRobot::OnGripper(double width_m) {
       held_ = best;
       RosIo::LogInfo("pushtamp-ros-sim: holding " + best);
     } else {
+      // (no problem: the bridge closes the fingers to push, with no cube between them)
       RosIo::LogWarn("pushtamp-ros-sim: gripper closed on nothing");
     }
   } else if (finger > finger_m_ + 1e-4 && held_) {
@@ -212,8 +214,11 @@ void SimRobot::Report() {
     on += on_plate;
     cubes.push_back({{"name", b.name}, {"p_m", {b.p_WB.x(), b.p_WB.y(), b.p_WB.z()}}, {"on_plate", on_plate}});
   }
+  const bool all_on_plate = on == static_cast<int>(now_scene.blocks.size());
+  // the one success rule, as tamp::ExecutionResult::succeeded: every cube on the plate and no problem
   const nlohmann::json r = {{"blocks", now_scene.blocks.size()},     {"on_plate", on},
-                            {"all_on_plate", on == static_cast<int>(now_scene.blocks.size())},
+                            {"all_on_plate", all_on_plate},
+                            {"succeeded", all_on_plate && problems_.empty()}, {"problems", problems_},
                             {"held", held_ ? *held_ : ""},          {"trajectories", trajectories_},
                             {"moving", active_.has_value()},        {"cubes", cubes}};
   const std::string text = r.dump();

@@ -64,6 +64,9 @@ class SimRobot {
   Eigen::VectorXd q_;  // full positions
   double finger_m_ = 0.0, finger_target_m_ = 0.0;
   std::optional<std::string> held_;
+  // what went wrong on the sim's side (a trajectory refused): the report's succeeded needs every
+  // cube on the plate and none of these
+  std::vector<std::string> problems_;
   std::optional<motion::JointTrajectory> active_;
   double active_t_s_ = 0.0;
   int trajectories_ = 0, depth_frames_ = 0;

@@ -1,6 +1,7 @@
 #include "engine/tamp/solver.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
@@ -100,7 +101,7 @@ SolveResult Solver::solve(const scene::Scene& scene, double time_limit_s, Algori
 
 ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
                             const motion::MotionConfig& motion, double check_resolution_rad,
-                            double penetration_tolerance_m) {
+                            double penetration_tolerance_m, double grasp_tolerance_m, double grasp_tolerance_rad) {
   ExecutionResult out;
   out.scene_after = scene;
   if (!plan.solved()) {
@@ -145,10 +146,23 @@ ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& 
     go(s.to, false, tag + " to");
     go(s.approach, false, tag + " approach");
     if (s.action == "pick") {
+      // the block must be where the plan's grasp has it in the tool frame: one moved since the
+      // plan is not glued to the hand at a distance
       const Eigen::Isometry3d X_WT = model.tree.LinkPose(q, model.tool);
-      world.Attach(s.block, model.tool_link, X_WT.inverse() * world.BodyPose(s.block));
-    } else {
+      const Eigen::Isometry3d X_TB = X_WT.inverse() * world.BodyPose(s.block);
+      const double off_m = (X_TB.translation() - s.X_TB.translation()).norm();
+      const double off_rad = Eigen::AngleAxisd(s.X_TB.rotation().transpose() * X_TB.rotation()).angle();
+      if (off_m > grasp_tolerance_m || off_rad > grasp_tolerance_rad) {
+        char what[96];
+        std::snprintf(what, sizeof what, ": the block is %.0f mm and %.3f rad from the planned grasp", off_m * 1000.0, off_rad);
+        out.problems.push_back(tag + what);
+      } else {
+        world.Attach(s.block, model.tool_link, X_TB);
+      }
+    } else if (world.IsAttached(s.block)) {
       world.Detach(s.block);
+    } else {
+      out.problems.push_back(tag + ": the block is not held");
     }
     go(s.approach, true, tag + " retreat");
     go(s.back, true, tag + " back");

@@ -141,5 +141,51 @@ TEST(HybridPlanner, BadSettingsAndStepBeforeInitializeAreErrors) {
   EXPECT_THROW(planner.step(), Error);
 }
 
+// the execute stage fails when the execution has a problem, and says which: here the cube moved
+// between the plan and its execution (a robot's re-observed scene), so the pick finds it 5 cm
+// from the planned grasp and does not carry it
+TEST(HybridPlanner, AnExecutionWithAProblemIsAFailureNamingTheProblem) {
+  HybridPlanner planner(*World().oracle, nullptr, HybridConfig{}, 1);
+  planner.initialize(pusher::testing::OneBlock(0.5, 0.0));
+  ASSERT_EQ(planner.step(), StepStatus::IN_PROGRESS);
+  ASSERT_EQ(planner.stage(), Stage::kExecute);
+  // 5 cm across the fingers' axis (the tool's y), clear of the open fingers coming down
+  ASSERT_EQ(planner.last_solve().steps.size(), 2u);
+  const tamp::PlanStep& pick = planner.last_solve().steps[0];
+  Eigen::Vector3d across = (pick.X_WB * pick.X_TB.inverse()).linear().col(0);
+  across.z() = 0.0;
+  const Eigen::Vector3d p_W = Eigen::Vector3d(0.5, 0.0, 0.0) + 0.05 * across.normalized();
+  planner.Reobserve(pusher::testing::OneBlock(p_W.x(), p_W.y()));
+  EXPECT_EQ(planner.step(), StepStatus::FAILED);
+  ASSERT_TRUE(planner.execution().has_value());
+  EXPECT_FALSE(planner.execution()->succeeded());
+  EXPECT_NE(planner.outcome().find("pick block_0: the block is 50 mm"), std::string::npos) << planner.outcome();
+  EXPECT_EQ(planner.blocks_on_plate(), 0);
+}
+
+// the budget covers the execution too: a clock that stands still until the plan has been executed
+// and then reads 100 s later makes the execution spend it, whatever the machine. 60 s: TIMEOUT,
+// though the execution itself succeeded; 200 s: SOLVED
+TEST(HybridPlanner, ABudgetSpentDuringTheExecutionIsATimeout) {
+  for (const double budget_s : {60.0, 200.0}) {
+    HybridConfig config;
+    config.budget_s = budget_s;
+    HybridPlanner planner(*World().oracle, nullptr, config, 1);
+    const auto t0 = std::chrono::steady_clock::now();
+    planner.set_clock([&planner, t0] { return planner.execution() ? t0 + std::chrono::seconds(100) : t0; });
+    planner.initialize(pusher::testing::OneBlock(0.5, 0.0));
+    const StepStatus status = planner.search();
+    ASSERT_TRUE(planner.execution().has_value()) << planner.outcome();
+    EXPECT_TRUE(planner.execution()->succeeded());
+    EXPECT_DOUBLE_EQ(planner.elapsed_s(), 100.0);
+    if (budget_s < 100.0) {
+      EXPECT_EQ(status, StepStatus::TIMEOUT) << planner.outcome();
+      EXPECT_EQ(planner.outcome(), "the budget ran out during the execution");
+    } else {
+      EXPECT_EQ(status, StepStatus::SOLVED) << planner.outcome();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pushtamp::hybrid

@@ -76,6 +76,7 @@ TEST(Action, PlanRoundTripsThroughJson) {
   s.finger_m = 0.03;
   s.to = {plan.home, plan.home + Eigen::VectorXd::Constant(plan.home.size(), 0.01)};
   s.approach = {s.to.back()};
+  s.X_TB = Eigen::Translation3d(0.01, -0.02, 0.005) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
   plan.steps.push_back(s);
   const nlohmann::json j = ExecutePlanAction(plan);
   const tamp::SolveResult back = PlanFromJson(j["plan"], "x");
@@ -86,6 +87,16 @@ TEST(Action, PlanRoundTripsThroughJson) {
   EXPECT_EQ(back.steps[0].to[1], s.to[1]);
   EXPECT_TRUE(back.steps[0].back.empty());
   EXPECT_EQ(back.home, plan.home);
+  // the grasp comes back too: the execution checks the cube against it at the pick
+  EXPECT_TRUE(back.steps[0].X_TB.isApprox(s.X_TB, 1e-12));
+  nlohmann::json graspless = j["plan"];
+  graspless["steps"][0].erase("grasp_X_TB");
+  try {
+    PlanFromJson(graspless, "demo.bag");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("plan.steps[0].grasp_X_TB"), std::string::npos) << e.what();
+  }
   nlohmann::json bad = j["plan"];
   bad["steps"][0]["to"][1] = {1, 2};
   try {

@@ -82,7 +82,9 @@ python3 - "$work/report.json" <<'PY' || fail "not every cube is on the plate"
 import json, sys
 r = json.load(open(sys.argv[1]))
 print(f"sim: {r['on_plate']} of {r['blocks']} cubes on the plate, {r['trajectories']} trajectories")
-sys.exit(0 if r["all_on_plate"] and r["blocks"] > 0 else 1)
+for p in r.get("problems", []):
+    print(f"sim: problem: {p}")
+sys.exit(0 if r["succeeded"] and r["blocks"] > 0 else 1)
 PY
 grep -h "latency from the depth message\|estimated from depth" "$work/bridge.log" | head -3
 echo "PASS in $((SECONDS - start_s)) s after the request"
