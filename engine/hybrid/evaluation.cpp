@@ -197,16 +197,29 @@ const std::map<int, std::pair<int, int>>& AuthorsFig9() {
 
 namespace internal {
 
-nlohmann::json RunOptions(const EvaluateOptions& o) {
+nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
-          {"start_region_m", o.start_region_m}, {"settle_s", o.settle_s}};
+          {"regions_m", regions}, {"settle_s", o.settle_s}};
 }
 
-void CheckRunOptions(const EvaluateOptions& o) {
+namespace {
+
+std::string Metres(const nlohmann::json& side) {
+  if (!side.is_number()) return side.dump();
+  std::ostringstream s;
+  s << side.get<double>() << " m";
+  return s.str();
+}
+
+}  // namespace
+
+void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   // rows in the shards are keyed by (cubes, seed, method) alone: a rerun with other options into
-  // the same folder would mix two runs' results in one table
+  // the same folder would mix two runs' results in one table. the scenes of a count depend on its
+  // square too, which the uniform generator draws from every seed of the run (--scenes): the
+  // squares used are kept per count, and a rerun that would use another is refused
   const fs::path path = o.out_dir / "options.json";
-  const nlohmann::json mine = RunOptions(o);
+  nlohmann::json mine = RunOptions(o, regions);
   if (fs::exists(path)) {
     nlohmann::json theirs;
     try {
@@ -215,13 +228,34 @@ void CheckRunOptions(const EvaluateOptions& o) {
     } catch (const nlohmann::json::exception& e) {
       throw FileError(path.string(), std::string("not a json object of run options: ") + e.what());
     }
+    if (!theirs.is_object()) throw FileError(path.string(), "not a json object of run options");
     for (const auto& [key, value] : mine.items()) {
+      if (key == "regions_m" && theirs.contains(key) && theirs[key].is_object()) continue;
       if (!theirs.contains(key) || theirs[key] != value) {
         throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
                                            (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
                                            value.dump() + "): give another --out, or remove the folder");
       }
     }
+    // a count run before keeps its square; a count new to the folder adds its own
+    nlohmann::json& kept = theirs["regions_m"];
+    bool added = false;
+    for (const auto& [cubes, side] : regions.items()) {
+      if (!kept.contains(cubes)) {
+        kept[cubes] = side;
+        added = true;
+        continue;
+      }
+      const nlohmann::json& was = kept[cubes];
+      const bool same = was.is_number() && side.is_number() ? std::abs(was.get<double>() - side.get<double>()) < 1e-12
+                                                           : was == side;
+      if (!same) {
+        throw FileError(path.string(), "region for " + cubes + " cubes was " + Metres(was) + ", this run would use " +
+                                           Metres(side) + " (the uniform square holds every seed of --scenes): " +
+                                           "give another --out, or rerun with the folder's --scenes");
+      }
+    }
+    if (added && distributed::Group::World().is_root()) WriteTextFileAtomic(path, theirs.dump(2) + "\n");
     return;
   }
   if (distributed::Group::World().is_root()) WriteTextFileAtomic(path, mine.dump(2) + "\n");
@@ -302,7 +336,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   }
   const fs::path shards = o.out_dir / "shards";
   fs::create_directories(shards);
-  internal::CheckRunOptions(o);
+  internal::CheckRunOptions(o, regions);
   std::set<std::string> done;
   for (const auto& [key, row] : ReadShards(shards)) done.insert(key);
   int already = 0;

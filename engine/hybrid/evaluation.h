@@ -58,10 +58,12 @@ uint64_t SceneSeed(uint64_t seed, int cubes, int index);
 nlohmann::json Evaluate(const EvaluateOptions& options);
 
 namespace internal {
-// the options a folder's rows depend on; the first run writes them to DIR/options.json and a rerun
-// (a resume) must have the same, or it throws naming the file and the option
-nlohmann::json RunOptions(const EvaluateOptions& options);
-void CheckRunOptions(const EvaluateOptions& options);
+// the options a folder's rows depend on, with the square used per cube count (regions_m: "6" ->
+// 0.16, null for the cluster generator); the first run writes them to DIR/options.json and a rerun
+// (a resume) must have the same, or it throws naming the file and the option ("options.json:
+// region for 6 cubes was 0.16 m, this run would use 0.18 m"). a count new to the folder is added
+nlohmann::json RunOptions(const EvaluateOptions& options, const nlohmann::json& regions);
+void CheckRunOptions(const EvaluateOptions& options, const nlohmann::json& regions);
 }  // namespace internal
 
 // the authors' fig. 9 (successes out of 100), for the plot and the summary

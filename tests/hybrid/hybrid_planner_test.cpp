@@ -1,15 +1,20 @@
 #include "engine/hybrid/hybrid_planner.h"
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "engine/hybrid/evaluation.h"
 #include "engine/hybrid/hybrid_world.h"
 #include "engine/perception/images.h"
 #include "engine/pusher/heuristic_pusher.h"
 #include "tests/pusher/pusher_fixture.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::hybrid {
 namespace {
@@ -185,6 +190,51 @@ TEST(HybridPlanner, ABudgetSpentDuringTheExecutionIsATimeout) {
       EXPECT_EQ(status, StepStatus::SOLVED) << planner.outcome();
     }
   }
+}
+
+// evaluate's rows are keyed by (cubes, seed, method), but a uniform count's square depends on every
+// seed of the run: options.json keeps the squares used, and a resume with another --scenes that
+// would change one is refused naming it. (a 1e-6 s budget ends each run at once: TIMEOUT rows)
+TEST(Evaluate, AResumeThatWouldChangeACountsSquareIsRefusedNamingIt) {
+  namespace fs = std::filesystem;
+  const int cubes = 6;
+  std::vector<uint64_t> one = {SceneSeed(0, cubes, 0)}, many;
+  for (int i = 0; i < 40; ++i) many.push_back(SceneSeed(0, cubes, i));
+  const double small = RegionFor(cubes, one, 0.10), large = RegionFor(cubes, many, 0.10);
+  ASSERT_LT(small, large);  // what the test is about: --scenes changes the square
+  int scenes = 1;
+  while (RegionFor(cubes, std::vector<uint64_t>(many.begin(), many.begin() + scenes + 1), 0.10) == small) ++scenes;
+  EvaluateOptions o;
+  o.blocks = {cubes};
+  o.scenes = 1;
+  o.methods = {"solver"};
+  o.budget_s = 1e-6;
+  o.settle_s = 0.0;
+  o.progress = false;
+  o.out_dir = testing_support::TestTempDir() / "evaluate_regions";
+  fs::remove_all(o.out_dir);
+  const nlohmann::json first = Evaluate(o);
+  EXPECT_EQ(first["regions_m"][std::to_string(cubes)].get<double>(), small);
+  const nlohmann::json written = nlohmann::json::parse(std::ifstream(o.out_dir / "options.json"));
+  EXPECT_EQ(written["regions_m"][std::to_string(cubes)].get<double>(), small);
+  // more scenes in the same square: a resume
+  o.scenes = scenes;
+  EXPECT_NO_THROW(Evaluate(o));
+  // one more scene widens the square: refused, naming the file, the count and both squares
+  o.scenes = scenes + 1;
+  const double wider = RegionFor(cubes, std::vector<uint64_t>(many.begin(), many.begin() + o.scenes), 0.10);
+  std::ostringstream expected;
+  expected << "region for " << cubes << " cubes was " << small << " m, this run would use " << wider << " m";
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("options.json"), std::string::npos) << error;
+  EXPECT_NE(error.find(expected.str()), std::string::npos) << error << "\nexpected: " << expected.str();
+  // a count new to the folder adds its square and runs
+  o.scenes = 1;
+  o.blocks = {cubes, 4};
+  EXPECT_NO_THROW(Evaluate(o));
+  const nlohmann::json merged = nlohmann::json::parse(std::ifstream(o.out_dir / "options.json"));
+  EXPECT_EQ(merged["regions_m"][std::to_string(cubes)].get<double>(), small);
+  EXPECT_TRUE(merged["regions_m"].contains("4"));
 }
 
 }  // namespace
