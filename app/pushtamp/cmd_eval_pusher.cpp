@@ -51,6 +51,11 @@ void Run(const EvalArgs& a) {
     std::fprintf(stderr, "eval-pusher: WARNING: %lld solve(s) hit the wall-clock cap (--tau %.3g s): their verdicts "
                  "depend on this machine's load; raise --tau\n", capped, a.tau_s);
   }
+  const long long transits = r["wall_capped_transits"].get<long long>();
+  if (transits > 0) {
+    std::fprintf(stderr, "eval-pusher: WARNING: %lld push transit(s) hit the wall-clock safety cap (push.json "
+                 "transit_wall_cap_s): their Valid_i depends on this machine's load\n", transits);
+  }
 }
 
 }  // namespace

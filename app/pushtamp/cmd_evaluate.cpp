@@ -56,6 +56,7 @@ void Run(const EvaluateArgs& a) {
                                   {"seconds", r["seconds"]},          {"paper_fig9", r["paper_fig9"]},
                                   {"files", r["files"]},              {"longest_run_s", r["longest_run_s"]},
                                   {"wall_capped_runs", r["wall_capped_runs"]},
+                                  {"wall_capped_transit_runs", r["wall_capped_transit_runs"]},
                                   {"mean_pushes_when_successful", r["mean_pushes_when_successful"]}};
   PrintResult(a.json, printed, [&] {
     std::printf("success ratio, %d scenes per count (every cube on the plate in bullet):\n", a.scenes);
@@ -77,8 +78,10 @@ void Run(const EvaluateArgs& a) {
   });
   const int capped = r["wall_capped_runs"].get<int>();
   if (capped > 0) {
-    std::fprintf(stderr, "evaluate: WARNING: %d run(s) ended on the %.3g s wall-clock budget (TIMEOUT in results.csv): "
-                 "their results depend on this machine's load\n", capped, a.budget_s);
+    std::fprintf(stderr, "evaluate: WARNING: %d run(s) ended on the %.3g s wall-clock budget (TIMEOUT in results.csv) "
+                 "or had a push transit cut by the wall-clock safety cap (%d, transit_wall_capped in results.csv): "
+                 "their results depend on this machine's load\n", capped, a.budget_s,
+                 r["wall_capped_transit_runs"].get<int>());
   }
 }
 

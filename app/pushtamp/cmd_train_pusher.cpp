@@ -45,6 +45,11 @@ void Run(const TrainArgs& a) {
     std::fprintf(stderr, "train-pusher: WARNING: %lld solve(s) hit the wall-clock cap (env.tau_s): their rewards depend "
                  "on this machine's load, so this run is not reproducible; raise env.tau_s\n", capped);
   }
+  const long long transits = r["wall_capped_transits"].get<long long>();
+  if (transits > 0) {
+    std::fprintf(stderr, "train-pusher: WARNING: %lld push transit(s) hit the wall-clock safety cap (push.json "
+                 "transit_wall_cap_s): their rewards depend on this machine's load\n", transits);
+  }
 }
 
 }  // namespace

@@ -45,12 +45,12 @@ struct Item {
 std::string RowLine(const EvaluateRow& r) {
   std::ostringstream s;
   s << r.seed << ',' << r.cubes << ',' << r.method << ',' << (r.success ? 1 : 0) << ',' << r.pushes << ','
-    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << std::fixed << std::setprecision(3)
-    << r.seconds;
+    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << r.transit_wall_capped << ','
+    << std::fixed << std::setprecision(3) << r.seconds;
   return s.str();
 }
 
-const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,seconds";
+const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,transit_wall_capped,seconds";
 
 // complete rows of every shard; a line cut by a kill is skipped
 std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
@@ -65,7 +65,7 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
       std::stringstream s(line);
       std::string cell;
       while (std::getline(s, cell, ',')) c.push_back(cell);
-      if (c.size() != 9 || !kMethods.count(c[2])) continue;
+      if (c.size() != 10 || !kMethods.count(c[2])) continue;
       try {
         EvaluateRow r;
         r.seed = std::stoull(c[0]);
@@ -76,7 +76,8 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
         r.invalid_pushes = std::stoi(c[5]);
         r.blocks_on_plate = std::stoi(c[6]);
         r.status = c[7];
-        r.seconds = std::stod(c[8]);
+        r.transit_wall_capped = std::stoi(c[8]);
+        r.seconds = std::stod(c[9]);
         rows[std::to_string(r.cubes) + "," + std::to_string(r.seed) + "," + r.method] = r;
       } catch (const std::exception&) {
         continue;
@@ -160,6 +161,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.invalid_pushes = planner.invalid_pushes();
     r.blocks_on_plate = planner.blocks_on_plate();
     r.status = ToString(planner.status());
+    for (const pusher::EpisodePush& p : planner.pushes()) r.transit_wall_capped += p.transit_wall_capped ? 1 : 0;
     r.seconds = planner.elapsed_s();
     out << RowLine(r) << '\n';
     out.flush();
@@ -510,10 +512,15 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   double max_run_s = 0;
   for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
   summary["longest_run_s"] = max_run_s;
-  // runs the budget's wall clock ended (status TIMEOUT): their results depend on the machine's load
-  int wall_capped = 0;
-  for (const EvaluateRow& r : rows) wall_capped += r.status == "TIMEOUT" ? 1 : 0;
+  // runs the budget's wall clock ended (status TIMEOUT) or with a push whose transit the wall-clock
+  // safety cap cut: their results depend on the machine's load
+  int wall_capped = 0, transit_capped = 0;
+  for (const EvaluateRow& r : rows) {
+    wall_capped += r.status == "TIMEOUT" || r.transit_wall_capped > 0 ? 1 : 0;
+    transit_capped += r.transit_wall_capped > 0 ? 1 : 0;
+  }
   summary["wall_capped_runs"] = wall_capped;
+  summary["wall_capped_transit_runs"] = transit_capped;
   nlohmann::json paper = nlohmann::json::object();
   for (const auto& [cubes, fig] : AuthorsFig9()) paper[std::to_string(cubes)] = {{"solver", fig.first / 100.0}, {"hybrid", fig.second / 100.0}};
   summary["paper_fig9"] = paper;

@@ -44,6 +44,7 @@ struct EvaluateRow {
   bool success = false;
   int pushes = 0, invalid_pushes = 0, blocks_on_plate = 0;
   std::string status;
+  int transit_wall_capped = 0;  // pushes whose transit the wall-clock safety cap cut (push.json)
   double seconds = 0.0;
 };
 

@@ -50,6 +50,7 @@ PushConfig LoadPushConfig(const std::filesystem::path& path) {
   if (r.Has("scene_starts_at_rest")) c.scene_starts_at_rest = r.Bool("scene_starts_at_rest");
   if (r.Has("retreat_check_rise_m")) c.retreat_check_rise_m = r.NonNegative("retreat_check_rise_m");
   if (r.Has("retreat_clearance_m")) c.retreat_clearance_m = r.NonNegative("retreat_clearance_m");
+  if (r.Has("transit_wall_cap_s")) c.transit_wall_cap_s = r.Positive("transit_wall_cap_s");
   return c;
 }
 

@@ -44,6 +44,11 @@ struct PushConfig {
   // (0 clearance: always step the whole retreat)
   double retreat_check_rise_m = 0.05;
   double retreat_clearance_m = 0.02;
+  // the transit's ompl plan stops on motion.json's counted budget (max_validity_checks): that
+  // decides Valid_i. this wall clock is only a safety cap, generous enough never to be reached
+  // (motion.json's time_limit_s does not apply to the transit); a transit it cut is flagged
+  // (PushResult::transit_wall_capped) and counted (WallCappedTransits())
+  double transit_wall_cap_s = 60.0;
 };
 
 PushConfig LoadPushConfig(const std::filesystem::path& path);

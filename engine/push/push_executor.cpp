@@ -1,5 +1,6 @@
 #include "engine/push/push_executor.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -16,6 +17,7 @@ namespace pushtamp::push {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+std::atomic<long long> wall_capped_transits{0};
 double Seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string Names(const std::vector<sim::Contact>& contacts) {
@@ -27,6 +29,8 @@ std::string Names(const std::vector<sim::Contact>& contacts) {
 }
 
 }  // namespace
+
+long long WallCappedTransits() { return wall_capped_transits.load(); }
 
 bool PushExecutor::RestOfRetreatIsClear(sim::World& world, const motion::JointTrajectory& trajectory,
                                         double t_now_s) const {
@@ -70,6 +74,7 @@ PushPlan PushExecutor::PlanPushAtYaw(const Eigen::Vector3d& p_start_W, const Eig
     return plan;
   }
   const motion::PlanResult transit = planner.Plan(q_start, above.q);
+  plan.transit_wall_capped = transit.hit_time_limit;
   if (!transit.solved) {
     plan.failure = "transit: " + transit.status;
     return plan;
@@ -137,6 +142,8 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
   if (model_.finger >= 0) q_start[model_.finger] = config_.finger_m;
   motion::RobotCollisionChecker checker(model_, world, motion_, q_start);
   motion::MotionPlanner planner(checker, motion_);
+  // the check budget decides the transit; the clock is only the safety cap
+  planner.set_time_limit_s(config_.transit_wall_cap_s);
   const robot::InverseKinematics ik(model_.tree, model_.base_link, model_.tool_link);
   // the hand and fingers push: along the line and on the way up they may touch blocks and walls
   const std::vector<std::string> pushing_links = {"panda_hand", "panda_leftfinger", "panda_rightfinger"};
@@ -148,9 +155,11 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
   PushPlan plan;
   for (double yaw : {yaw0, yaw0 + M_PI}) {
     plan = PlanPushAtYaw(result.p_start_W, result.p_end_W, yaw, q_start, checker, planner, ik, pushing);
+    result.transit_wall_capped = result.transit_wall_capped || plan.transit_wall_capped;
     if (plan.failure.empty()) break;
   }
   result.plan_s = Seconds(t_plan);
+  if (result.transit_wall_capped) ++wall_capped_transits;
 
   if (!plan.failure.empty()) {
     result.valid_i = false;

@@ -35,6 +35,7 @@ struct PushPlan {
   motion::JointTrajectory trajectory;
   double retreat_check_s = 0.0;  // when the hand has risen retreat_check_rise_m on the way up
   std::string failure;
+  bool transit_wall_capped = false;  // the transit's ompl plan was cut by PushConfig::transit_wall_cap_s
 };
 
 // everything one push did and why it counts as valid or not (paper eqs. 4-7)
@@ -43,6 +44,9 @@ struct PushResult {
   Eigen::Vector3d p_start_W = Eigen::Vector3d::Zero(), p_end_W = Eigen::Vector3d::Zero();
 
   bool valid_i = false;  // a motion plan exists: transit, approach, push line and retreat
+  // a transit plan of this push (either hand yaw) was cut by the wall-clock safety cap, not
+  // decided by the check budget: valid_i (and the plan) may be the clock's
+  bool transit_wall_capped = false;
   bool valid_e = false;  // the object image changed: ||o - o'||_2 > epsilon
   bool valid_c = false;  // the bin image did not change: ||o_bin - o'_bin||_2 <= epsilon
   bool valid() const { return valid_i && valid_e && valid_c; }
@@ -64,6 +68,11 @@ struct PushResult {
 
   double plan_s = 0.0, simulate_s = 0.0, observe_s = 0.0;  // wall-clock time of each phase
 };
+
+// how many pushes of this process had a transit cut by the wall-clock cap
+// (PushResult::transit_wall_capped): each is a Valid_i the clock may have decided. the pusher's
+// training and evaluation and the fig. 9 evaluation report it; 0 means none was
+long long WallCappedTransits();
 
 // executes push actions: plans the motion, runs it in bullet dynamics so blocks and walls move,
 // lets the blocks settle, observes before and after, and judges the push.

@@ -12,6 +12,7 @@
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/push/push_executor.h"
 #include "engine/pusher/push_episode.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
@@ -50,6 +51,7 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   reward.tau_s = o.tau_s;
   reward.tau_work = o.tau_work;
   const long long wall_capped_before = WallCappedSolves(), work_capped_before = WorkCappedSolves();
+  const long long transits_capped_before = push::WallCappedTransits();
 
   // seeds are handed out in order; the result is the first `scenes` unsolvable seeds, whatever
   // the number of workers
@@ -145,6 +147,9 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   // oracles of this process would count too; eval-pusher runs none
   j["wall_capped_solves"] = WallCappedSolves() - wall_capped_before;
   j["work_capped_solves"] = WorkCappedSolves() - work_capped_before;
+  // pushes whose transit the wall-clock safety cap cut (push.json transit_wall_cap_s): their
+  // Valid_i may be the clock's (0: every Valid_i was the check budget's)
+  j["wall_capped_transits"] = push::WallCappedTransits() - transits_capped_before;
   j["scenes"] = o.scenes;
   j["skipped_solvable"] = skipped;
   j["made_solvable"] = made;

@@ -52,6 +52,7 @@ EpisodePush RecordPush(const push::PushResult& push) {
   p.valid_c = push.valid_c;
   p.reason = !push.reason_i.empty() ? push.reason_i : !push.reason_e.empty() ? push.reason_e : push.reason_c;
   p.scene_reset = push.scene_reset;
+  p.transit_wall_capped = push.transit_wall_capped;
   p.objects_before = push.objects_before;
   p.objects_after = push.objects_after;
   p.push_s = push.plan_s + push.simulate_s + push.observe_s;

@@ -18,6 +18,7 @@ struct EpisodePush {
   bool valid = false, valid_i = false, valid_e = false, valid_c = false;
   std::string reason;  // why it was invalid (the first false flag's reason)
   bool scene_reset = false;
+  bool transit_wall_capped = false;  // the transit was cut by the wall-clock safety cap (push::PushResult)
   bool solver_called = false;
   StepStatus solve_status = StepStatus::FAILED;
   float reward = 0.0F;

@@ -9,6 +9,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/plot/plot.h"
+#include "engine/push/push_executor.h"
 #include "engine/pusher/push_env.h"
 #include "engine/rl/metrics.h"
 #include "engine/rl/trainer.h"
@@ -148,6 +149,7 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
                       o.progress && o.progress_out);
   const auto t0 = std::chrono::steady_clock::now();
   const long long wall_capped_before = WallCappedSolves(), work_capped_before = WorkCappedSolves();
+  const long long transits_capped_before = push::WallCappedTransits();
   rl::Status status = rl::Status::IN_PROGRESS;
   int64_t updates_here = 0;
   while (trainer.updates_done() < config.num_updates()) {
@@ -197,6 +199,8 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   // rewards the wall clock decided in this process (0: every reward was the counted verdict's)
   r["wall_capped_solves"] = WallCappedSolves() - wall_capped_before;
   r["work_capped_solves"] = WorkCappedSolves() - work_capped_before;
+  // pushes whose transit the wall-clock safety cap cut: their -2 (or not) may be the clock's
+  r["wall_capped_transits"] = push::WallCappedTransits() - transits_capped_before;
   r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
   r["policy_parameters"] = trainer.policy().num_parameters();
   if (o.snapshot_every_steps > 0) r["snapshots"] = (o.out_dir / "snapshots").string();

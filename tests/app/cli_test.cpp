@@ -270,7 +270,9 @@ TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
     std::stringstream s(line);
     std::string cell;
     while (std::getline(s, cell, ',')) c.push_back(cell);
-    ASSERT_EQ(c.size(), 9u) << line;
+    ASSERT_EQ(c.size(), 10u) << line;
+    // no push transit of these runs was cut by the wall-clock safety cap
+    EXPECT_EQ(c[8], "0") << line;
     ok[c[2] + "/" + c[1]] += c[3] == "1" ? 1 : 0;
     ++n[c[2] + "/" + c[1]];
   }

@@ -4,7 +4,9 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "tests/support/test_support.h"
 
@@ -31,6 +33,21 @@ TEST(PushConfig, BadFieldIsNamed) {
     EXPECT_NE(std::string(e.what()).find("grid.cells"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+TEST(PushConfig, TheTransitWallCapIsReadAndMustBePositive) {
+  const auto dir = ::pushtamp::testing_support::TestTempDir();
+  std::ifstream in(AssetPath("config/push.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["transit_wall_cap_s"], 60.0);
+  j["transit_wall_cap_s"] = 7.5;
+  std::ofstream(dir / "push_cap.json") << j.dump();
+  EXPECT_EQ(LoadPushConfig(dir / "push_cap.json").transit_wall_cap_s, 7.5);
+  j["transit_wall_cap_s"] = 0.0;
+  std::ofstream(dir / "push_cap_zero.json") << j.dump();
+  const std::string error = ::pushtamp::testing_support::ErrorOf([&] { LoadPushConfig(dir / "push_cap_zero.json"); });
+  EXPECT_NE(error.find("transit_wall_cap_s"), std::string::npos) << error;
+  EXPECT_NE(error.find("push_cap_zero.json"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "engine/push/push_executor.h"
 
+#include <optional>
+
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
@@ -7,6 +9,7 @@
 #include "engine/perception/images.h"
 #include "engine/motion/robot_collision_checker.h"
 #include "engine/render/egl_context.h"
+#include "engine/robot/inverse_kinematics.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/world.h"
@@ -191,6 +194,84 @@ TEST_F(PushTest, OutOfGridIndicesAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("sx = 21 is outside the grid [0, 20]"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Push(Interlock(), {0, 0, 0, -1}), Error);
+}
+
+// a start configuration from which the transit needs ompl, and its push: the closed hand 1 cm
+// above the floor 5 cm outside a wall, the push starting across the bin, so that the straight
+// joint-space segment to above the start cell runs through the wall. the first of these
+// candidates whose transit ompl plans (more than the straight start-goal pair) is taken
+struct AroundTheWall {
+  Eigen::VectorXd q;
+  PushAction action;
+};
+std::optional<AroundTheWall> FindAroundTheWall(const robot::RobotModel& model, perception::Observer& observer,
+                                               const scene::Scene& s) {
+  const Eigen::VectorXd home = model.FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), 0.0);
+  const robot::InverseKinematics ik(model.tree, model.base_link, model.tool_link);
+  PushExecutor executor(model, observer, DefaultPushConfig(), motion::DefaultMotionConfig());
+  for (const scene::Box& wall : s.walls) {
+    // outward from the bin's centre, through this wall
+    Eigen::Vector2d out = wall.p_WB.head<2>() - Eigen::Vector2d(0.5, 0.0);
+    out.normalize();
+    const double half = std::abs(out.x()) > 0.5 ? wall.size_m.x() / 2 : wall.size_m.y() / 2;
+    const Eigen::Vector2d p = wall.p_WB.head<2>() + out * (half + 0.05);
+    // the start cell across the bin from this wall
+    const int i = out.x() > 0.5 ? 2 : out.x() < -0.5 ? 18 : 10, j = out.y() > 0.5 ? 4 : out.y() < -0.5 ? 26 : 15;
+    for (const double yaw : {0.0, M_PI / 2}) {
+      const robot::IkResult r = ik.Solve(TopDownPose({p.x(), p.y(), 0.01}, yaw), home, robot::IkOptions{});
+      if (!r.success) continue;
+      const PushAction action{i, j, i, j};
+      const PushResult pushed = executor.Execute(s, action, r.q);
+      if (pushed.valid_i && pushed.transit.size() > 2) return AroundTheWall{r.q, action};
+    }
+  }
+  return std::nullopt;
+}
+
+// the transit is decided by motion.json's counted budget (max_validity_checks); the wall clock is
+// only a safety cap (push.json transit_wall_cap_s, 60 s), and a transit it cuts is flagged and counted
+TEST_F(PushTest, TheTransitIsDecidedByTheCheckBudgetAndAWallCapIsFlaggedAndCounted) {
+  const scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
+  const std::optional<AroundTheWall> start = FindAroundTheWall(*model_, *observer_, s);
+  ASSERT_TRUE(start.has_value()) << "no start whose transit needs ompl";
+  auto push = [&](const PushConfig& config, const motion::MotionConfig& motion) {
+    PushExecutor executor(*model_, *observer_, config, motion);
+    return executor.Execute(s, start->action, start->q);
+  };
+  const motion::MotionConfig motion = motion::DefaultMotionConfig();
+  ASSERT_GT(motion.max_validity_checks, 0);
+  EXPECT_EQ(DefaultPushConfig().transit_wall_cap_s, 60.0);
+  // the default: ompl plans the transit (more than the straight start-goal pair) within the budget
+  const long long capped_before = WallCappedTransits();
+  const PushResult planned = push(DefaultPushConfig(), motion);
+  ASSERT_TRUE(planned.valid_i) << planned.reason_i;
+  EXPECT_GT(planned.transit.size(), 2u);
+  EXPECT_FALSE(planned.transit_wall_capped);
+  EXPECT_EQ(WallCappedTransits(), capped_before);
+  // motion.json's own clock (time_limit_s) does not decide the transit: the same path without it
+  motion::MotionConfig no_time = motion;
+  no_time.time_limit_s = 1e-9;
+  const PushResult same = push(DefaultPushConfig(), no_time);
+  ASSERT_TRUE(same.valid_i) << same.reason_i;
+  ASSERT_EQ(same.transit.size(), planned.transit.size());
+  for (size_t i = 0; i < same.transit.size(); ++i) EXPECT_EQ(same.transit[i], planned.transit[i]) << i;
+  EXPECT_FALSE(same.transit_wall_capped);
+  // a budget too small for any path: no transit, by the count, not by the clock
+  motion::MotionConfig tiny_budget = motion;
+  tiny_budget.max_validity_checks = 3;
+  const PushResult counted = push(DefaultPushConfig(), tiny_budget);
+  EXPECT_FALSE(counted.valid_i);
+  EXPECT_NE(counted.reason_i.find("validity checks"), std::string::npos) << counted.reason_i;
+  EXPECT_FALSE(counted.transit_wall_capped);
+  EXPECT_EQ(WallCappedTransits(), capped_before);
+  // a wall cap that cannot be met cuts the transit: flagged, counted once for the push
+  PushConfig tiny_cap = DefaultPushConfig();
+  tiny_cap.transit_wall_cap_s = 1e-9;
+  const PushResult cut = push(tiny_cap, motion);
+  EXPECT_FALSE(cut.valid_i);
+  EXPECT_NE(cut.reason_i.find("time cap"), std::string::npos) << cut.reason_i;
+  EXPECT_TRUE(cut.transit_wall_capped);
+  EXPECT_EQ(WallCappedTransits(), capped_before + 1);
 }
 
 }  // namespace

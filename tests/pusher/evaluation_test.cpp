@@ -55,6 +55,8 @@ TEST(EvaluatePusher, WritesEpisodesAndSummaryThatAgree) {
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(o.out_dir / "summary.json"));
   EXPECT_EQ(summary["made_solvable"], r["made_solvable"]);
   EXPECT_EQ(summary["scenes"], 3);
+  // no push transit was cut by the wall-clock safety cap: every Valid_i was the check budget's
+  EXPECT_EQ(r["wall_capped_transits"], 0);
 }
 
 TEST(EvaluatePusher, BadOptionsAreErrors) {

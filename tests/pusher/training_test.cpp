@@ -47,6 +47,8 @@ TEST(TrainPusher, ShortRunWritesMetricsCurvesCheckpointAndPolicy) {
   EXPECT_EQ(r["steps_trained"], 20);
   EXPECT_EQ(r["updates"], 2);
   EXPECT_TRUE(r["finished"].get<bool>());
+  // no push transit was cut by the wall-clock safety cap: every -2 was the check budget's
+  EXPECT_EQ(r["wall_capped_transits"], 0);
   for (const char* f : {"metrics.csv", "curves.png", "checkpoint.pt", "policy.pt"}) {
     EXPECT_TRUE(fs::exists(o.out_dir / f)) << f;
     EXPECT_GT(fs::file_size(o.out_dir / f), 100u) << f;
