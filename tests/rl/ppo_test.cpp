@@ -1,13 +1,16 @@
 #include "engine/rl/ppo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/rl/internal/torch_backend.h"
 #include "engine/rl/trainer.h"
 #include "tests/support/test_support.h"
 
@@ -335,6 +338,67 @@ TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
     cmd += " " + (dir / (env + ".pt")).string() + " " + (dir / (env + ".txt")).string();
   }
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// the weights of a small exported mlp policy, read back by name, and a policy of the same
+// architecture from another seed to load them into
+struct Exported {
+  fs::path file;
+  std::vector<NamedTensor> tensors;
+};
+Exported ExportSmall(const fs::path& dir, const Policy& p) {
+  Exported e{dir / "policy.pt", {}};
+  ExportPolicyWeights(p, e.file);
+  e.tensors = LoadExportedWeights(e.file, nullptr);
+  return e;
+}
+PolicyConfig SmallMlp() {
+  PolicyConfig c;
+  c.mlp_hidden = {16};
+  return c;
+}
+
+// a file that lacks a parameter (a head's bias) is refused naming the parameter and the file, and
+// nothing is loaded; before, the head kept its initial weights, silently
+TEST(Export, AFileMissingAParameterIsRefusedNamingIt) {
+  const Policy p(SmallMlp(), {{4}}, {{3, 2}}, 1);
+  Exported e = ExportSmall(TempDir("missing"), p);
+  Policy q(SmallMlp(), {{4}}, {{3, 2}}, 7);
+  const std::vector<float> before = q.flat_parameters();
+  std::vector<NamedTensor> lacking = e.tensors;
+  const auto it = std::find_if(lacking.begin(), lacking.end(), [](const NamedTensor& t) { return t.name == "pi.1.bias"; });
+  ASSERT_NE(it, lacking.end());
+  lacking.erase(it);
+  const std::string error = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, lacking, e.file); });
+  EXPECT_NE(error.find("parameter 'pi.1.bias' is missing"), std::string::npos) << error;
+  EXPECT_NE(error.find(e.file.string()), std::string::npos) << error;
+  EXPECT_EQ(q.flat_parameters(), before);
+  // the whole file loads, exactly
+  internal::Torch().CopyWeights(q, e.tensors, e.file);
+  EXPECT_EQ(q.flat_parameters(), p.flat_parameters());
+}
+
+// a parameter of another shape with the same number of values (a transposed head) is refused
+// naming it and both shapes; before, only the counts were compared and it loaded scrambled
+TEST(Export, AParameterOfAnotherShapeIsRefusedNamingIt) {
+  const Policy p(SmallMlp(), {{4}}, {{3, 2}}, 1);
+  Exported e = ExportSmall(TempDir("shape"), p);
+  std::vector<NamedTensor> transposed = e.tensors;
+  const auto it = std::find_if(transposed.begin(), transposed.end(), [](const NamedTensor& t) { return t.name == "pi.0.weight"; });
+  ASSERT_NE(it, transposed.end());
+  ASSERT_EQ(it->shape, (std::vector<int64_t>{3, 16}));
+  it->shape = {16, 3};
+  Policy q(SmallMlp(), {{4}}, {{3, 2}}, 7);
+  const std::vector<float> before = q.flat_parameters();
+  const std::string error = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, transposed, e.file); });
+  EXPECT_NE(error.find("parameter 'pi.0.weight' has shape [16, 3], this policy's is [3, 16]"), std::string::npos) << error;
+  EXPECT_NE(error.find(e.file.string()), std::string::npos) << error;
+  EXPECT_EQ(q.flat_parameters(), before);
+  // a name the policy does not have
+  std::vector<NamedTensor> extra = e.tensors;
+  extra.push_back({"pi.9.bias", {2}, {0.0F, 0.0F}});
+  const std::string unknown = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, extra, e.file); });
+  EXPECT_NE(unknown.find("parameter 'pi.9.bias' is not one of this policy's"), std::string::npos) << unknown;
 }
 
 }  // namespace

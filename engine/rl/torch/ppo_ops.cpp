@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <numeric>
-
+#include <set>
+#include <string>
+#include <vector>
 
 #include <torch/script.h>
 
@@ -240,11 +242,33 @@ void TorchBackendImpl::CopyWeights(Policy& policy, const std::vector<NamedTensor
                                    const std::filesystem::path& path) const {
   torch::NoGradGuard no_grad;
   auto params = Net(policy)->named_parameters(/*recurse=*/true);
+  auto shape = [](const std::vector<int64_t>& sizes) {
+    std::string out = "[";
+    for (size_t i = 0; i < sizes.size(); ++i) out += (i ? ", " : "") + std::to_string(sizes[i]);
+    return out + "]";
+  };
+  // every parameter of the policy must come from the file with its exact shape: a missing one
+  // would keep its initial weights, and a transposed one of the same size would load scrambled
+  std::set<std::string> given;
+  for (const NamedTensor& t : tensors) {
+    const torch::Tensor* dst = params.find(t.name);
+    if (!dst) throw FileError(path.string(), "parameter '" + t.name + "' is not one of this policy's");
+    const std::vector<int64_t> want = dst->sizes().vec();
+    if (t.shape != want) {
+      throw FileError(path.string(), "parameter '" + t.name + "' has shape " + shape(t.shape) + ", this policy's is " +
+                                         shape(want));
+    }
+    if (static_cast<int64_t>(t.values.size()) != dst->numel()) {
+      throw FileError(path.string(), "parameter '" + t.name + "' has " + std::to_string(t.values.size()) +
+                                         " values for shape " + shape(want));
+    }
+    if (!given.insert(t.name).second) throw FileError(path.string(), "parameter '" + t.name + "' is given twice");
+  }
+  for (const auto& p : params) {
+    if (!given.count(p.key())) throw FileError(path.string(), "parameter '" + p.key() + "' is missing");
+  }
   for (const NamedTensor& t : tensors) {
     torch::Tensor* dst = params.find(t.name);
-    if (!dst || dst->numel() != static_cast<int64_t>(t.values.size())) {
-      throw FileError(path.string(), "weight '" + t.name + "' does not fit this policy");
-    }
     dst->copy_(torch::from_blob(const_cast<float*>(t.values.data()), dst->sizes(), torch::kFloat32));
   }
 }
