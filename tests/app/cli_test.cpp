@@ -216,22 +216,34 @@ TEST(Cli, DatasetKeepsOnlyUnsolvableScenes) {
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(out);
   std::string line;
-  int lines = 0;
+  std::map<unsigned long long, nlohmann::json> kept;
   while (std::getline(in, line)) {
     const nlohmann::json j = nlohmann::json::parse(line);
-    EXPECT_TRUE(j.contains("seed")) << line;
-    // every scene kept is one the solver cannot solve when asked again on its own
-    const fs::path scene = Temp("dataset_scene.json");
-    std::ofstream(scene) << j["scene"].dump();
-    const CliRun again = Cli("solve " + scene.string() + " --json");
-    EXPECT_EQ(again.code, 1) << again.out;
-    EXPECT_FALSE(nlohmann::json::parse(again.out)["solved"].get<bool>());
-    fs::remove(scene);
-    ++lines;
+    ASSERT_TRUE(j.contains("seed")) << line;
+    kept[j["seed"].get<unsigned long long>()] = j["scene"];
   }
-  // some kept, some left out
-  EXPECT_GE(lines, 1);
-  EXPECT_LE(lines, 3);
+  // independently: each seed's scene as `scene --generate` makes it, solved on its own by `solve`
+  // (exit 1: FAILED, every sampler exhausted; 0: SOLVED)
+  std::map<unsigned long long, nlohmann::json> unsolvable;
+  for (unsigned long long seed = 68; seed <= 71; ++seed) {
+    const fs::path scene = Temp("dataset_scene_" + std::to_string(seed) + ".json");
+    ASSERT_EQ(Cli("scene --generate uniform --blocks 8 --seed " + std::to_string(seed) + " --out " + scene.string()).code, 0);
+    const CliRun solved = Cli("solve " + scene.string() + " --json");
+    ASSERT_TRUE(solved.code == 0 || solved.code == 1) << "seed " << seed << ": " << solved.out;
+    if (solved.code == 1) unsolvable[seed] = nlohmann::json::parse(std::ifstream(scene));
+    fs::remove(scene);
+  }
+  // the seeds kept are exactly those, each with its scene, and they are the documented one
+  std::vector<unsigned long long> kept_seeds, unsolvable_seeds;
+  for (const auto& [seed, scene] : kept) kept_seeds.push_back(seed);
+  for (const auto& [seed, scene] : unsolvable) unsolvable_seeds.push_back(seed);
+  EXPECT_EQ(kept_seeds, unsolvable_seeds);
+  EXPECT_EQ(kept_seeds, std::vector<unsigned long long>{69});
+  for (const auto& [seed, scene] : kept) {
+    if (unsolvable.count(seed)) {
+      EXPECT_EQ(scene, unsolvable[seed]) << "seed " << seed;
+    }
+  }
   fs::remove(out);
 }
 

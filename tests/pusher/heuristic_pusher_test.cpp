@@ -1,5 +1,7 @@
 #include "engine/pusher/heuristic_pusher.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "engine/pusher/push_env.h"
@@ -37,7 +39,11 @@ TEST(HeuristicPusher, ProposalsAreDistinctRankedAndInsideTheGrid) {
   HeuristicPusher h(PusherGeometry::Default());
   const std::vector<PushProposal> top = h.Propose(objects, 8);
   ASSERT_EQ(top.size(), 8u);
-  double total = 0;
+  // the probabilities are the softmax (gain 4) of the scores over the list, computed here
+  double norm = 0;
+  for (const PushProposal& p : top) norm += std::exp(4.0 * (p.score - top.front().score));
+  // scores that differ (a uniform list would then be off by ~1e-4, the tolerance is 1e-12)
+  EXPECT_GT(top.front().score - top.back().score, 1e-4);
   for (size_t i = 0; i < top.size(); ++i) {
     const push::PushAction& a = top[i].action;
     EXPECT_TRUE(a.sx >= 0 && a.sx < 21 && a.ex >= 0 && a.ex < 21 && a.sy >= 0 && a.sy < 31 && a.ey >= 0 && a.ey < 31);
@@ -46,9 +52,8 @@ TEST(HeuristicPusher, ProposalsAreDistinctRankedAndInsideTheGrid) {
     }
     for (size_t j = 0; j < i; ++j) EXPECT_FALSE(top[i].action == top[j].action);
     EXPECT_FALSE(top[i].why.empty());
-    total += top[i].probability;
+    EXPECT_NEAR(top[i].probability, std::exp(4.0 * (top[i].score - top.front().score)) / norm, 1e-12) << i;
   }
-  EXPECT_NEAR(total, 1.0, 1e-9);
 }
 
 // the heuristic's best push on a jammed 2 x 2 is a valid push (it moves blocks, hits no wall)

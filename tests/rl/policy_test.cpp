@@ -3,12 +3,15 @@
 #include <dlfcn.h>
 
 #include <cmath>
+#include <map>
 #include <numeric>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
 #include "engine/rl/internal/torch_backend.h"
+#include "engine/rl/ppo.h"
+#include "tests/support/test_support.h"
 
 namespace pushtamp::rl {
 namespace {
@@ -20,8 +23,59 @@ PolicyConfig Mlp() {
   return c;
 }
 
+// the logits of an mlp policy's heads for one observation, computed here in double from its
+// exported weights (trunk.0, trunk.2, ...: linear and tanh; then pi.k), not by torch
+std::vector<std::vector<double>> HandLogits(const Policy& p, const float* obs) {
+  const std::filesystem::path file = testing_support::TestTempDir() / "hand_logits_policy.pt";
+  ExportPolicyWeights(p, file);
+  std::map<std::string, NamedTensor> w;
+  for (NamedTensor& t : LoadExportedWeights(file)) w[t.name] = t;
+  auto linear = [&](const std::string& name, const std::vector<double>& x) {
+    const NamedTensor& W = w.at(name + ".weight");
+    const NamedTensor& b = w.at(name + ".bias");
+    const size_t rows = static_cast<size_t>(W.shape[0]), cols = static_cast<size_t>(W.shape[1]);
+    EXPECT_EQ(cols, x.size()) << name;
+    std::vector<double> y(rows);
+    for (size_t r = 0; r < rows; ++r) {
+      double sum = b.values[r];
+      for (size_t c = 0; c < cols; ++c) sum += static_cast<double>(W.values[r * cols + c]) * x[c];
+      y[r] = sum;
+    }
+    return y;
+  };
+  std::vector<double> x(obs, obs + p.obs_spec().size());
+  for (int layer = 0; w.count("trunk." + std::to_string(layer) + ".weight"); layer += 2) {
+    x = linear("trunk." + std::to_string(layer), x);
+    for (double& v : x) v = std::tanh(v);
+  }
+  std::vector<std::vector<double>> logits;
+  for (size_t k = 0; k < p.action_spec().nvec.size(); ++k) logits.push_back(linear("pi." + std::to_string(k), x));
+  return logits;
+}
+
+// softmax over the allowed entries (mask null: all)
+std::vector<double> Softmax(const std::vector<double>& l, const uint8_t* mask = nullptr) {
+  double top = -1e300, sum = 0.0;
+  for (size_t i = 0; i < l.size(); ++i) {
+    if (!mask || mask[i]) top = std::max(top, l[i]);
+  }
+  std::vector<double> p(l.size(), 0.0);
+  for (size_t i = 0; i < l.size(); ++i) {
+    if (!mask || mask[i]) sum += (p[i] = std::exp(l[i] - top));
+  }
+  for (double& v : p) v /= sum;
+  return p;
+}
+
+// heads sharp enough that a wrong softmax (uniform, unnormalised, the other head's) shows
+PolicyConfig SharpMlp() {
+  PolicyConfig c = Mlp();
+  c.policy_gain = 1.0;
+  return c;
+}
+
 TEST(Policy, HeadsAreDistributionsAndLogprobsMatchThem) {
-  Policy p(Mlp(), {{4}}, {{3, 2}}, 1);
+  Policy p(SharpMlp(), {{4}}, {{3, 2}}, 1);
   const float obs[8] = {0.1F, -0.2F, 0.3F, 0.0F, 1.0F, 2.0F, -1.0F, 0.5F};
   std::mt19937_64 rng(3);
   int actions[4];
@@ -30,8 +84,12 @@ TEST(Policy, HeadsAreDistributionsAndLogprobsMatchThem) {
   for (int i = 0; i < 2; ++i) {
     const std::vector<float> probs = p.probabilities(obs + 4 * i, nullptr);
     ASSERT_EQ(probs.size(), 5U);
-    EXPECT_NEAR(probs[0] + probs[1] + probs[2], 1.0F, 1e-5);
-    EXPECT_NEAR(probs[3] + probs[4], 1.0F, 1e-5);
+    // each head is the softmax of its own logits, computed here from the weights
+    const std::vector<std::vector<double>> logits = HandLogits(p, obs + 4 * i);
+    const std::vector<double> first = Softmax(logits[0]), second = Softmax(logits[1]);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(probs[k], first[k], 1e-6) << "head 0 choice " << k;
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(probs[3 + k], second[k], 1e-6) << "head 1 choice " << k;
+    EXPECT_GT(std::abs(first[0] - 1.0 / 3) + std::abs(first[1] - 1.0 / 3), 0.01);  // not near uniform
     ASSERT_GE(actions[2 * i], 0);
     ASSERT_LT(actions[2 * i], 3);
     ASSERT_GE(actions[2 * i + 1], 0);
@@ -58,7 +116,14 @@ TEST(Policy, MaskedChoicesAreNeverSampled) {
   const std::vector<float> probs = p.probabilities(obs, mask);
   EXPECT_EQ(probs[0], 0.0F);
   EXPECT_EQ(probs[2], 0.0F);
-  EXPECT_NEAR(probs[1] + probs[3], 1.0F, 1e-6);
+  EXPECT_EQ(probs[4], 0.0F);
+  // the allowed two share the head's softmax over them alone, computed here from the weights
+  // (for an observation that makes them differ: with zeros every logit is 0)
+  const float seen[4] = {1.0F, -1.0F, 0.5F, 2.0F};
+  const std::vector<float> seen_probs = p.probabilities(seen, mask);
+  const std::vector<double> expected = Softmax(HandLogits(p, seen)[0], mask);
+  ASSERT_GT(std::abs(expected[1] - 0.5), 1e-4);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(seen_probs[k], expected[k], 1e-6) << "choice " << k;
   std::mt19937_64 rng(0);
   int counts[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < 2000; ++i) {

@@ -73,7 +73,7 @@ TEST(Ppo, UpdateFavoursTheAdvantagedAction) {
   EXPECT_GT(after, before + 0.05F);
   // the policy moved away from pi_old during the epochs, so the measured kl is positive
   EXPECT_GT(s.approx_kl, 1e-5);
-  EXPECT_LE(s.clip_fraction, 1.0);
+  // (the clip fraction is checked against ratios counted by hand in StatsMeasureTheRatioToTheOldPolicy)
   EXPECT_EQ(s.epochs, 4);
   EXPECT_DOUBLE_EQ(s.learning_rate, 0.01);
   // the clipped surrogate stops pushing once the ratio leaves 1 +- clip: ratio of action 0 ends near 1.2
@@ -115,6 +115,23 @@ TEST(Ppo, StatsMeasureTheRatioToTheOldPolicy) {
   const UpdateStats t = updater.update(b, 0, 1, rng);
   EXPECT_NEAR(t.approx_kl, 0.5 * (0.1 - std::log(1.1)), 1e-5);
   EXPECT_EQ(t.clip_fraction, 0.0);
+  // a ratio of its own for every sample, on both sides of 1 and of the clip range: the clip
+  // fraction is the share outside 1 +- 0.2 and the kl the mean of (r - 1) - ln r, counted here
+  const double ratios[] = {0.5, 0.75, 0.79, 0.81, 0.95, 1.0, 1.05, 1.19, 1.21, 1.3, 1.5, 2.0, 0.7, 1.1, 0.9, 1.25};
+  const int n_ratios = static_cast<int>(std::size(ratios));
+  int outside = 0;
+  double kl = 0.0;
+  for (int i = 0; i < b.size(); ++i) {
+    const double r = ratios[i % n_ratios];
+    b.logprobs[i] = static_cast<float>(std::log(p[static_cast<size_t>(i % 2)] / r));
+    outside += std::abs(r - 1.0) > 0.2 ? 1 : 0;
+    kl += (r - 1.0) - std::log(r);
+  }
+  ASSERT_GT(outside, 0);
+  ASSERT_LT(outside, b.size());
+  const UpdateStats m = updater.update(b, 0, 1, rng);
+  EXPECT_NEAR(m.clip_fraction, static_cast<double>(outside) / b.size(), 1e-9);
+  EXPECT_NEAR(m.approx_kl, kl / b.size(), 1e-5);
 }
 
 TEST(Ppo, LearningRateAndClipAnnealLinearly) {
