@@ -45,12 +45,12 @@ struct Item {
 std::string RowLine(const EvaluateRow& r) {
   std::ostringstream s;
   s << r.seed << ',' << r.cubes << ',' << r.method << ',' << (r.success ? 1 : 0) << ',' << r.pushes << ','
-    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << std::fixed << std::setprecision(3)
-    << r.seconds;
+    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << r.transit_wall_capped << ','
+    << std::fixed << std::setprecision(3) << r.seconds;
   return s.str();
 }
 
-const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,seconds";
+const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,transit_wall_capped,seconds";
 
 // complete rows of every shard; a line cut by a kill is skipped
 std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
@@ -65,7 +65,7 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
       std::stringstream s(line);
       std::string cell;
       while (std::getline(s, cell, ',')) c.push_back(cell);
-      if (c.size() != 9 || !kMethods.count(c[2])) continue;
+      if (c.size() != 10 || !kMethods.count(c[2])) continue;
       try {
         EvaluateRow r;
         r.seed = std::stoull(c[0]);
@@ -76,7 +76,8 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
         r.invalid_pushes = std::stoi(c[5]);
         r.blocks_on_plate = std::stoi(c[6]);
         r.status = c[7];
-        r.seconds = std::stod(c[8]);
+        r.transit_wall_capped = std::stoi(c[8]);
+        r.seconds = std::stod(c[9]);
         rows[std::to_string(r.cubes) + "," + std::to_string(r.seed) + "," + r.method] = r;
       } catch (const std::exception&) {
         continue;
@@ -160,6 +161,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.invalid_pushes = planner.invalid_pushes();
     r.blocks_on_plate = planner.blocks_on_plate();
     r.status = ToString(planner.status());
+    for (const pusher::EpisodePush& p : planner.pushes()) r.transit_wall_capped += p.transit_wall_capped ? 1 : 0;
     r.seconds = planner.elapsed_s();
     out << RowLine(r) << '\n';
     out.flush();
@@ -197,16 +199,29 @@ const std::map<int, std::pair<int, int>>& AuthorsFig9() {
 
 namespace internal {
 
-nlohmann::json RunOptions(const EvaluateOptions& o) {
+nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
-          {"start_region_m", o.start_region_m}, {"settle_s", o.settle_s}};
+          {"regions_m", regions}, {"settle_s", o.settle_s}};
 }
 
-void CheckRunOptions(const EvaluateOptions& o) {
+namespace {
+
+std::string Metres(const nlohmann::json& side) {
+  if (!side.is_number()) return side.dump();
+  std::ostringstream s;
+  s << side.get<double>() << " m";
+  return s.str();
+}
+
+}  // namespace
+
+void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   // rows in the shards are keyed by (cubes, seed, method) alone: a rerun with other options into
-  // the same folder would mix two runs' results in one table
+  // the same folder would mix two runs' results in one table. the scenes of a count depend on its
+  // square too, which the uniform generator draws from every seed of the run (--scenes): the
+  // squares used are kept per count, and a rerun that would use another is refused
   const fs::path path = o.out_dir / "options.json";
-  const nlohmann::json mine = RunOptions(o);
+  nlohmann::json mine = RunOptions(o, regions);
   if (fs::exists(path)) {
     nlohmann::json theirs;
     try {
@@ -215,13 +230,34 @@ void CheckRunOptions(const EvaluateOptions& o) {
     } catch (const nlohmann::json::exception& e) {
       throw FileError(path.string(), std::string("not a json object of run options: ") + e.what());
     }
+    if (!theirs.is_object()) throw FileError(path.string(), "not a json object of run options");
     for (const auto& [key, value] : mine.items()) {
+      if (key == "regions_m" && theirs.contains(key) && theirs[key].is_object()) continue;
       if (!theirs.contains(key) || theirs[key] != value) {
         throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
                                            (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
                                            value.dump() + "): give another --out, or remove the folder");
       }
     }
+    // a count run before keeps its square; a count new to the folder adds its own
+    nlohmann::json& kept = theirs["regions_m"];
+    bool added = false;
+    for (const auto& [cubes, side] : regions.items()) {
+      if (!kept.contains(cubes)) {
+        kept[cubes] = side;
+        added = true;
+        continue;
+      }
+      const nlohmann::json& was = kept[cubes];
+      const bool same = was.is_number() && side.is_number() ? std::abs(was.get<double>() - side.get<double>()) < 1e-12
+                                                           : was == side;
+      if (!same) {
+        throw FileError(path.string(), "region for " + cubes + " cubes was " + Metres(was) + ", this run would use " +
+                                           Metres(side) + " (the uniform square holds every seed of --scenes): " +
+                                           "give another --out, or rerun with the folder's --scenes");
+      }
+    }
+    if (added && distributed::Group::World().is_root()) WriteTextFileAtomic(path, theirs.dump(2) + "\n");
     return;
   }
   if (distributed::Group::World().is_root()) WriteTextFileAtomic(path, mine.dump(2) + "\n");
@@ -302,7 +338,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   }
   const fs::path shards = o.out_dir / "shards";
   fs::create_directories(shards);
-  internal::CheckRunOptions(o);
+  internal::CheckRunOptions(o, regions);
   std::set<std::string> done;
   for (const auto& [key, row] : ReadShards(shards)) done.insert(key);
   int already = 0;
@@ -476,10 +512,15 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   double max_run_s = 0;
   for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
   summary["longest_run_s"] = max_run_s;
-  // runs the budget's wall clock ended (status TIMEOUT): their results depend on the machine's load
-  int wall_capped = 0;
-  for (const EvaluateRow& r : rows) wall_capped += r.status == "TIMEOUT" ? 1 : 0;
+  // runs the budget's wall clock ended (status TIMEOUT) or with a push whose transit the wall-clock
+  // safety cap cut: their results depend on the machine's load
+  int wall_capped = 0, transit_capped = 0;
+  for (const EvaluateRow& r : rows) {
+    wall_capped += r.status == "TIMEOUT" || r.transit_wall_capped > 0 ? 1 : 0;
+    transit_capped += r.transit_wall_capped > 0 ? 1 : 0;
+  }
   summary["wall_capped_runs"] = wall_capped;
+  summary["wall_capped_transit_runs"] = transit_capped;
   nlohmann::json paper = nlohmann::json::object();
   for (const auto& [cubes, fig] : AuthorsFig9()) paper[std::to_string(cubes)] = {{"solver", fig.first / 100.0}, {"hybrid", fig.second / 100.0}};
   summary["paper_fig9"] = paper;

@@ -1,13 +1,16 @@
 #include "engine/rl/ppo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/rl/internal/torch_backend.h"
 #include "engine/rl/trainer.h"
 #include "tests/support/test_support.h"
 
@@ -70,7 +73,7 @@ TEST(Ppo, UpdateFavoursTheAdvantagedAction) {
   EXPECT_GT(after, before + 0.05F);
   // the policy moved away from pi_old during the epochs, so the measured kl is positive
   EXPECT_GT(s.approx_kl, 1e-5);
-  EXPECT_LE(s.clip_fraction, 1.0);
+  // (the clip fraction is checked against ratios counted by hand in StatsMeasureTheRatioToTheOldPolicy)
   EXPECT_EQ(s.epochs, 4);
   EXPECT_DOUBLE_EQ(s.learning_rate, 0.01);
   // the clipped surrogate stops pushing once the ratio leaves 1 +- clip: ratio of action 0 ends near 1.2
@@ -112,6 +115,23 @@ TEST(Ppo, StatsMeasureTheRatioToTheOldPolicy) {
   const UpdateStats t = updater.update(b, 0, 1, rng);
   EXPECT_NEAR(t.approx_kl, 0.5 * (0.1 - std::log(1.1)), 1e-5);
   EXPECT_EQ(t.clip_fraction, 0.0);
+  // a ratio of its own for every sample, on both sides of 1 and of the clip range: the clip
+  // fraction is the share outside 1 +- 0.2 and the kl the mean of (r - 1) - ln r, counted here
+  const double ratios[] = {0.5, 0.75, 0.79, 0.81, 0.95, 1.0, 1.05, 1.19, 1.21, 1.3, 1.5, 2.0, 0.7, 1.1, 0.9, 1.25};
+  const int n_ratios = static_cast<int>(std::size(ratios));
+  int outside = 0;
+  double kl = 0.0;
+  for (int i = 0; i < b.size(); ++i) {
+    const double r = ratios[i % n_ratios];
+    b.logprobs[i] = static_cast<float>(std::log(p[static_cast<size_t>(i % 2)] / r));
+    outside += std::abs(r - 1.0) > 0.2 ? 1 : 0;
+    kl += (r - 1.0) - std::log(r);
+  }
+  ASSERT_GT(outside, 0);
+  ASSERT_LT(outside, b.size());
+  const UpdateStats m = updater.update(b, 0, 1, rng);
+  EXPECT_NEAR(m.clip_fraction, static_cast<double>(outside) / b.size(), 1e-9);
+  EXPECT_NEAR(m.approx_kl, kl / b.size(), 1e-5);
 }
 
 TEST(Ppo, LearningRateAndClipAnnealLinearly) {
@@ -335,6 +355,67 @@ TEST(Export, PythonRebuildsTheNetworkFromTheDocs) {
     cmd += " " + (dir / (env + ".pt")).string() + " " + (dir / (env + ".txt")).string();
   }
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+// the weights of a small exported mlp policy, read back by name, and a policy of the same
+// architecture from another seed to load them into
+struct Exported {
+  fs::path file;
+  std::vector<NamedTensor> tensors;
+};
+Exported ExportSmall(const fs::path& dir, const Policy& p) {
+  Exported e{dir / "policy.pt", {}};
+  ExportPolicyWeights(p, e.file);
+  e.tensors = LoadExportedWeights(e.file, nullptr);
+  return e;
+}
+PolicyConfig SmallMlp() {
+  PolicyConfig c;
+  c.mlp_hidden = {16};
+  return c;
+}
+
+// a file that lacks a parameter (a head's bias) is refused naming the parameter and the file, and
+// nothing is loaded; before, the head kept its initial weights, silently
+TEST(Export, AFileMissingAParameterIsRefusedNamingIt) {
+  const Policy p(SmallMlp(), {{4}}, {{3, 2}}, 1);
+  Exported e = ExportSmall(TempDir("missing"), p);
+  Policy q(SmallMlp(), {{4}}, {{3, 2}}, 7);
+  const std::vector<float> before = q.flat_parameters();
+  std::vector<NamedTensor> lacking = e.tensors;
+  const auto it = std::find_if(lacking.begin(), lacking.end(), [](const NamedTensor& t) { return t.name == "pi.1.bias"; });
+  ASSERT_NE(it, lacking.end());
+  lacking.erase(it);
+  const std::string error = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, lacking, e.file); });
+  EXPECT_NE(error.find("parameter 'pi.1.bias' is missing"), std::string::npos) << error;
+  EXPECT_NE(error.find(e.file.string()), std::string::npos) << error;
+  EXPECT_EQ(q.flat_parameters(), before);
+  // the whole file loads, exactly
+  internal::Torch().CopyWeights(q, e.tensors, e.file);
+  EXPECT_EQ(q.flat_parameters(), p.flat_parameters());
+}
+
+// a parameter of another shape with the same number of values (a transposed head) is refused
+// naming it and both shapes; before, only the counts were compared and it loaded scrambled
+TEST(Export, AParameterOfAnotherShapeIsRefusedNamingIt) {
+  const Policy p(SmallMlp(), {{4}}, {{3, 2}}, 1);
+  Exported e = ExportSmall(TempDir("shape"), p);
+  std::vector<NamedTensor> transposed = e.tensors;
+  const auto it = std::find_if(transposed.begin(), transposed.end(), [](const NamedTensor& t) { return t.name == "pi.0.weight"; });
+  ASSERT_NE(it, transposed.end());
+  ASSERT_EQ(it->shape, (std::vector<int64_t>{3, 16}));
+  it->shape = {16, 3};
+  Policy q(SmallMlp(), {{4}}, {{3, 2}}, 7);
+  const std::vector<float> before = q.flat_parameters();
+  const std::string error = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, transposed, e.file); });
+  EXPECT_NE(error.find("parameter 'pi.0.weight' has shape [16, 3], this policy's is [3, 16]"), std::string::npos) << error;
+  EXPECT_NE(error.find(e.file.string()), std::string::npos) << error;
+  EXPECT_EQ(q.flat_parameters(), before);
+  // a name the policy does not have
+  std::vector<NamedTensor> extra = e.tensors;
+  extra.push_back({"pi.9.bias", {2}, {0.0F, 0.0F}});
+  const std::string unknown = testing_support::ErrorOf([&] { internal::Torch().CopyWeights(q, extra, e.file); });
+  EXPECT_NE(unknown.find("parameter 'pi.9.bias' is not one of this policy's"), std::string::npos) << unknown;
 }
 
 }  // namespace
