@@ -3,6 +3,7 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 namespace pushtamp {
@@ -35,6 +36,10 @@ class JsonReader {
   std::string path_;
   std::string source_;
 };
+
+// a pose as the project writes it, {"p_m": [x, y, z], "q_wxyz": [w, x, y, z]}: a quaternion off
+// unit norm by more than 1e-6 is an error naming its field
+Eigen::Isometry3d ReadPose(const JsonReader& r);
 
 // parse a json file; a syntax error names the file and line
 nlohmann::json ParseJsonFile(const std::string& path);

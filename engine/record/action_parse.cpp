@@ -32,20 +32,6 @@ std::vector<Eigen::VectorXd> ReadPath(const JsonReader& r, const std::string& ke
   return out;
 }
 
-// a pose as tamp::ToJson writes it: {"p_m": [x, y, z], "q_wxyz": [w, x, y, z]}, unit quaternion
-Eigen::Isometry3d ReadPose(const JsonReader& r) {
-  const Eigen::VectorXd p = r.Numbers("p_m", 3);
-  const Eigen::VectorXd q = r.Numbers("q_wxyz", 4);
-  const double norm = q.norm();
-  if (!(std::abs(norm - 1.0) <= 1e-6)) {
-    throw FieldError(r.source(), r.Child("q_wxyz"), "quaternion must have unit norm, has " + std::to_string(norm));
-  }
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-  X.translation() = p;
-  return X;
-}
-
 }  // namespace
 
 tamp::SolveResult PlanFromJson(const json& j, const std::string& source) {

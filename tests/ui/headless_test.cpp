@@ -52,6 +52,24 @@ Shared& Get() {
   return s;
 }
 
+// holds the studio's jobs named `job` on their worker until the gate opens; at the end of the
+// test the gate opens and the hook is cleared, whatever the test did meanwhile
+struct HeldJob {
+  HeldJob(Studio& studio, const std::string& job) : studio(studio) {
+    studio.jobs().SetBeforeWork([gate = gate, job](const std::string& name) {
+      if (name == job) gate->Hold();
+    });
+  }
+  ~HeldJob() {
+    gate->Open();
+    studio.jobs().SetBeforeWork(nullptr);
+  }
+  HeldJob(const HeldJob&) = delete;
+  HeldJob& operator=(const HeldJob&) = delete;
+  Studio& studio;
+  std::shared_ptr<testing_support::WorkerGate> gate = std::make_shared<testing_support::WorkerGate>();
+};
+
 ScriptResult Play(const std::string& json) {
   Shared& s = Get();
   return RunScript(ParseScript(nlohmann::json::parse(json), "test.json"), *s.driver, *s.studio);
@@ -182,18 +200,8 @@ TEST(HeadlessStudio, ScriptedPushShowsArrowMatchesGoldenAndExecutes) {
   const scene::Scene before = s.studio->scene();
   // Execute runs the push on a worker, held there until the test lets it go: frames go on
   // meanwhile, the button is disabled and the scene stays as it was until the result is applied
-  auto gate = std::make_shared<testing_support::WorkerGate>();
-  s.studio->jobs().SetBeforeWork([gate](const std::string& name) {
-    if (name == "push.execute") gate->Hold();
-  });
-  struct Release {
-    Shared& s;
-    std::shared_ptr<testing_support::WorkerGate> gate;
-    ~Release() {
-      gate->Open();
-      s.studio->jobs().SetBeforeWork(nullptr);
-    }
-  } release{s, gate};
+  const HeldJob held(*s.studio, "push.execute");
+  testing_support::WorkerGate* const gate = held.gate.get();
   Play(R"({"steps": [{"do": "click", "widget": "push.execute"}]})");
   ASSERT_TRUE(gate->WaitHeld()) << "no push.execute job started";
   const int frames = s.driver->frames();
@@ -304,19 +312,12 @@ TEST(HeadlessStudio, GenerateOnADroppedSceneRunsAsAJobWhileFramesGoOn) {
   state.generator_blocks = 4;
   state.generator_seed = 3;
   // the job is held on its worker until the test lets it go
-  auto gate = std::make_shared<testing_support::WorkerGate>();
-  s.studio->jobs().SetBeforeWork([gate](const std::string& name) {
-    if (name == "scene.generate") gate->Hold();
-  });
+  const HeldJob held(*s.studio, "scene.generate");
+  testing_support::WorkerGate* const gate = held.gate.get();
   struct Restore {
     Shared& s;
-    std::shared_ptr<testing_support::WorkerGate> gate;
-    ~Restore() {
-      gate->Open();
-      s.studio->jobs().SetBeforeWork(nullptr);
-      s.studio->state().generator = "interlock";
-    }
-  } restore{s, gate};
+    ~Restore() { s.studio->state().generator = "interlock"; }
+  } restore{s};
   Play(R"({"steps": [{"do": "frames", "count": 2}]})");
   const std::string before = scene::ToJson(s.studio->scene()).dump();
   // a click by hand (a script's click waits for the job)
