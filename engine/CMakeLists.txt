@@ -8,6 +8,7 @@ add_subdirectory(plot)     # line and error-bar charts as png (plplot)
 add_subdirectory(render)   # opengl 3.3 core renderer, headless egl, cameras, meshes
 add_subdirectory(perception) # depth -> binary object and bin images (opencv)
 add_subdirectory(motion)   # ompl planning, collision checking, cartesian lines, trajectories
+add_subdirectory(execute)  # the panda run in physics: joint motors, a force-limited hand, friction grasps, watched failures
 add_subdirectory(push)     # the push action on a grid, executed in bullet, with validity checks
 add_subdirectory(teleop)   # jogs, gripper, grasp and release, manual pushes in bullet
 add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch); uses only common

@@ -12,6 +12,7 @@
 #include "engine/common/error.h"
 #include "engine/pddl/search.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
 namespace pushtamp::app {

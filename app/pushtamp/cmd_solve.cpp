@@ -6,6 +6,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/scene/scene_json.h"
+#include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
 namespace pushtamp::app {

@@ -16,6 +16,7 @@
 #include "engine/pusher/push_episode.h"
 #include "engine/pusher/push_oracle.h"
 #include "engine/pusher/pusher.h"
+#include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
 namespace pushtamp::hybrid {

@@ -4,6 +4,7 @@
 
 #include "engine/common/error.h"
 #include "engine/push/push_executor.h"
+#include "engine/tamp/execution.h"
 
 namespace pushtamp::record {
 

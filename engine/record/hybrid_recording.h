@@ -6,6 +6,7 @@
 // does not link the hybrid planner (and libtorch): a user of this header links pushtamp_hybrid.
 #include "engine/hybrid/hybrid_planner.h"
 #include "engine/record/recorder.h"
+#include "engine/tamp/execution.h"
 
 namespace pushtamp::record {
 

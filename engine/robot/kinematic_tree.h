@@ -27,6 +27,10 @@ struct Link {
   std::vector<int> child_joints;
   std::vector<Shape> collisions;
   std::vector<Shape> visuals;
+  // the urdf's <inertial>: 0 kg where it has none (a frame, or a robot only planned with)
+  double mass_kg = 0.0;
+  Eigen::Vector3d p_LCom = Eigen::Vector3d::Zero();        // centre of mass in the link frame
+  Eigen::Matrix3d I_LCom = Eigen::Matrix3d::Zero();        // inertia about the com, link axes, kg m^2
 };
 
 struct Joint {
@@ -39,6 +43,7 @@ struct Joint {
   Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       // unit axis in the joint frame
   double lower = 0.0, upper = 0.0;                         // rad or m
   double max_velocity = 0.0;                               // rad/s or m/s
+  double max_effort = 0.0;                                 // the urdf's effort limit: N m or N
   int position_index = -1;   // index into the position vector q; -1 if fixed
   // mimic joints copy another position: value = multiplier * q[mimic_index] + offset
   int mimic_index = -1;

@@ -119,6 +119,16 @@ KinematicTree KinematicTree::FromUrdfString(const std::string& xml, const std::s
       }
       link.visuals.push_back(s);
     }
+    if (ul->inertial) {
+      const urdf::Inertial& in = *ul->inertial;
+      if (!(in.mass >= 0.0)) throw FileError(source, "link '" + ul->name + "': negative mass");
+      link.mass_kg = in.mass;
+      const Eigen::Isometry3d X_LI = ToIsometry(in.origin);
+      Eigen::Matrix3d I_I;
+      I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      link.p_LCom = X_LI.translation();
+      link.I_LCom = X_LI.linear() * I_I * X_LI.linear().transpose();
+    }
     tree.links_.push_back(link);
     for (const auto& uj : ul->child_joints) {
       const int ji = static_cast<int>(tree.joints_.size());
@@ -147,6 +157,7 @@ KinematicTree KinematicTree::FromUrdfString(const std::string& xml, const std::s
           if (j.lower > j.upper) throw FileError(source, "joint '" + uj->name + "': limit lower > upper");
         }
         j.max_velocity = uj->limits ? uj->limits->velocity : 0.0;
+        j.max_effort = uj->limits ? uj->limits->effort : 0.0;
       }
       tree.joints_.push_back(j);
       tree.joint_order_.push_back(ji);

@@ -15,6 +15,7 @@
 #include "engine/pusher/pusher.h"
 #include "engine/ros/ros_config.h"
 #include "engine/ros/ros_io.h"
+#include "engine/tamp/execution.h"
 
 namespace pushtamp::ros_bridge {
 

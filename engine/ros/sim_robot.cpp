@@ -18,6 +18,7 @@
 #include "engine/sim/dropped_scene.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/world.h"
+#include "engine/tamp/execution.h"
 
 namespace pushtamp::ros_bridge {
 

@@ -3,189 +3,28 @@
 #include <algorithm>
 #include <map>
 
-#include <btBulletCollisionCommon.h>
-#include <btBulletDynamicsCommon.h>
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
-#include "engine/common/error.h"
+#include "engine/sim/world_impl.h"
 
 namespace pushtamp::sim {
-
-namespace internal {
-// what a bullet body stands for (named here, not in an anonymous namespace: World::Impl holds it)
-enum class Role { kFloor, kWall, kBlock, kPlate, kRobot };
-}  // namespace internal
-using internal::Role;
-
-namespace {
-
-btTransform ToBullet(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.rotation());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
-                     btVector3(X.translation().x(), X.translation().y(), X.translation().z()));
-}
-
-Eigen::Isometry3d FromBullet(const btTransform& T) {
-  const btQuaternion q = T.getRotation();
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(T.getOrigin().x(), T.getOrigin().y(), T.getOrigin().z());
-  return X;
-}
-
-Eigen::Vector3d FromBullet(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-}  // namespace
-
-struct World::Impl {
-  struct Body {
-    std::string name;
-    Role role = Role::kBlock;
-    int link = -1;  // robot link index for kRobot
-    std::vector<std::unique_ptr<btCollisionShape>> shapes;  // shapes[0] is the body's own shape
-    std::unique_ptr<btDefaultMotionState> motion;
-    std::unique_ptr<btRigidBody> body;
-    double mass_kg = 0.0;
-    // a held block: the link it follows (-1 when free), its pose there, the links it may touch
-    int attach_link = -1;
-    Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
-    std::vector<char> gripper_link;  // per tree link index
-  };
-
-  // robot links, and blocks held by the robot
-  static bool RobotLike(const Body& b) { return b.role == Role::kRobot || b.attach_link >= 0; }
-
-  Body& Find(const std::string& name) {
-    for (auto& b : bodies) {
-      if (b->name == name) return *b;
-    }
-    throw Error("sim: no body named '" + name + "'");
-  }
-
-  // links that belong with the gripper of `link`: up through fixed joints to the last moving
-  // joint's child, then that link's whole subtree
-  std::vector<char> GripperLinks(int link) const {
-    const auto& links = robot->links();
-    const auto& joints = robot->joints();
-    int root = link;
-    while (links[root].parent_joint >= 0 && joints[links[root].parent_joint].kind == robot::Joint::Kind::kFixed) {
-      root = joints[links[root].parent_joint].parent_link;
-    }
-    std::vector<char> out(links.size(), 0);
-    std::vector<int> stack{root};
-    while (!stack.empty()) {
-      const int l = stack.back();
-      stack.pop_back();
-      out[l] = 1;
-      for (int j : links[l].child_joints) stack.push_back(joints[j].child_link);
-    }
-    return out;
-  }
-
-  // bullet's default pools hold 4096 manifolds and 4096 algorithms (~4.5 MB, every element
-  // written when the world is made); a scene has a few hundred pairs at most, and past the pool
-  // bullet allocates on the heap, so smaller pools change nothing but the cost of a world
-  static btDefaultCollisionConstructionInfo PoolSizes() {
-    btDefaultCollisionConstructionInfo info;
-    info.m_defaultMaxPersistentManifoldPoolSize = 512;
-    info.m_defaultMaxCollisionAlgorithmPoolSize = 512;
-    return info;
-  }
-
-  WorldOptions options;
-  btDefaultCollisionConfiguration config{PoolSizes()};
-  btCollisionDispatcher dispatcher{&config};
-  btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  std::unique_ptr<btDiscreteDynamicsWorld> world;
-  std::vector<std::unique_ptr<Body>> bodies;
-  const robot::KinematicTree* robot = nullptr;
-  Eigen::VectorXd q;
-  double time_s = 0.0;
-  int robot_base_body = -1;
-
-  Body& Add(std::string name, Role role, std::unique_ptr<btCollisionShape> shape, double mass_kg, double friction,
-            const Eigen::Isometry3d& X_WB) {
-    auto b = std::make_unique<Body>();
-    b->name = std::move(name);
-    b->role = role;
-    btVector3 inertia(0, 0, 0);
-    if (mass_kg > 0) shape->calculateLocalInertia(mass_kg, inertia);
-    b->motion = std::make_unique<btDefaultMotionState>(ToBullet(X_WB));
-    btRigidBody::btRigidBodyConstructionInfo info(mass_kg, b->motion.get(), shape.get(), inertia);
-    info.m_friction = friction;
-    info.m_restitution = 0.0;
-    b->body = std::make_unique<btRigidBody>(info);
-    b->mass_kg = mass_kg;
-    b->body->setUserIndex(static_cast<int>(bodies.size()));
-    b->shapes.push_back(std::move(shape));
-    world->addRigidBody(b->body.get());
-    bodies.push_back(std::move(b));
-    return *bodies.back();
-  }
-
-  std::unique_ptr<btCollisionShape> BoxShape(const Eigen::Vector3d& size_m) const {
-    auto shape = std::make_unique<btBoxShape>(btVector3(size_m.x() / 2, size_m.y() / 2, size_m.z() / 2));
-    shape->setMargin(options.collision_margin_m);
-    return shape;
-  }
-
-  void AddBox(const scene::Box& box, Role role) {
-    Add(box.name, role, BoxShape(box.size_m), box.mass_kg, box.friction, box.X_WB());
-  }
-
-  void AddRobotLink(int link_index) {
-    const robot::Link& link = robot->links()[link_index];
-    if (link.collisions.empty()) return;
-    auto compound = std::make_unique<btCompoundShape>();
-    std::vector<std::unique_ptr<btCollisionShape>> children;
-    for (const robot::Shape& s : link.collisions) {
-      std::unique_ptr<btCollisionShape> child;
-      switch (s.kind) {
-        case robot::Shape::Kind::kBox: child = BoxShape(s.box_size_m); break;
-        case robot::Shape::Kind::kCylinder:
-          child = std::make_unique<btCylinderShapeZ>(btVector3(s.radius_m, s.radius_m, s.length_m / 2));
-          break;
-        case robot::Shape::Kind::kSphere: child = std::make_unique<btSphereShape>(s.radius_m); break;
-        case robot::Shape::Kind::kMesh:
-          throw Error("sim: link '" + link.name + "' has a mesh collision shape; use primitives");
-      }
-      child->setMargin(options.collision_margin_m);
-      compound->addChildShape(ToBullet(s.X_LS), child.get());
-      children.push_back(std::move(child));
-    }
-    Body& b = Add(link.name, Role::kRobot, std::move(compound), 0.0, 0.5, Eigen::Isometry3d::Identity());
-    for (auto& c : children) b.shapes.push_back(std::move(c));
-    b.link = link_index;
-    b.body->setCollisionFlags(b.body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-    b.body->setActivationState(DISABLE_DEACTIVATION);
-    if (link.parent_joint < 0) robot_base_body = b.body->getUserIndex();
-  }
-
-  const Body& BodyOf(const btCollisionObject* o) const { return *bodies[o->getUserIndex()]; }
-
-  std::vector<Contact> ToContacts(const std::map<std::pair<int, int>, Contact>& best) const {
-    std::vector<Contact> out;
-    for (const auto& [key, c] : best) out.push_back(c);
-    std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) { return a.distance_m < b.distance_m; });
-    return out;
-  }
-
-  static void Keep(std::map<std::pair<int, int>, Contact>& best, int ia, int ib, const Body& a, const Body& b,
-                   const btManifoldPoint& p) {
-    const std::pair<int, int> key = ia < ib ? std::make_pair(ia, ib) : std::make_pair(ib, ia);
-    auto it = best.find(key);
-    if (it == best.end() || p.getDistance() < it->second.distance_m) {
-      best[key] = Contact{a.name, b.name, p.getDistance(), FromBullet(p.getPositionWorldOnB())};
-    }
-  }
-};
 
 World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const WorldOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   w.options = options;
-  w.world = std::make_unique<btDiscreteDynamicsWorld>(&w.dispatcher, &w.broadphase, &w.solver, &w.config);
+  // a multibody world only for the dynamic robot: every other world keeps bullet's plain solver
+  if (options.robot_dynamics && robot) {
+    auto solver = std::make_unique<btMultiBodyConstraintSolver>();
+    w.world = std::make_unique<btMultiBodyDynamicsWorld>(&w.dispatcher, &w.broadphase, solver.get(), &w.config);
+    w.solver = std::move(solver);
+    // two friction directions at every contact point: a cube held between two pads resists
+    // turning about the closing axis (bullet's default is one, along the sliding velocity)
+    w.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  } else {
+    w.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
+    w.world = std::make_unique<btDiscreteDynamicsWorld>(&w.dispatcher, &w.broadphase, w.solver.get(), &w.config);
+  }
   w.world->setGravity(btVector3(0, 0, -options.gravity_mps2));
   w.world->getSolverInfo().m_numIterations = options.solver_iterations;
 
@@ -201,19 +40,41 @@ World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const
   }
   if (robot) {
     w.robot = robot;
-    for (int i = 0; i < static_cast<int>(robot->links().size()); ++i) w.AddRobotLink(i);
     w.q = Eigen::VectorXd::Zero(robot->num_positions());
+    if (options.robot_dynamics) {
+      w.BuildMultibody();
+    } else {
+      for (int i = 0; i < static_cast<int>(robot->links().size()); ++i) w.AddRobotLink(i);
+    }
     SetRobotPositions(w.q);
   }
 }
 
 World::~World() {
-  for (auto& b : impl_->bodies) impl_->world->removeRigidBody(b->body.get());
+  Impl& w = *impl_;
+  if (w.multibody) {
+    for (auto& m : w.motors) {
+      if (m) w.multibody_world().removeMultiBodyConstraint(m.get());
+    }
+    for (auto& l : w.limits) w.multibody_world().removeMultiBodyConstraint(l.get());
+    w.multibody_world().removeMultiBody(w.multibody.get());
+  }
+  for (auto& b : w.bodies) {
+    if (b->body) {
+      w.world->removeRigidBody(b->body.get());
+    } else {
+      w.world->removeCollisionObject(b->object);
+    }
+  }
 }
 
 void World::SetRobotPositions(const Eigen::VectorXd& q) {
   Impl& w = *impl_;
   if (!w.robot) throw Error("sim: this world has no robot");
+  if (w.multibody) {
+    w.ResetMultibody(q);
+    return;
+  }
   const std::vector<Eigen::Isometry3d> X_WL = w.robot->LinkPoses(q);
   w.q = q;
   // robot links, then the blocks they hold, at once and at rest
@@ -237,6 +98,7 @@ void World::SetRobotPositions(const Eigen::VectorXd& q) {
 void World::MoveRobotTo(const Eigen::VectorXd& q) {
   Impl& w = *impl_;
   if (!w.robot) throw Error("sim: this world has no robot");
+  if (w.multibody) throw Error("sim: MoveRobotTo places kinematic links; a dynamic robot is driven (DriveRobot)");
   const std::vector<Eigen::Isometry3d> X_WL = w.robot->LinkPoses(q);
   w.q = q;
   // only the motion state: bullet derives the link velocity from the last step's transform
@@ -249,6 +111,7 @@ void World::MoveRobotTo(const Eigen::VectorXd& q) {
 void World::Attach(const std::string& block, const std::string& link, const Eigen::Isometry3d& X_LB) {
   Impl& w = *impl_;
   if (!w.robot) throw Error("sim: this world has no robot");
+  if (w.multibody) throw Error("sim: a dynamic robot holds a block with its fingers, not by Attach");
   Impl::Body& b = w.Find(block);
   if (b.role != Role::kBlock) throw Error("sim: only blocks can be attached, not '" + block + "'");
   if (b.attach_link >= 0) throw Error("sim: block '" + block + "' is already attached");
@@ -296,11 +159,18 @@ bool World::IsAttached(const std::string& block) const {
   throw Error("sim: no body named '" + block + "'");
 }
 
-const Eigen::VectorXd& World::robot_positions() const { return impl_->q; }
+const Eigen::VectorXd& World::robot_positions() const {
+  if (impl_->multibody) impl_->ReadMultibody();
+  return impl_->q;
+}
 
 void World::Step(int steps) {
   Impl& w = *impl_;
   for (int i = 0; i < steps; ++i) {
+    if (w.multibody) {
+      w.CoupleMimics();
+      w.ApplyJointEfforts();
+    }
     w.world->stepSimulation(static_cast<btScalar>(w.options.time_step_s), 1, static_cast<btScalar>(w.options.time_step_s));
     w.time_s += w.options.time_step_s;
   }
@@ -350,7 +220,10 @@ void World::ReadBack(scene::Scene& scene) const {
 
 Eigen::Isometry3d World::BodyPose(const std::string& name) const {
   for (const auto& b : impl_->bodies) {
-    if (b->name == name) return FromBullet(b->body->getWorldTransform());
+    if (b->name != name) continue;
+    // a collider's frame is its link's centre of mass
+    if (b->collider) return FromBullet(b->object->getWorldTransform()) * Eigen::Translation3d(-b->p_LCom);
+    return FromBullet(b->object->getWorldTransform());
   }
   throw Error("sim: no body named '" + name + "'");
 }
@@ -420,7 +293,7 @@ bool FilteredCallback::needsCollision(btBroadphaseProxy* proxy) const {
   // distance cannot come that close (skips a compound-vs-plane narrow phase per link and query)
   if (B.role == Role::kFloor) {
     btVector3 lo, hi;
-    A.body->getAabb(lo, hi);
+    World::Impl::Aabb(A, lo, hi);
     if (lo.z() > filter->max_distance_m) return false;
   }
   return true;
@@ -459,19 +332,19 @@ std::map<std::pair<int, int>, Contact> QueryRobot(World::Impl& w, const Collisio
   callback.w = &w;
   callback.filter = &filter;
   for (auto& b : w.bodies) {
-    const int i = b->body->getUserIndex();
+    const int i = b->object->getUserIndex();
     if (!World::Impl::RobotLike(*b) || filter.skipped_link[i] || filter.ignored_body[i]) continue;
     callback.querying = i;
-    w.world->contactTest(b->body.get(), callback);
+    w.world->contactTest(b->object, callback);
     if (stop_at_first && !callback.best.empty()) return callback.best;
   }
   callback.self_pair = true;
   for (const auto& [ia, ib] : filter.self_pairs) {
     btVector3 amin, amax, bmin, bmax;
-    w.bodies[ia]->body->getAabb(amin, amax);
-    w.bodies[ib]->body->getAabb(bmin, bmax);
+    World::Impl::Aabb(*w.bodies[ia], amin, amax);
+    World::Impl::Aabb(*w.bodies[ib], bmin, bmax);
     if (!TestAabbAgainstAabb2(amin, amax, bmin, bmax)) continue;
-    w.world->contactPairTest(w.bodies[ia]->body.get(), w.bodies[ib]->body.get(), callback);
+    w.world->contactPairTest(w.bodies[ia]->object, w.bodies[ib]->object, callback);
     if (stop_at_first && !callback.best.empty()) return callback.best;
   }
   return callback.best;
@@ -513,6 +386,34 @@ std::vector<Contact> World::Contacts(double max_distance_m) {
       const btManifoldPoint& p = manifold->getContactPoint(c);
       if (p.getDistance() < max_distance_m) Impl::Keep(best, ia, ib, A, B, p);
     }
+  }
+  return w.ToContacts(best);
+}
+
+std::vector<Contact> World::StepContacts(double max_distance_m) const {
+  const Impl& w = *impl_;
+  std::map<std::pair<int, int>, Contact> best;
+  std::map<std::pair<int, int>, double> impulse;
+  std::map<std::pair<int, int>, int> points;
+  btDispatcher* dispatcher = w.world->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const int ia = manifold->getBody0()->getUserIndex(), ib = manifold->getBody1()->getUserIndex();
+    if (ia < 0 || ib < 0) continue;
+    const Impl::Body& A = *w.bodies[ia];
+    const Impl::Body& B = *w.bodies[ib];
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& p = manifold->getContactPoint(c);
+      if (p.getDistance() >= max_distance_m) continue;
+      Impl::Keep(best, ia, ib, A, B, p);
+      const auto key = ia < ib ? std::make_pair(ia, ib) : std::make_pair(ib, ia);
+      impulse[key] += p.getAppliedImpulse();
+      ++points[key];
+    }
+  }
+  for (auto& [key, c] : best) {
+    c.normal_force_n = impulse[key] / w.options.time_step_s;
+    c.points = points[key];
   }
   return w.ToContacts(best);
 }

@@ -22,6 +22,15 @@ struct WorldOptions {
   // bodies nothing touches cost no solver time. for settled scenes only: a body that should
   // fall waits for a touch.
   bool start_asleep = false;
+  // the robot as one bullet multibody with a motor on every moving joint (engine/execute drives
+  // it: DriveRobot), its links dynamic with the urdf's inertials, instead of kinematic links placed
+  // by SetRobotPositions / MoveRobotTo. self-collision off (the planner checks it)
+  bool robot_dynamics = false;
+  double robot_link_friction = 0.5;
+  double finger_pad_friction = 1.0;  // bullet multiplies it with the cube's friction
+  double finger_pad_torsion_radius_m = 0.01;  // torsional friction of a pad's contact patch
+  // a mimic joint (the second finger) is driven after its leader by a motor of this effort (N m or N)
+  double mimic_coupling_effort = 500.0;
 };
 
 // a contact or near-contact between two named bodies; distance < 0 means interpenetration
@@ -29,6 +38,8 @@ struct Contact {
   std::string body_a, body_b;
   double distance_m = 0.0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double normal_force_n = 0.0;  // StepContacts: the pair's contact force over the last step
+  int points = 0;               // StepContacts: the pair's contact points
 };
 
 struct SettleResult {
@@ -67,6 +78,25 @@ class World {
   // they push what they meet
   void MoveRobotTo(const Eigen::VectorXd& q);
   const Eigen::VectorXd& robot_positions() const;
+
+  // the dynamic robot (options.robot_dynamics; these throw without it):
+  // motor targets per robot position (the tree's q, velocities in the same order); each motor
+  // applies at most its effort limit (N m or N), a mimic joint's motor follows its leader's target
+  void DriveRobot(const Eigen::VectorXd& q_target, const Eigen::VectorXd& v_target);
+  // effort limits per robot position (default: the urdf's); gains of bullet's joint motor: the
+  // velocity it asks for is v_target * velocity_gain + position_gain * (q_target - q) / dt
+  void SetDriveLimits(const Eigen::VectorXd& max_effort);
+  void SetDriveGains(double position_gain, double velocity_gain);
+  // the fastest each position's motor may drive it (rad/s or m/s, per robot position): bullet's
+  // motor asks for no more (a finger closing on a stop presses with its effort limit instead)
+  void SetDriveSpeedLimits(const Eigen::VectorXd& max_speed);
+  // a force or torque applied to each robot position's joint at every step from now on, beside
+  // its motor (a force-controlled hand: the motor's effort 0, the grasp force here)
+  void SetRobotJointEfforts(const Eigen::VectorXd& effort);
+  Eigen::VectorXd robot_velocities() const;
+  // the effort each position's motor applied over the last step (N m or N)
+  Eigen::VectorXd RobotEfforts() const;
+  bool robot_dynamic() const;
 
   // a held block: the block becomes kinematic and follows robot link `link` at X_LB (the block in
   // the link frame) in SetRobotPositions / MoveRobotTo; it is checked as part of the robot against
@@ -109,6 +139,10 @@ class World {
 
   // every pair of non-robot bodies closer than max_distance_m (penetration when negative)
   std::vector<Contact> Contacts(double max_distance_m = 0.0);
+  // every pair (robot links and held blocks included) in contact during the last Step, from
+  // bullet's contact manifolds as the solver used them (nothing recomputed): the deepest point
+  // closer than max_distance_m and the pair's total normal force
+  std::vector<Contact> StepContacts(double max_distance_m = 0.0) const;
 
   // the first body a ray meets between two points, if any
   std::optional<RayHit> RayCast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;

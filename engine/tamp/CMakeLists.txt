@@ -4,5 +4,6 @@ add_library(pushtamp_tamp
   bin_picking.cpp
   tamp_config.cpp
   solver.cpp
+  execution.cpp
 )
-target_link_libraries(pushtamp_tamp PUBLIC pushtamp_pddl pushtamp_motion nlohmann_json::nlohmann_json)
+target_link_libraries(pushtamp_tamp PUBLIC pushtamp_pddl pushtamp_motion pushtamp_execute nlohmann_json::nlohmann_json)

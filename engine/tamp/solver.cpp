@@ -5,9 +5,7 @@
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
-#include "engine/motion/robot_collision_checker.h"
 #include "engine/pddl/parser.h"
-#include "engine/sim/world.h"
 
 namespace pushtamp::tamp {
 
@@ -97,89 +95,6 @@ SolveResult Solver::solve(const scene::Scene& scene, double time_limit_s, Algori
   SolveResult r = session->result();
   r.stats.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
-}
-
-ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
-                            const motion::MotionConfig& motion, double check_resolution_rad,
-                            double penetration_tolerance_m, double grasp_tolerance_m, double grasp_tolerance_rad) {
-  ExecutionResult out;
-  out.scene_after = scene;
-  if (!plan.solved()) {
-    out.problems.push_back("the plan is not solved");
-    return out;
-  }
-  sim::World world(scene, &model.tree);
-  const Eigen::VectorXd home = plan.home.size() ? plan.home : model.FullPositions(
-      Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
-  world.SetRobotPositions(home);
-  motion::RobotCollisionChecker checker(model, world, motion, home);
-  sim::CollisionFilter filter = checker.full_filter();
-  filter.max_distance_m = -penetration_tolerance_m;
-  Eigen::VectorXd q = home;
-  auto go = [&](const std::vector<Eigen::VectorXd>& path, bool reversed, const std::string& what) {
-    std::vector<Eigen::VectorXd> p = path;
-    if (reversed) std::reverse(p.begin(), p.end());
-    if (p.empty()) return;
-    if ((p.front() - q).cwiseAbs().maxCoeff() > 1e-6) {
-      out.problems.push_back(what + ": starts away from the robot's configuration");
-    }
-    for (size_t i = 0; i + 1 < p.size(); ++i) {
-      const double d = (p[i + 1] - p[i]).cwiseAbs().maxCoeff();
-      const int n = std::max(1, static_cast<int>(std::ceil(d / check_resolution_rad)));
-      for (int k = 1; k <= n; ++k) {
-        q = p[i] + (p[i + 1] - p[i]) * (static_cast<double>(k) / n);
-        world.SetRobotPositions(q);
-        if (world.RobotInCollision(filter)) {
-          if (out.collisions == 0) {
-            const auto contacts = world.RobotContacts(filter);
-            std::string who = contacts.empty() ? "self" : contacts[0].body_a + " / " + contacts[0].body_b;
-            out.problems.push_back(what + ": collision (" + who + ")");
-          }
-          ++out.collisions;
-        }
-        world.Step(1);
-      }
-    }
-  };
-  for (const PlanStep& s : plan.steps) {
-    const std::string tag = s.action + " " + s.block;
-    go(s.to, false, tag + " to");
-    go(s.approach, false, tag + " approach");
-    if (s.action == "pick") {
-      // the block must be where the plan's grasp has it in the tool frame: one moved since the
-      // plan is not glued to the hand at a distance
-      const Eigen::Isometry3d X_WT = model.tree.LinkPose(q, model.tool);
-      const Eigen::Isometry3d X_TB = X_WT.inverse() * world.BodyPose(s.block);
-      const double off_m = (X_TB.translation() - s.X_TB.translation()).norm();
-      const double off_rad = Eigen::AngleAxisd(s.X_TB.rotation().transpose() * X_TB.rotation()).angle();
-      if (off_m > grasp_tolerance_m || off_rad > grasp_tolerance_rad) {
-        char what[96];
-        std::snprintf(what, sizeof what, ": the block is %.0f mm and %.3f rad from the planned grasp", off_m * 1000.0, off_rad);
-        out.problems.push_back(tag + what);
-      } else {
-        world.Attach(s.block, model.tool_link, X_TB);
-      }
-    } else if (world.IsAttached(s.block)) {
-      world.Detach(s.block);
-    } else {
-      out.problems.push_back(tag + ": the block is not held");
-    }
-    go(s.approach, true, tag + " retreat");
-    go(s.back, true, tag + " back");
-  }
-  world.Settle(2.0);
-  out.simulated_s = world.time_s();
-  world.ReadBack(out.scene_after);
-  const double z_on_plate = scene.plate.p_WB.z() + scene.plate.size_m.z() / 2.0;
-  for (const scene::Box& b : out.scene_after.blocks) {
-    const bool on = scene::FootprintOnPlate(b, scene.plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005;
-    if (on) {
-      ++out.blocks_on_plate;
-    } else {
-      out.problems.push_back(b.name + " is not on the plate");
-    }
-  }
-  return out;
 }
 
 namespace {

@@ -96,25 +96,6 @@ class Solver {
   motion::MotionConfig motion_;
 };
 
-// a plan executed in bullet: robot links follow the paths, a pick attaches the block, a place
-// releases it; every sample is checked for collisions (links, held block, self pairs). a pick
-// attaches the block only where the plan's grasp says it is in the tool frame (within the grasp
-// tolerances); a path that starts away from where the robot is, is a problem too
-struct ExecutionResult {
-  scene::Scene scene_after;
-  int blocks_on_plate = 0;
-  int collisions = 0;                 // samples in collision (penetration deeper than the tolerance)
-  std::vector<std::string> problems;  // what went wrong, readable (the first collision, a missed grasp, a jump, ...)
-  double simulated_s = 0.0;
-  bool all_on_plate() const { return blocks_on_plate == static_cast<int>(scene_after.blocks.size()); }
-  // the one success rule: every cube on the plate, no colliding sample and no problem at all
-  bool succeeded() const { return all_on_plate() && collisions == 0 && problems.empty(); }
-};
-ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
-                            const motion::MotionConfig& motion, double check_resolution_rad = 0.02,
-                            double penetration_tolerance_m = 0.002, double grasp_tolerance_m = 0.004,
-                            double grasp_tolerance_rad = 0.04);
-
 nlohmann::json ToJson(const SolveResult& result, bool with_paths);
 nlohmann::json StatsJson(const Statistics& stats);
 

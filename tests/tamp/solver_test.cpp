@@ -1,9 +1,12 @@
+#include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
 #include <atomic>
 #include <cmath>
 #include <thread>
 #include <gtest/gtest.h>
+
+#include "tests/tamp/tamp_test_support.h"
 
 #include "engine/common/error.h"
 #include "engine/common/rotation.h"
@@ -14,28 +17,10 @@
 namespace pushtamp::tamp {
 namespace {
 
-const Solver& TheSolver() {
-  static const Solver s;
-  return s;
-}
+using tamp_tests::Cube;
+using tamp_tests::SceneWith;
+using tamp_tests::TheSolver;
 
-scene::Box Cube(int i, double x, double y, double yaw = 0.0) {
-  const auto cfg = scene::DefaultGeneratorConfig();
-  scene::Box b;
-  b.name = "block_" + std::to_string(i);
-  b.size_m = Eigen::Vector3d::Constant(cfg.block_edge_m);
-  b.mass_kg = cfg.block_mass_kg;
-  b.friction = cfg.block_friction;
-  b.p_WB = Eigen::Vector3d(x, y, cfg.block_edge_m / 2.0);
-  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  return b;
-}
-
-scene::Scene SceneWith(const std::vector<scene::Box>& blocks) {
-  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
-  s.blocks = blocks;
-  return s;
-}
 
 scene::Scene SpreadOut5() {
   return SceneWith({Cube(0, 0.44, -0.10), Cube(1, 0.56, -0.10), Cube(2, 0.44, 0.10), Cube(3, 0.56, 0.10),
@@ -342,184 +327,6 @@ TEST(Solver, TheSameSceneGivesTheSameVerdictAndPlanWithTheOtherCoreBusy) {
     EXPECT_EQ(quiet[i].status, expected[i]) << "case " << i;
     ExpectSamePlan(quiet[i], loaded[i], "case " + std::to_string(i));
   }
-}
-
-// --- execution: the checks that make a plan's execution fail ---
-
-// two cubes apart in the bin, solved once: the plan the execution tests break
-struct Planned {
-  scene::Scene scene;
-  SolveResult plan;
-};
-const Planned& TwoCubes() {
-  static const Planned p = [] {
-    Planned q;
-    q.scene = SceneWith({Cube(0, 0.45, -0.08), Cube(1, 0.55, 0.08)});
-    q.plan = TheSolver().solve(q.scene, 20.0);
-    return q;
-  }();
-  return p;
-}
-
-bool AnyHas(const std::vector<std::string>& problems, const std::vector<std::string>& words) {
-  for (const std::string& p : problems) {
-    bool all = true;
-    for (const std::string& w : words) all = all && p.find(w) != std::string::npos;
-    if (all) return true;
-  }
-  return false;
-}
-
-std::string Joined(const std::vector<std::string>& problems) {
-  std::string out;
-  for (const std::string& p : problems) out += "\n  " + p;
-  return out;
-}
-
-// how deep the robot at q is in `body` (> 0: penetration, metres; -1: not touching it)
-double DepthIn(const scene::Scene& s, const Eigen::VectorXd& q, const std::string& body) {
-  sim::World world(s, &TheSolver().model().tree);
-  world.SetRobotPositions(q);
-  double depth = -1.0;
-  for (const sim::Contact& c : world.RobotContacts(0.05)) {
-    if (c.body_a == body || c.body_b == body) depth = std::max(depth, -c.distance_m);
-  }
-  return depth;
-}
-
-// the tool pointing down over the middle of wall_y_min's top, its fingers along the wall (so both
-// come down on it, not one either side), its centre z_above_m above the top
-Eigen::VectorXd OverWall(const scene::Scene& s, const Eigen::VectorXd& seed, double z_above_m) {
-  const robot::RobotModel& model = TheSolver().model();
-  const scene::Box* wall = nullptr;
-  for (const scene::Box& w : s.walls) {
-    if (w.name == "wall_y_min") wall = &w;
-  }
-  EXPECT_NE(wall, nullptr);
-  const robot::InverseKinematics ik(model.tree, model.base_link, model.tool_link);
-  const double top_m = wall->p_WB.z() + wall->size_m.z() / 2.0;
-  const robot::IkResult r =
-      ik.Solve(TopDownPose({wall->p_WB.x(), wall->p_WB.y(), top_m + z_above_m}, M_PI / 2), seed, robot::IkOptions{});
-  return r.success ? r.q : Eigen::VectorXd();
-}
-
-// as OverWall, lowered in 0.5 mm steps until the robot's deepest point in the wall is as close to
-// depth_m as those steps give
-Eigen::VectorXd IntoWall(const scene::Scene& s, const Eigen::VectorXd& seed, double depth_m, double* depth_out) {
-  Eigen::VectorXd best;
-  double best_depth = -1.0;
-  for (double z = 0.02; z > -0.03; z -= 0.0005) {
-    const Eigen::VectorXd q = OverWall(s, seed, z);
-    if (q.size() == 0) continue;
-    const double d = DepthIn(s, q, "wall_y_min");
-    if (d >= 0 && (best.size() == 0 || std::abs(d - depth_m) < std::abs(best_depth - depth_m))) best = q, best_depth = d;
-    if (d > depth_m) break;
-  }
-  *depth_out = best_depth;
-  return best;
-}
-
-// the plan with a dip of the first pick's transit into wall_y_min: from home over the wall, down
-// to q_dip, up again and home, then on as planned
-SolveResult WithDip(const SolveResult& plan, const Eigen::VectorXd& q_over, const Eigen::VectorXd& q_dip) {
-  SolveResult r = plan;
-  std::vector<Eigen::VectorXd>& to = r.steps[0].to;
-  std::vector<Eigen::VectorXd> dipped = {plan.home, q_over, q_dip, q_over};
-  dipped.insert(dipped.end(), to.begin(), to.end());
-  to = dipped;
-  return r;
-}
-
-TEST(Execution, TheUnbrokenPlanSucceeds) {
-  const Planned& p = TwoCubes();
-  ASSERT_TRUE(p.plan.solved());
-  const ExecutionResult e = ExecutePlan(TheSolver().model(), p.scene, p.plan, motion::DefaultMotionConfig());
-  EXPECT_TRUE(e.succeeded()) << Joined(e.problems);
-  EXPECT_EQ(e.blocks_on_plate, 2);
-}
-
-// a path into a bin wall: a colliding sample, a problem naming the wall, no success. a touch
-// shallower than the 2 mm tolerance is no collision (a sign slip in the tolerance would make it one)
-TEST(Execution, APathIntoAWallIsACollisionNamingTheWall) {
-  const Planned& p = TwoCubes();
-  ASSERT_TRUE(p.plan.solved());
-  double shallow_depth = 0, deep_depth = 0;
-  // 3 cm over the wall; the dips are seeded from there, so the arm stays on its ik branch
-  const Eigen::VectorXd q_over = OverWall(p.scene, p.plan.home, 0.03);
-  ASSERT_TRUE(q_over.size());
-  const Eigen::VectorXd q_shallow = IntoWall(p.scene, q_over, 0.001, &shallow_depth);
-  const Eigen::VectorXd q_deep = IntoWall(p.scene, q_over, 0.01, &deep_depth);
-  ASSERT_TRUE(q_shallow.size() && q_deep.size());
-  // the configurations are what they claim to be: clear, inside the tolerance, well past it
-  ASSERT_EQ(DepthIn(p.scene, q_over, "wall_y_min"), -1.0);
-  ASSERT_GT(shallow_depth, 0.0003);
-  ASSERT_LT(shallow_depth, 0.0017);
-  ASSERT_GT(deep_depth, 0.006);
-
-  const ExecutionResult deep =
-      ExecutePlan(TheSolver().model(), p.scene, WithDip(p.plan, q_over, q_deep), motion::DefaultMotionConfig());
-  EXPECT_FALSE(deep.succeeded());
-  EXPECT_GT(deep.collisions, 0);
-  EXPECT_TRUE(AnyHas(deep.problems, {"pick block_", " to: collision (", "wall_y_min"})) << Joined(deep.problems);
-
-  const ExecutionResult touch =
-      ExecutePlan(TheSolver().model(), p.scene, WithDip(p.plan, q_over, q_shallow), motion::DefaultMotionConfig());
-  EXPECT_EQ(touch.collisions, 0) << Joined(touch.problems);
-  EXPECT_TRUE(touch.succeeded()) << Joined(touch.problems);
-}
-
-// a horizontal unit vector across the fingers' axis (the tool's y) at a pick's grasp: a cube moved
-// along it stays clear of the open fingers coming down where it was
-Eigen::Vector3d AcrossTheFingers(const SolveResult& plan, const std::string& block) {
-  for (const PlanStep& step : plan.steps) {
-    if (step.action != "pick" || step.block != block) continue;
-    Eigen::Vector3d x_W = (step.X_WB * step.X_TB.inverse()).linear().col(0);
-    x_W.z() = 0.0;
-    return x_W.normalized();
-  }
-  ADD_FAILURE() << "no pick of " << block;
-  return Eigen::Vector3d::UnitX();
-}
-
-// a cube moved 5 cm after the plan was made: the pick finds it away from the planned grasp, does
-// not carry it at a distance, and the execution fails naming that cube
-TEST(Execution, ACubeMovedAfterPlanningIsNotPickedAndNamed) {
-  const Planned& p = TwoCubes();
-  ASSERT_TRUE(p.plan.solved());
-  scene::Scene moved = p.scene;
-  // towards the bin's centre, across the fingers
-  Eigen::Vector3d d = AcrossTheFingers(p.plan, "block_1");
-  if (d.head<2>().dot(Eigen::Vector2d(0.5, 0.0) - moved.blocks[1].p_WB.head<2>()) < 0) d = -d;
-  moved.blocks[1].p_WB += 0.05 * d;
-  const ExecutionResult e = ExecutePlan(TheSolver().model(), moved, p.plan, motion::DefaultMotionConfig());
-  EXPECT_FALSE(e.succeeded());
-  EXPECT_TRUE(AnyHas(e.problems, {"pick block_1: the block is 50 mm", "from the planned grasp"})) << Joined(e.problems);
-  EXPECT_FALSE(AnyHas(e.problems, {"pick block_0"})) << Joined(e.problems);
-  // block_0 went to the plate; block_1 was left where it lay, not carried
-  EXPECT_EQ(e.blocks_on_plate, 1);
-  const scene::Box* b1 = e.scene_after.FindBlock("block_1");
-  ASSERT_NE(b1, nullptr);
-  EXPECT_LT((b1->p_WB - moved.blocks[1].p_WB).norm(), 0.005);
-}
-
-// a path that starts away from where the previous one ended is a jump no sample checked: a
-// problem, and no success, even with every cube on the plate and no colliding sample
-TEST(Execution, AJumpBetweenPathsIsAProblemEvenWithEveryCubeOnThePlate) {
-  const Planned& p = TwoCubes();
-  ASSERT_TRUE(p.plan.solved());
-  ASSERT_EQ(p.plan.steps[1].action, "place");
-  SolveResult jump = p.plan;
-  Eigen::VectorXd off_home = p.plan.home;
-  off_home[0] += 0.05;
-  jump.steps[1].to.insert(jump.steps[1].to.begin(), off_home);
-  const ExecutionResult e = ExecutePlan(TheSolver().model(), p.scene, jump, motion::DefaultMotionConfig());
-  EXPECT_TRUE(e.all_on_plate());
-  EXPECT_EQ(e.collisions, 0);
-  ASSERT_EQ(e.problems.size(), 1u) << Joined(e.problems);
-  EXPECT_NE(e.problems[0].find("place " + p.plan.steps[1].block + " to: starts away from the robot's configuration"),
-            std::string::npos)
-      << e.problems[0];
-  EXPECT_FALSE(e.succeeded());
 }
 
 }  // namespace

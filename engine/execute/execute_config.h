@@ -1,0 +1,46 @@
+#pragma once
+
+// the physical execution's settings: the panda's published limits and hand (assets/config/robot.json)
+// and how the motors follow a plan and what counts as a failure (assets/config/execute.json);
+// docs/execute.md gives each number's source
+#include <filesystem>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace pushtamp::execute {
+
+// "physical": the panda in physics (PhysicalArm); "kinematic": the links placed sample by sample
+// and the cube attached to the hand at a pick (tamp::ExecutePlan's former behaviour)
+enum class ExecutionMode { kKinematic, kPhysical };
+const char* ToString(ExecutionMode mode);
+ExecutionMode ExecutionModeByName(const std::string& name);  // throws naming the choices
+
+struct ExecuteConfig {
+  ExecutionMode mode = ExecutionMode::kKinematic;
+  // robot.json "limits", per arm joint
+  Eigen::VectorXd max_velocity_radps, max_acceleration_radps2, max_torque_nm;
+  // robot.json "hand"
+  double grasp_force_n = 70.0;
+  double finger_speed_mps = 0.05;
+  double max_opening_m = 0.04;  // per finger
+  double collision_force_threshold_n = 20.0;
+  // execute.json
+  double velocity_scale = 0.5, acceleration_scale = 0.5;  // of the limits, for the planned motions
+  double position_gain = 0.3, velocity_gain = 1.0;        // bullet's joint motor
+  double tracking_tolerance_rad = 0.05;
+  double pad_friction = 1.0;
+  double grasp_gap_tolerance_m = 0.002;  // closed this far past the cube's width: missed
+  double grasp_close_timeout_s = 1.5;
+  double slip_tolerance_m = 0.005, slip_tolerance_rad = 0.05;
+  double drop_distance_m = 0.02;  // the cube this far from where the hand held it: dropped
+  double neighbour_tolerance_m = 0.002, neighbour_tolerance_rad = 0.02;
+  double settle_s = 1.0;  // physics after the last step before the cubes are counted
+};
+
+// errors name the file and the field
+ExecuteConfig LoadExecuteConfig(const std::filesystem::path& robot_json, const std::filesystem::path& execute_json);
+// assets/config/robot.json and assets/config/execute.json
+const ExecuteConfig& DefaultExecuteConfig();
+
+}  // namespace pushtamp::execute

@@ -1,0 +1,364 @@
+#include "engine/execute/physical_arm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/common/error.h"
+#include "engine/execute/joint_profile.h"
+
+namespace pushtamp::execute {
+
+namespace {
+
+std::string Format(const char* fmt, double a, double b = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+// a held cube this far above where it was grasped is clear of what it rested on
+constexpr double kClearRise_m = 0.005;
+
+double AngleBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  return Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
+}
+
+// the gripper: the link the fingers hang from and everything below it
+std::set<int> GripperLinkSet(const robot::RobotModel& model) {
+  std::set<int> out;
+  if (model.finger < 0) return out;
+  const auto& tree = model.tree;
+  const int hand = tree.joints()[tree.JointIndex(tree.position_joint(model.finger).name)].parent_link;
+  std::vector<int> stack{hand};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    out.insert(l);
+    for (int j : tree.links()[l].child_joints) stack.push_back(tree.joints()[j].child_link);
+  }
+  return out;
+}
+
+}  // namespace
+
+PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
+                         const Eigen::VectorXd& q_start)
+    : model_(model), config_(config), scene_(scene) {
+  if (q_start.size() != model.tree.num_positions()) throw Error("execute: the start configuration has the wrong size");
+  if (model.finger < 0) throw Error("execute: the robot has no finger joint");
+  sim::WorldOptions options;
+  options.robot_dynamics = true;
+  options.finger_pad_friction = config.pad_friction;
+  world_ = std::make_unique<sim::World>(scene, &model.tree, options);
+  world_->SetDriveGains(config.position_gain, config.velocity_gain);
+  motor_effort_ = Eigen::VectorXd::Zero(model.tree.num_positions());
+  for (size_t i = 0; i < model.arm.size(); ++i) motor_effort_[model.arm[i]] = config.max_torque_nm[static_cast<int>(i)];
+  motor_effort_[model.finger] = config.grasp_force_n;
+  world_->SetDriveLimits(motor_effort_);
+  Eigen::VectorXd speed = Eigen::VectorXd::Constant(model.tree.num_positions(), 1.0);
+  for (size_t i = 0; i < model.arm.size(); ++i) speed[model.arm[i]] = config.max_velocity_radps[static_cast<int>(i)];
+  speed[model.finger] = config.finger_speed_mps;
+  world_->SetDriveSpeedLimits(speed);
+  world_->SetRobotPositions(q_start);
+  q_cmd_ = q_start;
+  finger_goal_m_ = q_start[model.finger];
+  // what each body is, for the contact rules
+  kinds_["floor"] = BodyKind::kFloor;
+  for (const scene::Box& w : scene.walls) kinds_[w.name] = BodyKind::kWall;
+  for (const scene::Box& b : scene.blocks) kinds_[b.name] = BodyKind::kBlock;
+  kinds_[scene.plate.name] = BodyKind::kPlate;
+  const std::set<int> gripper = GripperLinkSet(model);
+  for (int l = 0; l < static_cast<int>(model.tree.links().size()); ++l) {
+    kinds_[model.tree.links()[l].name] = gripper.count(l) ? BodyKind::kGripper : BodyKind::kRobot;
+  }
+  if (model.arm.size() != 7 || config.max_torque_nm.size() != 7) throw Error("execute: the limits are for a 7-joint arm");
+  // the two fingers: the finger joint's link and the link of the joint that mimics it
+  const auto& tree = model.tree;
+  finger_links_.push_back(tree.links()[tree.position_joint(model.finger).child_link].name);
+  for (const robot::Joint& j : tree.joints()) {
+    if (j.mimic_index == model.finger) finger_links_.push_back(tree.links()[j.child_link].name);
+  }
+  if (finger_links_.size() != 2) throw Error("execute: the hand needs two fingers, one mimicking the other");
+}
+
+PhysicalArm::~PhysicalArm() = default;
+
+void PhysicalArm::set_target(const std::string& block) {
+  if (!block.empty() && (!kinds_.count(block) || kinds_.at(block) != BodyKind::kBlock)) {
+    throw Error("execute: no cube named '" + block + "'");
+  }
+  target_ = block;
+}
+
+PhysicalArm::BodyKind PhysicalArm::KindOf(const std::string& body) const {
+  auto it = kinds_.find(body);
+  return it == kinds_.end() ? BodyKind::kWall : it->second;
+}
+
+double PhysicalArm::simulated_s() const { return world_->time_s(); }
+
+double PhysicalArm::finger_opening_m() const { return world_->robot_positions()[model_.finger]; }
+
+double PhysicalArm::pad_gap_m() const {
+  // the pads' inner faces: each finger's frame in the tool frame, along the closing axis
+  const Eigen::Isometry3d X_TW = ToolPose().inverse();
+  const double y_a = (X_TW * world_->BodyPose(finger_links_[0])).translation().y();
+  const double y_b = (X_TW * world_->BodyPose(finger_links_[1])).translation().y();
+  return std::abs(y_a - y_b);
+}
+
+Eigen::Isometry3d PhysicalArm::ToolPose() const { return model_.tree.LinkPose(world_->robot_positions(), model_.tool); }
+
+void PhysicalArm::Fail(Failure kind, const std::string& what) {
+  failures_.push_back(FailureEvent{kind, what, world_->time_s()});
+}
+
+void PhysicalArm::WatchNeighbours() {
+  watched_.clear();
+  for (const scene::Box& b : scene_.blocks) {
+    if (b.name != target_) watched_[b.name] = world_->BodyPose(b.name);
+  }
+}
+
+bool PhysicalArm::CheckNeighbours(const std::string& phase) {
+  for (const auto& [name, X_before] : watched_) {
+    const Eigen::Isometry3d X_now = world_->BodyPose(name);
+    const double moved_m = (X_now.translation() - X_before.translation()).norm();
+    const double turned_rad = AngleBetween(X_before, X_now);
+    if (moved_m > config_.neighbour_tolerance_m || turned_rad > config_.neighbour_tolerance_rad) {
+      Fail(Failure::kNeighbourDisturbed,
+           phase + ": " + name + Format(" moved %.1f mm and turned %.3f rad", moved_m * 1000.0, turned_rad));
+      return false;
+    }
+  }
+  return true;
+}
+
+void PhysicalArm::WatchContacts(const std::string& phase) {
+  const double plate_top_z = scene_.plate.p_WB.z() + scene_.plate.size_m.z() / 2.0;
+  const std::vector<sim::Contact> contacts = world_->StepContacts(0.0);
+  for (const sim::Contact& c : contacts) {
+    const BodyKind ka = KindOf(c.body_a), kb = KindOf(c.body_b);
+    const bool robot_a = ka == BodyKind::kRobot || ka == BodyKind::kGripper;
+    const bool robot_b = kb == BodyKind::kRobot || kb == BodyKind::kGripper;
+    const bool held_a = !held_.empty() && c.body_a == held_, held_b = !held_.empty() && c.body_b == held_;
+    if (!robot_a && !robot_b && !held_a && !held_b) continue;
+    bool planned = false;
+    if (robot_a || robot_b) {
+      const std::string& other = robot_a ? c.body_b : c.body_a;
+      const BodyKind link_kind = robot_a ? ka : kb;
+      const std::string& link = robot_a ? c.body_a : c.body_b;
+      // the base stands on the floor; the hand and pads touch the cube they grasp
+      planned = (KindOf(other) == BodyKind::kFloor && link == model_.base_link) ||
+                (link_kind == BodyKind::kGripper && !other.empty() && (other == target_ || other == held_));
+    } else {
+      const std::string& other = held_a ? c.body_b : c.body_a;
+      const auto key = std::minmax(c.body_a, c.body_b);
+      if (grandfathered_.count({key.first, key.second})) {
+        // in contact when the grasp closed (the floor under it, a cube beside it): planned until the
+        // cube has risen clear of it
+        planned = true;
+      } else if (placing_ && KindOf(other) == BodyKind::kPlate && c.p_W.z() >= plate_top_z - 0.001) {
+        planned = true;
+      }
+    }
+    if (!planned) {
+      Fail(Failure::kUnplannedContact,
+           phase + ": " + c.body_a + " / " + c.body_b + Format(" (%.1f mm deep)", -c.distance_m * 1000.0));
+      return;
+    }
+  }
+  if (!held_.empty() && world_->BodyPose(held_).translation().z() > held_start_z_m_ + kClearRise_m) grandfathered_.clear();
+}
+
+void PhysicalArm::WatchHeld(const std::string& phase) {
+  if (held_.empty()) return;
+  const Eigen::Isometry3d X_TB = ToolPose().inverse() * world_->BodyPose(held_);
+  const double moved_m = (X_TB.translation() - X_TB_held_.translation()).norm();
+  const double turned_rad = AngleBetween(X_TB_held_, X_TB);
+  // the cube turns into line with the pads and settles in them once it leaves its supports (the
+  // floor, a neighbour): slip counts from 0.1 s after that
+  if (!settled_in_hand_) {
+    free_steps_ = grandfathered_.empty() ? free_steps_ + 1 : 0;
+    if (free_steps_ * world_->options().time_step_s >= 0.1) {
+      settled_in_hand_ = true;
+      X_TB_held_ = X_TB;
+    }
+  }
+  if (moved_m > config_.drop_distance_m) {
+    Fail(Failure::kDropped, phase + ": " + held_ + Format(" is %.0f mm from where the hand held it", moved_m * 1000.0));
+  } else if (settled_in_hand_ && (moved_m > config_.slip_tolerance_m || turned_rad > config_.slip_tolerance_rad)) {
+    Fail(Failure::kSlip,
+         phase + ": " + held_ + Format(" slid %.1f mm and turned %.3f rad in the hand", moved_m * 1000.0, turned_rad));
+  }
+}
+
+bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase) {
+  if (failed()) return false;
+  Eigen::VectorXd q = q_des, v = v_des;
+  // the hand: its motor drives the fingers toward the goal no faster than the hand's speed (the
+  // motor's speed limit); stopped on a cube it presses with its force limit
+  q[model_.finger] = finger_goal_m_;
+  v[model_.finger] = 0.0;
+  world_->DriveRobot(q, v);
+  world_->Step(1);
+  ++steps_;
+  q_cmd_ = q;
+  // tracking and effort of the arm
+  const Eigen::VectorXd& measured = world_->robot_positions();
+  const Eigen::VectorXd effort = world_->RobotEfforts();
+  double worst = 0.0;
+  int worst_joint = 0;
+  for (size_t i = 0; i < model_.arm.size(); ++i) {
+    const int k = model_.arm[i];
+    const double e = std::abs(measured[k] - q[k]);
+    if (e > worst) {
+      worst = e;
+      worst_joint = static_cast<int>(i);
+    }
+    const double frac = std::abs(effort[k]) / config_.max_torque_nm[static_cast<int>(i)];
+    max_torque_fraction_ = std::max(max_torque_fraction_, frac);
+  }
+  max_tracking_error_rad_ = std::max(max_tracking_error_rad_, worst);
+  if (worst > config_.tracking_tolerance_rad) {
+    Fail(Failure::kTrackingError, phase + ": joint " + std::to_string(worst_joint + 1) +
+                                      Format(" is %.3f rad from its trajectory (tolerance %.3f)", worst,
+                                             config_.tracking_tolerance_rad));
+    return false;
+  }
+  WatchContacts(phase);
+  if (!failed()) WatchHeld(phase);
+  if (!failed() && hook_) {
+    if (auto f = hook_(*this)) failures_.push_back(*f);
+  }
+  return !failed();
+}
+
+bool PhysicalArm::Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase) {
+  if (failed()) return false;
+  if (path.empty()) return true;
+  Eigen::VectorXd vmax(7), amax(7);
+  for (int i = 0; i < 7; ++i) {
+    vmax[i] = config_.max_velocity_radps[i] * config_.velocity_scale;
+    amax[i] = config_.max_acceleration_radps2[i] * config_.acceleration_scale;
+  }
+  std::vector<Eigen::VectorXd> p = path;
+  // the path starts where the last command left the arm (the finger entry is the hand's)
+  for (Eigen::VectorXd& q : p) q[model_.finger] = q_cmd_[model_.finger];
+  const JointSamples samples = ProfilePath(p, model_.arm, vmax, amax, world_->options().time_step_s);
+  for (size_t k = 0; k < samples.q.size(); ++k) {
+    if (!StepTo(samples.q[k], samples.v[k], phase)) return false;
+  }
+  return true;
+}
+
+double PhysicalArm::BlockWidthAcrossPads(const std::string& block) const {
+  const scene::Box* box = nullptr;
+  for (const scene::Box& b : scene_.blocks) {
+    if (b.name == block) box = &b;
+  }
+  if (!box) throw Error("execute: no cube named '" + block + "'");
+  // the box turns into line with the pads: its extent along the face axis nearest the closing
+  // axis (the tool's y)
+  const Eigen::Vector3d y_W = ToolPose().linear().col(1);
+  const Eigen::Matrix3d R_WB = world_->BodyPose(block).linear();
+  int nearest = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (std::abs(R_WB.col(i).dot(y_W)) > std::abs(R_WB.col(nearest).dot(y_W))) nearest = i;
+  }
+  const double w = box->size_m[nearest];
+  return w;
+}
+
+bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
+  if (failed()) return false;
+  set_target(block);
+  const double width_m = BlockWidthAcrossPads(block);
+  finger_goal_m_ = 0.0;
+  const Eigen::VectorXd hold = q_cmd_;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(hold.size());
+  const double dt = world_->options().time_step_s;
+  const int max_steps = static_cast<int>(std::ceil(config_.grasp_close_timeout_s / dt));
+  // close until the fingers have stood still for 20 ms (or are shut)
+  int quiet = 0;
+  double last = finger_opening_m();
+  for (int k = 0; k < max_steps && quiet < 5; ++k) {
+    if (!StepTo(hold, still, phase)) return false;
+    const double now = finger_opening_m();
+    quiet = std::abs(now - last) < 0.05 * config_.finger_speed_mps * dt && now < hold[model_.finger] - 1e-4 ? quiet + 1 : 0;
+    last = now;
+    if (now < 1e-4) break;
+  }
+  // the pads stopped: the hand now presses with its grasp force (force control, as the franka
+  // hand's grasp does), and the grip builds up before the arm moves on
+  Squeeze(true);
+  for (int k = 0; k < static_cast<int>(std::ceil(0.1 / dt)); ++k) {
+    if (!StepTo(hold, still, phase)) return false;
+  }
+  const double gap_m = pad_gap_m();
+  const Eigen::Isometry3d X_TB = ToolPose().inverse() * world_->BodyPose(block);
+  if (gap_m < width_m - config_.grasp_gap_tolerance_m) {
+    Fail(Failure::kGraspMissed, phase + Format(": the fingers closed to %.1f mm, the cube is %.1f mm across", gap_m * 1000.0,
+                                               width_m * 1000.0));
+    return false;
+  }
+  if (X_TB.translation().norm() > 0.5 * width_m + config_.drop_distance_m) {
+    Fail(Failure::kGraspMissed, phase + Format(": the cube is %.0f mm from the tool centre", X_TB.translation().norm() * 1000.0));
+    return false;
+  }
+  held_ = block;
+  held_start_z_m_ = world_->BodyPose(block).translation().z();
+  X_TB_held_ = X_TB;
+  settled_in_hand_ = false;
+  free_steps_ = 0;
+  // what the cube touches now (the floor, a neighbour) is planned until it parts
+  grandfathered_.clear();
+  for (const sim::Contact& c : world_->StepContacts(0.0)) {
+    if (c.body_a != block && c.body_b != block) continue;
+    const BodyKind other = KindOf(c.body_a == block ? c.body_b : c.body_a);
+    if (other == BodyKind::kRobot || other == BodyKind::kGripper) continue;
+    const auto key = std::minmax(c.body_a, c.body_b);
+    grandfathered_.insert({key.first, key.second});
+  }
+  return true;
+}
+
+bool PhysicalArm::Release(double opening_m, const std::string& phase) {
+  if (failed()) return false;
+  Squeeze(false);
+  finger_goal_m_ = std::clamp(opening_m, 0.0, config_.max_opening_m);
+  held_.clear();
+  grandfathered_.clear();
+  const Eigen::VectorXd hold = q_cmd_;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(hold.size());
+  const double dt = world_->options().time_step_s;
+  const int max_steps = static_cast<int>(std::ceil(config_.grasp_close_timeout_s / dt));
+  for (int k = 0; k < max_steps; ++k) {
+    if (!StepTo(hold, still, phase)) return false;
+    if (std::abs(finger_opening_m() - finger_goal_m_) < 2e-4) break;
+  }
+  return true;
+}
+
+void PhysicalArm::Squeeze(bool on) {
+  Eigen::VectorXd effort = motor_effort_;
+  Eigen::VectorXd applied = Eigen::VectorXd::Zero(effort.size());
+  if (on) {
+    effort[model_.finger] = 0.0;
+    applied[model_.finger] = -config_.grasp_force_n;  // the fingers close toward q = 0
+  }
+  world_->SetDriveLimits(effort);
+  world_->SetRobotJointEfforts(applied);
+  squeezing_ = on;
+}
+
+void PhysicalArm::Settle() {
+  const Eigen::VectorXd hold = q_cmd_;
+  world_->DriveRobot(hold, Eigen::VectorXd::Zero(hold.size()));
+  world_->Settle(config_.settle_s);
+}
+
+void PhysicalArm::ReadBack(scene::Scene& scene) const { world_->ReadBack(scene); }
+
+}  // namespace pushtamp::execute

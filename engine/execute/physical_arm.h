@@ -1,0 +1,114 @@
+#pragma once
+
+// the panda as bullet runs it: the arm's joint motors follow timed paths within the published
+// limits, the hand's two fingers close with its force until the pads stop, a cube is held only by
+// the pads' friction. every step is watched: tracking error, unplanned contacts (no depth
+// allowance beyond bullet's margin), slip and drops of the held cube, neighbours moved. the first
+// failure stops the motion (a real robot stops too); tamp::ExecutePlan, the pushes and the ros
+// sim robot run on this
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "engine/execute/execute_config.h"
+#include "engine/execute/failure.h"
+#include "engine/robot/robot_model.h"
+#include "engine/scene/scene.h"
+#include "engine/sim/world.h"
+
+namespace pushtamp::execute {
+
+class PhysicalArm {
+ public:
+  // the scene's bodies and the robot at rest at q_start (the tree's full positions)
+  PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
+              const Eigen::VectorXd& q_start);
+  ~PhysicalArm();
+  PhysicalArm(const PhysicalArm&) = delete;
+  PhysicalArm& operator=(const PhysicalArm&) = delete;
+
+  // the cube the hand is about to grasp, holds or has just released: the hand and the pads may
+  // touch it ("" for none)
+  void set_target(const std::string& block);
+  // the held cube may rest on the plate's top face (the end of a place)
+  void set_placing(bool placing) { placing_ = placing; }
+  // poses of every cube but the target, to compare against at CheckNeighbours
+  void WatchNeighbours();
+
+  // follows a joint path timed within the limits (velocity and acceleration scaled by the config);
+  // the finger entry of the path is ignored (the hand keeps its command). phase names the motion
+  // in failures. false once anything failed
+  bool Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase);
+  // closes the fingers at the hand's speed with its grasp force until they stop; grasp missed when
+  // they closed past the cube's width or the cube is not between the pads
+  bool Grasp(const std::string& block, const std::string& phase);
+  // opens the fingers to opening_m (per finger)
+  bool Release(double opening_m, const std::string& phase);
+  // a cube watched by WatchNeighbours moved beyond the neighbour tolerance
+  bool CheckNeighbours(const std::string& phase);
+  // physics with the arm holding still, then the scene as bullet has it
+  void Settle();
+  void ReadBack(scene::Scene& scene) const;
+
+  bool failed() const { return !failures_.empty(); }
+  const std::vector<FailureEvent>& failures() const { return failures_; }
+  const std::string& held() const { return held_; }
+  double simulated_s() const;
+  double max_tracking_error_rad() const { return max_tracking_error_rad_; }
+  double max_torque_fraction() const { return max_torque_fraction_; }  // of the arm's torque limits
+  int steps() const { return steps_; }
+  double finger_opening_m() const;  // the finger joint's position (per finger), measured
+  double pad_gap_m() const;         // between the two fingers' frames along the closing axis, measured
+  const Eigen::VectorXd& commanded() const { return q_cmd_; }
+  sim::World& world() { return *world_; }
+  const robot::RobotModel& model() const { return model_; }
+  const ExecuteConfig& config() const { return config_; }
+
+  // one simulation step toward (q_des, v_des) (the finger entries are the hand's), watched
+  bool StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase);
+  // a hook a caller may set to watch each step (e.g. a push's force limit): return a failure to stop
+  using StepHook = std::function<std::optional<FailureEvent>(PhysicalArm&)>;
+  void set_step_hook(StepHook hook) { hook_ = std::move(hook); }
+  void Fail(Failure kind, const std::string& what);
+
+ private:
+  enum class BodyKind { kFloor, kWall, kBlock, kPlate, kRobot, kGripper };
+  BodyKind KindOf(const std::string& body) const;
+  void WatchContacts(const std::string& phase);
+  void WatchHeld(const std::string& phase);
+  Eigen::Isometry3d ToolPose() const;
+  double BlockWidthAcrossPads(const std::string& block) const;
+  // the hand under force control (pressing with the grasp force) or under its motor
+  void Squeeze(bool on);
+
+  const robot::RobotModel& model_;
+  ExecuteConfig config_;
+  scene::Scene scene_;
+  std::unique_ptr<sim::World> world_;
+  std::map<std::string, BodyKind> kinds_;
+  std::vector<std::string> finger_links_;
+  Eigen::VectorXd q_cmd_;  // the last commanded configuration (the finger entry: the hand's command)
+  double finger_goal_m_ = 0.0;
+  Eigen::VectorXd motor_effort_;  // per position: the motors' limits (the arm's torques, the hand's force)
+  bool squeezing_ = false;
+  std::string target_, held_;
+  Eigen::Isometry3d X_TB_held_ = Eigen::Isometry3d::Identity();
+  bool placing_ = false;
+  double held_start_z_m_ = 0.0;
+  bool settled_in_hand_ = false;  // the held cube has left its supports and settled in the pads
+  int free_steps_ = 0;
+  std::set<std::pair<std::string, std::string>> grandfathered_;  // held cube's contacts at the grasp
+  std::map<std::string, Eigen::Isometry3d> watched_;
+  std::vector<FailureEvent> failures_;
+  double max_tracking_error_rad_ = 0.0, max_torque_fraction_ = 0.0;
+  int steps_ = 0;
+  StepHook hook_;
+};
+
+}  // namespace pushtamp::execute
