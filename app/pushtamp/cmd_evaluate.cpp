@@ -14,6 +14,7 @@ namespace {
 
 struct EvaluateArgs {
   std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform";
+  std::string execution;
   int scenes = 100, jobs = 1, max_pushes = 10;
   double budget_s = 20.0;
   unsigned long long seed = 0;
@@ -45,6 +46,7 @@ void Run(const EvaluateArgs& a) {
   o.seed = a.seed;
   o.jobs = a.jobs;
   o.generator = a.generator;
+  o.execution = a.execution;
   o.out_dir = a.out;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
@@ -103,6 +105,8 @@ void RegisterEvaluateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"uniform", "dropped", "cluster"}));
   cmd->add_option("--jobs", args->jobs, "worker processes (under mpirun: 1 per rank, use -np)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
+  cmd->add_option("--execution", args->execution, "physical or kinematic (default: assets/config/execute.json's mode)")
+      ->check(CLI::IsMember({"physical", "kinematic"}));
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });

@@ -13,7 +13,7 @@ namespace pushtamp::app {
 namespace {
 
 struct HybridArgs {
-  std::string scene, pusher = "learned", policy, out, record;
+  std::string scene, pusher = "learned", policy, out, record, execution;
   double budget_s = 20.0;
   int max_pushes = 10;
   unsigned long long seed = 1;
@@ -32,6 +32,7 @@ void Run(const HybridArgs& a) {
   hybrid::HybridConfig config;
   config.budget_s = a.budget_s;
   config.max_pushes = a.max_pushes;
+  if (!a.execution.empty()) config.execution = execute::ExecutionModeByName(a.execution);
   hybrid::HybridPlanner planner(*world.oracle, pusher.get(), config, a.seed);
   StepStatus status = planner.initialize(scene);
   const cv::Mat start = planner.observation().objects.clone();
@@ -78,6 +79,8 @@ void RegisterHybridCommand(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of the pusher's draws");
   cmd->add_option("--out", args->out, "write push images, the final scene and a contact sheet here");
   cmd->add_option("--record", args->record, "record the run's pushes and execution to this ros bag (pushtamp replay reads it)");
+  cmd->add_option("--execution", args->execution, "physical or kinematic (default: assets/config/execute.json's mode)")
+      ->check(CLI::IsMember({"physical", "kinematic"}));
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });
 }

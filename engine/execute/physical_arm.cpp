@@ -17,8 +17,12 @@ std::string Format(const char* fmt, double a, double b = 0.0) {
   return buf;
 }
 
-// a held cube this far above where it was grasped is clear of what it rested on
+// a held cube risen its own height and this much more is clear of what it rested on or touched
 constexpr double kClearRise_m = 0.005;
+constexpr double kGrandfatherDistance_m = 0.001;
+// a contact with more force than this, or deeper than this, is a touch
+constexpr double kTouchForce_n = 0.1;
+constexpr double kTouchDepth_m = 0.0001;
 
 double AngleBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
@@ -144,6 +148,9 @@ void PhysicalArm::WatchContacts(const std::string& phase) {
     const bool robot_b = kb == BodyKind::kRobot || kb == BodyKind::kGripper;
     const bool held_a = !held_.empty() && c.body_a == held_, held_b = !held_.empty() && c.body_b == held_;
     if (!robot_a && !robot_b && !held_a && !held_b) continue;
+    // a touch counts once bullet pushed across it or the bodies are inside each other: a point
+    // the solver kept at zero depth with no force is no contact
+    if (c.normal_force_n <= kTouchForce_n && c.distance_m > -kTouchDepth_m) continue;
     bool planned = false;
     if (robot_a || robot_b) {
       const std::string& other = robot_a ? c.body_b : c.body_a;
@@ -165,11 +172,14 @@ void PhysicalArm::WatchContacts(const std::string& phase) {
     }
     if (!planned) {
       Fail(Failure::kUnplannedContact,
-           phase + ": " + c.body_a + " / " + c.body_b + Format(" (%.1f mm deep)", -c.distance_m * 1000.0));
+           phase + ": " + c.body_a + " / " + c.body_b +
+               Format(" (%.1f mm deep, %.1f N)", -c.distance_m * 1000.0, c.normal_force_n));
       return;
     }
   }
-  if (!held_.empty() && world_->BodyPose(held_).translation().z() > held_start_z_m_ + kClearRise_m) grandfathered_.clear();
+  if (!held_.empty() && world_->BodyPose(held_).translation().z() > held_start_z_m_ + held_height_m_ + kClearRise_m) {
+    grandfathered_.clear();
+  }
 }
 
 void PhysicalArm::WatchHeld(const std::string& phase) {
@@ -290,9 +300,8 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
     last = now;
     if (now < 1e-4) break;
   }
-  // the pads stopped: the hand now presses with its grasp force (force control, as the franka
-  // hand's grasp does), and the grip builds up before the arm moves on
-  Squeeze(true);
+  // the pads stopped: the hand's motor presses on with its force limit; the grip builds up before
+  // the arm moves on
   for (int k = 0; k < static_cast<int>(std::ceil(0.1 / dt)); ++k) {
     if (!StepTo(hold, still, phase)) return false;
   }
@@ -309,12 +318,17 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
   }
   held_ = block;
   held_start_z_m_ = world_->BodyPose(block).translation().z();
+  held_height_m_ = 0.0;
+  for (const scene::Box& box : scene_.blocks) {
+    if (box.name == block) held_height_m_ = box.size_m.z();
+  }
   X_TB_held_ = X_TB;
   settled_in_hand_ = false;
   free_steps_ = 0;
-  // what the cube touches now (the floor, a neighbour) is planned until it parts
+  // what the cube touches now, or comes within a millimetre of (the floor, a neighbour), is
+  // planned until the cube has risen clear of it
   grandfathered_.clear();
-  for (const sim::Contact& c : world_->StepContacts(0.0)) {
+  for (const sim::Contact& c : world_->StepContacts(kGrandfatherDistance_m)) {
     if (c.body_a != block && c.body_b != block) continue;
     const BodyKind other = KindOf(c.body_a == block ? c.body_b : c.body_a);
     if (other == BodyKind::kRobot || other == BodyKind::kGripper) continue;
@@ -326,7 +340,6 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
 
 bool PhysicalArm::Release(double opening_m, const std::string& phase) {
   if (failed()) return false;
-  Squeeze(false);
   finger_goal_m_ = std::clamp(opening_m, 0.0, config_.max_opening_m);
   held_.clear();
   grandfathered_.clear();
@@ -339,18 +352,6 @@ bool PhysicalArm::Release(double opening_m, const std::string& phase) {
     if (std::abs(finger_opening_m() - finger_goal_m_) < 2e-4) break;
   }
   return true;
-}
-
-void PhysicalArm::Squeeze(bool on) {
-  Eigen::VectorXd effort = motor_effort_;
-  Eigen::VectorXd applied = Eigen::VectorXd::Zero(effort.size());
-  if (on) {
-    effort[model_.finger] = 0.0;
-    applied[model_.finger] = -config_.grasp_force_n;  // the fingers close toward q = 0
-  }
-  world_->SetDriveLimits(effort);
-  world_->SetRobotJointEfforts(applied);
-  squeezing_ = on;
 }
 
 void PhysicalArm::Settle() {

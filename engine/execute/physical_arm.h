@@ -84,8 +84,6 @@ class PhysicalArm {
   void WatchHeld(const std::string& phase);
   Eigen::Isometry3d ToolPose() const;
   double BlockWidthAcrossPads(const std::string& block) const;
-  // the hand under force control (pressing with the grasp force) or under its motor
-  void Squeeze(bool on);
 
   const robot::RobotModel& model_;
   ExecuteConfig config_;
@@ -96,11 +94,10 @@ class PhysicalArm {
   Eigen::VectorXd q_cmd_;  // the last commanded configuration (the finger entry: the hand's command)
   double finger_goal_m_ = 0.0;
   Eigen::VectorXd motor_effort_;  // per position: the motors' limits (the arm's torques, the hand's force)
-  bool squeezing_ = false;
   std::string target_, held_;
   Eigen::Isometry3d X_TB_held_ = Eigen::Isometry3d::Identity();
   bool placing_ = false;
-  double held_start_z_m_ = 0.0;
+  double held_start_z_m_ = 0.0, held_height_m_ = 0.0;
   bool settled_in_hand_ = false;  // the held cube has left its supports and settled in the pads
   int free_steps_ = 0;
   std::set<std::pair<std::string, std::string>> grandfathered_;  // held cube's contacts at the grasp

@@ -136,6 +136,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   HybridConfig config;
   config.budget_s = o.budget_s;
   config.max_pushes = o.max_pushes;
+  config.execution = execute::ExecutionModeByName(internal::ExecutionName(o));
   int written = 0;
   // the methods of one scene come one after another: its scene is made once (a dropped scene
   // costs up to a second of physics); the scene depends only on the item's count and seed
@@ -161,6 +162,9 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.invalid_pushes = planner.invalid_pushes();
     r.blocks_on_plate = planner.blocks_on_plate();
     r.status = ToString(planner.status());
+    // a run the execution failed names its failure (slip, grasp_missed, ...: engine/execute)
+    const auto& e = planner.execution();
+    if (planner.status() == StepStatus::FAILED && e && !e->succeeded()) r.status = e->status();
     for (const pusher::EpisodePush& p : planner.pushes()) r.transit_wall_capped += p.transit_wall_capped ? 1 : 0;
     r.seconds = planner.elapsed_s();
     out << RowLine(r) << '\n';
@@ -201,7 +205,11 @@ namespace internal {
 
 nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
-          {"regions_m", regions}, {"settle_s", o.settle_s}};
+          {"regions_m", regions}, {"settle_s", o.settle_s}, {"execution", ExecutionName(o)}};
+}
+
+std::string ExecutionName(const EvaluateOptions& o) {
+  return o.execution.empty() ? execute::ToString(execute::DefaultExecuteConfig().mode) : o.execution;
 }
 
 namespace {
@@ -233,6 +241,8 @@ void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
     if (!theirs.is_object()) throw FileError(path.string(), "not a json object of run options");
     for (const auto& [key, value] : mine.items()) {
       if (key == "regions_m" && theirs.contains(key) && theirs[key].is_object()) continue;
+      // folders from before the physical execution ran kinematically
+      if (key == "execution" && !theirs.contains(key) && value == "kinematic") continue;
       if (!theirs.contains(key) || theirs[key] != value) {
         throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
                                            (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
@@ -303,6 +313,9 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   if (o.out_dir.empty()) throw Error("evaluate: --out is required");
   if (o.generator != "uniform" && o.generator != "dropped" && o.generator != "cluster") {
     throw Error("evaluate: unknown --generator '" + o.generator + "' (expected uniform, dropped or cluster)");
+  }
+  if (!o.execution.empty() && o.execution != "physical" && o.execution != "kinematic") {
+    throw Error("evaluate: unknown --execution '" + o.execution + "' (expected physical or kinematic)");
   }
   const distributed::Group& group = distributed::Group::World();
   if (group.size() > 1 && o.jobs != 1) {

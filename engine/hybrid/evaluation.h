@@ -31,6 +31,7 @@ struct EvaluateOptions {
   std::string generator = "uniform";
   double start_region_m = 0.10;  // the authors' centred square
   double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
+  std::string execution;     // "physical" or "kinematic" (engine/execute); "": execute.json's mode
   std::filesystem::path out_dir;
   bool progress = true;
   std::ostream* progress_out = nullptr;
@@ -43,7 +44,7 @@ struct EvaluateRow {
   std::string method;
   bool success = false;
   int pushes = 0, invalid_pushes = 0, blocks_on_plate = 0;
-  std::string status;
+  std::string status;  // the planner's (SOLVED, FAILED, TIMEOUT) or, when the execution failed, its failure
   int transit_wall_capped = 0;  // pushes whose transit the wall-clock safety cap cut (push.json)
   double seconds = 0.0;
 };
@@ -65,6 +66,8 @@ namespace internal {
 // region for 6 cubes was 0.16 m, this run would use 0.18 m"). a count new to the folder is added
 nlohmann::json RunOptions(const EvaluateOptions& options, const nlohmann::json& regions);
 void CheckRunOptions(const EvaluateOptions& options, const nlohmann::json& regions);
+// the execution mode a run uses: --execution, else execute.json's
+std::string ExecutionName(const EvaluateOptions& options);
 }  // namespace internal
 
 // the authors' fig. 9 (successes out of 100), for the plot and the summary

@@ -146,7 +146,9 @@ StepStatus HybridPlanner::StepStage() {
       return status_;
     }
     case Stage::kExecute: {
-      execution_ = tamp::ExecutePlan(oracle_.model(), scene_, last_solve_, oracle_.motion());
+      execute::ExecuteConfig how = execute::DefaultExecuteConfig();
+      if (config_.execution) how.mode = *config_.execution;
+      execution_ = tamp::ExecutePlan(oracle_.model(), scene_, last_solve_, oracle_.motion(), how);
       scene_ = execution_->scene_after;
       // the execution is part of the budget: a run that went over it is no success
       if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out during the execution");

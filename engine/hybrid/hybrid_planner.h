@@ -29,6 +29,8 @@ struct HybridConfig {
   double budget_s = 20.0;
   int proposals = 5;       // how many of the pusher's proposals are kept for display
   bool execute = true;     // run the final plan in bullet (false: SOLVED when a plan is found)
+  // how: physical or kinematic (engine/execute); unset: assets/config/execute.json's mode
+  std::optional<execute::ExecutionMode> execution;
 };
 
 // what the next step() does

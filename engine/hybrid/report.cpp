@@ -33,6 +33,7 @@ nlohmann::json HybridJson(const HybridPlanner& p, const std::string& pusher_name
           {"seconds", p.elapsed_s()},
           {"plan", p.last_solve().solved() ? nlohmann::json(p.last_solve().pddl_plan) : nlohmann::json::array()},
           {"collisions", p.execution() ? p.execution()->collisions : 0},
+          {"execution_status", p.execution() ? p.execution()->status() : std::string("not_run")},
           {"execution_problems", p.execution() ? nlohmann::json(p.execution()->problems) : nlohmann::json::array()},
           {"push_list", pushes}};
 }

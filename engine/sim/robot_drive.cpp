@@ -46,8 +46,12 @@ void World::Impl::BuildMultibody() {
     const btQuaternion rot_parent_to_this = ToBullet(j.X_PJ).getRotation().inverse();
     const btVector3 parent_com_to_pivot = ToBt(j.X_PJ.translation() - parent.p_LCom);
     const btVector3 pivot_to_com = ToBt(link.p_LCom);
-    const double m = LinkMass(link);
-    const btVector3 inertia = DiagonalInertia(link);
+    double m = LinkMass(link);
+    btVector3 inertia = DiagonalInertia(link);
+    if (options.finger_mass_kg > 0.0 && link.name.find("finger") != std::string::npos) {
+      inertia *= options.finger_mass_kg / m;
+      m = options.finger_mass_kg;
+    }
     switch (j.kind) {
       case robot::Joint::Kind::kFixed:
         multibody->setupFixed(li - 1, m, inertia, parent_mb, rot_parent_to_this, parent_com_to_pivot, pivot_to_com);
@@ -69,8 +73,11 @@ void World::Impl::BuildMultibody() {
   auto& mbw = multibody_world();
   mbw.addMultiBody(multibody.get());
 
-  // colliders: the link's primitives in its com frame
-  for (int li = 0; li <= n; ++li) {
+  // colliders: the link's primitives in its com frame. not the base's: bullet files a multibody's
+  // motors under the island of its base collider, and a fixed base's collider is static (no
+  // island), which left the motors solved apart from the contacts they push against (a held
+  // finger gave way). the base stands on the floor and nothing reaches it
+  for (int li = 1; li <= n; ++li) {
     const robot::Link& link = links[li];
     if (link.collisions.empty()) continue;
     auto compound = std::make_unique<btCompoundShape>();
@@ -218,27 +225,6 @@ void World::SetDriveSpeedLimits(const Eigen::VectorXd& max_speed) {
   }
 }
 
-void World::SetRobotJointEfforts(const Eigen::VectorXd& effort) {
-  Impl& w = *impl_;
-  if (!w.multibody) throw Error("sim: SetRobotJointEfforts needs a dynamic robot (WorldOptions::robot_dynamics)");
-  if (effort.size() != w.robot->num_positions()) {
-    throw Error("sim: SetRobotJointEfforts takes " + std::to_string(w.robot->num_positions()) + " efforts");
-  }
-  const auto& joints = w.robot->joints();
-  w.applied_effort.assign(joints.size(), 0.0);
-  for (size_t ji = 0; ji < joints.size(); ++ji) {
-    const robot::Joint& j = joints[ji];
-    if (j.kind == robot::Joint::Kind::kFixed) continue;
-    // a mimic joint is moved by its coupling to the leader (one drive, as the panda hand's rack);
-    // uncoupled (mimic_coupling_effort 0) it gets its leader's effort
-    if (j.mimic_index >= 0) {
-      if (w.options.mimic_coupling_effort <= 0.0) w.applied_effort[ji] = j.mimic_multiplier * effort[j.mimic_index];
-      continue;
-    }
-    w.applied_effort[ji] = effort[j.position_index];
-  }
-}
-
 void World::Impl::CoupleMimics() {
   // a mimic joint's motor follows its leader's measured position and speed (the panda hand's
   // fingers share one drive through a rack: bullet's gear constraint did not hold them together
@@ -250,13 +236,6 @@ void World::Impl::CoupleMimics() {
     const int leader = robot->position_joint(j.mimic_index).child_link - 1;
     motors[ji]->setPositionTarget(j.mimic_multiplier * multibody->getJointPos(leader) + j.mimic_offset, 1.0);
     motors[ji]->setVelocityTarget(j.mimic_multiplier * multibody->getJointVel(leader), 1.0);
-  }
-}
-
-void World::Impl::ApplyJointEfforts() {
-  const auto& joints = robot->joints();
-  for (size_t ji = 0; ji < applied_effort.size(); ++ji) {
-    if (applied_effort[ji] != 0.0) multibody->addJointTorque(joints[ji].child_link - 1, applied_effort[ji]);
   }
 }
 

@@ -167,10 +167,7 @@ const Eigen::VectorXd& World::robot_positions() const {
 void World::Step(int steps) {
   Impl& w = *impl_;
   for (int i = 0; i < steps; ++i) {
-    if (w.multibody) {
-      w.CoupleMimics();
-      w.ApplyJointEfforts();
-    }
+    if (w.multibody) w.CoupleMimics();
     w.world->stepSimulation(static_cast<btScalar>(w.options.time_step_s), 1, static_cast<btScalar>(w.options.time_step_s));
     w.time_s += w.options.time_step_s;
   }

@@ -31,6 +31,10 @@ struct WorldOptions {
   double finger_pad_torsion_radius_m = 0.01;  // torsional friction of a pad's contact patch
   // a mimic joint (the second finger) is driven after its leader by a motor of this effort (N m or N)
   double mimic_coupling_effort = 500.0;
+  // > 0: the fingers' mass instead of the urdf's (15 g). the hand's drive moves them with the
+  // inertia of its motor and rack behind them; a 15 g finger squeezing a 1 kg cube is more than
+  // bullet's iterative solver holds (the pads gave way on lifting, docs/execute.md)
+  double finger_mass_kg = 0.2;
 };
 
 // a contact or near-contact between two named bodies; distance < 0 means interpenetration
@@ -90,9 +94,6 @@ class World {
   // the fastest each position's motor may drive it (rad/s or m/s, per robot position): bullet's
   // motor asks for no more (a finger closing on a stop presses with its effort limit instead)
   void SetDriveSpeedLimits(const Eigen::VectorXd& max_speed);
-  // a force or torque applied to each robot position's joint at every step from now on, beside
-  // its motor (a force-controlled hand: the motor's effort 0, the grasp force here)
-  void SetRobotJointEfforts(const Eigen::VectorXd& effort);
   Eigen::VectorXd robot_velocities() const;
   // the effort each position's motor applied over the last step (N m or N)
   Eigen::VectorXd RobotEfforts() const;

@@ -115,8 +115,6 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;          // per tree joint (null: fixed)
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<double> max_effort;  // per tree joint: N m or N
-  std::vector<double> applied_effort;  // per tree joint: a force or torque applied at every step
-  void ApplyJointEfforts();
   void CoupleMimics();
   double position_gain = 0.2, velocity_gain = 1.0;
   void BuildMultibody();

@@ -164,7 +164,10 @@ TEST(HybridPlanner, AnExecutionWithAProblemIsAFailureNamingTheProblem) {
   EXPECT_EQ(planner.step(), StepStatus::FAILED);
   ASSERT_TRUE(planner.execution().has_value());
   EXPECT_FALSE(planner.execution()->succeeded());
-  EXPECT_NE(planner.outcome().find("pick block_0: the block is 50 mm"), std::string::npos) << planner.outcome();
+  // in physics the fingers close on nothing where the plan has the cube (engine/execute)
+  EXPECT_EQ(planner.execution()->status(), "grasp_missed") << planner.outcome();
+  EXPECT_NE(planner.outcome().find("grasp_missed: pick block_0 grasp: the fingers closed"), std::string::npos)
+      << planner.outcome();
   EXPECT_EQ(planner.blocks_on_plate(), 0);
 }
 

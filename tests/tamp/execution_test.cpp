@@ -264,18 +264,43 @@ TEST(PhysicalExecution, TheArmsMotorsFollowAPlannedPathClosely) {
 }
 
 // a centred grasp of a free cube: the fingers close until the pads stop on it, the gap is the
-// cube's edge, the cube sits between the pads (the lift that follows is docs/execute.md's open
-// defect: the cube leaves the pads)
-TEST(PhysicalExecution, ACentredGraspClosesThePadsOnAFreeCube) {
+// cube's edge, the cube sits between the pads, rises with the hand and arrives on the plate
+TEST(PhysicalExecution, ACentredGraspHoldsAFreeCubeBetweenThePadsToThePlate) {
   const Planned& p = TwoCubes();
   ASSERT_TRUE(p.plan.solved());
   GraspRun g = GraspFirstPick(p.scene, p.plan, Physical());
   ASSERT_FALSE(g.arm->failed()) << Failures(*g.arm);
   EXPECT_NEAR(g.arm->pad_gap_m(), 0.05, 0.001);
   EXPECT_EQ(g.arm->held(), g.step->block);
+  const double z0 = g.arm->world().BodyPose(g.step->block).translation().z();
+  ASSERT_TRUE(g.arm->Move(Reversed(g.step->approach), "lift")) << Failures(*g.arm);
   const Eigen::Isometry3d X_TB =
       TheSolver().model().ToolPose(g.arm->world().robot_positions()).inverse() * g.arm->world().BodyPose(g.step->block);
-  EXPECT_LT(std::abs(X_TB.translation().y()), 0.004);  // between the pads
+  EXPECT_LT(std::abs(X_TB.translation().y()), 0.002);  // between the pads
+  EXPECT_GT(g.arm->world().BodyPose(g.step->block).translation().z(), z0 + 0.03);
+  // the whole plan: both cubes on the plate, nothing failed, the fingers closed and opened
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), p.scene, p.plan, motion::DefaultMotionConfig(), Physical());
+  EXPECT_TRUE(e.succeeded()) << Joined(e.problems);
+  EXPECT_EQ(e.status(), "success");
+  EXPECT_EQ(e.blocks_on_plate, 2);
+  EXPECT_GT(e.steps, 1000);  // physics ran at 240 Hz through the motions
+}
+
+// the cube moved 5 cm along the pads (clear of the open fingers): the fingers close on nothing
+TEST(PhysicalExecution, ACubeMovedFiveCentimetresAfterPlanningIsAMissedGrasp) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  scene::Scene moved = p.scene;
+  const std::string block = p.plan.steps[0].block;
+  scene::Box* b = moved.FindBlock(block);
+  ASSERT_NE(b, nullptr);
+  Eigen::Vector3d d = AcrossTheFingers(p.plan, block);
+  if (d.head<2>().dot(Eigen::Vector2d(0.5, 0.0) - b->p_WB.head<2>()) < 0) d = -d;
+  b->p_WB += 0.05 * d;
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), moved, p.plan, motion::DefaultMotionConfig(), Physical());
+  EXPECT_FALSE(e.succeeded());
+  EXPECT_EQ(e.status(), "grasp_missed") << Joined(e.problems);
+  EXPECT_TRUE(AnyHas(e.problems, {"grasp_missed: pick " + block + " grasp: the fingers closed to"})) << Joined(e.problems);
 }
 
 // the cube gone from where the plan has it: the fingers close on nothing
@@ -291,6 +316,35 @@ TEST(PhysicalExecution, ACubeGoneAfterPlanningIsAMissedGrasp) {
   ASSERT_TRUE(g.arm->failed());
   EXPECT_EQ(g.arm->failures().front().kind, execute::Failure::kGraspMissed) << Failures(*g.arm);
   EXPECT_EQ(g.arm->held(), "");
+}
+
+// a neighbour 1.5 mm inside the open finger's way down: the finger grazes it
+TEST(PhysicalExecution, AFingerGrazingANeighbourByOneAndAHalfMillimetresIsUnplannedContact) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  const PlanStep& pick = p.plan.steps[0];
+  scene::Scene s = p.scene;
+  const scene::Box* target = s.FindBlock(pick.block);
+  ASSERT_NE(target, nullptr);
+  // the closing axis: the tool's y at the grasp, level
+  Eigen::Vector3d y_W = (pick.X_WB * pick.X_TB.inverse()).linear().col(1);
+  y_W.z() = 0.0;
+  y_W.normalize();
+  // the open finger's outer face: the opening plus the 18 mm finger, from the tool centre
+  const double outer_m = pick.finger_m + 0.018;
+  scene::Box n = Cube(7, 0, 0);
+  n.set_X_WB(Eigen::Isometry3d(Eigen::Translation3d(target->p_WB + (outer_m + 0.025 - 0.0015) * y_W)) *
+             Eigen::Isometry3d(target->q_WB));
+  s.blocks.push_back(n);
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, p.plan, motion::DefaultMotionConfig(), Physical());
+  EXPECT_FALSE(e.succeeded());
+  EXPECT_EQ(e.status(), "unplanned_contact") << Joined(e.problems);
+  EXPECT_TRUE(AnyHas(e.problems, {"block_7", "finger"})) << Joined(e.problems);
+  // 3.5 mm further out the finger passes it
+  s.blocks.back().p_WB += 0.0035 * y_W;
+  const ExecutionResult clear = ExecutePlan(TheSolver().model(), s, p.plan, motion::DefaultMotionConfig(), Physical());
+  EXPECT_FALSE(AnyHas(clear.problems, {"unplanned_contact", "block_7"})) << Joined(clear.problems);
+  EXPECT_EQ(clear.blocks_on_plate, 2) << Joined(clear.problems);
 }
 
 // 3 kg between pads of friction 0.1: the 70 N grasp holds 2 * 0.1 * 70 = 14 N, less than its weight
