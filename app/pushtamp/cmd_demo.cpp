@@ -2,6 +2,7 @@
 // settled in physics, solved by the hybrid planner with the shipped pusher, printed stage by
 // stage; the contact sheet and the final scene are written. exit 0 only when the simulator shows
 // every cube on the plate.
+#include <cmath>
 #include <cstdio>
 
 #include "app/pushtamp/cli_output.h"
@@ -20,7 +21,7 @@ namespace pushtamp::app {
 namespace {
 
 struct DemoArgs {
-  std::string config, out = "out/demo", pusher = "learned", policy;
+  std::string config, out = "out/demo", pusher = "learned", policy, observe = "truth";
   bool json = false;
 };
 
@@ -54,11 +55,15 @@ void RunDemo(const DemoArgs& a) {
   hybrid::HybridConfig hybrid_config;
   hybrid_config.budget_s = budget_s;
   hybrid::HybridPlanner planner(*world.oracle, pusher.get(), hybrid_config, seed);
+  // --observe depth: plan on the scene estimated from noisy depth renders of the true one
+  std::unique_ptr<hybrid::DepthEstimator> estimator;
+  if (a.observe == "depth") estimator = std::make_unique<hybrid::DepthEstimator>(*world.oracle, seed);
+  planner.set_estimator(estimator.get());
 
   // stepped, each stage printed as it ends (to stderr with --json, so stdout stays one object)
   FILE* log = a.json ? stderr : stdout;
-  std::fprintf(log, "pushtamp demo: %s scene, %d cubes, seed %llu, %s pusher, budget %.0f s\n", generator.c_str(),
-               num_blocks, seed, pusher->name().c_str(), budget_s);
+  std::fprintf(log, "pushtamp demo: %s scene, %d cubes, seed %llu, %s pusher, budget %.0f s%s\n", generator.c_str(),
+               num_blocks, seed, pusher->name().c_str(), budget_s, estimator ? ", observed from depth" : "");
   planner.initialize(scene);
   const cv::Mat start = planner.observation().objects.clone();
   while (planner.status() == StepStatus::IN_PROGRESS) {
@@ -104,6 +109,10 @@ void RunDemo(const DemoArgs& a) {
                 r["success"].get<bool>() ? "SUCCESS" : "FAILED", planner.outcome().c_str(), r["pushes"].get<int>(),
                 r["invalid_pushes"].get<int>(), r["blocks_on_plate"].get<int>(), r["blocks"].get<int>(),
                 r["seconds"].get<double>());
+    if (estimator) {
+      std::printf("observed from depth: %d estimate(s), largest pose error %.2f mm, %.2f deg\n", planner.estimates(),
+                  1000.0 * planner.pose_errors().max_position_error_m, planner.pose_errors().max_rotation_error_rad * 180.0 / M_PI);
+    }
     if (!a.out.empty()) std::printf("contact sheet: %s\n", r["files"]["contact_sheet"].get<std::string>().c_str());
   });
   if (!r["success"].get<bool>()) throw ExitStatus{1};
@@ -118,6 +127,10 @@ void RegisterDemoCommand(CLI::App& app) {
   cmd->add_option("--pusher", args->pusher, "learned (default, the shipped model), random or heuristic")
       ->check(CLI::IsMember({"learned", "random", "heuristic"}));
   cmd->add_option("--policy", args->policy, "policy file for the learned pusher");
+  cmd->add_option("--observe", args->observe,
+                  "truth (default) or depth (plan on the scene estimated from noisy depth renders; pushes and the "
+                  "execution run in the true scene)")
+      ->check(CLI::IsMember({"truth", "depth"}));
   cmd->add_option("--out", args->out, "contact sheet, push images and final scene (default out/demo; \"\" = none)");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { RunDemo(*args); });

@@ -1,4 +1,5 @@
 // pushtamp evaluate: the paper's fig. 9 on our system (solver alone vs the hybrid with each pusher)
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -13,7 +14,8 @@ namespace pushtamp::app {
 namespace {
 
 struct EvaluateArgs {
-  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform";
+  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform",
+              observe = "truth";
   int scenes = 100, jobs = 1, max_pushes = 10;
   double budget_s = 20.0;
   unsigned long long seed = 0;
@@ -45,6 +47,7 @@ void Run(const EvaluateArgs& a) {
   o.seed = a.seed;
   o.jobs = a.jobs;
   o.generator = a.generator;
+  o.observe = a.observe;
   o.out_dir = a.out;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
@@ -57,7 +60,11 @@ void Run(const EvaluateArgs& a) {
                                   {"files", r["files"]},              {"longest_run_s", r["longest_run_s"]},
                                   {"wall_capped_runs", r["wall_capped_runs"]},
                                   {"wall_capped_transit_runs", r["wall_capped_transit_runs"]},
-                                  {"mean_pushes_when_successful", r["mean_pushes_when_successful"]}};
+                                  {"mean_pushes_when_successful", r["mean_pushes_when_successful"]},
+                                  {"observe", r["observe"]},
+                                  {"max_pose_error_m", r["max_pose_error_m"]},
+                                  {"max_rotation_error_rad", r["max_rotation_error_rad"]},
+                                  {"perception_failed_runs", r["perception_failed_runs"]}};
   PrintResult(a.json, printed, [&] {
     std::printf("success ratio, %d scenes per count (every cube on the plate in bullet):\n", a.scenes);
     std::printf("%-10s", "cubes");
@@ -73,6 +80,11 @@ void Run(const EvaluateArgs& a) {
       const auto& side = r["regions_m"][std::to_string(b)];
       if (side.is_null()) std::printf("%8s", "-");
       else std::printf("%8.2f", side.get<double>());
+    }
+    if (a.observe == "depth") {
+      std::printf("\nobserved from depth: largest pose error %.2f mm, %.2f deg; %d run(s) failed on perception",
+                  1000.0 * r["max_pose_error_m"].get<double>(), r["max_rotation_error_rad"].get<double>() * 180.0 / M_PI,
+                  r["perception_failed_runs"].get<int>());
     }
     std::printf("\n%.1f s; %s\n", r["seconds"].get<double>(), r["files"]["plot"].get<std::string>().c_str());
   });
@@ -101,6 +113,10 @@ void RegisterEvaluateCommand(CLI::App& app) {
                   "uniform (default: apart, in the smallest square that holds them), dropped (the authors': released "
                   "over the 0.10 m square and settled) or cluster (side by side)")
       ->check(CLI::IsMember({"uniform", "dropped", "cluster"}));
+  cmd->add_option("--observe", args->observe,
+                  "truth (default: plan on the true scene) or depth (plan on the scene estimated from noisy depth renders, "
+                  "again after every push; pushes and the execution run in the true scene)")
+      ->check(CLI::IsMember({"truth", "depth"}));
   cmd->add_option("--jobs", args->jobs, "worker processes (under mpirun: 1 per rank, use -np)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");

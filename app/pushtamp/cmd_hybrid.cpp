@@ -1,4 +1,5 @@
 // pushtamp hybrid: the hybrid planner on one scene (solve, push until solvable, execute in bullet)
+#include <cmath>
 #include <cstdio>
 
 #include "app/pushtamp/cli_output.h"
@@ -13,7 +14,7 @@ namespace pushtamp::app {
 namespace {
 
 struct HybridArgs {
-  std::string scene, pusher = "learned", policy, out, record;
+  std::string scene, pusher = "learned", policy, out, record, observe = "truth";
   double budget_s = 20.0;
   int max_pushes = 10;
   unsigned long long seed = 1;
@@ -33,6 +34,10 @@ void Run(const HybridArgs& a) {
   config.budget_s = a.budget_s;
   config.max_pushes = a.max_pushes;
   hybrid::HybridPlanner planner(*world.oracle, pusher.get(), config, a.seed);
+  // --observe depth: plan on the scene estimated from noisy depth renders (noise seeded by --seed)
+  std::unique_ptr<hybrid::DepthEstimator> estimator;
+  if (a.observe == "depth") estimator = std::make_unique<hybrid::DepthEstimator>(*world.oracle, a.seed);
+  planner.set_estimator(estimator.get());
   StepStatus status = planner.initialize(scene);
   const cv::Mat start = planner.observation().objects.clone();
   if (a.record.empty()) {
@@ -58,6 +63,10 @@ void Run(const HybridArgs& a) {
     std::printf("%s: %s after %d push(es) (%d invalid), %d of %d cubes on the plate, %.2f s: %s\n", a.scene.c_str(),
                 r["success"].get<bool>() ? "SUCCESS" : "NO SUCCESS", r["pushes"].get<int>(), r["invalid_pushes"].get<int>(),
                 r["blocks_on_plate"].get<int>(), r["blocks"].get<int>(), r["seconds"].get<double>(), planner.outcome().c_str());
+    if (estimator) {
+      std::printf("observed from depth: %d estimate(s), largest pose error %.2f mm, %.2f deg\n", planner.estimates(),
+                  1000.0 * planner.pose_errors().max_position_error_m, planner.pose_errors().max_rotation_error_rad * 180.0 / M_PI);
+    }
     if (!a.out.empty()) std::printf("contact sheet: %s\n", r["files"]["contact_sheet"].get<std::string>().c_str());
   });
   if (!r["success"].get<bool>()) throw ExitStatus{1};
@@ -75,7 +84,11 @@ void RegisterHybridCommand(CLI::App& app) {
   cmd->add_flag("--sample", args->sample, "learned: draw each push from the policy");
   cmd->add_option("--budget", args->budget_s, "seconds for everything (solves, pushes, execution)")->check(CLI::PositiveNumber);
   cmd->add_option("--max-pushes", args->max_pushes, "most pushes")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seed", args->seed, "seed of the pusher's draws");
+  cmd->add_option("--seed", args->seed, "seed of the pusher's draws (and of the depth noise)");
+  cmd->add_option("--observe", args->observe,
+                  "truth (default: plan on the true scene) or depth (plan on the scene estimated from noisy depth renders; "
+                  "pushes and the execution run in the true scene)")
+      ->check(CLI::IsMember({"truth", "depth"}));
   cmd->add_option("--out", args->out, "write push images, the final scene and a contact sheet here");
   cmd->add_option("--record", args->record, "record the run's pushes and execution to this ros bag (pushtamp replay reads it)");
   cmd->add_flag("--json", args->json, "print one json object");

@@ -3,6 +3,7 @@
 // images from that depth alone, and compares with the truth: per-cube errors, cubes missed or
 // extra, and whether the solver gives the estimated scene the true scene's verdict
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -32,6 +33,7 @@ namespace fs = std::filesystem;
 struct PerceiveArgs {
   std::string scene;       // one scene file, or
   int scenes = 0;          // this many generated scenes (interlock, uniform and touching in turn)
+  std::string generator = "mixed";  // or one generator for every scene
   std::string blocks = "4,8";
   unsigned long long seed = 1;
   std::string noise;       // depth_noise.json
@@ -93,6 +95,13 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 double Max(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
+// nearest rank: the smallest value with at least 95 % of them at or below it
+double Percentile95(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(v.size())));
+  return v[std::max<size_t>(rank, 1) - 1];
+}
 
 void Run(const PerceiveArgs& a) {
   if (a.scene.empty() == (a.scenes == 0)) throw Error("perceive: give a scene file or --scenes N (not both)");
@@ -127,13 +136,11 @@ void Run(const PerceiveArgs& a) {
     } else {
       const int span = static_cast<int>(range[1] - range[0]) + 1;
       const int n = static_cast<int>(range[0]) + i % span;
-      const int kind = i % 3;
-      truth = kind == 2 ? TouchingScene(n, a.seed + i, gen) : sim::GenerateScene(kind == 0 ? "interlock" : "uniform", n, a.seed + i, gen);
+      const std::string kind = a.generator != "mixed" ? a.generator : i % 3 == 0 ? "interlock" : i % 3 == 1 ? "uniform" : "touching";
+      truth = kind == "touching" ? TouchingScene(n, a.seed + i, gen) : sim::GenerateScene(kind, n, a.seed + i, gen);
     }
-    const render::Frame frame = observer.CameraFrame(truth);
-    const cv::Mat clean = perception::DepthImage(frame);
     // what the sensor sends: noisy, in millimetres
-    const cv::Mat depth_mm = perception::DepthToMillimetres(a.no_noise ? clean : perception::AddDepthNoise(clean, noise, a.seed * 7919 + i));
+    const cv::Mat depth_mm = perception::SensorDepthMm(observer.CameraFrame(truth), a.no_noise ? nullptr : &noise, a.seed * 7919 + i);
     scene::Box block = truth.blocks.empty() ? scene::Box{} : truth.blocks.front();
     const perception::SceneEstimate e =
         perception::EstimateScene(depth_mm, obs_config.camera, truth, block, depth_options, est);
@@ -205,8 +212,10 @@ void Run(const PerceiveArgs& a) {
       {"missed", missed},
       {"extra", extra},
       {"scenes_every_cube_found_no_extra", scenes_all_found},
-      {"position_error_mm", {{"median", 1000.0 * Median(pos_err)}, {"max", 1000.0 * Max(pos_err)}}},
-      {"yaw_error_deg", {{"median", deg * Median(yaw_err)}, {"max", deg * Max(yaw_err)}}},
+      {"generator", a.scene.empty() ? a.generator : "file"},
+      {"position_error_mm",
+       {{"median", 1000.0 * Median(pos_err)}, {"p95", 1000.0 * Percentile95(pos_err)}, {"max", 1000.0 * Max(pos_err)}}},
+      {"yaw_error_deg", {{"median", deg * Median(yaw_err)}, {"p95", deg * Percentile95(yaw_err)}, {"max", deg * Max(yaw_err)}}},
       {"objects_l2_vs_render", {{"median", Median(l2s)}, {"max", Max(l2s)}}},
       {"depth_to_scene_ms", {{"median", 1000.0 * Median(times)}, {"max", 1000.0 * Max(times)}}},
       {"noise", a.no_noise ? "none" : (a.noise.empty() ? "assets/config/depth_noise.json" : a.noise)},
@@ -229,9 +238,10 @@ void Run(const PerceiveArgs& a) {
                     rows[0]["verdict_estimate"].get<std::string>().c_str());
       }
     }
-    std::printf("%d scene(s), %d cubes: %d missed, %d extra; position error median %.2f mm, worst %.2f mm; yaw error median %.2f deg, worst %.2f deg\n",
-                n_scenes, cubes, missed, extra, 1000.0 * Median(pos_err), 1000.0 * Max(pos_err), deg * Median(yaw_err),
-                deg * Max(yaw_err));
+    std::printf("%d scene(s), %d cubes: %d missed, %d extra; position error median %.2f mm, 95th percentile %.2f mm, "
+                "worst %.2f mm; yaw error median %.2f deg, 95th percentile %.2f deg, worst %.2f deg\n",
+                n_scenes, cubes, missed, extra, 1000.0 * Median(pos_err), 1000.0 * Percentile95(pos_err),
+                1000.0 * Max(pos_err), deg * Median(yaw_err), deg * Percentile95(yaw_err), deg * Max(yaw_err));
     std::printf("object image vs the rendered one: L2 median %.2f, worst %.2f; depth -> scene %.1f ms median, %.1f ms worst\n",
                 Median(l2s), Max(l2s), 1000.0 * Median(times), 1000.0 * Max(times));
     if (solver) std::printf("solver verdicts agree on %d of %d scenes\n", agree, compared);
@@ -249,6 +259,10 @@ void RegisterPerceiveCommand(CLI::App& app) {
   cmd->add_option("scene", args->scene, "scene json (or --scenes)")->check(CLI::ExistingFile);
   cmd->add_option("--scenes", args->scenes, "generate this many scenes: interlock, uniform and touching (a row of 2-3 cubes face to face) in turn")
       ->check(CLI::Range(1, 100000));
+  cmd->add_option("--generator", args->generator,
+                  "generated scenes: mixed (default: interlock, uniform and touching in turn), or every one interlock, "
+                  "uniform, touching, dropped or cluster")
+      ->check(CLI::IsMember({"mixed", "interlock", "uniform", "touching", "dropped", "cluster"}));
   cmd->add_option("--blocks", args->blocks, "MIN,MAX cubes of generated scenes (default 4,8)");
   cmd->add_option("--seed", args->seed, "first scene seed and the noise seed (default 1)");
   cmd->add_option("--noise", args->noise, "depth noise and estimator json (default assets/config/depth_noise.json)")

@@ -10,6 +10,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -42,18 +43,25 @@ struct Item {
   std::string key() const { return std::to_string(cubes) + "," + std::to_string(seed) + "," + method; }
 };
 
-std::string RowLine(const EvaluateRow& r) {
+// a depth run's rows have the pose errors before the seconds (still the last column); a truth
+// run's rows are as they were before --observe
+std::string RowLine(const EvaluateRow& r, bool pose_errors) {
   std::ostringstream s;
   s << r.seed << ',' << r.cubes << ',' << r.method << ',' << (r.success ? 1 : 0) << ',' << r.pushes << ','
-    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << r.transit_wall_capped << ','
-    << std::fixed << std::setprecision(3) << r.seconds;
+    << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << r.transit_wall_capped << ',';
+  if (pose_errors) s << std::fixed << std::setprecision(6) << r.max_pose_error_m << ',' << r.max_rotation_error_rad << ',';
+  s << std::fixed << std::setprecision(3) << r.seconds;
   return s.str();
 }
 
-const char* kHeader = "seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,transit_wall_capped,seconds";
+std::string Header(bool pose_errors) {
+  return std::string("seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,transit_wall_capped,") +
+         (pose_errors ? "max_pose_error_m,max_rotation_error_rad," : "") + "seconds";
+}
 
-// complete rows of every shard; a line cut by a kill is skipped
-std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
+// complete rows of every shard; a line cut by a kill is skipped (so is a row of the other
+// --observe's width, which options.json keeps out of a folder)
+std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir, bool pose_errors) {
   std::map<std::string, EvaluateRow> rows;
   if (!fs::exists(dir)) return rows;
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -65,7 +73,7 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
       std::stringstream s(line);
       std::string cell;
       while (std::getline(s, cell, ',')) c.push_back(cell);
-      if (c.size() != 10 || !kMethods.count(c[2])) continue;
+      if (c.size() != (pose_errors ? 12u : 10u) || !kMethods.count(c[2])) continue;
       try {
         EvaluateRow r;
         r.seed = std::stoull(c[0]);
@@ -77,7 +85,11 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir) {
         r.blocks_on_plate = std::stoi(c[6]);
         r.status = c[7];
         r.transit_wall_capped = std::stoi(c[8]);
-        r.seconds = std::stod(c[9]);
+        if (pose_errors) {
+          r.max_pose_error_m = std::stod(c[9]);
+          r.max_rotation_error_rad = std::stod(c[10]);
+        }
+        r.seconds = std::stod(c.back());
         rows[std::to_string(r.cubes) + "," + std::to_string(r.seed) + "," + r.method] = r;
       } catch (const std::exception&) {
         continue;
@@ -150,6 +162,9 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     }
     pusher::Pusher* pusher = item.method == "solver" ? nullptr : pushers.at(item.method).get();
     HybridPlanner planner(*world.oracle, pusher, config, item.seed);
+    // --observe depth: each run's noise from its scene seed, the same for every method
+    std::optional<DepthEstimator> estimator;
+    if (o.observe == "depth") planner.set_estimator(&estimator.emplace(*world.oracle, item.seed));
     planner.initialize(s);
     planner.search();
     EvaluateRow r;
@@ -160,10 +175,12 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.pushes = static_cast<int>(planner.pushes().size());
     r.invalid_pushes = planner.invalid_pushes();
     r.blocks_on_plate = planner.blocks_on_plate();
-    r.status = ToString(planner.status());
+    r.status = planner.perception_failed() ? "PERCEPTION_FAILED" : ToString(planner.status());
     for (const pusher::EpisodePush& p : planner.pushes()) r.transit_wall_capped += p.transit_wall_capped ? 1 : 0;
     r.seconds = planner.elapsed_s();
-    out << RowLine(r) << '\n';
+    r.max_pose_error_m = planner.pose_errors().max_position_error_m;
+    r.max_rotation_error_rad = planner.pose_errors().max_rotation_error_rad;
+    out << RowLine(r, o.observe == "depth") << '\n';
     out.flush();
     if (!out) throw FileError(shard.string(), "write failed");
     if (after_row) after_row(++written);
@@ -201,7 +218,7 @@ namespace internal {
 
 nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
   return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
-          {"regions_m", regions}, {"settle_s", o.settle_s}};
+          {"regions_m", regions}, {"settle_s", o.settle_s}, {"observe", o.observe}};
 }
 
 namespace {
@@ -233,6 +250,8 @@ void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
     if (!theirs.is_object()) throw FileError(path.string(), "not a json object of run options");
     for (const auto& [key, value] : mine.items()) {
       if (key == "regions_m" && theirs.contains(key) && theirs[key].is_object()) continue;
+      // a folder from before --observe planned on the truth
+      if (key == "observe" && !theirs.contains(key) && value == "truth") continue;
       if (!theirs.contains(key) || theirs[key] != value) {
         throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
                                            (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
@@ -304,6 +323,9 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   if (o.generator != "uniform" && o.generator != "dropped" && o.generator != "cluster") {
     throw Error("evaluate: unknown --generator '" + o.generator + "' (expected uniform, dropped or cluster)");
   }
+  if (o.observe != "truth" && o.observe != "depth") {
+    throw Error("evaluate: unknown --observe '" + o.observe + "' (expected truth or depth)");
+  }
   const distributed::Group& group = distributed::Group::World();
   if (group.size() > 1 && o.jobs != 1) {
     throw Error("evaluate: under mpirun every rank is one worker: leave --jobs at 1 and choose the ranks with -np");
@@ -340,7 +362,8 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   fs::create_directories(shards);
   internal::CheckRunOptions(o, regions);
   std::set<std::string> done;
-  for (const auto& [key, row] : ReadShards(shards)) done.insert(key);
+  const bool pose_errors = o.observe == "depth";
+  for (const auto& [key, row] : ReadShards(shards, pose_errors)) done.insert(key);
   int already = 0;
   for (const Item& item : items) already += done.count(item.key()) ? 1 : 0;
 
@@ -419,7 +442,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
         }
       }
       int finished = 0;
-      for (const auto& [key, row] : ReadShards(shards)) finished += done.count(key) ? 0 : 1;
+      for (const auto& [key, row] : ReadShards(shards, pose_errors)) finished += done.count(key) ? 0 : 1;
       bar.update(finished, "runs");
       if (running > 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
@@ -429,7 +452,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // the merged table, in a fixed order whatever the workers did
-  const std::map<std::string, EvaluateRow> all = ReadShards(shards);
+  const std::map<std::string, EvaluateRow> all = ReadShards(shards, pose_errors);
   std::vector<EvaluateRow> rows;
   for (const Item& item : items) {
     const auto it = all.find(item.key());
@@ -437,8 +460,8 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
     rows.push_back(it->second);
   }
   std::ostringstream csv;
-  csv << kHeader << '\n';
-  for (const EvaluateRow& r : rows) csv << RowLine(r) << '\n';
+  csv << Header(pose_errors) << '\n';
+  for (const EvaluateRow& r : rows) csv << RowLine(r, pose_errors) << '\n';
   WriteTextFileAtomic(o.out_dir / "results.csv", csv.str());
 
   nlohmann::json success = nlohmann::json::object(), intervals = nlohmann::json::object(),
@@ -497,6 +520,7 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   summary["mean_pushes_when_successful"] = pushes;
   summary["regions_m"] = regions;
   summary["generator"] = o.generator;
+  summary["observe"] = o.observe;
   summary["scenes"] = o.scenes;
   summary["blocks"] = o.blocks;
   summary["methods"] = o.methods;
@@ -521,6 +545,17 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   }
   summary["wall_capped_runs"] = wall_capped;
   summary["wall_capped_transit_runs"] = transit_capped;
+  // the estimates' worst (0 with --observe truth) and the runs an incomplete estimate ended
+  double max_pose_m = 0, max_rotation_rad = 0;
+  int perception_failed = 0;
+  for (const EvaluateRow& r : rows) {
+    max_pose_m = std::max(max_pose_m, r.max_pose_error_m);
+    max_rotation_rad = std::max(max_rotation_rad, r.max_rotation_error_rad);
+    perception_failed += r.status == "PERCEPTION_FAILED" ? 1 : 0;
+  }
+  summary["max_pose_error_m"] = max_pose_m;
+  summary["max_rotation_error_rad"] = max_rotation_rad;
+  summary["perception_failed_runs"] = perception_failed;
   nlohmann::json paper = nlohmann::json::object();
   for (const auto& [cubes, fig] : AuthorsFig9()) paper[std::to_string(cubes)] = {{"solver", fig.first / 100.0}, {"hybrid", fig.second / 100.0}};
   summary["paper_fig9"] = paper;

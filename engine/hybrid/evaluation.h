@@ -31,6 +31,9 @@ struct EvaluateOptions {
   std::string generator = "uniform";
   double start_region_m = 0.10;  // the authors' centred square
   double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
+  // what the planner plans on: "truth" (the true scene) or "depth" (the scene estimated from noisy
+  // depth renders of it, DepthEstimator; pushes and the execution run in the true scene)
+  std::string observe = "truth";
   std::filesystem::path out_dir;
   bool progress = true;
   std::ostream* progress_out = nullptr;
@@ -46,6 +49,9 @@ struct EvaluateRow {
   std::string status;
   int transit_wall_capped = 0;  // pushes whose transit the wall-clock safety cap cut (push.json)
   double seconds = 0.0;
+  // the run's largest pose errors of an estimate against the truth: columns of a depth run only,
+  // before seconds (a truth run's table is as it was before --observe)
+  double max_pose_error_m = 0.0, max_rotation_error_rad = 0.0;
 };
 
 // the smallest centred square (start_region_m, +0.01, ...) in which the uniform generator places

@@ -58,7 +58,7 @@ class WorkTimer {
 StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
   worked_s_ = 0.0;
   const WorkTimer timer(&step_started_, &worked_s_, [this] { return Now(); });
-  scene_ = scene;
+  truth_ = scene;
   pushes_.clear();
   tried_.Clear();
   proposals_.clear();
@@ -68,10 +68,35 @@ StepStatus HybridPlanner::initialize(const scene::Scene& scene) {
   last_solve_ = tamp::SolveResult{};
   solves_ = 0;
   outcome_.clear();
-  observation_ = oracle_.Observe(scene_);
+  pose_errors_ = PoseErrors{};
+  estimates_ = 0;
+  perception_failed_ = false;
   initialized_ = true;
   stage_ = Stage::kSolve;
-  return status_ = StepStatus::IN_PROGRESS;
+  status_ = StepStatus::IN_PROGRESS;
+  Believe();
+  return status_;
+}
+
+bool HybridPlanner::Believe() {
+  if (!estimator_) {
+    scene_ = truth_;
+    observation_ = oracle_.Observe(scene_);
+    return true;
+  }
+  // the pusher sees the estimate rendered by the oracle's observer, as on a robot (docs/ros.md), so
+  // a push's validity compares renders with renders
+  scene_ = estimator_->Estimate(truth_);
+  observation_ = oracle_.Observe(scene_);
+  ++estimates_;
+  const PoseErrors e = ComparePoses(truth_, scene_);
+  pose_errors_.Include(e);
+  if (e.complete()) return true;
+  perception_failed_ = true;
+  Finish(StepStatus::FAILED, "perception: estimate " + std::to_string(estimates_) + " missed " + std::to_string(e.missed) +
+                                 " of " + std::to_string(e.cubes) + " cube(s) and saw " + std::to_string(e.extra) +
+                                 " that are not there");
+  return false;
 }
 
 StepStatus HybridPlanner::Finish(StepStatus status, std::string why) {
@@ -127,13 +152,20 @@ StepStatus HybridPlanner::StepStage() {
       return status_;
     }
     case Stage::kPush: {
-      const push::PushResult r = oracle_.Execute(scene_, *chosen_, &observation_);
+      // with an estimator the push runs in the true scene (judged by its renders), and the belief
+      // is estimated again from a new image of the scene it left, whatever the push did
+      const push::PushResult r = estimator_ ? oracle_.Execute(truth_, *chosen_) : oracle_.Execute(scene_, *chosen_, &observation_);
       pushes_.push_back(pusher::RecordPush(r));
       tried_.Record(*chosen_, r.valid());
-      scene_ = r.scene_after;
-      observation_ = r.observation_after;
       last_push_ = r;
       chosen_.reset();
+      truth_ = r.scene_after;
+      if (estimator_) {
+        if (!Believe()) return status_;
+      } else {
+        scene_ = r.scene_after;
+        observation_ = r.observation_after;
+      }
       // an invalid push changed nothing the solver has not seen (or the scene was put back)
       if (r.valid()) {
         pushes_.back().solver_called = true;
@@ -146,8 +178,8 @@ StepStatus HybridPlanner::StepStage() {
       return status_;
     }
     case Stage::kExecute: {
-      execution_ = tamp::ExecutePlan(oracle_.model(), scene_, last_solve_, oracle_.motion());
-      scene_ = execution_->scene_after;
+      execution_ = tamp::ExecutePlan(oracle_.model(), truth_, last_solve_, oracle_.motion());
+      truth_ = scene_ = execution_->scene_after;
       // the execution is part of the budget: a run that went over it is no success
       if (remaining_s() <= 0) return Finish(StepStatus::TIMEOUT, "the budget ran out during the execution");
       if (execution_->succeeded()) return Finish(StepStatus::SOLVED, "every cube on the plate");
@@ -165,7 +197,8 @@ StepStatus HybridPlanner::StepStage() {
 
 void HybridPlanner::Reobserve(const scene::Scene& scene) {
   if (!initialized_) throw Error("hybrid planner: Reobserve() before initialize()");
-  scene_ = scene;
+  if (estimator_) throw Error("hybrid planner: Reobserve() with an estimator (the planner estimates the scene itself)");
+  truth_ = scene_ = scene;
   observation_ = oracle_.Observe(scene_);
 }
 

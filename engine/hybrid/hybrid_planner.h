@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/common/step_status.h"
+#include "engine/hybrid/scene_estimator.h"
 #include "engine/pusher/push_episode.h"
 #include "engine/pusher/push_oracle.h"
 #include "engine/pusher/pusher.h"
@@ -50,6 +51,12 @@ class HybridPlanner {
   // when a solve starts) stays on the real clock
   using Clock = std::function<std::chrono::steady_clock::time_point()>;
   void set_clock(Clock clock) { clock_ = std::move(clock); }
+  // what the solver and the pusher plan on: the true scene (none, the default), or the scene the
+  // estimator (not owned; e.g. DepthEstimator) makes of it at the start and after every push, while
+  // every push and the plan's execution run in the true scene. an estimate that misses a cube or
+  // sees one that is not there ends the run FAILED ("perception: ..."). before initialize()
+  void set_estimator(SceneEstimator* estimator) { estimator_ = estimator; }
+  const SceneEstimator* estimator() const { return estimator_; }
   // one stage: a solve, a proposal, a push, or the plan's execution
   StepStatus step();
   // step() until not IN_PROGRESS
@@ -57,12 +64,21 @@ class HybridPlanner {
 
   // closed loop (a real robot): after a push the caller executed, the scene it estimated replaces
   // the simulated outcome (observed again by the oracle, so the next push's validity compares
-  // renders with renders); the next solve and proposal use it. only between steps.
+  // renders with renders); the next solve and proposal use it. only between steps, and only
+  // without an estimator (the scene given is both the truth and the belief)
   void Reobserve(const scene::Scene& scene);
 
   StepStatus status() const { return status_; }
   Stage stage() const { return stage_; }
+  // the scene the planner plans on (the estimate, with an estimator), and the one bullet holds;
+  // after the execution both are the executed scene
   const scene::Scene& scene() const { return scene_; }
+  const scene::Scene& true_scene() const { return truth_; }
+  // the estimates against the truth: the run's worst so far (zeros without an estimator), how many
+  // were made, and whether the run ended on one that missed a cube or saw one that is not there
+  const PoseErrors& pose_errors() const { return pose_errors_; }
+  int estimates() const { return estimates_; }
+  bool perception_failed() const { return perception_failed_; }
   const perception::Observation& observation() const { return observation_; }
   const std::vector<pusher::EpisodePush>& pushes() const { return pushes_; }
   int invalid_pushes() const;
@@ -84,6 +100,9 @@ class HybridPlanner {
   StepStatus Finish(StepStatus status, std::string why);
   double remaining_s() const { return config_.budget_s - elapsed_s(); }
   std::chrono::steady_clock::time_point Now() const;
+  // the belief from the truth (the estimator's, or the truth) and its observation; false when the
+  // run ended on an incomplete estimate
+  bool Believe();
 
   pusher::PushOracle& oracle_;
   pusher::Pusher* pusher_;
@@ -92,7 +111,11 @@ class HybridPlanner {
   StepStatus status_ = StepStatus::FAILED;
   Stage stage_ = Stage::kDone;
   bool initialized_ = false;
-  scene::Scene scene_;
+  scene::Scene scene_, truth_;
+  SceneEstimator* estimator_ = nullptr;
+  PoseErrors pose_errors_;
+  int estimates_ = 0;
+  bool perception_failed_ = false;
   perception::Observation observation_;
   std::vector<pusher::EpisodePush> pushes_;
   pusher::TriedPushes tried_;

@@ -28,7 +28,11 @@ nlohmann::json HybridJson(const HybridPlanner& p, const std::string& pusher_name
           {"pushes", static_cast<int>(p.pushes().size())},
           {"invalid_pushes", p.invalid_pushes()},
           {"blocks_on_plate", p.blocks_on_plate()},
-          {"blocks", static_cast<int>(p.scene().blocks.size())},
+          {"blocks", static_cast<int>(p.true_scene().blocks.size())},
+          {"observe", p.estimator() ? p.estimator()->name() : "truth"},
+          {"estimates", p.estimates()},
+          {"max_pose_error_m", p.pose_errors().max_position_error_m},
+          {"max_rotation_error_rad", p.pose_errors().max_rotation_error_rad},
           {"solves", p.solves()},
           {"seconds", p.elapsed_s()},
           {"plan", p.last_solve().solved() ? nlohmann::json(p.last_solve().pddl_plan) : nlohmann::json::array()},
@@ -48,10 +52,10 @@ nlohmann::json WriteHybridFiles(const std::filesystem::path& dir, const HybridPl
     std::snprintf(name, sizeof name, "push_%02zu_after.png", i + 1);
     perception::SaveBinaryPng(dir / name, p.pushes()[i].objects_after);
   }
-  scene::SaveScene(p.scene(), dir / "final_scene.json");
+  scene::SaveScene(p.true_scene(), dir / "final_scene.json");
   files["final_scene"] = (dir / "final_scene.json").string();
   const cv::Mat sheet = ContactSheet(start_objects, p.pushes(), p.observation().object_grid,
-                                     oracle.push_config().grid, oracle.View(p.scene()), title);
+                                     oracle.push_config().grid, oracle.View(p.true_scene()), title);
   perception::SaveRgbPng(dir / "contact_sheet.png", sheet);
   files["contact_sheet"] = (dir / "contact_sheet.png").string();
   files["push_images"] = static_cast<int>(2 * p.pushes().size());

@@ -9,6 +9,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
+#include "engine/perception/images.h"
 
 namespace pushtamp::perception {
 
@@ -68,6 +69,11 @@ DepthNoiseConfig LoadDepthNoiseConfig(const std::filesystem::path& path) {
 }
 
 DepthNoiseConfig DefaultDepthNoiseConfig() { return LoadDepthNoiseConfig(AssetPath("config/depth_noise.json")); }
+
+cv::Mat SensorDepthMm(const render::Frame& frame, const DepthNoiseConfig* noise, std::uint64_t seed) {
+  const cv::Mat clean = DepthImage(frame);
+  return DepthToMillimetres(noise ? AddDepthNoise(clean, *noise, seed) : clean);
+}
 
 cv::Mat AddDepthNoise(const cv::Mat& depth_m, const DepthNoiseConfig& config, std::uint64_t seed) {
   if (depth_m.type() != CV_32F) throw Error("depth noise: expected CV_32F metres");

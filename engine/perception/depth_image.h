@@ -40,6 +40,9 @@ DepthNoiseConfig LoadDepthNoiseConfig(const std::filesystem::path& path);
 DepthNoiseConfig DefaultDepthNoiseConfig();
 // a noisy copy of a CV_32F metres image; the same seed gives the same image
 cv::Mat AddDepthNoise(const cv::Mat& depth_m, const DepthNoiseConfig& config, std::uint64_t seed);
+// what the sensor sends of a render of the depth camera (Observer::CameraFrame): its depth with
+// the noise model (seeded; null: as rendered) in CV_16UC1 millimetres
+cv::Mat SensorDepthMm(const render::Frame& frame, const DepthNoiseConfig* noise, std::uint64_t seed);
 
 // the binary object and bin images (as Observer::Observe makes them from renders) from a
 // measured depth image: a camera (intrinsics, size and X_WC) and the bin's nominal geometry.

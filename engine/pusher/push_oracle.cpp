@@ -69,6 +69,11 @@ cv::Mat PushOracle::View(const scene::Scene& scene) {
   return perception::RgbImage(observer_->View(scene));
 }
 
+render::Frame PushOracle::CameraFrame(const scene::Scene& scene) {
+  const CurrentContext current(*context_);
+  return observer_->CameraFrame(scene);
+}
+
 tamp::SolveResult PushOracle::Solve(const scene::Scene& scene) const {
   tamp::SolveResult r = solver_.solve(scene, reward_.tau_s, solver_.default_algorithm(), reward_.tau_work);
   if (r.stats.wall_capped) ++wall_capped_solves;

@@ -54,6 +54,8 @@ class PushOracle {
   perception::Observation Observe(const scene::Scene& scene);
   // the perspective overview of the whole scene, bin and plate (CV_8UC3, rgb)
   cv::Mat View(const scene::Scene& scene);
+  // the depth camera's render of a scene (rgb, depth, body ids: what pushtamp render writes)
+  render::Frame CameraFrame(const scene::Scene& scene);
   tamp::SolveResult Solve(const scene::Scene& scene) const;
   // the push from home, executed and judged valid or not, without asking the solver
   push::PushResult Execute(const scene::Scene& scene, const push::PushAction& action,
@@ -66,6 +68,7 @@ class PushOracle {
   const RewardConfig& reward() const { return reward_; }
   const push::PushConfig& push_config() const { return executor_->config(); }
   const robot::RobotModel& model() const { return *model_; }
+  const perception::ObservationConfig& observation_config() const { return observer_->config(); }
   const tamp::Solver& solver() const { return solver_; }
   const motion::MotionConfig& motion() const { return motion_; }
 

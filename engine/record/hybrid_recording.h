@@ -35,7 +35,7 @@ inline teleop::Snapshot AtHome(const teleop::Teleop& t, const scene::Scene& scen
 
 inline void HybridRecording::AfterStep(const hybrid::HybridPlanner& planner) {
   teleop::Teleop& t = recorder_.teleop();
-  // a push step adds one push; the scene it left is the planner's
+  // a push step adds one push; the scene it left is the planner's true one (bullet's)
   while (pushes_ < planner.pushes().size()) {
     const pusher::EpisodePush& p = planner.pushes()[pushes_++];
     nlohmann::json action = PushAction(p.action, /*from_home=*/true);
@@ -43,7 +43,7 @@ inline void HybridRecording::AfterStep(const hybrid::HybridPlanner& planner) {
     teleop::MoveResult r;
     r.ok = p.valid_i;
     r.reason = p.valid_i ? "" : p.reason;
-    recorder_.RecordOutcome(action, r, internal::AtHome(t, planner.scene()));
+    recorder_.RecordOutcome(action, r, internal::AtHome(t, planner.true_scene()));
   }
   if (!executed_ && planner.execution()) {
     executed_ = true;
@@ -53,7 +53,7 @@ inline void HybridRecording::AfterStep(const hybrid::HybridPlanner& planner) {
     teleop::MoveResult r;
     r.ok = e.succeeded();
     for (const std::string& s : e.problems) r.reason += (r.reason.empty() ? "" : "; ") + s;
-    teleop::Snapshot after = internal::AtHome(t, planner.scene());
+    teleop::Snapshot after = internal::AtHome(t, planner.true_scene());
     after.q = planner.last_solve().home;
     recorder_.RecordOutcome(action, r, after);
   }

@@ -1,1 +1,2 @@
-pushtamp_add_test(test_hybrid SOURCES contact_sheet_test.cpp hybrid_planner_test.cpp LIBS pushtamp_hybrid)
+pushtamp_add_test(test_hybrid SOURCES contact_sheet_test.cpp evaluation_test.cpp hybrid_planner_test.cpp scene_estimator_test.cpp
+                  LIBS pushtamp_hybrid)

@@ -192,6 +192,116 @@ TEST(HybridPlanner, ABudgetSpentDuringTheExecutionIsATimeout) {
   }
 }
 
+// an estimator for the tests: every cube shifted by offset (or the last one left out), counting its calls
+class ShiftedEstimator : public SceneEstimator {
+ public:
+  explicit ShiftedEstimator(Eigen::Vector3d offset_m, bool miss_last = false) : offset_m_(offset_m), miss_last_(miss_last) {}
+  scene::Scene Estimate(const scene::Scene& truth) override {
+    ++calls;
+    scene::Scene s = truth;
+    for (scene::Box& b : s.blocks) b.p_WB += offset_m_;
+    if (miss_last_ && !s.blocks.empty()) s.blocks.pop_back();
+    return s;
+  }
+  std::string name() const override { return "shifted"; }
+  int calls = 0;
+
+ private:
+  Eigen::Vector3d offset_m_;
+  bool miss_last_;
+};
+
+// with an estimator the planner plans on the estimate and executes in the truth: the belief is 3 mm
+// off, so the plan's pick grasps the true cube 3 mm from where it planned (within the grasp
+// tolerance), and the cube comes to rest 3 mm from the plan's place pose. had the plan run in the
+// believed scene, it would rest on the place pose
+TEST(HybridPlanner, WithAnEstimatorItPlansOnTheEstimateAndExecutesInTheTruth) {
+  ShiftedEstimator shifted(Eigen::Vector3d(0.003, 0.0, 0.0));
+  HybridPlanner planner(*World().oracle, nullptr, HybridConfig{}, 1);
+  planner.set_estimator(&shifted);
+  planner.initialize(pusher::testing::OneBlock(0.5, 0.0));
+  ASSERT_EQ(planner.step(), StepStatus::IN_PROGRESS) << planner.outcome();
+  ASSERT_EQ(planner.stage(), Stage::kExecute);
+  EXPECT_EQ(shifted.calls, 1);
+  EXPECT_EQ(planner.estimates(), 1);
+  EXPECT_NEAR(planner.scene().blocks[0].p_WB.x(), 0.503, 1e-12);
+  EXPECT_NEAR(planner.true_scene().blocks[0].p_WB.x(), 0.5, 1e-12);
+  EXPECT_NEAR(planner.pose_errors().max_position_error_m, 0.003, 1e-12);
+  // the plan was made on the belief
+  ASSERT_EQ(planner.last_solve().steps.size(), 2u);
+  EXPECT_NEAR(planner.last_solve().steps[0].X_WB.translation().x(), 0.503, 1e-9);
+  EXPECT_EQ(planner.step(), StepStatus::SOLVED) << planner.outcome();
+  ASSERT_TRUE(planner.execution().has_value());
+  const Eigen::Vector3d planned = planner.last_solve().steps[1].X_WB.translation();
+  const Eigen::Vector3d rest = planner.execution()->scene_after.blocks[0].p_WB;
+  EXPECT_NEAR((rest - planned).head<2>().norm(), 0.003, 0.001) << rest.transpose() << " vs planned " << planned.transpose();
+  EXPECT_EQ(planner.true_scene().blocks[0].p_WB, rest);
+  // Reobserve is the closed loop's, where the caller estimates: not with an estimator
+  EXPECT_THROW(planner.Reobserve(pusher::testing::OneBlock(0.5, 0.0)), Error);
+}
+
+// a push runs in the true scene, and the belief is estimated again from the scene it left
+TEST(HybridPlanner, WithAnEstimatorAPushRunsInTheTruthAndTheSceneIsEstimatedAgain) {
+  ShiftedEstimator shifted(Eigen::Vector3d(0.002, -0.001, 0.0));
+  pusher::HeuristicPusher heuristic(pusher::PusherGeometry::Default());
+  HybridConfig config;
+  config.execute = false;
+  HybridPlanner planner(*World().oracle, &heuristic, config, 1);
+  planner.set_estimator(&shifted);
+  planner.initialize(pusher::testing::Interlock2x2());
+  planner.step();  // solve: unsolvable
+  ASSERT_EQ(planner.stage(), Stage::kPropose) << planner.outcome();
+  planner.step();  // propose
+  planner.step();  // push
+  ASSERT_TRUE(planner.last_push().has_value());
+  EXPECT_EQ(shifted.calls, 2);
+  EXPECT_EQ(planner.estimates(), 2);
+  const scene::Scene& after = planner.last_push()->scene_after;
+  ASSERT_EQ(planner.true_scene().blocks.size(), after.blocks.size());
+  for (size_t i = 0; i < after.blocks.size(); ++i) {
+    EXPECT_EQ(planner.true_scene().blocks[i].p_WB, after.blocks[i].p_WB);
+    EXPECT_NEAR((planner.scene().blocks[i].p_WB - after.blocks[i].p_WB - Eigen::Vector3d(0.002, -0.001, 0.0)).norm(), 0.0, 1e-12);
+  }
+  // the push started from the true scene: its image before is the truth's render
+  EXPECT_EQ(perception::ImageDifferenceL2(planner.pushes().back().objects_before,
+                                          World().oracle->Observe(pusher::testing::Interlock2x2()).objects),
+            0.0);
+}
+
+// an estimate that misses a cube ends the run before anything is planned on it, naming perception
+TEST(HybridPlanner, AnEstimateThatMissesACubeIsAPerceptionFailure) {
+  ShiftedEstimator missing(Eigen::Vector3d::Zero(), /*miss_last=*/true);
+  pusher::HeuristicPusher heuristic(pusher::PusherGeometry::Default());
+  HybridPlanner planner(*World().oracle, &heuristic, HybridConfig{}, 1);
+  planner.set_estimator(&missing);
+  EXPECT_EQ(planner.initialize(pusher::testing::Interlock2x2()), StepStatus::FAILED);
+  EXPECT_EQ(planner.search(), StepStatus::FAILED);
+  EXPECT_TRUE(planner.perception_failed());
+  EXPECT_EQ(planner.solves(), 0);
+  EXPECT_NE(planner.outcome().find("perception: estimate 1 missed 1 of 4 cube(s)"), std::string::npos) << planner.outcome();
+  EXPECT_EQ(planner.pose_errors().missed, 1);
+}
+
+// the real estimator: one cube seen in noisy depth is planned on where it was seen (measurably off
+// the truth, by the error reported), and picked in the truth. (off the estimator's 1 mm grid and
+// turned: a cube square on the grid's cells is found exactly)
+TEST(HybridPlanner, ObservedFromDepthASpreadCubeIsPlannedOnTheEstimateAndPicked) {
+  HybridPlanner planner(*World().oracle, nullptr, HybridConfig{}, 1);
+  DepthEstimator depth(*World().oracle, 3);
+  planner.set_estimator(&depth);
+  scene::Scene truth = pusher::testing::OneBlock(0.5037, 0.0123);
+  truth.blocks[0].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  planner.initialize(truth);
+  ASSERT_EQ(planner.scene().blocks.size(), 1u);
+  const double off_m = (planner.scene().blocks[0].p_WB - planner.true_scene().blocks[0].p_WB).norm();
+  EXPECT_GT(off_m, 1e-5);
+  EXPECT_LT(off_m, 0.004);
+  EXPECT_DOUBLE_EQ(planner.pose_errors().max_position_error_m, off_m);
+  EXPECT_EQ(planner.search(), StepStatus::SOLVED) << planner.outcome();
+  EXPECT_EQ(planner.blocks_on_plate(), 1);
+  EXPECT_EQ(depth.images(), 1);
+}
+
 // evaluate's rows are keyed by (cubes, seed, method), but a uniform count's square depends on every
 // seed of the run: options.json keeps the squares used, and a resume with another --scenes that
 // would change one is refused naming it. (a 1e-6 s budget ends each run at once: TIMEOUT rows)

@@ -1,0 +1,124 @@
+#include "engine/hybrid/evaluation.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/test_support.h"
+
+namespace pushtamp::hybrid {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::vector<std::string>> CsvCells(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// two 4-cube scenes, the solver alone, a 1e-6 s budget: each run ends at once (TIMEOUT), after the
+// planner's first estimate (made in initialize(), before the budget is checked)
+EvaluateOptions QuickDepthRun(const std::string& folder) {
+  EvaluateOptions o;
+  o.blocks = {4};
+  o.scenes = 2;
+  o.methods = {"solver"};
+  o.budget_s = 1e-6;
+  o.settle_s = 0.0;
+  o.progress = false;
+  o.observe = "depth";
+  o.out_dir = testing_support::TestTempDir() / folder;
+  fs::remove_all(o.out_dir);
+  return o;
+}
+
+// a depth run's results.csv has each run's largest pose errors before the seconds; they are read
+// back from the shards on a resume and written again as they were
+TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
+  const EvaluateOptions o = QuickDepthRun("evaluate_depth_columns");
+  const nlohmann::json first = Evaluate(o);
+  const auto rows = CsvCells(o.out_dir / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  ASSERT_EQ(rows[0].size(), 12u);
+  EXPECT_EQ(rows[0][9], "max_pose_error_m");
+  EXPECT_EQ(rows[0][10], "max_rotation_error_rad");
+  EXPECT_EQ(rows[0][11], "seconds");
+  double worst_m = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 12u);
+    const double m = std::stod(rows[i][9]), rad = std::stod(rows[i][10]);
+    EXPECT_GT(m, 0.0);        // the estimate is measurably off ...
+    EXPECT_LT(m, 0.005);      // ... by millimetres
+    EXPECT_LT(rad, 0.1);
+    worst_m = std::max(worst_m, m);
+  }
+  EXPECT_NEAR(first["max_pose_error_m"].get<double>(), worst_m, 1e-6);
+  EXPECT_EQ(first["observe"], "depth");
+  // the resume runs nothing and writes the same table from the shards
+  std::ifstream before_in(o.out_dir / "results.csv");
+  const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+  fs::remove(o.out_dir / "results.csv");
+  const nlohmann::json resumed = Evaluate(o);
+  EXPECT_EQ(resumed["runs_before_resume"], 2);
+  std::ifstream after_in(o.out_dir / "results.csv");
+  const std::string after((std::istreambuf_iterator<char>(after_in)), {});
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(resumed["max_pose_error_m"], first["max_pose_error_m"]);
+}
+
+// a folder's rows belong to one --observe: a resume with the other is refused naming options.json
+TEST(Evaluate, AResumeWithAnotherObserveIsRefusedNamingOptionsJson) {
+  EvaluateOptions o = QuickDepthRun("evaluate_observe_refused");
+  o.observe = "truth";
+  Evaluate(o);
+  // a truth run's table is as before --observe: ten columns, seconds last
+  const auto rows = CsvCells(o.out_dir / "results.csv");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0].size(), 10u);
+  o.observe = "depth";
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("options.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("another observe (\"truth\", now \"depth\")"), std::string::npos) << error;
+}
+
+// a folder written before --observe (options.json without it, ten-column rows) resumes as the
+// truth run it was, and refuses a depth resume
+TEST(Evaluate, AFolderFromBeforeObserveResumesAsATruthRun) {
+  EvaluateOptions o = QuickDepthRun("evaluate_before_observe");
+  o.observe = "truth";
+  Evaluate(o);
+  nlohmann::json options = nlohmann::json::parse(std::ifstream(o.out_dir / "options.json"));
+  ASSERT_TRUE(options.contains("observe"));
+  options.erase("observe");
+  std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
+  fs::remove(o.out_dir / "results.csv");
+  const nlohmann::json resumed = Evaluate(o);
+  EXPECT_EQ(resumed["runs_before_resume"], 2);
+  o.observe = "depth";
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("options.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("another observe"), std::string::npos) << error;
+}
+
+TEST(Evaluate, AnUnknownObserveIsRefused) {
+  EvaluateOptions o = QuickDepthRun("evaluate_observe_unknown");
+  o.observe = "sonar";
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("--observe 'sonar'"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace pushtamp::hybrid
