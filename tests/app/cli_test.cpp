@@ -256,6 +256,30 @@ TEST(Cli, DemoRunsTheHybridLoopToEveryCubeOnThePlate) {
   EXPECT_TRUE(fs::exists(out / "final_scene.json"));
 }
 
+// --observe depth: the planner plans on the scene estimated from noisy depth, and the json says how
+// far that estimate was from the truth (it may fail the pick: exit 0 or 1); truth reports no error
+TEST(Cli, HybridObservedFromDepthReportsItsLargestPoseError) {
+  const fs::path scene = Temp("hybrid_depth_scene.json");
+  ASSERT_EQ(Cli("scene --generate uniform --blocks 4 --seed 5 --out " + scene.string()).code, 0);
+  const CliRun depth = Cli("hybrid " + scene.string() + " --pusher none --observe depth --json");
+  ASSERT_TRUE(depth.code == 0 || depth.code == 1) << depth.out;
+  const nlohmann::json j = nlohmann::json::parse(depth.out.substr(depth.out.find('{')));
+  EXPECT_EQ(j["observe"], "depth");
+  EXPECT_EQ(j["estimates"], 1);
+  EXPECT_GT(j["max_pose_error_m"].get<double>(), 0.0);
+  EXPECT_LT(j["max_pose_error_m"].get<double>(), 0.005);
+  EXPECT_LT(j["max_rotation_error_rad"].get<double>(), 0.1);
+  const CliRun truth = Cli("hybrid " + scene.string() + " --pusher none --json");
+  ASSERT_TRUE(truth.code == 0 || truth.code == 1) << truth.out;
+  const nlohmann::json t = nlohmann::json::parse(truth.out.substr(truth.out.find('{')));
+  EXPECT_EQ(t["observe"], "truth");
+  EXPECT_EQ(t["estimates"], 0);
+  EXPECT_EQ(t["max_pose_error_m"], 0.0);
+  const CliRun bad = Cli("hybrid " + scene.string() + " --observe sonar");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("sonar"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, EvaluateWritesAgreeingFilesAndResumesAfterAKill) {
   const fs::path dir = pushtamp::testing_support::ProcessTempDir("pushtamp_cli_evaluate_");
   const std::string args = " --blocks 4,5 --scenes 3 --methods solver,heuristic,random --jobs 2 --no-progress --json";
