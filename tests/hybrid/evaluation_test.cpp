@@ -1,7 +1,9 @@
 #include "engine/hybrid/evaluation.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
