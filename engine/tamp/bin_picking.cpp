@@ -141,8 +141,20 @@ std::vector<Eigen::Isometry3d> BinPickingStreams::TopGrasps() const {
 std::vector<scene::Box> BinPickingStreams::FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const {
   std::vector<scene::Box> out;
   const Eigen::Isometry3d X_WT = X_WB * X_TB.inverse();
-  for (const GripperShape& g : gripper_) out.push_back(BoxAt(g.size_m, X_WT * g.X_TS, "finger"));
+  for (const PadBox& g : gripper_) out.push_back(BoxAt(g.size_m, X_WT * g.X_TS, "finger"));
   return out;
+}
+
+bool BinPickingStreams::GraspClears(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+                                    const scene::Box& obstacle) const {
+  for (const scene::Box& f : FingerBoxes(X_WB, X_TB)) {
+    if (scene::FootprintsOverlap(f, obstacle, config_.finger_clearance_m)) return false;
+  }
+  return GraspSweepClears(scene_.blocks[block].size_m, X_WB, X_TB, gripper_, obstacle, config_.grasp_sweep_clearance_m);
+}
+
+bool BinPickingStreams::PadsOnFace(int block, const Eigen::Isometry3d& X_TB) const {
+  return GraspPadOverlapM(scene_.blocks[block].size_m, X_TB, gripper_) >= config_.min_pad_overlap_m;
 }
 
 std::vector<ValuePtr> BinPickingStreams::PlacementsFor(int block) const {
@@ -247,26 +259,29 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     g.finger_m = finger_m_;
     return Make(g);
   };
+  // the four centred grasps (their hand turns k), less those with too little pad on the face
+  const size_t n_first = std::min<size_t>(4, X_TB_all.size());
   std::vector<ValuePtr> first;
-  for (size_t i = 0; i < std::min<size_t>(4, X_TB_all.size()); ++i) first.push_back(grasp(X_TB_all[i]));
-  auto rest = [this, b, X_TB_all, first, grasp] {
+  std::vector<int> first_turn;
+  for (size_t i = 0; i < n_first; ++i) {
+    if (!PadsOnFace(b, X_TB_all[i])) continue;
+    first.push_back(grasp(X_TB_all[i]));
+    first_turn.push_back(static_cast<int>(i));
+  }
+  auto rest = [this, b, X_TB_all, n_first, first, first_turn, grasp] {
     const size_t per_yaw = 4 * config_.grasp_offsets_m.size();
     const size_t n_blocks = scene_.blocks.size();
     const bool prune = config_.grasp_prune_dominated && n_blocks <= 64;
     const Eigen::Isometry3d& X_WB = poses_[b]->X;
     // the cubes (bits) whose initial footprints a grasp's fingers meet at this cube's initial
-    // pose, and whether they meet a wall
+    // pose (the approach test's verdict there), and whether they meet a wall (the ik's)
     auto blockers = [&](const Eigen::Isometry3d& X_TB, bool& wall) {
       uint64_t bits = 0;
       wall = false;
-      for (const scene::Box& f : FingerBoxes(X_WB, X_TB)) {
-        for (const scene::Box& w : scene_.walls) wall |= scene::FootprintsOverlap(f, w, config_.finger_clearance_m);
-        for (size_t j = 0; j < n_blocks; ++j) {
-          if (static_cast<int>(j) == b) continue;
-          if (scene::FootprintsOverlap(f, BoxAt(scene_.blocks[j].size_m, poses_[j]->X), config_.finger_clearance_m)) {
-            bits |= uint64_t{1} << j;
-          }
-        }
+      for (const scene::Box& w : scene_.walls) wall |= !GraspClears(b, X_WB, X_TB, w);
+      for (size_t j = 0; j < n_blocks; ++j) {
+        if (static_cast<int>(j) == b) continue;
+        if (!GraspClears(b, X_WB, X_TB, BoxAt(scene_.blocks[j].size_m, poses_[j]->X))) bits |= uint64_t{1} << j;
       }
       return bits;
     };
@@ -278,11 +293,12 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     };
     std::vector<Kept> kept;
     bool wall = false;
-    for (size_t i = 0; i < first.size() && prune; ++i) kept.push_back({first[i], static_cast<int>(i), blockers(first[i]->X, wall), std::nullopt});
+    for (size_t i = 0; i < first.size() && prune; ++i) kept.push_back({first[i], first_turn[i], blockers(first[i]->X, wall), std::nullopt});
     std::vector<ValuePtr> out;
     std::vector<size_t> ends;
-    for (size_t i = first.size(); i < X_TB_all.size(); ++i) {
-      if (i == per_yaw && i > first.size()) ends.push_back(out.size());
+    for (size_t i = n_first; i < X_TB_all.size(); ++i) {
+      if (i == per_yaw && i > n_first) ends.push_back(out.size());
+      if (!PadsOnFace(b, X_TB_all[i])) continue;
       if (!prune) {
         out.push_back(grasp(X_TB_all[i]));
         continue;
@@ -314,7 +330,7 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     }
     return std::make_pair(std::move(out), std::move(ends));
   };
-  return std::make_unique<GraspBatches>(std::move(first), std::move(rest), X_TB_all.size() > 4);
+  return std::make_unique<GraspBatches>(std::move(first), std::move(rest), X_TB_all.size() > n_first);
 }
 
 std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Value& pose, const Value& grasp, int k,
@@ -327,11 +343,9 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
       return cached->second.result;
     }
   }
-  // fingers against the walls first: cheap
-  for (const scene::Box& f : FingerBoxes(pose.X, grasp.X)) {
-    for (const scene::Box& w : scene_.walls) {
-      if (scene::FootprintsOverlap(f, w, config_.finger_clearance_m)) return {};
-    }
+  // fingers (open and closing) against the walls first: cheap
+  for (const scene::Box& w : scene_.walls) {
+    if (!GraspClears(pose.block, pose.X, grasp.X, w)) return {};
   }
   const Eigen::Isometry3d X_WT = pose.X * grasp.X.inverse();
   Eigen::Isometry3d X_WT_above = X_WT;
@@ -577,11 +591,10 @@ StreamRegistry BinPickingStreams::Registry() {
   r["test-cfree-approach"] = {[this](const std::vector<ValuePtr>& in) {
                                 return TestGenerator([this, in] {
                                   if (in[0]->block == in[3]->block) return true;
+                                  // one test for pick and place: the closing sweep at every pose
+                                  // (on the plate the slots are far enough apart for it)
                                   const scene::Box other = BoxAt(scene_.blocks[in[3]->block].size_m, in[4]->X);
-                                  for (const scene::Box& f : FingerBoxes(in[1]->X, in[2]->X)) {
-                                    if (scene::FootprintsOverlap(f, other, config_.finger_clearance_m)) return false;
-                                  }
-                                  return true;
+                                  return GraspClears(in[0]->block, in[1]->X, in[2]->X, other);
                                 });
                               },
                               0};

@@ -15,6 +15,7 @@
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 #include "engine/sim/world.h"
+#include "engine/tamp/grasp_sweep.h"
 #include "engine/tamp/stream.h"
 #include "engine/tamp/stream_solver.h"
 #include "engine/tamp/tamp_config.h"
@@ -44,6 +45,16 @@ class BinPickingStreams {
   std::vector<scene::Box> FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
   // the top grasps of a cube at yaw k * pi / 2, k = 0..3 (both face axes, both hand yaws): X_TB
   std::vector<Eigen::Isometry3d> TopGrasps() const;
+  // the finger pads (the gripper shapes above) in the tool frame at the open width
+  const std::vector<PadBox>& pads() const { return gripper_; }
+  // the fingers of grasp X_TB of cube `block` at X_WB clear the obstacle's footprint: open (within
+  // finger_clearance_m) and closing, the pads' travel and the cube turned into line with the hand
+  // (within grasp_sweep_clearance_m; grasp_sweep.h). the approach test and the wall tests use it
+  bool GraspClears(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+                   const scene::Box& obstacle) const;
+  // the pads hold at least min_pad_overlap_m of the squeezed face of cube `block` (grasp_sweep.h);
+  // the grasp stream leaves the other grasps out
+  bool PadsOnFace(int block, const Eigen::Isometry3d& X_TB) const;
   // the solve's deadline: an ompl fallback is capped by it (the solver then reports TIMEOUT)
   void set_deadline(std::chrono::steady_clock::time_point t) { deadline_ = t; }
   // robot (and held block) world aabbs along a path, and a cube at X_WB against them
@@ -51,10 +62,6 @@ class BinPickingStreams {
   bool TrajectoryClears(const Value& traj, const Eigen::Isometry3d& X_WB) const;
 
  private:
-  struct GripperShape {
-    Eigen::Isometry3d X_TS;
-    Eigen::Vector3d size_m;
-  };
   std::vector<ValuePtr> PlacementsFor(int block) const;
   // the grasps of a block in batches: the four centred ones, the other offsets, the other yaws;
   // with grasp_prune_dominated the dominated grasps are left out
@@ -92,7 +99,7 @@ class BinPickingStreams {
   std::map<std::pair<const Value*, const Value*>, FirstIk> first_ik_;
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
-  std::vector<GripperShape> gripper_;
+  std::vector<PadBox> gripper_;
   std::vector<ValuePtr> blocks_, poses_;
   ValuePtr plate_;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();

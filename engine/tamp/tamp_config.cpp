@@ -65,6 +65,8 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.grasp_offsets_m = numbers("grasp_offsets_m");
   c.grasp_yaw_offsets_rad = numbers("grasp_yaw_offsets_rad");
   c.grasp_prune_dominated = r.Bool("grasp_prune_dominated");
+  c.grasp_sweep_clearance_m = r.NonNegative("grasp_sweep_clearance_m");
+  c.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));

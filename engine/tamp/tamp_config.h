@@ -41,6 +41,12 @@ struct TampConfig {
   // initial pose, or when an earlier grasp of the same hand turn (k) that has ik there meets a
   // subset of the cubes it meets (docs/tamp.md: dominated grasps)
   bool grasp_prune_dominated = false;
+  // a hand turned from the cube's faces turns the cube while closing: the cube's footprints over
+  // the turn and the pads' travel from the open width to the faces keep this far from the other
+  // cubes and the walls (docs/tamp.md: the physics' contact margin plus pose error)
+  double grasp_sweep_clearance_m = 0.001;
+  // grasps with less of a pad on the squeezed face (along the face) are not sampled
+  double min_pad_overlap_m = 0.015;
   int ik_attempts = 20;
   unsigned ik_seed = 1;
   // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from

@@ -1,0 +1,150 @@
+#include "engine/tamp/bin_picking.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "tests/tamp/tamp_test_support.h"
+
+namespace pushtamp::tamp {
+namespace {
+
+using grasp_testing::FindTopGrasp;
+using grasp_testing::GraspOffsetM;
+using grasp_testing::GraspTestCube;
+using grasp_testing::GraspTestScene;
+using grasp_testing::GraspTestStreams;
+using grasp_testing::IsGrasp;
+
+// the objects of a scene's problem by name (blocks and their initial poses: pose_<block>)
+ValuePtr ProblemValue(const BinPickingStreams& streams, const std::string& name) {
+  for (const auto& [n, v] : streams.Problem().objects) {
+    if (n == name) return v;
+  }
+  ADD_FAILURE() << "no object " << name;
+  return nullptr;
+}
+
+// every grasp the grasp stream yields for a block, all its batches
+std::vector<ValuePtr> YieldedGrasps(BinPickingStreams& streams, const std::string& block) {
+  StreamRegistry r = streams.Registry();
+  std::unique_ptr<Generator> g = r.at("sample-grasp").make({ProblemValue(streams, block)});
+  std::vector<ValuePtr> out;
+  for (int call = 0; call < 100 && !g->exhausted(); ++call) {
+    for (const auto& tuple : g->Next()) out.push_back(tuple.at(0));
+  }
+  EXPECT_TRUE(g->exhausted());
+  return out;
+}
+
+// the stream test-cfree-approach(block_0, its pose, grasp, block_1, its pose)
+bool ApproachStreamHolds(BinPickingStreams& streams, const ValuePtr& grasp) {
+  StreamRegistry r = streams.Registry();
+  std::unique_ptr<Generator> t = r.at("test-cfree-approach")
+                                     .make({ProblemValue(streams, "block_0"), ProblemValue(streams, "pose_block_0"), grasp,
+                                            ProblemValue(streams, "block_1"), ProblemValue(streams, "pose_block_1")});
+  return !t->Next().empty();
+}
+
+// block_1 2 mm off block_0's +x face, beside the corner that a hand turned +0.1 rad turns into it
+// (tests/tamp/grasp_sweep_test.cpp: the geometry)
+scene::Scene NeighbourByTheTurningCorner(double neighbour_x = 0.552) {
+  return GraspTestScene({GraspTestCube(0, 0.50, 0.0), GraspTestCube(1, neighbour_x, -0.025)});
+}
+
+TEST(BinPicking, TheGraspCheckRejectsAHandTurnedTowardsANeighbourTwoMillimetresFromTheTurningCorner) {
+  const scene::Scene s = NeighbourByTheTurningCorner();
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  const Eigen::Isometry3d X_WB = s.blocks[0].X_WB();
+  for (int k : {0, 2}) {
+    EXPECT_FALSE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, k, 0.1, 0.0), s.blocks[1])) << k;
+    EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, k, 0.0, 0.0), s.blocks[1])) << k;
+    EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, k, -0.1, 0.0), s.blocks[1])) << k;
+  }
+  // a clearance of 0 still rejects it: the corner goes 0.4 mm into block_1
+  TampConfig touching = DefaultTampConfig();
+  touching.grasp_sweep_clearance_m = 0.0;
+  const auto zero = GraspTestStreams(s, touching);
+  EXPECT_FALSE(zero->GraspClears(0, X_WB, *FindTopGrasp(*zero, 0, 0.1, 0.0), s.blocks[1]));
+}
+
+TEST(BinPicking, TheApproachStreamExcludesTheTurnedGraspWhileTheNeighbourIsThere) {
+  // every grasp the stream yields (nothing left out as dominated) through the approach test
+  // against block_1: the turned centred grasps with the pads on the y faces fail it, and pass
+  // with block_1 2 cm further off
+  TampConfig all = DefaultTampConfig();
+  all.grasp_prune_dominated = false;
+  for (double neighbour_x : {0.552, 0.572}) {
+    const auto streams = GraspTestStreams(NeighbourByTheTurningCorner(neighbour_x), all);
+    const std::vector<ValuePtr> grasps = YieldedGrasps(*streams, "block_0");
+    EXPECT_EQ(grasps.size(), 84u);
+    int turned = 0, other_way = 0, square = 0;
+    for (const ValuePtr& g : grasps) {
+      const bool holds = ApproachStreamHolds(*streams, g);
+      for (int k : {0, 2}) {
+        if (IsGrasp(g->X, k, 0.1, 0.0)) turned += 1 + 10 * holds;
+        if (IsGrasp(g->X, k, -0.1, 0.0)) other_way += 1 + 10 * holds;
+        if (IsGrasp(g->X, k, 0.0, 0.0)) square += 1 + 10 * holds;
+      }
+    }
+    // each: 2 grasps yielded, times 11 where the test holds
+    EXPECT_EQ(turned, neighbour_x < 0.56 ? 2 : 22) << neighbour_x;
+    EXPECT_EQ(other_way, 22) << neighbour_x;
+    EXPECT_EQ(square, 22) << neighbour_x;
+  }
+}
+
+TEST(BinPicking, TheIkStreamRejectsAHandThatTurnsTheCubeIntoAWall) {
+  // block_0 2 mm from the +x wall (inner face at x = 0.63): a turn either way moves a corner
+  // 2.4 mm out through that face. the ik stream's wall test (the cheap one) rejects the turned
+  // grasps with the pads on the y faces, not the square one
+  const scene::Scene s = GraspTestScene({GraspTestCube(0, 0.603, 0.0)});
+  ASSERT_NEAR(s.walls[1].p_WB.x() - s.walls[1].size_m.x() / 2.0, 0.63, 1e-9);
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  StreamRegistry r = streams->Registry();
+  auto ik = [&](const Eigen::Isometry3d& X_TB) {
+    Value g;
+    g.kind = Value::Kind::kGrasp;
+    g.name = "block_0";
+    g.block = 0;
+    g.X = X_TB;
+    g.finger_m = streams->finger_opening_m();
+    std::unique_ptr<Generator> gen = r.at("inverse-kinematics")
+                                         .make({ProblemValue(*streams, "block_0"), ProblemValue(*streams, "pose_block_0"),
+                                                std::make_shared<const Value>(g)});
+    return !gen->Next().empty();
+  };
+  EXPECT_TRUE(ik(*FindTopGrasp(*streams, 0, 0.0, 0.0)));
+  EXPECT_FALSE(ik(*FindTopGrasp(*streams, 0, 0.1, 0.0)));
+  EXPECT_FALSE(ik(*FindTopGrasp(*streams, 0, -0.1, 0.0)));
+  EXPECT_FALSE(streams->GraspClears(0, s.blocks[0].X_WB(), *FindTopGrasp(*streams, 0, 0.1, 0.0), s.walls[1]));
+  // the grasp stream (dominated ones left out, as in tamp.json) yields no turned grasp of it
+  for (const ValuePtr& g : YieldedGrasps(*streams, "block_0")) {
+    for (int k : {0, 2}) EXPECT_FALSE(IsGrasp(g->X, k, 0.1, 0.0) || IsGrasp(g->X, k, -0.1, 0.0));
+  }
+}
+
+TEST(BinPicking, GraspsWithLessPadOnTheFaceThanTheMinimumAreNotSampled) {
+  // a 2 cm offset leaves 16 mm of the 22 mm pad on the 5 cm face (1.5 cm: 21 mm)
+  const scene::Scene s = GraspTestScene({GraspTestCube(0, 0.50, 0.0)});
+  auto offsets_yielded = [&](double min_overlap_m) {
+    TampConfig c = DefaultTampConfig();
+    c.grasp_prune_dominated = false;
+    c.min_pad_overlap_m = min_overlap_m;
+    const auto streams = GraspTestStreams(s, c);
+    EXPECT_EQ(streams->PadsOnFace(0, *FindTopGrasp(*streams, 0, 0.0, 0.02)), min_overlap_m <= 0.016);
+    EXPECT_EQ(streams->PadsOnFace(0, *FindTopGrasp(*streams, 0, 0.0, 0.015)), min_overlap_m <= 0.021);
+    std::map<double, int> count;
+    for (const ValuePtr& g : YieldedGrasps(*streams, "block_0")) ++count[std::round(GraspOffsetM(g->X) * 1000.0)];
+    return count;
+  };
+  const std::map<double, int> above = offsets_yielded(0.017), below = offsets_yielded(0.015);
+  EXPECT_EQ(above.count(20.0) + above.count(-20.0), 0u);
+  EXPECT_EQ(above.at(15.0), 12);  // 4 hand turns x 3 yaws
+  EXPECT_EQ(below.at(20.0), 12);
+  EXPECT_EQ(below.at(-20.0), 12);
+  // more than the pad's width: no grasp at all
+  EXPECT_TRUE(offsets_yielded(0.023).empty());
+}
+
+}  // namespace
+}  // namespace pushtamp::tamp

@@ -1,0 +1,59 @@
+#include "engine/tamp/tamp_config.h"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
+#include "tests/support/test_support.h"
+
+namespace pushtamp::tamp {
+namespace {
+
+// tamp.json with one field changed (or removed: null), written to a file of its own
+std::filesystem::path TampJsonWith(const std::string& key, const nlohmann::json& value) {
+  std::ifstream in(AssetPath("config/tamp.json"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  if (value.is_null()) {
+    j.erase(key);
+  } else {
+    j[key] = value;
+  }
+  const std::filesystem::path p = pushtamp::testing_support::TestTempDir() / ("tamp-" + key + ".json");
+  std::ofstream(p) << j.dump(2);
+  return p;
+}
+
+// the loader's error for that file, "" when it loads
+std::string TampConfigError(const std::filesystem::path& p) {
+  try {
+    LoadTampConfig(p);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TampConfig, TheGraspModelsSettingsLoadFromBothConfigs) {
+  for (const TampConfig& c : {DefaultTampConfig(), ReferenceTampConfig()}) {
+    EXPECT_DOUBLE_EQ(c.grasp_sweep_clearance_m, 0.001);
+    EXPECT_DOUBLE_EQ(c.min_pad_overlap_m, 0.015);
+  }
+}
+
+TEST(TampConfig, ANegativeOrMissingSweepClearanceOrPadOverlapIsRefusedNamingTheField) {
+  for (const std::string key : {"grasp_sweep_clearance_m", "min_pad_overlap_m"}) {
+    const std::string negative = TampConfigError(TampJsonWith(key, -0.001));
+    EXPECT_NE(negative.find("'" + key + "'"), std::string::npos) << negative;
+    EXPECT_NE(negative.find(">= 0"), std::string::npos) << negative;
+    const std::string missing = TampConfigError(TampJsonWith(key, nullptr));
+    EXPECT_NE(missing.find(key), std::string::npos) << missing;
+    EXPECT_NE(TampConfigError(TampJsonWith(key, "1 mm")).find(key), std::string::npos);
+    // zero is a setting (no clearance, any overlap)
+    EXPECT_EQ(TampConfigError(TampJsonWith(key, 0.0)), "");
+  }
+}
+
+}  // namespace
+}  // namespace pushtamp::tamp
