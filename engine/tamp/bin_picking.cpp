@@ -145,12 +145,21 @@ std::vector<scene::Box> BinPickingStreams::FingerBoxes(const Eigen::Isometry3d& 
   return out;
 }
 
+BinPickingStreams::GraspFootprints BinPickingStreams::FootprintsOf(int block, const Eigen::Isometry3d& X_WB,
+                                                                    const Eigen::Isometry3d& X_TB) const {
+  return {FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_)};
+}
+
+bool BinPickingStreams::Clears(const GraspFootprints& f, const scene::Box& obstacle) const {
+  for (const scene::Box& finger : f.fingers) {
+    if (scene::FootprintsOverlap(finger, obstacle, config_.finger_clearance_m)) return false;
+  }
+  return f.sweep.Clears(obstacle, config_.grasp_sweep_clearance_m);
+}
+
 bool BinPickingStreams::GraspClears(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
                                     const scene::Box& obstacle) const {
-  for (const scene::Box& f : FingerBoxes(X_WB, X_TB)) {
-    if (scene::FootprintsOverlap(f, obstacle, config_.finger_clearance_m)) return false;
-  }
-  return GraspSweepClears(scene_.blocks[block].size_m, X_WB, X_TB, gripper_, obstacle, config_.grasp_sweep_clearance_m);
+  return Clears(FootprintsOf(block, X_WB, X_TB), obstacle);
 }
 
 bool BinPickingStreams::PadsOnFace(int block, const Eigen::Isometry3d& X_TB) const {
@@ -278,10 +287,11 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     auto blockers = [&](const Eigen::Isometry3d& X_TB, bool& wall) {
       uint64_t bits = 0;
       wall = false;
-      for (const scene::Box& w : scene_.walls) wall |= !GraspClears(b, X_WB, X_TB, w);
+      const GraspFootprints f = FootprintsOf(b, X_WB, X_TB);
+      for (const scene::Box& w : scene_.walls) wall |= !Clears(f, w);
       for (size_t j = 0; j < n_blocks; ++j) {
         if (static_cast<int>(j) == b) continue;
-        if (!GraspClears(b, X_WB, X_TB, BoxAt(scene_.blocks[j].size_m, poses_[j]->X))) bits |= uint64_t{1} << j;
+        if (!Clears(f, BoxAt(scene_.blocks[j].size_m, poses_[j]->X))) bits |= uint64_t{1} << j;
       }
       return bits;
     };
@@ -344,8 +354,9 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
     }
   }
   // fingers (open and closing) against the walls first: cheap
+  const GraspFootprints f = FootprintsOf(pose.block, pose.X, grasp.X);
   for (const scene::Box& w : scene_.walls) {
-    if (!GraspClears(pose.block, pose.X, grasp.X, w)) return {};
+    if (!Clears(f, w)) return {};
   }
   const Eigen::Isometry3d X_WT = pose.X * grasp.X.inverse();
   Eigen::Isometry3d X_WT_above = X_WT;
@@ -593,8 +604,12 @@ StreamRegistry BinPickingStreams::Registry() {
                                   if (in[0]->block == in[3]->block) return true;
                                   // one test for pick and place: the closing sweep at every pose
                                   // (on the plate the slots are far enough apart for it)
-                                  const scene::Box other = BoxAt(scene_.blocks[in[3]->block].size_m, in[4]->X);
-                                  return GraspClears(in[0]->block, in[1]->X, in[2]->X, other);
+                                  auto f = approach_footprints_.find({in[1], in[2]});
+                                  if (f == approach_footprints_.end()) {
+                                    f = approach_footprints_.emplace(std::make_pair(in[1], in[2]),
+                                                                     FootprintsOf(in[0]->block, in[1]->X, in[2]->X)).first;
+                                  }
+                                  return Clears(f->second, BoxAt(scene_.blocks[in[3]->block].size_m, in[4]->X));
                                 });
                               },
                               0};

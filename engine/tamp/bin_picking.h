@@ -63,6 +63,13 @@ class BinPickingStreams {
 
  private:
   std::vector<ValuePtr> PlacementsFor(int block) const;
+  // a grasp's footprints at a pose, made once for many obstacles: the open fingers and the closing sweep
+  struct GraspFootprints {
+    std::vector<scene::Box> fingers;
+    GraspSweep sweep;
+  };
+  GraspFootprints FootprintsOf(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
+  bool Clears(const GraspFootprints& f, const scene::Box& obstacle) const;
   // the grasps of a block in batches: the four centred ones, the other offsets, the other yaws;
   // with grasp_prune_dominated the dominated grasps are left out
   std::unique_ptr<Generator> GraspGenerator(const ValuePtr& block);
@@ -97,6 +104,8 @@ class BinPickingStreams {
     Eigen::VectorXd q_above;
   };
   std::map<std::pair<const Value*, const Value*>, FirstIk> first_ik_;
+  // the approach test's footprints per (pose, grasp)
+  std::map<std::pair<ValuePtr, ValuePtr>, GraspFootprints> approach_footprints_;
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
   std::vector<PadBox> gripper_;

@@ -74,30 +74,36 @@ double GraspTurnRad(const Eigen::Isometry3d& X_TB) {
   return std::remainder(std::atan2(x_B.y(), x_B.x()), M_PI / 2.0);
 }
 
-std::vector<scene::Box> GraspSweptFootprints(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB,
-                                             const Eigen::Isometry3d& X_TB, const std::vector<PadBox>& pads) {
-  std::vector<scene::Box> out = GraspPadSweeps(size_m, X_WB, X_TB, pads);
-  const double turn = GraspTurnRad(X_TB);
-  const int n = GraspTurnSteps(size_m, turn);
-  for (int i = 0; i <= n; ++i) out.push_back(GraspTurnedCube(size_m, X_WB, turn * i / n));
+GraspSweep::GraspSweep(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+                       const std::vector<PadBox>& pads)
+    : size_m_(size_m), X_WB_(X_WB), turn_rad_(GraspTurnRad(X_TB)), steps_(GraspTurnSteps(size_m, turn_rad_)),
+      pads_(GraspPadSweeps(size_m, X_WB, X_TB, pads)) {
+  // every turn of the cube lies in the square around the disc its corners stay in
+  const double corner_m = size_m.head<2>().norm() / 2.0;
+  disc_ = GraspSweepBox(Eigen::Vector3d(2.0 * corner_m, 2.0 * corner_m, size_m.z()), X_WB);
+}
+
+const std::vector<scene::Box>& GraspSweep::Turns() const {
+  if (turns_.empty()) {
+    for (int i = 0; i <= steps_; ++i) turns_.push_back(GraspTurnedCube(size_m_, X_WB_, turn_rad_ * i / steps_));
+  }
+  return turns_;
+}
+
+std::vector<scene::Box> GraspSweep::Footprints() const {
+  std::vector<scene::Box> out = pads_;
+  out.insert(out.end(), Turns().begin(), Turns().end());
   return out;
 }
 
-bool GraspSweepClears(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
-                      const std::vector<PadBox>& pads, const scene::Box& obstacle, double clearance_m) {
+bool GraspSweep::Clears(const scene::Box& obstacle, double clearance_m) const {
   const double gap_m = clearance_m + kGraspSweepStepM;
-  for (const scene::Box& p : GraspPadSweeps(size_m, X_WB, X_TB, pads)) {
+  for (const scene::Box& p : pads_) {
     if (scene::FootprintsOverlap(p, obstacle, gap_m)) return false;
   }
-  const double turn = GraspTurnRad(X_TB);
-  const int n = GraspTurnSteps(size_m, turn);
-  if (n < 0) return true;
-  // every turn of the cube lies in the square around the disc its corners stay in
-  const double corner_m = size_m.head<2>().norm() / 2.0;
-  const Eigen::Vector3d disc_m(2.0 * corner_m, 2.0 * corner_m, size_m.z());
-  if (!scene::FootprintsOverlap(GraspSweepBox(disc_m, X_WB), obstacle, gap_m)) return true;
-  for (int i = 0; i <= n; ++i) {
-    if (scene::FootprintsOverlap(GraspTurnedCube(size_m, X_WB, turn * i / n), obstacle, gap_m)) return false;
+  if (steps_ < 0 || !scene::FootprintsOverlap(disc_, obstacle, gap_m)) return true;
+  for (const scene::Box& c : Turns()) {
+    if (scene::FootprintsOverlap(c, obstacle, gap_m)) return false;
   }
   return true;
 }

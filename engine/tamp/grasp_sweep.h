@@ -32,14 +32,38 @@ double GraspTurnRad(const Eigen::Isometry3d& X_TB);
 // the footprints a grasp X_TB of a cube (size_m) at X_WB sweeps while the fingers close: each
 // pad's box stretched along the closing axis from the open width to the face it stops on, then
 // the cube turned by every listed angle in [0, turn] (none when the hand is square to it: the
-// cube does not move)
-std::vector<scene::Box> GraspSweptFootprints(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB,
-                                             const Eigen::Isometry3d& X_TB, const std::vector<PadBox>& pads);
+// cube does not move). made once, tested against many obstacles
+class GraspSweep {
+ public:
+  GraspSweep(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+             const std::vector<PadBox>& pads);
+  // true if no footprint comes within clearance_m (+ kGraspSweepStepM) of the obstacle's; the
+  // turned cube is listed only where the square around the disc its corners stay in reaches it
+  bool Clears(const scene::Box& obstacle, double clearance_m) const;
+  // the pads' boxes, then the turned cube
+  std::vector<scene::Box> Footprints() const;
 
-// true if no footprint of the sweep comes within clearance_m (+ kGraspSweepStepM) of the
-// obstacle's; the turned cube is listed only where a disc around its centre reaches the obstacle
-bool GraspSweepClears(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
-                      const std::vector<PadBox>& pads, const scene::Box& obstacle, double clearance_m);
+ private:
+  const std::vector<scene::Box>& Turns() const;
+  Eigen::Vector3d size_m_;
+  Eigen::Isometry3d X_WB_;
+  double turn_rad_ = 0.0;
+  int steps_ = -1;  // -1: square to the cube, nothing turns
+  std::vector<scene::Box> pads_;
+  scene::Box disc_;
+  mutable std::vector<scene::Box> turns_;  // listed on first use
+};
+
+// one-off forms of the above
+inline std::vector<scene::Box> GraspSweptFootprints(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB,
+                                                    const Eigen::Isometry3d& X_TB, const std::vector<PadBox>& pads) {
+  return GraspSweep(size_m, X_WB, X_TB, pads).Footprints();
+}
+
+inline bool GraspSweepClears(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+                             const std::vector<PadBox>& pads, const scene::Box& obstacle, double clearance_m) {
+  return GraspSweep(size_m, X_WB, X_TB, pads).Clears(obstacle, clearance_m);
+}
 
 // the length of the squeezed face under the pad, along the face, once the cube is in line with
 // the hand: the smallest over the pads (0 when a pad misses the face; infinite without pads)
