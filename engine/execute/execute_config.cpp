@@ -50,10 +50,12 @@ ExecuteConfig LoadExecuteConfig(const std::filesystem::path& robot_json, const s
     if (v > 1.0) throw FieldError(source, key, "must lie in (0, 1]");
     return v;
   };
-  try {
-    c.mode = ExecutionModeByName(r.String("mode"));
-  } catch (const Error& e) {
-    throw FieldError(source, "mode", e.what());
+  for (const char* key : {"mode", "push_mode"}) {
+    try {
+      (std::string(key) == "mode" ? c.mode : c.push_mode) = ExecutionModeByName(r.String(key));
+    } catch (const Error& e) {
+      throw FieldError(source, key, e.what());
+    }
   }
   c.velocity_scale = fraction("velocity_scale");
   c.acceleration_scale = fraction("acceleration_scale");

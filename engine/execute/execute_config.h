@@ -17,7 +17,8 @@ const char* ToString(ExecutionMode mode);
 ExecutionMode ExecutionModeByName(const std::string& name);  // throws naming the choices
 
 struct ExecuteConfig {
-  ExecutionMode mode = ExecutionMode::kKinematic;
+  ExecutionMode mode = ExecutionMode::kPhysical;       // how plans run (tamp::ExecutePlan)
+  ExecutionMode push_mode = ExecutionMode::kKinematic; // how pushes run (push::PushExecutor)
   // robot.json "limits", per arm joint
   Eigen::VectorXd max_velocity_radps, max_acceleration_radps2, max_torque_nm;
   // robot.json "hand"

@@ -19,10 +19,13 @@ std::string Format(const char* fmt, double a, double b = 0.0) {
 
 // a held cube risen its own height and this much more is clear of what it rested on or touched
 constexpr double kClearRise_m = 0.005;
-constexpr double kGrandfatherDistance_m = 0.001;
-// a contact with more force than this, or deeper than this, is a touch
-constexpr double kTouchForce_n = 0.1;
+constexpr double kGrandfatherDistance_m = 0.002;
+// a contact with more force than this (a 100 g weight; it does not slide a cube of the scenes), or
+// deeper than this, is a touch. a finger or a cube driven into something shows hundreds of newtons
+constexpr double kTouchForce_n = 1.0;
 constexpr double kTouchDepth_m = 0.0001;
+// the force limit reads the contact force averaged over this long
+constexpr double kForceWindow_s = 0.05;
 
 double AngleBetween(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
@@ -48,10 +51,13 @@ std::set<int> GripperLinkSet(const robot::RobotModel& model) {
 
 PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
                          const Eigen::VectorXd& q_start)
+    : PhysicalArm(model, scene, config, q_start, sim::WorldOptions{}) {}
+
+PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
+                         const Eigen::VectorXd& q_start, sim::WorldOptions options)
     : model_(model), config_(config), scene_(scene) {
   if (q_start.size() != model.tree.num_positions()) throw Error("execute: the start configuration has the wrong size");
   if (model.finger < 0) throw Error("execute: the robot has no finger joint");
-  sim::WorldOptions options;
   options.robot_dynamics = true;
   options.finger_pad_friction = config.pad_friction;
   world_ = std::make_unique<sim::World>(scene, &model.tree, options);
@@ -148,8 +154,8 @@ void PhysicalArm::WatchContacts(const std::string& phase) {
     const bool robot_b = kb == BodyKind::kRobot || kb == BodyKind::kGripper;
     const bool held_a = !held_.empty() && c.body_a == held_, held_b = !held_.empty() && c.body_b == held_;
     if (!robot_a && !robot_b && !held_a && !held_b) continue;
-    // a touch counts once bullet pushed across it or the bodies are inside each other: a point
-    // the solver kept at zero depth with no force is no contact
+    // a touch counts once bullet pushed across it or the bodies are inside each other: a brush
+    // the solver kept at zero depth with next to no force is no contact
     if (c.normal_force_n <= kTouchForce_n && c.distance_m > -kTouchDepth_m) continue;
     bool planned = false;
     if (robot_a || robot_b) {
@@ -179,6 +185,38 @@ void PhysicalArm::WatchContacts(const std::string& phase) {
   }
   if (!held_.empty() && world_->BodyPose(held_).translation().z() > held_start_z_m_ + held_height_m_ + kClearRise_m) {
     grandfathered_.clear();
+  }
+}
+
+void PhysicalArm::WatchForce(const std::string& phase) {
+  // the contact force on the robot, summed over every body it touches (the panda's reflex reads
+  // the external force its joint torques imply; this is that force, from the contacts themselves)
+  double total_n = 0.0;
+  std::string biggest;
+  double biggest_n = 0.0;
+  for (const sim::Contact& c : world_->StepContacts(0.0)) {
+    const BodyKind ka = KindOf(c.body_a), kb = KindOf(c.body_b);
+    const bool robot_a = ka == BodyKind::kRobot || ka == BodyKind::kGripper;
+    const bool robot_b = kb == BodyKind::kRobot || kb == BodyKind::kGripper;
+    if (robot_a == robot_b) continue;
+    if ((robot_a ? c.body_a : c.body_b) == model_.base_link) continue;
+    total_n += c.normal_force_n;
+    if (c.normal_force_n > biggest_n) {
+      biggest_n = c.normal_force_n;
+      biggest = robot_a ? c.body_b : c.body_a;
+    }
+  }
+  // averaged over the last 50 ms, as the robot's estimate of its external force is filtered: the
+  // one-step spike of a finger meeting a cube is no reflex
+  recent_force_n_.push_back(total_n);
+  const size_t window = static_cast<size_t>(std::max(1.0, std::round(kForceWindow_s / world_->options().time_step_s)));
+  while (recent_force_n_.size() > window) recent_force_n_.pop_front();
+  double mean_n = 0.0;
+  for (double f : recent_force_n_) mean_n += f;
+  mean_n /= static_cast<double>(recent_force_n_.size());
+  if (mean_n > force_limit_n_) {
+    Fail(Failure::kForceLimit,
+         phase + Format(": %.0f N on the robot over 50 ms (threshold %.0f N), most from ", mean_n, force_limit_n_) + biggest);
   }
 }
 
@@ -237,7 +275,8 @@ bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_
                                              config_.tracking_tolerance_rad));
     return false;
   }
-  WatchContacts(phase);
+  if (watch_contacts_) WatchContacts(phase);
+  if (!failed() && force_limit_n_ > 0.0) WatchForce(phase);
   if (!failed()) WatchHeld(phase);
   if (!failed() && hook_) {
     if (auto f = hook_(*this)) failures_.push_back(*f);
@@ -325,7 +364,7 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
   X_TB_held_ = X_TB;
   settled_in_hand_ = false;
   free_steps_ = 0;
-  // what the cube touches now, or comes within a millimetre of (the floor, a neighbour), is
+  // what the cube touches now, or comes within 2 mm of (the floor, a neighbour), is
   // planned until the cube has risen clear of it
   grandfathered_.clear();
   for (const sim::Contact& c : world_->StepContacts(kGrandfatherDistance_m)) {

@@ -6,6 +6,7 @@
 // allowance beyond bullet's margin), slip and drops of the held cube, neighbours moved. the first
 // failure stops the motion (a real robot stops too); tamp::ExecutePlan, the pushes and the ros
 // sim robot run on this
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -29,6 +30,9 @@ class PhysicalArm {
   // the scene's bodies and the robot at rest at q_start (the tree's full positions)
   PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
               const Eigen::VectorXd& q_start);
+  // with the world's options (robot_dynamics and the pads' friction are set here)
+  PhysicalArm(const robot::RobotModel& model, const scene::Scene& scene, const ExecuteConfig& config,
+              const Eigen::VectorXd& q_start, sim::WorldOptions options);
   ~PhysicalArm();
   PhysicalArm(const PhysicalArm&) = delete;
   PhysicalArm& operator=(const PhysicalArm&) = delete;
@@ -38,6 +42,10 @@ class PhysicalArm {
   void set_target(const std::string& block);
   // the held cube may rest on the plate's top face (the end of a place)
   void set_placing(bool placing) { placing_ = placing; }
+  // the contact rules on (default) or off (a push touches cubes by design)
+  void set_watch_contacts(bool watch) { watch_contacts_ = watch; }
+  // > 0: a force limit failure when the contacts on the robot sum to more (N)
+  void set_force_limit_n(double force_n) { force_limit_n_ = force_n; }
   // poses of every cube but the target, to compare against at CheckNeighbours
   void WatchNeighbours();
 
@@ -82,6 +90,7 @@ class PhysicalArm {
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
   void WatchHeld(const std::string& phase);
+  void WatchForce(const std::string& phase);
   Eigen::Isometry3d ToolPose() const;
   double BlockWidthAcrossPads(const std::string& block) const;
 
@@ -105,6 +114,9 @@ class PhysicalArm {
   std::vector<FailureEvent> failures_;
   double max_tracking_error_rad_ = 0.0, max_torque_fraction_ = 0.0;
   int steps_ = 0;
+  bool watch_contacts_ = true;
+  double force_limit_n_ = 0.0;
+  std::deque<double> recent_force_n_;  // the contact force on the robot, the last steps
   StepHook hook_;
 };
 

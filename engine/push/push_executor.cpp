@@ -1,5 +1,7 @@
 #include "engine/push/push_executor.h"
 
+#include "engine/execute/physical_arm.h"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -112,6 +114,66 @@ PushPlan PushExecutor::PlanPushAtYaw(const Eigen::Vector3d& p_start_W, const Eig
   return plan;
 }
 
+void PushExecutor::RunKinematically(sim::World& world, const PushPlan& plan, PushResult& result) const {
+  // the transit touches nothing, so the robot is placed above the push; then every physics step
+  // moves its kinematic links along the trajectory and they push what they meet
+  world.SetRobotPositions(plan.trajectory.q.front());
+  const double dt = world.options().time_step_s;
+  const int steps = static_cast<int>(std::ceil(plan.trajectory.duration_s() / dt));
+  for (int k = 1; k <= steps; ++k) {
+    // once up the retreat, the rest of it may touch nothing: then the robot goes to its end at once
+    if (config_.retreat_clearance_m > 0.0 && (k - 1) * dt < plan.retreat_check_s && k * dt >= plan.retreat_check_s &&
+        RestOfRetreatIsClear(world, plan.trajectory, (k - 1) * dt)) {
+      world.SetRobotPositions(plan.trajectory.q.back());
+      result.retreat_skipped_s = (steps - k + 1) * dt;
+      break;
+    }
+    world.MoveRobotTo(plan.trajectory.At(k * dt));
+    world.Step(1);
+  }
+  world.Settle(config_.settle_s);
+  result.simulated_s = world.time_s();
+  world.ReadBack(result.scene_after);
+}
+
+void PushExecutor::RunPhysically(const scene::Scene& scene, const PushPlan& plan, PushResult& result) const {
+  // the arm's motors follow the push at its planned speeds from above its start (the transit runs
+  // above everything: the arm starts there); the push stops when the contact force on the robot
+  // passes the panda's collision threshold, as the real robot's reflex does
+  sim::WorldOptions options;
+  options.start_asleep = config_.scene_starts_at_rest;
+  execute::PhysicalArm arm(model_, scene, execute_, plan.trajectory.q.front(), options);
+  arm.set_watch_contacts(false);  // a push touches cubes by design; the bin image judges walls
+  arm.set_force_limit_n(execute_.collision_force_threshold_n);
+  const double dt = arm.world().options().time_step_s;
+  const int steps = static_cast<int>(std::ceil(plan.trajectory.duration_s() / dt));
+  Eigen::VectorXd q_prev = plan.trajectory.At(0.0);
+  for (int k = 1; k <= steps; ++k) {
+    // once up the retreat, with nothing moving fast enough to reach the hand, the push is over
+    if (config_.retreat_clearance_m > 0.0 && (k - 1) * dt >= plan.retreat_check_s &&
+        arm.world().FastestBodySpeed() * (plan.trajectory.duration_s() - (k - 1) * dt) < config_.retreat_clearance_m) {
+      result.retreat_skipped_s = (steps - k + 1) * dt;
+      break;
+    }
+    const Eigen::VectorXd q = plan.trajectory.At(k * dt);
+    if (!arm.StepTo(q, (q - q_prev) / dt, "push")) break;
+    q_prev = q;
+  }
+  for (const execute::FailureEvent& f : arm.failures()) {
+    if (f.kind == execute::Failure::kForceLimit) {
+      result.force_limited = true;
+      result.force_limit_reason = "force limit: " + f.what;
+    } else if (result.force_limit_reason.empty()) {
+      // a tracking error: the arm could not follow the push
+      result.force_limited = true;
+      result.force_limit_reason = std::string(execute::ToString(f.kind)) + ": " + f.what;
+    }
+  }
+  arm.Settle();
+  result.simulated_s = arm.simulated_s();
+  arm.ReadBack(result.scene_after);
+}
+
 PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& action, const Eigen::VectorXd& q_robot,
                                  const perception::Observation* before) {
   CheckAction(config_.grid, action);
@@ -176,29 +238,20 @@ PushResult PushExecutor::Execute(const scene::Scene& scene, const PushAction& ac
   result.transit = plan.transit;
   result.trajectory = plan.trajectory;
 
-  // execute in dynamics: the transit touches nothing, so the robot is placed above the push;
-  // then every physics step moves it along the trajectory and it pushes what it meets
   const auto t_sim = Clock::now();
-  world.SetRobotPositions(plan.trajectory.q.front());
-  const double dt = world.options().time_step_s;
-  const int steps = static_cast<int>(std::ceil(plan.trajectory.duration_s() / dt));
-  for (int k = 1; k <= steps; ++k) {
-    // once up the retreat, the rest of it may touch nothing: then the robot goes to its end at once
-    if (config_.retreat_clearance_m > 0.0 && (k - 1) * dt < plan.retreat_check_s && k * dt >= plan.retreat_check_s &&
-        RestOfRetreatIsClear(world, plan.trajectory, (k - 1) * dt)) {
-      world.SetRobotPositions(plan.trajectory.q.back());
-      result.retreat_skipped_s = (steps - k + 1) * dt;
-      break;
-    }
-    world.MoveRobotTo(plan.trajectory.At(k * dt));
-    world.Step(1);
+  if (execute_.push_mode == execute::ExecutionMode::kPhysical) {
+    RunPhysically(scene, plan, result);
+  } else {
+    RunKinematically(world, plan, result);
   }
-  world.Settle(config_.settle_s);
-  result.simulated_s = world.time_s();
-  world.ReadBack(result.scene_after);
   result.q_after = plan.trajectory.q.back();
   result.simulate_s = Seconds(t_sim);
+  if (result.force_limited) {
+    result.valid_i = false;
+    result.reason_i = result.force_limit_reason;
+  }
 
+  // observe after and judge
   // observe after and judge
   t_observe = Clock::now();
   result.observation_after = observer_.Observe(result.scene_after);

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "engine/execute/execute_config.h"
 #include "engine/motion/motion_config.h"
 #include "engine/motion/trajectory.h"
 #include "engine/perception/observer.h"
@@ -61,6 +62,10 @@ struct PushResult {
   motion::JointTrajectory trajectory;    // approach, push line and retreat, as executed in bullet
   double simulated_s = 0.0;
   double retreat_skipped_s = 0.0;  // the retreat's last part, clear of everything, not stepped
+  // the physical push stopped: the contact force passed the panda's collision threshold (or the
+  // arm could not follow); valid_i is then false with this reason
+  bool force_limited = false;
+  std::string force_limit_reason;
 
   scene::Scene scene_after;    // the scene the next push starts from
   Eigen::VectorXd q_after;     // the robot's configuration after the push
@@ -88,6 +93,8 @@ class PushExecutor {
                      const perception::Observation* before = nullptr);
 
   const PushConfig& config() const { return config_; }
+  // how pushes run (default: assets/config/execute.json)
+  void set_execute_config(const execute::ExecuteConfig& config) { execute_ = config; }
   const robot::RobotModel& model() const { return model_; }
 
  private:
@@ -101,11 +108,16 @@ class PushExecutor {
   // every block, wall, plate and the floor, and no body moves fast enough to close that before
   // the trajectory ends. leaves the robot at t_now_s.
   bool RestOfRetreatIsClear(sim::World& world, const motion::JointTrajectory& trajectory, double t_now_s) const;
+  // the planned push run in bullet: by the panda's motors (execute.json mode physical) or by
+  // kinematic links placed step by step (kinematic); fills the simulation part of the result
+  void RunPhysically(const scene::Scene& scene, const PushPlan& plan, PushResult& result) const;
+  void RunKinematically(sim::World& world, const PushPlan& plan, PushResult& result) const;
 
   const robot::RobotModel& model_;
   perception::Observer& observer_;
   PushConfig config_;
   motion::MotionConfig motion_;
+  execute::ExecuteConfig execute_ = execute::DefaultExecuteConfig();
 };
 
 }  // namespace pushtamp::push

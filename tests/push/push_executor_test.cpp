@@ -6,6 +6,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/rotation.h"
+#include "engine/execute/execute_config.h"
 #include "engine/perception/images.h"
 #include "engine/motion/robot_collision_checker.h"
 #include "engine/render/egl_context.h"
@@ -31,8 +32,14 @@ class PushTest : public ::testing::Test {
     delete context_;
   }
 
-  PushResult Push(const scene::Scene& s, PushAction a, const PushConfig& config = DefaultPushConfig()) {
+  PushResult Push(const scene::Scene& s, PushAction a, const PushConfig& config = DefaultPushConfig(),
+                  std::optional<execute::ExecutionMode> mode = std::nullopt) {
     PushExecutor executor(*model_, *observer_, config, motion::DefaultMotionConfig());
+    if (mode) {
+      execute::ExecuteConfig e = execute::DefaultExecuteConfig();
+      e.push_mode = *mode;
+      executor.set_execute_config(e);
+    }
     const Eigen::VectorXd q =
         model_->FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m);
     return executor.Execute(s, a, q);
@@ -272,6 +279,46 @@ TEST_F(PushTest, TheTransitIsDecidedByTheCheckBudgetAndAWallCapIsFlaggedAndCount
   EXPECT_NE(cut.reason_i.find("time cap"), std::string::npos) << cut.reason_i;
   EXPECT_TRUE(cut.transit_wall_capped);
   EXPECT_EQ(WallCappedTransits(), capped_before + 1);
+}
+
+
+// --- pushes by the panda's motors (execute.json push_mode physical) ---
+
+// a cube alone at the bin's centre, and three in a row against the y-max wall
+scene::Scene OneCube(double x, double y) {
+  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
+  scene::Scene one = scene::GenerateUniform(1, 0, scene::DefaultGeneratorConfig());
+  one.blocks[0].set_X_WB(PoseFromXyzYaw({x, y, 0.025}, 0.0));
+  s.blocks = one.blocks;
+  return s;
+}
+
+// one free 1 kg cube needs about 10 N to slide (friction 1): under the panda's 20 N it moves
+TEST_F(PushTest, APhysicalPushMovesAFreeCubeUnderTheForceLimit) {
+  const scene::Scene s = OneCube(0.50, 0.0);
+  const PushResult r = Push(s, {10, 9, 10, 19}, DefaultPushConfig(), execute::ExecutionMode::kPhysical);
+  EXPECT_FALSE(r.force_limited) << r.force_limit_reason;
+  EXPECT_TRUE(r.valid_i) << r.reason_i;
+  EXPECT_TRUE(r.valid_e) << r.reason_e;
+  EXPECT_TRUE(r.valid());
+  EXPECT_GT(r.scene_after.blocks[0].p_WB.y(), s.blocks[0].p_WB.y() + 0.02);
+}
+
+// three cubes in a row pressed against the wall: pushing them into it passes 20 N, the push stops
+// and is invalid with reason "force limit"; the same push run kinematically drives them on
+TEST_F(PushTest, APhysicalPushIntoARowPressedAgainstAWallStopsAtTheForceLimit) {
+  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
+  scene::Scene three = scene::GenerateUniform(3, 0, scene::DefaultGeneratorConfig());
+  for (int i = 0; i < 3; ++i) three.blocks[i].set_X_WB(PoseFromXyzYaw({0.50, 0.1245 - 0.0505 * i, 0.025}, 0.0));
+  s.blocks = three.blocks;
+  const PushResult r = Push(s, {10, 5, 10, 25}, DefaultPushConfig(), execute::ExecutionMode::kPhysical);
+  EXPECT_TRUE(r.force_limited);
+  EXPECT_FALSE(r.valid_i);
+  EXPECT_EQ(r.reason_i.rfind("force limit: ", 0), 0u) << r.reason_i;
+  EXPECT_FALSE(r.valid());
+  const PushResult k = Push(s, {10, 5, 10, 25}, DefaultPushConfig(), execute::ExecutionMode::kKinematic);
+  EXPECT_FALSE(k.force_limited);
+  EXPECT_TRUE(k.valid_i) << k.reason_i;
 }
 
 }  // namespace

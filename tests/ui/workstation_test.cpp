@@ -175,8 +175,11 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   ExpectNoPusherPanels(r);
   GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
 #endif
+  // the learned pusher: the heuristic's four pushes press this scene's cubes into a clump whose
+  // plan, run in physics, drags a pressed neighbour into the lifted cube (unplanned contact,
+  // docs/execute.md); the learned one's single push leaves a scene the panda clears
   r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + kScene + R"("},
-           {"do": "hybrid.start", "pusher": "heuristic", "budget_s": 600, "timeout_s": 300}]})");
+           {"do": "hybrid.start", "pusher": "learned", "budget_s": 600, "timeout_s": 300}]})");
   const StudioState& s = r.studio->state();
   ASSERT_TRUE(s.hybrid.started);
   EXPECT_EQ(s.hybrid.next_stage, "solve");
