@@ -4,6 +4,8 @@
 //   bench_tamp --benchmark_filter=sweep            random uniform scenes for 4..8 blocks
 //   bench_tamp --benchmark_filter=interlock        time to the unsolvable verdict on 5-block interlocks
 //   bench_tamp --benchmark_filter=agree            adaptive vs incremental verdicts on random scenes
+//   bench_tamp --benchmark_filter=execute          the spread-out 5-block plan run in physics and kinematically
+//                                                  (cpu seconds per cube: counter cpu_s_per_cube)
 // environment: PUSHTAMP_TAMP_COUNT (scenes per block count, default 100), PUSHTAMP_TAMP_TIME_LIMIT
 // (seconds, default 20), PUSHTAMP_TAMP_BLOCKS (agree: blocks per scene, default 5).
 // one line per scene goes to stderr.
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "engine/scene/scene_generators.h"
+#include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
 namespace {
@@ -69,6 +72,34 @@ void BM_Spread5(benchmark::State& state) {
   state.counters["solved_fraction"] = static_cast<double>(solved) / std::max(1, runs);
 }
 BENCHMARK(BM_Spread5)->Name("spread5")->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// one plan of five picks and places, solved once, then executed: arg 0 physical, 1 kinematic
+void BM_Execute(benchmark::State& state) {
+  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
+  s.blocks = {Cube(0, 0.44, -0.10), Cube(1, 0.56, -0.10), Cube(2, 0.44, 0.10), Cube(3, 0.56, 0.10), Cube(4, 0.50, 0.0)};
+  const tamp::SolveResult plan = TheSolver().solve(s, 20.0);
+  if (!plan.solved()) {
+    state.SkipWithError("the spread-out scene was not solved");
+    return;
+  }
+  execute::ExecuteConfig config = execute::DefaultExecuteConfig();
+  config.mode = state.range(0) == 0 ? execute::ExecutionMode::kPhysical : execute::ExecutionMode::kKinematic;
+  int ok = 0, runs = 0;
+  double cpu_s = 0.0, simulated_s = 0.0;
+  for (auto _ : state) {
+    const double t0 = ThreadCpuSeconds();
+    const tamp::ExecutionResult e = tamp::ExecutePlan(TheSolver().model(), s, plan, motion::DefaultMotionConfig(), config);
+    cpu_s += ThreadCpuSeconds() - t0;
+    simulated_s += e.simulated_s;
+    ok += e.succeeded();
+    ++runs;
+  }
+  state.SetLabel(execute::ToString(config.mode));
+  state.counters["succeeded_fraction"] = static_cast<double>(ok) / std::max(1, runs);
+  state.counters["cpu_s_per_cube"] = cpu_s / std::max(1, runs) / 5.0;
+  state.counters["simulated_s"] = simulated_s / std::max(1, runs);
+}
+BENCHMARK(BM_Execute)->Name("execute")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_Sweep(benchmark::State& state) {
   const int blocks = static_cast<int>(state.range(0));

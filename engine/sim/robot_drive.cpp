@@ -80,23 +80,9 @@ void World::Impl::BuildMultibody() {
   for (int li = 1; li <= n; ++li) {
     const robot::Link& link = links[li];
     if (link.collisions.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>();
     std::vector<std::unique_ptr<btCollisionShape>> children;
-    for (const robot::Shape& shape : link.collisions) {
-      std::unique_ptr<btCollisionShape> child;
-      switch (shape.kind) {
-        case robot::Shape::Kind::kBox: child = BoxShape(shape.box_size_m); break;
-        case robot::Shape::Kind::kCylinder:
-          child = std::make_unique<btCylinderShapeZ>(btVector3(shape.radius_m, shape.radius_m, shape.length_m / 2));
-          break;
-        case robot::Shape::Kind::kSphere: child = std::make_unique<btSphereShape>(shape.radius_m); break;
-        case robot::Shape::Kind::kMesh:
-          throw Error("sim: link '" + link.name + "' has a mesh collision shape; use primitives");
-      }
-      child->setMargin(options.collision_margin_m);
-      compound->addChildShape(ToBullet(Eigen::Translation3d(-link.p_LCom) * shape.X_LS), child.get());
-      children.push_back(std::move(child));
-    }
+    std::unique_ptr<btCompoundShape> compound =
+        LinkCompound(link, Eigen::Isometry3d(Eigen::Translation3d(-link.p_LCom)), children);
     auto b = std::make_unique<Body>();
     b->name = link.name;
     b->role = Role::kRobot;

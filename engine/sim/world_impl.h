@@ -158,11 +158,11 @@ struct World::Impl {
     Add(box.name, role, BoxShape(box.size_m), box.mass_kg, box.friction, box.X_WB());
   }
 
-  void AddRobotLink(int link_index) {
-    const robot::Link& link = robot->links()[link_index];
-    if (link.collisions.empty()) return;
+  // a link's collision primitives as one compound, in the frame X_FL * (link frame); the children
+  // go to `children` (the compound does not own them)
+  std::unique_ptr<btCompoundShape> LinkCompound(const robot::Link& link, const Eigen::Isometry3d& X_FL,
+                                                std::vector<std::unique_ptr<btCollisionShape>>& children) const {
     auto compound = std::make_unique<btCompoundShape>();
-    std::vector<std::unique_ptr<btCollisionShape>> children;
     for (const robot::Shape& s : link.collisions) {
       std::unique_ptr<btCollisionShape> child;
       switch (s.kind) {
@@ -175,9 +175,17 @@ struct World::Impl {
           throw Error("sim: link '" + link.name + "' has a mesh collision shape; use primitives");
       }
       child->setMargin(options.collision_margin_m);
-      compound->addChildShape(ToBullet(s.X_LS), child.get());
+      compound->addChildShape(ToBullet(X_FL * s.X_LS), child.get());
       children.push_back(std::move(child));
     }
+    return compound;
+  }
+
+  void AddRobotLink(int link_index) {
+    const robot::Link& link = robot->links()[link_index];
+    if (link.collisions.empty()) return;
+    std::vector<std::unique_ptr<btCollisionShape>> children;
+    std::unique_ptr<btCompoundShape> compound = LinkCompound(link, Eigen::Isometry3d::Identity(), children);
     Body& b = Add(link.name, Role::kRobot, std::move(compound), 0.0, 0.5, Eigen::Isometry3d::Identity());
     for (auto& c : children) b.shapes.push_back(std::move(c));
     b.link = link_index;

@@ -7,6 +7,7 @@
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/robot/robot_model.h"
 
 namespace pushtamp::robot {
 namespace {
@@ -142,6 +143,35 @@ TEST(KinematicTree, WorksForAnotherSerialUrdf) {
   EXPECT_NEAR(p.y(), 0.5 * std::sin(0.4) + 0.3 * std::sin(-0.5), 1e-12);
   EXPECT_TRUE(t.Adjacent(t.LinkIndex("l1"), t.LinkIndex("l2")));
   EXPECT_FALSE(t.Adjacent(t.LinkIndex("base"), t.LinkIndex("l2")));
+}
+
+
+// the urdf's inertials and effort limits are read (the physical execution's multibody uses them);
+// the shipped panda has a mass on every link with geometry
+TEST(KinematicTree, ReadsInertialsAndEffortLimits) {
+  const std::string xml =
+      "<robot name='one'><link name='base'/><link name='l1'><inertial><origin xyz='0.1 0 0' rpy='0 0 1.5707963267948966'/>"
+      "<mass value='2.5'/><inertia ixx='1' ixy='0' ixz='0' iyy='2' iyz='0' izz='3'/></inertial></link>"
+      "<joint name='j1' type='revolute'><parent link='base'/><child link='l1'/><axis xyz='0 0 1'/>"
+      "<limit lower='-3' upper='3' velocity='1' effort='42'/></joint></robot>";
+  const KinematicTree t = KinematicTree::FromUrdfString(xml, "one.urdf");
+  const Link& l1 = t.links()[t.LinkIndex("l1")];
+  EXPECT_DOUBLE_EQ(l1.mass_kg, 2.5);
+  EXPECT_NEAR(l1.p_LCom.x(), 0.1, 1e-12);
+  // the inertia turned a quarter about z into the link's axes: ixx and iyy swap
+  EXPECT_NEAR(l1.I_LCom(0, 0), 2.0, 1e-9);
+  EXPECT_NEAR(l1.I_LCom(1, 1), 1.0, 1e-9);
+  EXPECT_NEAR(l1.I_LCom(2, 2), 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(t.joints()[t.JointIndex("j1")].max_effort, 42.0);
+  EXPECT_EQ(t.links()[t.LinkIndex("base")].mass_kg, 0.0);
+
+  const KinematicTree panda = RobotModel::LoadDefault().tree;
+  for (const Link& link : panda.links()) {
+    if (!link.collisions.empty()) {
+      EXPECT_GT(link.mass_kg, 0.0) << link.name;
+    }
+  }
+  EXPECT_DOUBLE_EQ(panda.joints()[panda.JointIndex("panda_joint2")].max_effort, 87.0);
 }
 
 }  // namespace
