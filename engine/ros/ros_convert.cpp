@@ -1,5 +1,8 @@
 #include "engine/ros/ros_convert.h"
 
+#include "engine/execute/execute_config.h"
+#include "engine/execute/joint_profile.h"
+
 #include <algorithm>
 
 #include "engine/common/error.h"
@@ -71,7 +74,23 @@ TrajectoryMsg TrajectoryFromTimed(const robot::RobotModel& model, const motion::
 
 TrajectoryMsg TrajectoryFromPath(const robot::RobotModel& model, const std::vector<Eigen::VectorXd>& path, double velocity_scale) {
   if (path.empty()) return TrajectoryMsg{ArmJointNames(model), {}, {}};
-  return TrajectoryFromTimed(model, motion::TimeParameterize(path, model.tree.MaxVelocities(), velocity_scale, 0.05));
+  // timed within the panda's velocity and acceleration limits (robot.json, engine/execute), so a
+  // controller can follow it; 25 points a second of the 240 Hz profile
+  const execute::ExecuteConfig& limits = execute::DefaultExecuteConfig();
+  const Eigen::VectorXd v_max = limits.max_velocity_radps * velocity_scale;
+  const Eigen::VectorXd a_max = limits.max_acceleration_radps2 * limits.acceleration_scale;
+  constexpr double kDt_s = 1.0 / 240.0;
+  constexpr int kEvery = 10;
+  const execute::JointSamples samples = execute::ProfilePath(path, model.arm, v_max, a_max, kDt_s);
+  motion::JointTrajectory t;
+  t.t_s.push_back(0.0);
+  t.q.push_back(path.front());
+  for (size_t k = 0; k < samples.q.size(); ++k) {
+    if ((k + 1) % kEvery != 0 && k + 1 != samples.q.size()) continue;
+    t.t_s.push_back(static_cast<double>(k + 1) * kDt_s);
+    t.q.push_back(samples.q[k]);
+  }
+  return TrajectoryFromTimed(model, t);
 }
 
 motion::JointTrajectory TimedFromTrajectory(const robot::RobotModel& model, const TrajectoryMsg& msg, double finger_m) {
