@@ -393,6 +393,14 @@ bool PhysicalArm::Release(double opening_m, const std::string& phase) {
   return true;
 }
 
+void PhysicalArm::set_finger_goal(double opening_m) { finger_goal_m_ = std::clamp(opening_m, 0.0, config_.max_opening_m); }
+
+void PhysicalArm::StepHolding() {
+  world_->DriveRobot(q_cmd_, Eigen::VectorXd::Zero(q_cmd_.size()));
+  world_->Step(1);
+  ++steps_;
+}
+
 void PhysicalArm::Settle() {
   const Eigen::VectorXd hold = q_cmd_;
   world_->DriveRobot(hold, Eigen::VectorXd::Zero(hold.size()));

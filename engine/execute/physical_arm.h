@@ -78,6 +78,11 @@ class PhysicalArm {
   const robot::RobotModel& model() const { return model_; }
   const ExecuteConfig& config() const { return config_; }
 
+  // where the hand's motor drives the fingers (per finger, m): a robot commanded from outside (the
+  // ros sim robot) opens and closes the hand this way; Grasp and Release set it too
+  void set_finger_goal(double opening_m);
+  // one step holding the last command, unwatched (a robot stopped by a failure stays where it is)
+  void StepHolding();
   // one simulation step toward (q_des, v_des) (the finger entries are the hand's), watched
   bool StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase);
   // a hook a caller may set to watch each step (e.g. a push's force limit): return a failure to stop

@@ -31,17 +31,10 @@ namespace pushtamp::hybrid {
 namespace fs = std::filesystem;
 
 namespace {
-
 const std::set<std::string> kMethods = {"solver", "learned", "random", "heuristic"};
+}  // namespace
 
-struct Item {
-  int cubes = 0;
-  int index = 0;
-  uint64_t seed = 0;
-  double region_m = 0;
-  std::string method;
-  std::string key() const { return std::to_string(cubes) + "," + std::to_string(seed) + "," + method; }
-};
+namespace internal {
 
 // a depth run's rows have the pose errors before the seconds (still the last column); a truth
 // run's rows are as they were before --observe
@@ -98,6 +91,31 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir, bool pose_err
   }
   return rows;
 }
+
+std::string RunStatus(StepStatus status, bool perception_failed, const tamp::ExecutionResult* execution) {
+  if (perception_failed) return "PERCEPTION_FAILED";
+  // a run the execution failed names its failure (slip, grasp_missed, ...: engine/execute)
+  if (status == StepStatus::FAILED && execution && !execution->succeeded()) return execution->status();
+  return ToString(status);
+}
+
+}  // namespace internal
+
+using internal::Header;
+using internal::ReadShards;
+using internal::RowLine;
+
+namespace {
+
+
+struct Item {
+  int cubes = 0;
+  int index = 0;
+  uint64_t seed = 0;
+  double region_m = 0;
+  std::string method;
+  std::string key() const { return std::to_string(cubes) + "," + std::to_string(seed) + "," + method; }
+};
 
 // the scene of an item from the run's generator, settled in physics with the robot at home
 scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridWorld& world) {
@@ -176,10 +194,8 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.pushes = static_cast<int>(planner.pushes().size());
     r.invalid_pushes = planner.invalid_pushes();
     r.blocks_on_plate = planner.blocks_on_plate();
-    r.status = planner.perception_failed() ? "PERCEPTION_FAILED" : ToString(planner.status());
-    // a run the execution failed names its failure (slip, grasp_missed, ...: engine/execute)
-    const auto& e = planner.execution();
-    if (planner.status() == StepStatus::FAILED && e && !e->succeeded()) r.status = e->status();
+    r.status = internal::RunStatus(planner.status(), planner.perception_failed(),
+                                   planner.execution() ? &*planner.execution() : nullptr);
     for (const pusher::EpisodePush& p : planner.pushes()) r.transit_wall_capped += p.transit_wall_capped ? 1 : 0;
     r.seconds = planner.elapsed_s();
     r.max_pose_error_m = planner.pose_errors().max_position_error_m;
@@ -549,6 +565,15 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   double max_run_s = 0;
   for (const EvaluateRow& r : rows) max_run_s = std::max(max_run_s, r.seconds);
   summary["longest_run_s"] = max_run_s;
+  // how the runs ended, per method: SOLVED, FAILED, TIMEOUT, PERCEPTION_FAILED or an execution
+  // failure (slip, grasp_missed, unplanned_contact, ...)
+  nlohmann::json statuses = nlohmann::json::object();
+  for (const EvaluateRow& r : rows) {
+    nlohmann::json& n = statuses[r.method][r.status];
+    n = n.is_number() ? n.get<int>() + 1 : 1;
+  }
+  summary["statuses"] = statuses;
+  summary["execution"] = internal::ExecutionName(o);
   // runs the budget's wall clock ended (status TIMEOUT) or with a push whose transit the wall-clock
   // safety cap cut: their results depend on the machine's load
   int wall_capped = 0, transit_capped = 0;

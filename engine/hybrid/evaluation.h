@@ -14,6 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/common/step_status.h"
+#include "engine/tamp/execution.h"
+
 namespace pushtamp::hybrid {
 
 struct EvaluateOptions {
@@ -74,6 +77,14 @@ nlohmann::json RunOptions(const EvaluateOptions& options, const nlohmann::json& 
 void CheckRunOptions(const EvaluateOptions& options, const nlohmann::json& regions);
 // the execution mode a run uses: --execution, else execute.json's
 std::string ExecutionName(const EvaluateOptions& options);
+// a row's status: PERCEPTION_FAILED, the execution's failure when it failed the run (slip,
+// grasp_missed, ...: execute::ToString), else the planner's SOLVED / FAILED / TIMEOUT
+std::string RunStatus(StepStatus status, bool perception_failed, const tamp::ExecutionResult* execution);
+// one results.csv line, its header, and the complete rows of every shard in dir (keyed
+// "cubes,seed,method"); pose_errors: the --observe depth columns
+std::string RowLine(const EvaluateRow& r, bool pose_errors);
+std::string Header(bool pose_errors);
+std::map<std::string, EvaluateRow> ReadShards(const std::filesystem::path& dir, bool pose_errors);
 }  // namespace internal
 
 // the authors' fig. 9 (successes out of 100), for the plot and the summary

@@ -122,5 +122,49 @@ TEST(Evaluate, AnUnknownObserveIsRefused) {
   EXPECT_NE(error.find("--observe 'sonar'"), std::string::npos) << error;
 }
 
+
+// every execution failure becomes its own status in results.csv and survives a resume's read of
+// the shards; a planner failure with a clean execution, or none, stays FAILED; perception first
+TEST(Evaluate, EveryExecutionFailureIsItsOwnStatusInTheRows) {
+  const fs::path dir = testing_support::TestTempDir() / "statuses";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream shard(dir / "worker_0.csv");
+  std::vector<std::string> expected;
+  uint64_t seed = 0;
+  for (const execute::Failure kind : execute::AllFailures()) {
+    tamp::ExecutionResult e;
+    e.failures.push_back({kind, "what happened", 1.0});
+    EvaluateRow r;
+    r.seed = seed++;
+    r.cubes = 5;
+    r.method = "heuristic";
+    r.status = internal::RunStatus(StepStatus::FAILED, false, &e);
+    EXPECT_EQ(r.status, execute::ToString(kind));
+    expected.push_back(r.status);
+    shard << internal::RowLine(r, false) << '\n';
+  }
+  shard.close();
+  const auto rows = internal::ReadShards(dir, false);
+  ASSERT_EQ(rows.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(rows.at("5," + std::to_string(i) + ",heuristic").status, expected[i]);
+  }
+  // the names are distinct, so a table can count each
+  std::vector<std::string> sorted = expected;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+
+  tamp::ExecutionResult clean;
+  clean.blocks_on_plate = 0;  // no cubes: every cube on the plate, no failure
+  EXPECT_EQ(internal::RunStatus(StepStatus::FAILED, false, &clean), "FAILED");
+  EXPECT_EQ(internal::RunStatus(StepStatus::FAILED, false, nullptr), "FAILED");
+  EXPECT_EQ(internal::RunStatus(StepStatus::SOLVED, false, &clean), "SOLVED");
+  tamp::ExecutionResult slipped;
+  slipped.failures.push_back({execute::Failure::kSlip, "x", 0.0});
+  EXPECT_EQ(internal::RunStatus(StepStatus::TIMEOUT, false, &slipped), "TIMEOUT");  // the budget decided
+  EXPECT_EQ(internal::RunStatus(StepStatus::FAILED, true, &slipped), "PERCEPTION_FAILED");
+}
+
 }  // namespace
 }  // namespace pushtamp::hybrid

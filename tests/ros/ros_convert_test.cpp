@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "engine/common/assets.h"
@@ -69,20 +71,29 @@ TEST(RosConvert, TrajectoriesCarryTheArmJointsAndTimes) {
   const TrajectoryMsg m = TrajectoryFromPath(model, {a, b}, 0.5);
   ASSERT_EQ(m.names.size(), 7u);
   EXPECT_EQ(m.names[0], "panda_joint1");
-  ASSERT_EQ(m.positions.size(), 2u);
+  // timed within the panda's limits (engine/execute): half the velocity limit, half the
+  // acceleration limit (15 rad/s^2 for joint 1), from rest to rest, 25 points a second
+  ASSERT_GT(m.positions.size(), 10u);
   EXPECT_EQ(m.t_s[0], 0.0);
-  EXPECT_NEAR(m.positions[1][0], 0.5, 1e-12);
-  // at half the joint's velocity limit
-  EXPECT_NEAR(m.t_s[1], 0.5 / (0.5 * model.tree.MaxVelocities()[model.arm[0]]), 1e-6);
+  EXPECT_NEAR(m.positions[0][0], 0.0, 1e-12);
+  EXPECT_NEAR(m.positions.back()[0], 0.5, 1e-9);
+  const double v = 0.5 * 2.175, acc = 0.5 * 15.0;
+  const double expected_s = 2.0 * v / acc + (0.5 - v * v / acc) / v;
+  EXPECT_NEAR(m.t_s.back(), expected_s, 1.0 / 240.0);
+  for (size_t k = 1; k < m.positions.size(); ++k) {
+    const double dt = m.t_s[k] - m.t_s[k - 1];
+    ASSERT_GT(dt, 0.0);
+    EXPECT_LE(std::abs(m.positions[k][0] - m.positions[k - 1][0]) / dt, v + 1e-6) << "point " << k;
+  }
   const motion::JointTrajectory back = TimedFromTrajectory(model, m, 0.03);
-  ASSERT_EQ(back.q.size(), 2u);
-  EXPECT_NEAR(back.q[1][model.arm[0]], 0.5, 1e-12);
-  EXPECT_NEAR(back.q[1][model.finger], 0.03, 1e-12);
+  ASSERT_EQ(back.q.size(), m.positions.size());
+  EXPECT_NEAR(back.q.back()[model.arm[0]], 0.5, 1e-9);
+  EXPECT_NEAR(back.q.back()[model.finger], 0.03, 1e-12);
   TrajectoryMsg missing = m;
   missing.names[3] = "elbow";
   EXPECT_THROW(TimedFromTrajectory(model, missing, 0.0), Error);
   TrajectoryMsg backwards = m;
-  backwards.t_s = {1.0, 0.5};
+  backwards.t_s[1] = backwards.t_s[0] - 0.5;
   EXPECT_THROW(TimedFromTrajectory(model, backwards, 0.0), Error);
   // joint states by name, in any order
   JointsMsg j;
