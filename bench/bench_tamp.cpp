@@ -85,12 +85,14 @@ void BM_Execute(benchmark::State& state) {
   execute::ExecuteConfig config = execute::DefaultExecuteConfig();
   config.mode = state.range(0) == 0 ? execute::ExecutionMode::kPhysical : execute::ExecutionMode::kKinematic;
   int ok = 0, runs = 0;
-  double cpu_s = 0.0, simulated_s = 0.0;
+  double cpu_s = 0.0, simulated_s = 0.0, tracking_rad = 0.0, torque = 0.0;
   for (auto _ : state) {
     const double t0 = ThreadCpuSeconds();
     const tamp::ExecutionResult e = tamp::ExecutePlan(TheSolver().model(), s, plan, motion::DefaultMotionConfig(), config);
     cpu_s += ThreadCpuSeconds() - t0;
     simulated_s += e.simulated_s;
+    tracking_rad = std::max(tracking_rad, e.max_tracking_error_rad);
+    torque = std::max(torque, e.max_torque_fraction);
     ok += e.succeeded();
     ++runs;
   }
@@ -98,6 +100,8 @@ void BM_Execute(benchmark::State& state) {
   state.counters["succeeded_fraction"] = static_cast<double>(ok) / std::max(1, runs);
   state.counters["cpu_s_per_cube"] = cpu_s / std::max(1, runs) / 5.0;
   state.counters["simulated_s"] = simulated_s / std::max(1, runs);
+  state.counters["max_tracking_error_rad"] = tracking_rad;
+  state.counters["max_torque_fraction"] = torque;
 }
 BENCHMARK(BM_Execute)->Name("execute")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -58,6 +58,10 @@ PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& sce
     : model_(model), config_(config), scene_(scene) {
   if (q_start.size() != model.tree.num_positions()) throw Error("execute: the start configuration has the wrong size");
   if (model.finger < 0) throw Error("execute: the robot has no finger joint");
+  if (model.arm.size() != 7 || config.max_torque_nm.size() != 7 || config.max_velocity_radps.size() != 7 ||
+      config.max_acceleration_radps2.size() != 7) {
+    throw Error("execute: the limits are for a 7-joint arm");
+  }
   options.robot_dynamics = true;
   options.finger_pad_friction = config.pad_friction;
   world_ = std::make_unique<sim::World>(scene, &model.tree, options);
@@ -82,7 +86,6 @@ PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& sce
   for (int l = 0; l < static_cast<int>(model.tree.links().size()); ++l) {
     kinds_[model.tree.links()[l].name] = gripper.count(l) ? BodyKind::kGripper : BodyKind::kRobot;
   }
-  if (model.arm.size() != 7 || config.max_torque_nm.size() != 7) throw Error("execute: the limits are for a 7-joint arm");
   // the two fingers: the finger joint's link and the link of the joint that mimics it
   const auto& tree = model.tree;
   finger_links_.push_back(tree.links()[tree.position_joint(model.finger).child_link].name);
@@ -102,6 +105,7 @@ void PhysicalArm::set_target(const std::string& block) {
 }
 
 PhysicalArm::BodyKind PhysicalArm::KindOf(const std::string& body) const {
+  // every body of the world is named in kinds_; anything else is treated as fixed like a wall
   auto it = kinds_.find(body);
   return it == kinds_.end() ? BodyKind::kWall : it->second;
 }
@@ -278,9 +282,6 @@ bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_
   if (watch_contacts_) WatchContacts(phase);
   if (!failed() && force_limit_n_ > 0.0) WatchForce(phase);
   if (!failed()) WatchHeld(phase);
-  if (!failed() && hook_) {
-    if (auto f = hook_(*this)) failures_.push_back(*f);
-  }
   return !failed();
 }
 

@@ -7,10 +7,8 @@
 // failure stops the motion (a real robot stops too); tamp::ExecutePlan, the pushes and the ros
 // sim robot run on this
 #include <deque>
-#include <functional>
 #include <map>
 #include <memory>
-#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -85,12 +83,8 @@ class PhysicalArm {
   void StepHolding();
   // one simulation step toward (q_des, v_des) (the finger entries are the hand's), watched
   bool StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase);
-  // a hook a caller may set to watch each step (e.g. a push's force limit): return a failure to stop
-  using StepHook = std::function<std::optional<FailureEvent>(PhysicalArm&)>;
-  void set_step_hook(StepHook hook) { hook_ = std::move(hook); }
-  void Fail(Failure kind, const std::string& what);
-
  private:
+  void Fail(Failure kind, const std::string& what);
   enum class BodyKind { kFloor, kWall, kBlock, kPlate, kRobot, kGripper };
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
@@ -122,7 +116,6 @@ class PhysicalArm {
   bool watch_contacts_ = true;
   double force_limit_n_ = 0.0;
   std::deque<double> recent_force_n_;  // the contact force on the robot, the last steps
-  StepHook hook_;
 };
 
 }  // namespace pushtamp::execute
