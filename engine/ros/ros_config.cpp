@@ -74,7 +74,6 @@ RosConfig LoadRosConfig(const std::filesystem::path& path) {
   const long long noise_seed = s.Integer("noise_seed");
   if (noise_seed < 0) throw FieldError(source, s.Child("noise_seed"), "must be >= 0");
   c.sim.noise_seed = static_cast<unsigned long long>(noise_seed);
-  c.sim.gripper_speed_mps = s.Positive("gripper_speed_mps");
   c.sim.attach_distance_m = s.Positive("attach_distance_m");
   return c;
 }

@@ -43,8 +43,7 @@ struct SimConfig {
   double time_scale = 4.0;              // simulated seconds per wall-clock second
   std::string noise = "config/depth_noise.json";  // under assets/, or a path
   unsigned long long noise_seed = 1;
-  double gripper_speed_mps = 0.1;
-  double attach_distance_m = 0.04;      // closing the gripper holds the cube whose centre is this close to the tool
+  double attach_distance_m = 0.04;      // the report's held cube: its centre this close to the tool, the pads closed on it
 };
 
 struct RosConfig {

@@ -35,10 +35,13 @@ scene::Scene SimScene(const std::string& which, const robot::RobotModel& model) 
 
 SimRobot::SimRobot(const RosConfig& config, const scene::Scene& scene, std::filesystem::path report_path)
     : config_(config), model_(robot::RobotModel::LoadDefault()), scene_(scene), report_path_(std::move(report_path)) {
-  world_ = std::make_unique<sim::World>(scene_, &model_.tree);
   finger_m_ = finger_target_m_ = scene_.robot.finger_m;
   q_ = model_.FullPositions(Eigen::Map<const Eigen::VectorXd>(scene_.robot.q_rad.data(), 7), finger_m_);
-  world_->SetRobotPositions(q_);
+  q_cmd_prev_ = q_;
+  // the hand at its own speed (robot.json): faster, bullet's pads let a lifted cube go
+  arm_ = std::make_unique<execute::PhysicalArm>(model_, scene_, execute::DefaultExecuteConfig(), q_);
+  // the sim is the robot, not the judge: it reports where the cubes end, and what stopped it
+  arm_->set_watch_contacts(false);
   context_ = render::EglContext::Create(render::EglOptions{});
   observer_ = std::make_unique<perception::Observer>(perception::DefaultObservationConfig());
   const std::filesystem::path noise_path = std::filesystem::path(config_.sim.noise).is_absolute()
@@ -82,30 +85,28 @@ void SimRobot::OnTrajectory(const TrajectoryMsg& msg) {
 }
 
 void SimRobot::OnGripper(double width_m) {
-  const double finger = std::clamp(0.5 * width_m, 0.0, 0.04);
+  // the hand's motor drives the fingers there at its speed and presses with its force: whatever it
+  // closes on is held by friction, or not
+  finger_target_m_ = std::clamp(0.5 * width_m, 0.0, 0.04);
+  arm_->set_finger_goal(finger_target_m_);
+}
+
+void SimRobot::FindHeld() {
+  // the cube whose centre is near the tool, between closed pads, lifted off its resting height
   const Eigen::Isometry3d X_WT = model_.ToolPose(q_);
-  if (finger < finger_m_ - 1e-4 && !held_) {
-    // closing: hold the cube nearest the tool, if it is between the fingers
-    std::string best;
-    double best_d = config_.sim.attach_distance_m;
-    for (const scene::Box& b : scene_.blocks) {
-      const double d = (world_->BodyPose(b.name).translation() - X_WT.translation()).norm();
-      if (d < best_d) best_d = d, best = b.name;
+  std::optional<std::string> now;
+  for (const scene::Box& b : scene_.blocks) {
+    const Eigen::Vector3d p = arm_->world().BodyPose(b.name).translation();
+    if ((p - X_WT.translation()).norm() < config_.sim.attach_distance_m && finger_m_ < 0.5 * b.size_m.y() + 0.002 &&
+        p.z() > b.size_m.z() / 2.0 + 0.003) {
+      now = b.name;
     }
-    if (!best.empty()) {
-      world_->Attach(best, model_.tool_link, X_WT.inverse() * world_->BodyPose(best));
-      held_ = best;
-      RosIo::LogInfo("pushtamp-ros-sim: holding " + best);
-    } else {
-      // (no problem: the bridge closes the fingers to push, with no cube between them)
-      RosIo::LogWarn("pushtamp-ros-sim: gripper closed on nothing");
-    }
-  } else if (finger > finger_m_ + 1e-4 && held_) {
-    world_->Detach(*held_);
-    RosIo::LogInfo("pushtamp-ros-sim: released " + *held_);
-    held_.reset();
   }
-  finger_target_m_ = finger;
+  if (now != held_) {
+    if (now) RosIo::LogInfo("pushtamp-ros-sim: holding " + *now);
+    if (held_) RosIo::LogInfo("pushtamp-ros-sim: released " + *held_);
+  }
+  held_ = now;
 }
 
 void SimRobot::OnFault(const std::string& faults) {
@@ -149,19 +150,25 @@ void SimRobot::OnFault(const std::string& faults) {
 }
 
 void SimRobot::Step() {
-  const double dt = world_->options().time_step_s;
-  // the gripper moves at its speed (a held cube stays held)
-  const double dmax = config_.sim.gripper_speed_mps * dt;
-  finger_m_ += std::clamp(finger_target_m_ - finger_m_, -dmax, dmax);
+  const double dt = arm_->world().options().time_step_s;
+  Eigen::VectorXd q_cmd = q_cmd_prev_;
   if (active_) {
     active_t_s_ += dt;
-    Eigen::VectorXd q = active_->At(active_->t_s.front() + active_t_s_);
-    q_ = q;
+    q_cmd = active_->At(active_->t_s.front() + active_t_s_);
     if (active_t_s_ >= active_->duration_s()) active_.reset();
   }
-  if (model_.finger >= 0) q_[model_.finger] = finger_m_;
-  world_->MoveRobotTo(q_);
-  world_->Step(1);
+  if (arm_->failed()) {
+    arm_->StepHolding();
+  } else if (!arm_->StepTo(q_cmd, (q_cmd - q_cmd_prev_) / dt, "ros trajectory " + std::to_string(trajectories_))) {
+    // the robot stopped (a tracking error: a joint could not follow); it stays where it is
+    const execute::FailureEvent& f = arm_->failures().front();
+    problems_.push_back(std::string(execute::ToString(f.kind)) + ": " + f.what);
+    RosIo::LogError("pushtamp-ros-sim: stopped: " + problems_.back());
+  }
+  q_cmd_prev_ = q_cmd;
+  q_ = arm_->world().robot_positions();
+  if (model_.finger >= 0) finger_m_ = q_[model_.finger];
+  FindHeld();
 }
 
 void SimRobot::PublishJoints() {
@@ -192,7 +199,7 @@ void SimRobot::PublishDepth() {
   }
   if (drop_depth) return;
   scene::Scene now_scene = scene_;
-  world_->ReadBack(now_scene);
+  arm_->ReadBack(now_scene);
   context_->MakeCurrent();
   const cv::Mat clean = perception::DepthImage(observer_->CameraFrame(now_scene, &model_.tree, q_));
   const cv::Mat noisy = perception::AddDepthNoise(clean, noise_, config_.sim.noise_seed * 1000003ULL + depth_frames_++);
@@ -205,7 +212,7 @@ void SimRobot::PublishDepth() {
 
 void SimRobot::Report() {
   scene::Scene now_scene = scene_;
-  world_->ReadBack(now_scene);
+  arm_->ReadBack(now_scene);
   const double z_on_plate = scene_.plate.p_WB.z() + scene_.plate.size_m.z() / 2.0;
   int on = 0;
   nlohmann::json cubes = nlohmann::json::array();
@@ -229,7 +236,7 @@ void SimRobot::Report() {
 }
 
 void SimRobot::Spin() {
-  const double dt = world_->options().time_step_s;
+  const double dt = arm_->world().options().time_step_s;
   const double start = RosIo::WallNow();
   double sim_s = 0.0, next_joints = 0.0, next_depth = 0.0, next_report = 0.0;
   while (RosIo::ok()) {

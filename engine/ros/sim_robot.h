@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/execute/physical_arm.h"
 #include "engine/motion/trajectory.h"
 #include "engine/perception/depth_image.h"
 #include "engine/perception/observer.h"
@@ -54,16 +55,20 @@ class SimRobot {
   RosConfig config_;
   robot::RobotModel model_;
   scene::Scene scene_;
-  std::unique_ptr<sim::World> world_;
+  // the panda in physics (engine/execute): the trajectories drive its motors, the gripper command
+  // its hand; a cube is held by the pads' friction alone
+  std::unique_ptr<execute::PhysicalArm> arm_;
+  Eigen::VectorXd q_cmd_prev_;  // the last commanded configuration (for the velocity feed-forward)
   std::unique_ptr<render::EglContext> context_;
   std::unique_ptr<perception::Observer> observer_;
   perception::DepthNoiseConfig noise_;
   std::filesystem::path report_path_;
   std::string last_report_;
 
-  Eigen::VectorXd q_;  // full positions
+  Eigen::VectorXd q_;  // full positions, measured
   double finger_m_ = 0.0, finger_target_m_ = 0.0;
-  std::optional<std::string> held_;
+  std::optional<std::string> held_;  // the cube between the closed pads and off its support, if any
+  void FindHeld();
   // what went wrong on the sim's side (a trajectory refused): the report's succeeded needs every
   // cube on the plate and none of these
   std::vector<std::string> problems_;
