@@ -116,14 +116,12 @@ void World::Impl::BuildMultibody() {
 
   // a motor and the urdf's limits on every moving joint
   motors.resize(joints.size());
-  max_effort.assign(joints.size(), 0.0);
   for (int ji = 0; ji < static_cast<int>(joints.size()); ++ji) {
     const robot::Joint& j = joints[ji];
     if (j.kind == robot::Joint::Kind::kFixed) continue;
     const int mb_link = j.child_link - 1;
-    max_effort[ji] = j.mimic_index >= 0 ? options.mimic_coupling_effort : j.max_effort;
-    motors[ji] = std::make_unique<btMultiBodyJointMotor>(multibody.get(), mb_link, 0.0,
-                                                         max_effort[ji] * options.time_step_s);
+    const double effort = j.mimic_index >= 0 ? options.mimic_coupling_effort : j.max_effort;
+    motors[ji] = std::make_unique<btMultiBodyJointMotor>(multibody.get(), mb_link, 0.0, effort * options.time_step_s);
     mbw.addMultiBodyConstraint(motors[ji].get());
     if (j.kind != robot::Joint::Kind::kContinuous) {
       limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(multibody.get(), mb_link, j.lower, j.upper));
@@ -189,7 +187,6 @@ void World::SetDriveLimits(const Eigen::VectorXd& max_effort) {
     if (j.mimic_index >= 0) continue;  // the coupling's effort (WorldOptions::mimic_coupling_effort)
     const double e = max_effort[j.position_index];
     if (!(e >= 0.0)) throw Error("sim: effort limit of joint '" + j.name + "' must be >= 0");
-    w.max_effort[ji] = e;
     w.motors[ji]->setMaxAppliedImpulse(e * w.options.time_step_s);
   }
 }
@@ -247,9 +244,9 @@ Eigen::VectorXd World::RobotEfforts() const {
   const Impl& w = *impl_;
   if (!w.multibody) throw Error("sim: RobotEfforts needs a dynamic robot (WorldOptions::robot_dynamics)");
   Eigen::VectorXd e = Eigen::VectorXd::Zero(w.robot->num_positions());
-  for (int i = 0; i < e.size(); ++i) {
-    const int ji = w.robot->JointIndex(w.robot->position_joint(i).name);
-    e[i] = w.motors[ji]->getAppliedImpulse(0) / w.options.time_step_s;
+  const auto& joints = w.robot->joints();
+  for (size_t ji = 0; ji < joints.size(); ++ji) {
+    if (joints[ji].position_index >= 0) e[joints[ji].position_index] = w.motors[ji]->getAppliedImpulse(0) / w.options.time_step_s;
   }
   return e;
 }

@@ -114,7 +114,6 @@ struct World::Impl {
   std::unique_ptr<btMultiBody> multibody;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;          // per tree joint (null: fixed)
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::vector<double> max_effort;  // per tree joint: N m or N
   void CoupleMimics();
   double position_gain = 0.2, velocity_gain = 1.0;
   void BuildMultibody();

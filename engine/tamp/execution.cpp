@@ -10,6 +10,24 @@
 
 namespace pushtamp::tamp {
 
+namespace {
+
+// the cubes of scene_after resting on the plate (footprint on it, lying on its top); each other
+// cube is a problem
+void CountOnPlate(const scene::Box& plate, ExecutionResult& out) {
+  const double z_on_plate = plate.p_WB.z() + plate.size_m.z() / 2.0;
+  for (const scene::Box& b : out.scene_after.blocks) {
+    const bool on = scene::FootprintOnPlate(b, plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005;
+    if (on) {
+      ++out.blocks_on_plate;
+    } else {
+      out.problems.push_back(b.name + " is not on the plate");
+    }
+  }
+}
+
+}  // namespace
+
 std::string ExecutionResult::status() const {
   if (!failures.empty()) return execute::ToString(failures.front().kind);
   if (!problems.empty() && problems.front() == "the plan is not solved") return "not_solved";
@@ -96,18 +114,9 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
   world.Settle(2.0);
   out.simulated_s = world.time_s();
   world.ReadBack(out.scene_after);
-  const double z_on_plate = scene.plate.p_WB.z() + scene.plate.size_m.z() / 2.0;
-  for (const scene::Box& b : out.scene_after.blocks) {
-    const bool on = scene::FootprintOnPlate(b, scene.plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005;
-    if (on) {
-      ++out.blocks_on_plate;
-    } else {
-      out.problems.push_back(b.name + " is not on the plate");
-    }
-  }
+  CountOnPlate(scene.plate, out);
   return out;
 }
-
 
 }  // namespace internal
 
@@ -170,15 +179,7 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
     if (f.kind == execute::Failure::kUnplannedContact) ++out.collisions;
   }
   arm.ReadBack(out.scene_after);
-  const double z_on_plate = scene.plate.p_WB.z() + scene.plate.size_m.z() / 2.0;
-  for (const scene::Box& b : out.scene_after.blocks) {
-    const bool on = scene::FootprintOnPlate(b, scene.plate, 0.002) && std::abs(b.p_WB.z() - z_on_plate - b.size_m.z() / 2.0) < 0.005;
-    if (on) {
-      ++out.blocks_on_plate;
-    } else {
-      out.problems.push_back(b.name + " is not on the plate");
-    }
-  }
+  CountOnPlate(scene.plate, out);
   return out;
 }
 

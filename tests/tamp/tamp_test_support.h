@@ -16,15 +16,14 @@
 #include "engine/tamp/grasp_sweep.h"
 #include "engine/tamp/solver.h"
 
-namespace pushtamp::tamp::grasp_testing {
+namespace pushtamp::tamp::tamp_tests {
 
-inline const robot::RobotModel& GraspTestRobot() {
-  static const robot::RobotModel model = robot::RobotModel::LoadDefault();
-  return model;
+inline const Solver& TheSolver() {
+  static const Solver s;
+  return s;
 }
 
-// block_i at (x, y) on the floor, turned by yaw_rad
-inline scene::Box GraspTestCube(int i, double x, double y, double yaw_rad = 0.0) {
+inline scene::Box Cube(int i, double x, double y, double yaw = 0.0) {
   const auto cfg = scene::DefaultGeneratorConfig();
   scene::Box b;
   b.name = "block_" + std::to_string(i);
@@ -32,15 +31,30 @@ inline scene::Box GraspTestCube(int i, double x, double y, double yaw_rad = 0.0)
   b.mass_kg = cfg.block_mass_kg;
   b.friction = cfg.block_friction;
   b.p_WB = Eigen::Vector3d(x, y, cfg.block_edge_m / 2.0);
-  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
+  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
   return b;
 }
 
-inline scene::Scene GraspTestScene(const std::vector<scene::Box>& blocks) {
+inline scene::Scene SceneWith(const std::vector<scene::Box>& blocks) {
   scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
   s.blocks = blocks;
   return s;
 }
+
+}  // namespace pushtamp::tamp::tamp_tests
+
+namespace pushtamp::tamp::grasp_testing {
+
+inline const robot::RobotModel& GraspTestRobot() {
+  static const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  return model;
+}
+
+// block_i at (x, y) on the floor, turned by yaw_rad; a scene of such cubes
+inline scene::Box GraspTestCube(int i, double x, double y, double yaw_rad = 0.0) {
+  return tamp_tests::Cube(i, x, y, yaw_rad);
+}
+inline scene::Scene GraspTestScene(const std::vector<scene::Box>& blocks) { return tamp_tests::SceneWith(blocks); }
 
 inline std::unique_ptr<BinPickingStreams> GraspTestStreams(const scene::Scene& s, const TampConfig& config) {
   return std::make_unique<BinPickingStreams>(GraspTestRobot(), s, config, motion::DefaultMotionConfig());
@@ -74,30 +88,3 @@ inline std::optional<Eigen::Isometry3d> FindTopGrasp(const BinPickingStreams& st
 }
 
 }  // namespace pushtamp::tamp::grasp_testing
-
-namespace pushtamp::tamp::tamp_tests {
-
-inline const Solver& TheSolver() {
-  static const Solver s;
-  return s;
-}
-
-inline scene::Box Cube(int i, double x, double y, double yaw = 0.0) {
-  const auto cfg = scene::DefaultGeneratorConfig();
-  scene::Box b;
-  b.name = "block_" + std::to_string(i);
-  b.size_m = Eigen::Vector3d::Constant(cfg.block_edge_m);
-  b.mass_kg = cfg.block_mass_kg;
-  b.friction = cfg.block_friction;
-  b.p_WB = Eigen::Vector3d(x, y, cfg.block_edge_m / 2.0);
-  b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  return b;
-}
-
-inline scene::Scene SceneWith(const std::vector<scene::Box>& blocks) {
-  scene::Scene s = scene::EmptyScene(scene::DefaultGeneratorConfig());
-  s.blocks = blocks;
-  return s;
-}
-
-}  // namespace pushtamp::tamp::tamp_tests
