@@ -59,10 +59,16 @@ ExecuteConfig LoadExecuteConfig(const std::filesystem::path& robot_json, const s
   }
   c.velocity_scale = fraction("velocity_scale");
   c.acceleration_scale = fraction("acceleration_scale");
+  c.approach_velocity_scale = fraction("approach_velocity_scale");
+  c.corner_blend_s = r.NonNegative("corner_blend_s");
+  c.corner_deviation_rad = r.NonNegative("corner_deviation_rad");
   c.position_gain = fraction("position_gain");
   c.velocity_gain = fraction("velocity_gain");
   c.tracking_tolerance_rad = r.Positive("tracking_tolerance_rad");
   c.pad_friction = r.Positive("pad_friction");
+  const long long iterations = r.Integer("solver_iterations");
+  if (iterations < 1 || iterations > 1000) throw FieldError(source, "solver_iterations", "must lie in [1, 1000]");
+  c.solver_iterations = static_cast<int>(iterations);
   c.grasp_gap_tolerance_m = r.Positive("grasp_gap_tolerance_m");
   c.grasp_close_timeout_s = r.Positive("grasp_close_timeout_s");
   c.slip_tolerance_m = r.Positive("slip_tolerance_m");

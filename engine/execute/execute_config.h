@@ -28,9 +28,13 @@ struct ExecuteConfig {
   double collision_force_threshold_n = 20.0;
   // execute.json
   double velocity_scale = 0.5, acceleration_scale = 0.5;  // of the limits, for the planned motions
+  double approach_velocity_scale = 0.5;  // of the velocity limits, near the cubes (approach, lift, lower, retreat)
+  // corners of a path are passed without stopping (joint_profile.h)
+  double corner_blend_s = 0.05, corner_deviation_rad = 5e-4;
   double position_gain = 0.3, velocity_gain = 1.0;        // bullet's joint motor
   double tracking_tolerance_rad = 0.05;
   double pad_friction = 1.0;
+  int solver_iterations = 20;  // bullet's constraint solver, per step of the execution's world
   double grasp_gap_tolerance_m = 0.002;  // closed this far past the cube's width: missed
   double grasp_close_timeout_s = 1.5;
   double slip_tolerance_m = 0.005, slip_tolerance_rad = 0.05;

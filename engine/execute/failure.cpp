@@ -11,13 +11,14 @@ const char* ToString(Failure failure) {
     case Failure::kUnplannedContact: return "unplanned_contact";
     case Failure::kTrackingError: return "tracking_error";
     case Failure::kForceLimit: return "force_limit";
+    case Failure::kReleaseFailed: return "release_failed";
   }
   return "unknown";
 }
 
 std::vector<Failure> AllFailures() {
   return {Failure::kGraspMissed,       Failure::kSlip,          Failure::kDropped,   Failure::kNeighbourDisturbed,
-          Failure::kUnplannedContact, Failure::kTrackingError, Failure::kForceLimit};
+          Failure::kUnplannedContact, Failure::kTrackingError, Failure::kForceLimit, Failure::kReleaseFailed};
 }
 
 }  // namespace pushtamp::execute

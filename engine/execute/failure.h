@@ -14,10 +14,11 @@ enum class Failure {
   kUnplannedContact,    // the robot or the carried cube touched what it should not
   kTrackingError,       // a joint fell behind its trajectory beyond the tracking tolerance
   kForceLimit,          // a contact force passed the panda's collision threshold
+  kReleaseFailed,       // the cube the hand let go moved with the hand (stuck to a pad)
 };
 
 // "grasp_missed", "slip", "dropped", "neighbour_disturbed", "unplanned_contact", "tracking_error",
-// "force_limit": the status names of results.csv and the hybrid json
+// "force_limit", "release_failed": the status names of results.csv and the hybrid json
 const char* ToString(Failure failure);
 std::vector<Failure> AllFailures();
 

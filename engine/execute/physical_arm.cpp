@@ -64,6 +64,7 @@ PhysicalArm::PhysicalArm(const robot::RobotModel& model, const scene::Scene& sce
   }
   options.robot_dynamics = true;
   options.finger_pad_friction = config.pad_friction;
+  options.solver_iterations = config.solver_iterations;
   world_ = std::make_unique<sim::World>(scene, &model.tree, options);
   world_->SetDriveGains(config.position_gain, config.velocity_gain);
   motor_effort_ = Eigen::VectorXd::Zero(model.tree.num_positions());
@@ -101,6 +102,7 @@ void PhysicalArm::set_target(const std::string& block) {
   if (!block.empty() && (!kinds_.count(block) || kinds_.at(block) != BodyKind::kBlock)) {
     throw Error("execute: no cube named '" + block + "'");
   }
+  if (block != target_) released_.clear();
   target_ = block;
 }
 
@@ -246,6 +248,18 @@ void PhysicalArm::WatchHeld(const std::string& phase) {
   }
 }
 
+void PhysicalArm::WatchReleased(const std::string& phase) {
+  if (released_.empty()) return;
+  const Eigen::Isometry3d X_now = world_->BodyPose(released_);
+  const double moved_m = (X_now.translation() - X_W_released_.translation()).norm();
+  const double turned_rad = AngleBetween(X_W_released_, X_now);
+  if (moved_m > config_.neighbour_tolerance_m || turned_rad > config_.neighbour_tolerance_rad) {
+    Fail(Failure::kReleaseFailed, phase + ": " + released_ +
+                                      Format(" moved %.1f mm and turned %.3f rad after the hand let it go", moved_m * 1000.0,
+                                             turned_rad));
+  }
+}
+
 bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase) {
   if (failed()) return false;
   Eigen::VectorXd q = q_des, v = v_des;
@@ -282,21 +296,28 @@ bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_
   if (watch_contacts_) WatchContacts(phase);
   if (!failed() && force_limit_n_ > 0.0) WatchForce(phase);
   if (!failed()) WatchHeld(phase);
+  if (!failed()) WatchReleased(phase);
   return !failed();
 }
 
 bool PhysicalArm::Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase) {
+  return Move(path, phase, config_.velocity_scale);
+}
+
+bool PhysicalArm::Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase, double velocity_scale) {
   if (failed()) return false;
   if (path.empty()) return true;
+  if (!(velocity_scale > 0.0 && velocity_scale <= 1.0)) throw Error("execute: a velocity scale lies in (0, 1]");
   Eigen::VectorXd vmax(7), amax(7);
   for (int i = 0; i < 7; ++i) {
-    vmax[i] = config_.max_velocity_radps[i] * config_.velocity_scale;
+    vmax[i] = config_.max_velocity_radps[i] * velocity_scale;
     amax[i] = config_.max_acceleration_radps2[i] * config_.acceleration_scale;
   }
   std::vector<Eigen::VectorXd> p = path;
   // the path starts where the last command left the arm (the finger entry is the hand's)
   for (Eigen::VectorXd& q : p) q[model_.finger] = q_cmd_[model_.finger];
-  const JointSamples samples = ProfilePath(p, model_.arm, vmax, amax, world_->options().time_step_s);
+  const JointSamples samples = ProfilePath(p, model_.arm, vmax, amax, world_->options().time_step_s,
+                                           CornerBlend{config_.corner_blend_s, config_.corner_deviation_rad});
   for (size_t k = 0; k < samples.q.size(); ++k) {
     if (!StepTo(samples.q[k], samples.v[k], phase)) return false;
   }
@@ -324,6 +345,7 @@ double PhysicalArm::BlockWidthAcrossPads(const std::string& block) const {
 bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
   if (failed()) return false;
   set_target(block);
+  world_->SetFingerPadAnchors(true);
   const double width_m = BlockWidthAcrossPads(block);
   finger_goal_m_ = 0.0;
   const Eigen::VectorXd hold = q_cmd_;
@@ -381,7 +403,12 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
 bool PhysicalArm::Release(double opening_m, const std::string& phase) {
   if (failed()) return false;
   finger_goal_m_ = std::clamp(opening_m, 0.0, config_.max_opening_m);
+  const std::string letting_go = held_;
+  // no anchored pad contact may drag the cube as the pads leave it (world.h); anchors are back on
+  // for the next grasp
+  if (!letting_go.empty()) world_->SetFingerPadAnchors(false);
   held_.clear();
+  released_.clear();
   grandfathered_.clear();
   const Eigen::VectorXd hold = q_cmd_;
   const Eigen::VectorXd still = Eigen::VectorXd::Zero(hold.size());
@@ -390,6 +417,11 @@ bool PhysicalArm::Release(double opening_m, const std::string& phase) {
   for (int k = 0; k < max_steps; ++k) {
     if (!StepTo(hold, still, phase)) return false;
     if (std::abs(finger_opening_m() - finger_goal_m_) < 2e-4) break;
+  }
+  // from here on the cube lies where the hand let it go: it is watched until the next target
+  if (!letting_go.empty()) {
+    released_ = letting_go;
+    X_W_released_ = world_->BodyPose(letting_go);
   }
   return true;
 }

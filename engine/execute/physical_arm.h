@@ -36,7 +36,8 @@ class PhysicalArm {
   PhysicalArm& operator=(const PhysicalArm&) = delete;
 
   // the cube the hand is about to grasp, holds or has just released: the hand and the pads may
-  // touch it ("" for none)
+  // touch it ("" for none). a cube released stays watched until the target changes: if it moves
+  // beyond the neighbour tolerance (dragged by a pad, lifted with the hand) the release failed
   void set_target(const std::string& block);
   // the held cube may rest on the plate's top face (the end of a place)
   void set_placing(bool placing) { placing_ = placing; }
@@ -51,6 +52,9 @@ class PhysicalArm {
   // the finger entry of the path is ignored (the hand keeps its command). phase names the motion
   // in failures. false once anything failed
   bool Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase);
+  // the same at another fraction of the velocity limits (an approach to a grasp or a placement
+  // runs at config().approach_velocity_scale)
+  bool Move(const std::vector<Eigen::VectorXd>& path, const std::string& phase, double velocity_scale);
   // closes the fingers at the hand's speed with its grasp force until they stop; grasp missed when
   // they closed past the cube's width or the cube is not between the pads
   bool Grasp(const std::string& block, const std::string& phase);
@@ -89,6 +93,8 @@ class PhysicalArm {
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
   void WatchHeld(const std::string& phase);
+  // the cube the hand let go must stay where it was let go (within the neighbour tolerance)
+  void WatchReleased(const std::string& phase);
   void WatchForce(const std::string& phase);
   Eigen::Isometry3d ToolPose() const;
   double BlockWidthAcrossPads(const std::string& block) const;
@@ -104,6 +110,8 @@ class PhysicalArm {
   Eigen::VectorXd motor_effort_;  // per position: the motors' limits (the arm's torques, the hand's force)
   std::string target_, held_;
   Eigen::Isometry3d X_TB_held_ = Eigen::Isometry3d::Identity();
+  std::string released_;  // the cube last let go, watched until the target changes
+  Eigen::Isometry3d X_W_released_ = Eigen::Isometry3d::Identity();
   bool placing_ = false;
   double held_start_z_m_ = 0.0, held_height_m_ = 0.0;
   bool settled_in_hand_ = false;  // the held cube has left its supports and settled in the pads

@@ -53,7 +53,8 @@ nlohmann::json WriteHybridFiles(const std::filesystem::path& dir, const HybridPl
     std::snprintf(name, sizeof name, "push_%02zu_after.png", i + 1);
     perception::SaveBinaryPng(dir / name, p.pushes()[i].objects_after);
   }
-  scene::SaveScene(p.true_scene(), dir / "final_scene.json");
+  // what the run left, a cube fallen off the plate included (load it with placement checks off)
+  scene::SaveScene(p.true_scene(), dir / "final_scene.json", /*check_placement=*/false);
   files["final_scene"] = (dir / "final_scene.json").string();
   const cv::Mat sheet = ContactSheet(start_objects, p.pushes(), p.observation().object_grid,
                                      oracle.push_config().grid, oracle.View(p.true_scene()), title);

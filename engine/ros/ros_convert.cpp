@@ -81,7 +81,8 @@ TrajectoryMsg TrajectoryFromPath(const robot::RobotModel& model, const std::vect
   const Eigen::VectorXd a_max = limits.max_acceleration_radps2 * limits.acceleration_scale;
   constexpr double kDt_s = 1.0 / 240.0;
   constexpr int kEvery = 10;
-  const execute::JointSamples samples = execute::ProfilePath(path, model.arm, v_max, a_max, kDt_s);
+  const execute::JointSamples samples = execute::ProfilePath(
+      path, model.arm, v_max, a_max, kDt_s, execute::CornerBlend{limits.corner_blend_s, limits.corner_deviation_rad});
   motion::JointTrajectory t;
   t.t_s.push_back(0.0);
   t.q.push_back(path.front());

@@ -159,8 +159,8 @@ Scene LoadScene(const std::filesystem::path& path) {
   return FromJson(ParseJsonFile(path.string()), path.string());
 }
 
-void SaveScene(const Scene& scene, const std::filesystem::path& path) {
-  Validate(scene, path.string());
+void SaveScene(const Scene& scene, const std::filesystem::path& path, bool check_placement) {
+  Validate(scene, path.string(), check_placement);
   WriteTextFileAtomic(path, ToJson(scene).dump(2) + "\n");
 }
 

@@ -23,7 +23,8 @@ Scene FromJson(const nlohmann::json& json, const std::string& source, bool check
 void Validate(const Scene& scene, const std::string& source, bool check_placement = true);
 
 Scene LoadScene(const std::filesystem::path& path);
-// written atomically: a failed save leaves the old file as it was
-void SaveScene(const Scene& scene, const std::filesystem::path& path);
+// written atomically: a failed save leaves the old file as it was. check_placement false: cubes
+// may lie anywhere (what an execution left, a cube fallen off the plate included)
+void SaveScene(const Scene& scene, const std::filesystem::path& path, bool check_placement = true);
 
 }  // namespace pushtamp::scene

@@ -240,6 +240,19 @@ Eigen::VectorXd World::robot_velocities() const {
   return v;
 }
 
+void World::SetFingerPadAnchors(bool on) {
+  Impl& w = *impl_;
+  if (!w.multibody) throw Error("sim: SetFingerPadAnchors needs a dynamic robot (WorldOptions::robot_dynamics)");
+  for (auto& b : w.bodies) {
+    if (b->role != Role::kRobot || !b->collider || b->name.find("finger") == std::string::npos) continue;
+    const int flags = b->collider->getCollisionFlags();
+    b->collider->setCollisionFlags(on ? flags | btCollisionObject::CF_HAS_FRICTION_ANCHOR
+                                      : flags & ~btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    // the pads' cached contact points keep their anchors: they are dropped and found afresh
+    w.broadphase.getOverlappingPairCache()->cleanProxyFromPairs(b->collider->getBroadphaseHandle(), &w.dispatcher);
+  }
+}
+
 Eigen::VectorXd World::RobotEfforts() const {
   const Impl& w = *impl_;
   if (!w.multibody) throw Error("sim: RobotEfforts needs a dynamic robot (WorldOptions::robot_dynamics)");

@@ -97,6 +97,9 @@ class World {
   Eigen::VectorXd robot_velocities() const;
   // the effort each position's motor applied over the last step (N m or N)
   Eigen::VectorXd RobotEfforts() const;
+  // the finger pads' friction anchors (on from the start: a held cube does not creep out of the
+  // hand); off while the hand lets a cube go, so no anchored contact point drags it along a pad
+  void SetFingerPadAnchors(bool on);
   bool robot_dynamic() const;
 
   // a held block: the block becomes kinematic and follows robot link `link` at X_LB (the block in

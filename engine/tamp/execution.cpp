@@ -143,6 +143,8 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
     std::reverse(p.begin(), p.end());
     return p;
   };
+  // the straight approaches near the cubes run slower than the transits above them
+  const double near = config.approach_velocity_scale;
   for (const PlanStep& s : plan.steps) {
     const std::string tag = s.action + " " + s.block;
     arm.set_target(s.block);
@@ -151,18 +153,18 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
       // open to the planned width on the way (the hand may have closed on the last cube)
       arm.Release(s.finger_m, tag + " open");
       arm.Move(s.to, tag + " to");
-      arm.Move(s.approach, tag + " approach");
+      arm.Move(s.approach, tag + " approach", near);
       arm.Grasp(s.block, tag + " grasp");
-      arm.Move(reversed(s.approach), tag + " lift");
+      arm.Move(reversed(s.approach), tag + " lift", near);
       arm.Move(reversed(s.back), tag + " carry");
     } else {
       if (arm.held() != s.block && !arm.failed()) out.problems.push_back(tag + ": the block is not held");
       arm.Move(s.to, tag + " carry");
       arm.set_placing(true);
-      arm.Move(s.approach, tag + " lower");
+      arm.Move(s.approach, tag + " lower", near);
       arm.Release(s.finger_m, tag + " release");
       arm.set_placing(false);
-      arm.Move(reversed(s.approach), tag + " retreat");
+      arm.Move(reversed(s.approach), tag + " retreat", near);
       arm.Move(reversed(s.back), tag + " back");
     }
     if (!arm.failed()) arm.CheckNeighbours(tag);

@@ -42,7 +42,8 @@ TEST(ExecuteConfig, ABadFieldIsRefusedNamingTheFileAndField) {
     nlohmann::json value;
   };
   for (const Case& c : {Case{"mode", "teleport"}, Case{"tracking_tolerance_rad", -1.0}, Case{"velocity_scale", 1.5},
-                        Case{"slip_tolerance_m", "far"}}) {
+                        Case{"slip_tolerance_m", "far"}, Case{"approach_velocity_scale", 0.0},
+                        Case{"corner_blend_s", -0.05}, Case{"solver_iterations", 0}, Case{"solver_iterations", 2.5}}) {
     nlohmann::json j = good;
     j[c.key] = c.value;
     const fs::path file = dir / ("execute_" + c.key + ".json");

@@ -7,6 +7,7 @@
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/common/json_reader.h"
 #include "engine/scene/scene_generators.h"
 #include "tests/support/test_support.h"
 
@@ -69,6 +70,22 @@ TEST(SceneJson, BlockOutsideTheBinIsRejected) {
   const std::string e = ErrorOf(j);
   EXPECT_NE(e.find("blocks[1].pose.p_m"), std::string::npos) << e;
   EXPECT_NE(e.find("outside the bin"), std::string::npos) << e;
+}
+
+// a scene an execution left (a cube fallen off the plate) is saved when asked without the
+// placement check, and loads back the same way; the checked save refuses it and keeps the old file
+TEST(SceneJson, WhatAnExecutionLeftIsSavedWithoutThePlacementCheck) {
+  const fs::path path = ::pushtamp::testing_support::TestTempDir() / "pushtamp_left.json";
+  SaveScene(Sample(), path);
+  const std::string before = ReadTextFile(path);
+  Scene left = Sample();
+  left.blocks[1].p_WB = Eigen::Vector3d(0.41, 0.54, 0.025);
+  EXPECT_THROW(SaveScene(left, path), Error);
+  EXPECT_EQ(ReadTextFile(path), before);
+  SaveScene(left, path, /*check_placement=*/false);
+  const Scene back = FromJson(ParseJsonFile(path.string()), path.string(), /*check_placement=*/false);
+  EXPECT_EQ(back.blocks[1].p_WB, left.blocks[1].p_WB);
+  fs::remove(path);
 }
 
 TEST(SceneJson, BlockOnThePlateIsAccepted) {

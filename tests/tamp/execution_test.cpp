@@ -286,6 +286,31 @@ TEST(PhysicalExecution, ACentredGraspHoldsAFreeCubeBetweenThePadsToThePlate) {
   EXPECT_GT(e.steps, 1000);  // physics ran at 240 Hz through the motions
 }
 
+// a hand that lets go must leave the cube where it let it go: opened to the planned width the
+// lift leaves the cube behind; "opened" to less than the cube's half width the pads still press on
+// it and the lift takes it along, a release failure
+TEST(PhysicalExecution, ACubeTheHandDoesNotLetGoIsAFailedRelease) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  for (const bool let_go : {true, false}) {
+    SCOPED_TRACE(let_go ? "opened to the planned width" : "opened to 20 mm a finger");
+    GraspRun g = GraspFirstPick(p.scene, p.plan, Physical());
+    ASSERT_FALSE(g.arm->failed()) << Failures(*g.arm);
+    const Eigen::Vector3d p_before = g.arm->world().BodyPose(g.step->block).translation();
+    g.arm->Release(let_go ? g.step->finger_m : 0.02, "release");
+    g.arm->Move(Reversed(g.step->approach), "retreat");
+    const Eigen::Vector3d p_after = g.arm->world().BodyPose(g.step->block).translation();
+    if (let_go) {
+      EXPECT_FALSE(g.arm->failed()) << Failures(*g.arm);
+      EXPECT_LT((p_after - p_before).norm(), 0.002);
+    } else {
+      ASSERT_TRUE(g.arm->failed());
+      EXPECT_EQ(g.arm->failures().front().kind, execute::Failure::kReleaseFailed) << Failures(*g.arm);
+      EXPECT_NE(g.arm->failures().front().what.find(g.step->block), std::string::npos);
+    }
+  }
+}
+
 // the cube moved 5 cm along the pads (clear of the open fingers): the fingers close on nothing
 TEST(PhysicalExecution, ACubeMovedFiveCentimetresAfterPlanningIsAMissedGrasp) {
   const Planned& p = TwoCubes();
