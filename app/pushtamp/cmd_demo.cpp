@@ -40,7 +40,7 @@ void RunDemo(const DemoArgs& a) {
   const double budget_s = config.budget_s;
 
   // the default scene, settled
-  hybrid::HybridWorld world = hybrid::HybridWorld::Default();
+  hybrid::HybridWorld world = hybrid::HybridWorld::Observing(a.observe);
   scene::Scene scene = sim::GenerateScene(generator, num_blocks, seed, scene::DefaultGeneratorConfig());
   {
     sim::World sim(scene, &world.model->tree);

@@ -29,7 +29,7 @@ void Run(const HybridArgs& a) {
   options.sample = a.sample;
   std::unique_ptr<pusher::Pusher> pusher =
       a.pusher == "none" ? nullptr : pusher::MakePusher(options, pusher::PusherGeometry::Default());
-  hybrid::HybridWorld world = hybrid::HybridWorld::Default();
+  hybrid::HybridWorld world = hybrid::HybridWorld::Observing(a.observe);
   hybrid::HybridConfig config;
   config.budget_s = a.budget_s;
   config.max_pushes = a.max_pushes;

@@ -20,6 +20,7 @@
 #include "engine/distributed/group.h"
 #include "engine/hybrid/hybrid_planner.h"
 #include "engine/hybrid/hybrid_world.h"
+#include "engine/perception/cube_estimator.h"
 #include "engine/plot/plot.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
@@ -153,7 +154,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   }
   std::ofstream out(shard, std::ios::app);
   if (!out) throw FileError(shard.string(), "cannot append results");
-  HybridWorld world = HybridWorld::Default();
+  HybridWorld world = HybridWorld::Observing(o.observe);
   const pusher::PusherGeometry geometry = pusher::PusherGeometry::Default();
   std::map<std::string, std::unique_ptr<pusher::Pusher>> pushers;
   for (const std::string& m : o.methods) {
@@ -237,8 +238,12 @@ const std::map<int, std::pair<int, int>>& AuthorsFig9() {
 namespace internal {
 
 nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
-  return {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s}, {"max_pushes", o.max_pushes},
-          {"regions_m", regions}, {"settle_s", o.settle_s}, {"observe", o.observe}, {"execution", ExecutionName(o)}};
+  nlohmann::json j = {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s},
+                      {"max_pushes", o.max_pushes}, {"regions_m", regions}, {"settle_s", o.settle_s},
+                      {"observe", o.observe}, {"execution", ExecutionName(o)}};
+  // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
+  if (o.observe == "depth") j["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
+  return j;
 }
 
 std::string ExecutionName(const EvaluateOptions& o) {

@@ -1,15 +1,36 @@
 #include "engine/hybrid/hybrid_world.h"
 
+#include "engine/common/error.h"
+#include "engine/perception/cube_estimator.h"
+
 namespace pushtamp::hybrid {
 
-HybridWorld HybridWorld::Default(const pusher::RewardConfig& reward) {
+HybridWorld HybridWorld::Default(const pusher::RewardConfig& reward) { return WithTamp(tamp::DefaultTampConfig(), reward); }
+
+HybridWorld HybridWorld::WithTamp(const tamp::TampConfig& tamp, const pusher::RewardConfig& reward) {
   HybridWorld w;
   w.model = std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault());
   const motion::MotionConfig motion = motion::DefaultMotionConfig();
-  w.solver = std::make_unique<tamp::Solver>(*w.model, tamp::BinPickingFiles::LoadDefault(), tamp::DefaultTampConfig(), motion);
+  w.solver = std::make_unique<tamp::Solver>(*w.model, tamp::BinPickingFiles::LoadDefault(), tamp, motion);
   w.oracle = std::make_unique<pusher::PushOracle>(w.model, push::DefaultPushConfig(), motion,
                                                   perception::DefaultObservationConfig(), *w.solver, reward);
   return w;
+}
+
+HybridWorld HybridWorld::Observing(const std::string& observe, const pusher::RewardConfig& reward) {
+  if (observe == "truth") return Default(reward);
+  if (observe == "depth") {
+    const double clearance_m = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
+    return WithTamp(WithPerceptionClearance(tamp::DefaultTampConfig(), clearance_m), reward);
+  }
+  throw Error("hybrid: observe must be truth or depth, got '" + observe + "'");
+}
+
+tamp::TampConfig WithPerceptionClearance(tamp::TampConfig config, double clearance_m) {
+  if (!(clearance_m >= 0.0)) throw Error("hybrid: a perception clearance must be >= 0");
+  config.finger_clearance_m += clearance_m;
+  config.grasp_sweep_clearance_m += clearance_m;
+  return config;
 }
 
 }  // namespace pushtamp::hybrid

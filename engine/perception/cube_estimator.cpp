@@ -214,6 +214,7 @@ CubeEstimatorConfig LoadCubeEstimatorConfig(const std::filesystem::path& path, d
   c.refine_levels = static_cast<int>(levels);
   c.refine_position_px = e.Positive("refine_position_px");
   c.refine_yaw_rad = e.Positive("refine_yaw_rad");
+  c.planning_clearance_m = e.NonNegative("planning_clearance_m");
   return c;
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/perception/cube_estimator.h"
 #include "tests/support/test_support.h"
 
 namespace pushtamp::hybrid {
@@ -79,6 +80,14 @@ TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
   const std::string after((std::istreambuf_iterator<char>(after_in)), {});
   EXPECT_EQ(after, before);
   EXPECT_EQ(resumed["max_pose_error_m"], first["max_pose_error_m"]);
+  // the folder says how much more clear the solver kept; a depth folder from before that (planned
+  // at the truth's clearances) is not resumed into
+  nlohmann::json options = nlohmann::json::parse(std::ifstream(o.out_dir / "options.json"));
+  EXPECT_EQ(options["planning_clearance_m"], perception::DefaultCubeEstimatorConfig().planning_clearance_m);
+  options.erase("planning_clearance_m");
+  std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("another planning_clearance_m"), std::string::npos) << error;
 }
 
 // a folder's rows belong to one --observe: a resume with the other is refused naming options.json
