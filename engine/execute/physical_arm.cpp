@@ -187,6 +187,10 @@ void PhysicalArm::WatchContacts(const std::string& phase) {
       return;
     }
   }
+}
+
+void PhysicalArm::WatchRise() {
+  // what the held cube rested on or touched at the grasp stops counting once it has risen clear
   if (!held_.empty() && world_->BodyPose(held_).translation().z() > held_start_z_m_ + held_height_m_ + kClearRise_m) {
     grandfathered_.clear();
   }
@@ -198,12 +202,36 @@ void PhysicalArm::WatchForce(const std::string& phase) {
   double total_n = 0.0;
   std::string biggest;
   double biggest_n = 0.0;
-  for (const sim::Contact& c : world_->StepContacts(0.0)) {
+  const std::vector<sim::Contact> contacts = world_->StepContacts(0.0);
+  // the hand's squeeze on a body between its pads is internal to the hand (equal and opposite on
+  // the two fingers): both fingers touch it and its centre lies between them
+  std::map<std::string, int> touched_by_fingers;
+  for (const sim::Contact& c : contacts) {
+    for (size_t f = 0; f < finger_links_.size(); ++f) {
+      if (c.body_a == finger_links_[f]) touched_by_fingers[c.body_b] |= 1 << f;
+      if (c.body_b == finger_links_[f]) touched_by_fingers[c.body_a] |= 1 << f;
+    }
+  }
+  const Eigen::Isometry3d X_TW = ToolPose().inverse();
+  const double y_a = (X_TW * world_->BodyPose(finger_links_[0])).translation().y();
+  const double y_b = (X_TW * world_->BodyPose(finger_links_[1])).translation().y();
+  auto squeezed = [&](const std::string& body) {
+    auto it = touched_by_fingers.find(body);
+    if (it == touched_by_fingers.end() || it->second != 3) return false;
+    const double y = (X_TW * world_->BodyPose(body)).translation().y();
+    return y > std::min(y_a, y_b) && y < std::max(y_a, y_b);
+  };
+  for (const sim::Contact& c : contacts) {
     const BodyKind ka = KindOf(c.body_a), kb = KindOf(c.body_b);
     const bool robot_a = ka == BodyKind::kRobot || ka == BodyKind::kGripper;
     const bool robot_b = kb == BodyKind::kRobot || kb == BodyKind::kGripper;
     if (robot_a == robot_b) continue;
-    if ((robot_a ? c.body_a : c.body_b) == model_.base_link) continue;
+    const std::string& link = robot_a ? c.body_a : c.body_b;
+    const std::string& other = robot_a ? c.body_b : c.body_a;
+    if (link == model_.base_link) continue;
+    if ((link == finger_links_[0] || link == finger_links_[1]) && KindOf(other) == BodyKind::kBlock && squeezed(other)) {
+      continue;
+    }
     total_n += c.normal_force_n;
     if (c.normal_force_n > biggest_n) {
       biggest_n = c.normal_force_n;
@@ -280,6 +308,7 @@ bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_
     return false;
   }
   if (watch_contacts_) WatchContacts(phase);
+  if (!failed()) WatchRise();
   if (!failed() && force_limit_n_ > 0.0) WatchForce(phase);
   if (!failed()) WatchHeld(phase);
   return !failed();
@@ -340,6 +369,20 @@ bool PhysicalArm::Grasp(const std::string& block, const std::string& phase) {
     last = now;
     if (now < 1e-4) break;
   }
+  return TakeHold(block, width_m, phase);
+}
+
+bool PhysicalArm::Hold(const std::string& block, const std::string& phase) {
+  if (failed()) return false;
+  set_target(block);
+  finger_goal_m_ = 0.0;
+  return TakeHold(block, BlockWidthAcrossPads(block), phase);
+}
+
+bool PhysicalArm::TakeHold(const std::string& block, double width_m, const std::string& phase) {
+  const Eigen::VectorXd hold = q_cmd_;
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(hold.size());
+  const double dt = world_->options().time_step_s;
   // the pads stopped: the hand's motor presses on with its force limit; the grip builds up before
   // the arm moves on
   for (int k = 0; k < static_cast<int>(std::ceil(0.1 / dt)); ++k) {
@@ -406,6 +449,30 @@ void PhysicalArm::Settle() {
   const Eigen::VectorXd hold = q_cmd_;
   world_->DriveRobot(hold, Eigen::VectorXd::Zero(hold.size()));
   world_->Settle(config_.settle_s);
+}
+
+sim::SettleResult PhysicalArm::Settle(double max_time_s) {
+  world_->DriveRobot(q_cmd_, Eigen::VectorXd::Zero(q_cmd_.size()));
+  return world_->Settle(max_time_s);
+}
+
+void PhysicalArm::Recover() {
+  if (failures_.empty()) return;
+  bool dropped = false;
+  for (const FailureEvent& f : failures_) dropped = dropped || f.kind == Failure::kDropped;
+  failures_.clear();
+  recent_force_n_.clear();
+  // the arm holds where it stopped; the hand keeps its command
+  q_cmd_ = world_->robot_positions();
+  q_cmd_[model_.finger] = finger_goal_m_;
+  if (held_.empty()) return;
+  if (dropped) {
+    held_.clear();
+    grandfathered_.clear();
+  } else {
+    // a cube that slipped is held where it is now
+    X_TB_held_ = ToolPose().inverse() * world_->BodyPose(held_);
+  }
 }
 
 void PhysicalArm::ReadBack(scene::Scene& scene) const { world_->ReadBack(scene); }

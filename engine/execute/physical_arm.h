@@ -54,12 +54,22 @@ class PhysicalArm {
   // closes the fingers at the hand's speed with its grasp force until they stop; grasp missed when
   // they closed past the cube's width or the cube is not between the pads
   bool Grasp(const std::string& block, const std::string& phase);
+  // a cube already between the pads (a world rebuilt while holding it): the hand's motor commanded
+  // closed with its grasp force and the grip built up with the arm still, then held as after a
+  // Grasp; grasp missed as there
+  bool Hold(const std::string& block, const std::string& phase);
   // opens the fingers to opening_m (per finger)
   bool Release(double opening_m, const std::string& phase);
   // a cube watched by WatchNeighbours moved beyond the neighbour tolerance
   bool CheckNeighbours(const std::string& phase);
   // physics with the arm holding still, then the scene as bullet has it
   void Settle();
+  // the same for at most max_time_s, until the cubes and walls are still
+  sim::SettleResult Settle(double max_time_s);
+  // the robot's error recovery: the failures cleared, the arm commanded to hold where it stopped
+  // (the hand keeps its command); a dropped cube is no longer held, one that slipped is held where
+  // it is now. a teleoperator goes on after a failure, a plan does not (tamp::ExecutePlan)
+  void Recover();
   void ReadBack(scene::Scene& scene) const;
 
   bool failed() const { return !failures_.empty(); }
@@ -73,6 +83,7 @@ class PhysicalArm {
   double pad_gap_m() const;         // between the two fingers' frames along the closing axis, measured
   const Eigen::VectorXd& commanded() const { return q_cmd_; }
   sim::World& world() { return *world_; }
+  const sim::World& world() const { return *world_; }
   const robot::RobotModel& model() const { return model_; }
   const ExecuteConfig& config() const { return config_; }
 
@@ -88,6 +99,8 @@ class PhysicalArm {
   enum class BodyKind { kFloor, kWall, kBlock, kPlate, kRobot, kGripper };
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
+  void WatchRise();
+  bool TakeHold(const std::string& block, double width_m, const std::string& phase);
   void WatchHeld(const std::string& phase);
   void WatchForce(const std::string& phase);
   Eigen::Isometry3d ToolPose() const;

@@ -51,6 +51,7 @@ json ToJson(const teleop::TeleopOptions& o) {
   return {{"speed_fraction", o.speed_fraction},       {"settle_steps", o.settle_steps},
           {"max_ik_joint_step_rad", o.max_ik_joint_step_rad}, {"min_pad_overlap_m", o.min_pad_overlap_m},
           {"open_finger_m", o.open_finger_m},         {"release_settle_s", o.release_settle_s},
+          {"collision_force_n", o.collision_force_n},
           {"ik", {{"max_attempts", o.ik.max_attempts}, {"max_iterations", o.ik.max_iterations},
                   {"position_tolerance_m", o.ik.position_tolerance_m},
                   {"rotation_tolerance_rad", o.ik.rotation_tolerance_rad},
@@ -67,6 +68,7 @@ teleop::TeleopOptions TeleopOptionsFromJson(const json& j, const std::string& so
   o.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
   o.open_finger_m = r.NonNegative("open_finger_m");
   o.release_settle_s = Within(r, "release_settle_s", 0.0, 3600.0, "0 .. 3600 s");
+  o.collision_force_n = Within(r, "collision_force_n", 0.0, 1e4, "0 .. 10000 N");
   const JsonReader ik = r.Object("ik");
   o.ik.max_attempts = Bounded(ik, "max_attempts", 1, 1000);
   o.ik.max_iterations = Bounded(ik, "max_iterations", 1, 100000);
@@ -121,7 +123,14 @@ Recording ReadRecording(const std::filesystem::path& path, const robot::RobotMod
   const std::string info_src = file + ": " + kInfoTopic;
   const JsonReader info(rec.info, "", info_src);
   if (info.String("format") != "pushtamp-demo") throw FieldError(info_src, "format", "expected \"pushtamp-demo\"");
-  if (info.Integer("version") != kFormatVersion) {
+  const long long version = info.Integer("version");
+  if (version == 1) {
+    throw FieldError(info_src, "version",
+                     "version 1 was recorded with the kinematic teleop (links placed, the cube attached); this "
+                     "build's teleop is physical and reads version " + std::to_string(kFormatVersion) +
+                         ": record the demo again");
+  }
+  if (version != kFormatVersion) {
     throw FieldError(info_src, "version", "this build reads version " + std::to_string(kFormatVersion));
   }
   const json& names = info.Array("joint_names");

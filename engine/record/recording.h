@@ -14,7 +14,9 @@
 
 namespace pushtamp::record {
 
-inline constexpr int kFormatVersion = 1;
+// 2: the teleop is the physical panda (issue 26); a version 1 bag was recorded with kinematic links
+// and an attached cube and does not replay in physics
+inline constexpr int kFormatVersion = 2;
 inline constexpr const char* kInfoTopic = "/pushtamp/info";
 inline constexpr const char* kActionTopic = "/pushtamp/actions";
 inline constexpr const char* kSceneTopic = "/pushtamp/scene";

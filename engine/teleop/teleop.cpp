@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/common/error.h"
+#include "engine/execute/failure.h"
 #include "engine/push/push_executor.h"
 
 namespace pushtamp::teleop {
@@ -28,11 +29,14 @@ Teleop::Teleop(const robot::RobotModel& model, const scene::Scene& scene, const 
              options) {}
 
 Teleop::Teleop(const robot::RobotModel& model, const Snapshot& snapshot, const TeleopOptions& options)
-    : model_(model), options_(options), ik_(model.tree, model.base_link, model.tool_link) {
+    : model_(model), options_(options), ik_(model.tree, model.base_link, model.tool_link),
+      config_(execute::DefaultExecuteConfig()) {
   if (snapshot.q.size() != model_.tree.num_positions()) {
     throw Error("teleop: expected " + std::to_string(model_.tree.num_positions()) + " joint positions, got " +
                 std::to_string(snapshot.q.size()));
   }
+  // the teleoperator's moves at speed_fraction of the velocity limits
+  config_.velocity_scale = options_.speed_fraction;
   // the finger pad: the first collision box of the finger joint's link, fingers closed
   if (model_.finger >= 0) {
     const robot::Joint& fj = model_.tree.position_joint(model_.finger);
@@ -55,11 +59,24 @@ Teleop::~Teleop() = default;
 
 void Teleop::Build(const Snapshot& snapshot) {
   scene_ = snapshot.scene;
-  world_ = std::make_unique<sim::World>(scene_, &model_.tree);
+  start_ = snapshot;
+  arm_ = std::make_unique<execute::PhysicalArm>(model_, scene_, config_, snapshot.q);
+  // a teleoperator touches and pushes cubes on purpose: no contact rules, but the collision
+  // reflex (the contact force on the robot, the grip's own squeeze aside) and the tracking of
+  // every joint stop it as they would the real robot; the held cube is watched
+  arm_->set_watch_contacts(false);
+  arm_->set_force_limit_n(options_.collision_force_n);
   q_ = snapshot.q;
-  world_->SetRobotPositions(q_);
   held_ = snapshot.held;
-  if (held_) world_->Attach(held_->block, model_.tool_link, held_->X_TB);
+  if (held_) {
+    // the cube between the pads where the scene has it, the fingers at the snapshot's opening:
+    // the hand's motor closes on it with its force and the grip builds up
+    if (!arm_->Hold(held_->block, "hold " + held_->block)) {
+      const execute::FailureEvent& f = arm_->failures().front();
+      throw Error("teleop: the snapshot holds " + held_->block + " but the fingers do not: " +
+                  execute::ToString(f.kind) + ": " + f.what);
+    }
+  }
   time_s_ = snapshot.time_s;
   stepped_ = false;
 }
@@ -68,11 +85,16 @@ scene::Scene Teleop::Scene() const {
   // a world not yet stepped holds the scene it was built from (bullet's read-back would round it)
   if (!stepped_) return scene_;
   scene::Scene s = scene_;
-  world_->ReadBack(s);
+  arm_->ReadBack(s);
   return s;
 }
 
-Snapshot Teleop::State() const { return Snapshot{Scene(), q_, held_, time_s_}; }
+Snapshot Teleop::State() const {
+  if (!stepped_) return Snapshot{start_.scene, start_.q, start_.held, time_s_};
+  std::optional<Held> held;
+  if (held_) held = Held{held_->block, ToolPose().inverse() * world().BodyPose(held_->block)};
+  return Snapshot{Scene(), q_, held, time_s_};
+}
 
 void Teleop::Rebase() { Reset(State()); }
 
@@ -86,29 +108,38 @@ void Teleop::Reset(const Snapshot& snapshot) {
   Build(s);
 }
 
-MoveResult Teleop::MoveTo(const Eigen::VectorXd& q_target) {
+template <typename F>
+MoveResult Teleop::Run(F motion) {
   MoveResult r;
-  const double dt = world_->options().time_step_s;
-  const Eigen::VectorXd v_max = model_.tree.MaxVelocities();
-  const Eigen::VectorXd dq = q_target - q_;
-  int n = 0;
-  for (int i = 0; i < dq.size(); ++i) {
-    const double v = (v_max[i] > 0.0 ? v_max[i] : 1.0) * options_.speed_fraction;
-    n = std::max(n, static_cast<int>(std::ceil(std::abs(dq[i]) / (v * dt) - 1e-9)));
-  }
-  const Eigen::VectorXd q0 = q_;
-  // the links follow the interpolated configuration one step at a time, pushing what they meet
-  if (n > 0 || options_.settle_steps > 0) stepped_ = true;
-  for (int k = 1; k <= n; ++k) {
-    q_ = k == n ? q_target : Eigen::VectorXd(q0 + dq * (static_cast<double>(k) / n));
-    world_->MoveRobotTo(q_);
-    world_->Step(1);
-  }
-  if (options_.settle_steps > 0) world_->Step(options_.settle_steps);
-  r.steps = n + options_.settle_steps;
+  const double dt = world().options().time_step_s;
+  const double t0_s = arm_->simulated_s();
+  r.ok = motion();
+  r.steps = static_cast<int>(std::lround((arm_->simulated_s() - t0_s) / dt));
   time_s_ += r.steps * dt;
-  r.ok = true;
+  if (r.steps > 0) {
+    stepped_ = true;
+    q_ = world().robot_positions();
+  }
+  if (!r.ok) {
+    const execute::FailureEvent& f = arm_->failures().front();
+    r.reason = std::string(execute::ToString(f.kind)) + ": " + f.what;
+    // the robot stopped; recovered, it holds there and takes the next command
+    arm_->Recover();
+    if (held_ && arm_->held().empty()) held_.reset();
+  }
   return r;
+}
+
+MoveResult Teleop::MoveTo(const Eigen::VectorXd& q_target) {
+  const Eigen::VectorXd q_from = arm_->commanded();
+  return Run([&] {
+    if (!arm_->Move({q_from, q_target}, "teleop move")) return false;
+    const Eigen::VectorXd still = Eigen::VectorXd::Zero(q_target.size());
+    for (int k = 0; k < options_.settle_steps; ++k) {
+      if (!arm_->StepTo(arm_->commanded(), still, "teleop settle")) return false;
+    }
+    return true;
+  });
 }
 
 MoveResult Teleop::JogJoint(int arm_joint, double delta_rad) {
@@ -118,9 +149,10 @@ MoveResult Teleop::JogJoint(int arm_joint, double delta_rad) {
   }
   const int i = model_.arm[arm_joint];
   const robot::Joint& j = model_.tree.position_joint(i);
-  Eigen::VectorXd q = q_;
-  q[i] = std::clamp(q_[i] + delta_rad, j.lower, j.upper);
-  if (q[i] == q_[i]) return {false, "joint " + j.name + " is at its limit", 0};
+  // from where the arm is commanded to be (the measured joints lag it by the tracking error)
+  Eigen::VectorXd q = q_commanded();
+  q[i] = std::clamp(q[i] + delta_rad, j.lower, j.upper);
+  if (std::abs(q[i] - q_commanded()[i]) < 1e-12) return {false, "joint " + j.name + " is at its limit", 0};
   return MoveTo(q);
 }
 
@@ -129,7 +161,7 @@ MoveResult Teleop::MoveArmTo(const Eigen::VectorXd& q_arm) {
     throw Error("teleop: expected " + std::to_string(model_.arm.size()) + " arm joint positions, got " +
                 std::to_string(q_arm.size()));
   }
-  Eigen::VectorXd q = q_;
+  Eigen::VectorXd q = q_commanded();
   for (size_t k = 0; k < model_.arm.size(); ++k) {
     const robot::Joint& j = model_.tree.position_joint(model_.arm[k]);
     q[model_.arm[k]] = std::clamp(q_arm[static_cast<int>(k)], j.lower, j.upper);
@@ -138,24 +170,24 @@ MoveResult Teleop::MoveArmTo(const Eigen::VectorXd& q_arm) {
 }
 
 MoveResult Teleop::JogTool(const Eigen::Vector3d& dp_W, double dyaw_rad) {
-  const Eigen::Isometry3d X_WT = ToolPose();
+  // from the commanded tool pose, so jogs add up as the operator asked
+  const Eigen::VectorXd& q_cmd = q_commanded();
+  const Eigen::Isometry3d X_WT = model_.ToolPose(q_cmd);
   Eigen::Isometry3d X_target = X_WT;
   X_target.translation() += dp_W;
   X_target.linear() = Eigen::AngleAxisd(dyaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() * X_WT.linear();
-  const robot::IkResult ik = ik_.Solve(X_target, q_, options_.ik);
+  const robot::IkResult ik = ik_.Solve(X_target, q_cmd, options_.ik);
   if (!ik.success) return {false, "no ik solution near the current configuration (joint limits or reach)", 0};
-  const double step = (model_.ArmPositions(ik.q) - q_arm()).cwiseAbs().maxCoeff();
+  const double step = (model_.ArmPositions(ik.q) - model_.ArmPositions(q_cmd)).cwiseAbs().maxCoeff();
   if (step > options_.max_ik_joint_step_rad) {
     return {false, "ik would move a joint " + std::to_string(step) + " rad at once", 0};
   }
-  Eigen::VectorXd q = ik.q;
-  if (model_.finger >= 0) q[model_.finger] = q_[model_.finger];
-  return MoveTo(q);
+  return MoveTo(ik.q);
 }
 
 std::optional<double> Teleop::ContactOpening(const scene::Box& block) const {
   if (model_.finger < 0) return std::nullopt;
-  const Eigen::Isometry3d X_TB = ToolPose().inverse() * world_->BodyPose(block.name);
+  const Eigen::Isometry3d X_TB = ToolPose().inverse() * world().BodyPose(block.name);
   const Eigen::Vector3d p = X_TB.translation();
   const Eigen::Vector3d h = HalfExtents(X_TB.linear(), block.size_m);
   const Eigen::Vector3d& c = pad_centre_T_;
@@ -177,7 +209,7 @@ std::optional<std::string> Teleop::CubeBetweenFingers() const {
   for (const scene::Box& b : scene_.blocks) {
     if (held_ && held_->block == b.name) continue;
     if (!ContactOpening(b)) continue;
-    const double d = (world_->BodyPose(b.name).translation() - p_WT).norm();
+    const double d = (world().BodyPose(b.name).translation() - p_WT).norm();
     if (!best || d < best_d) {
       best = b.name;
       best_d = d;
@@ -186,60 +218,72 @@ std::optional<std::string> Teleop::CubeBetweenFingers() const {
   return best;
 }
 
+bool Teleop::StepFingers(const std::string& phase) {
+  const double dt = world().options().time_step_s;
+  const double goal_m = arm_->commanded()[model_.finger];
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(q_.size());
+  const int max_steps = static_cast<int>(std::ceil(config_.grasp_close_timeout_s / dt));
+  // until the fingers are there, or have stood still for 20 ms (stopped on something)
+  int quiet = 0;
+  double last_m = arm_->finger_opening_m();
+  for (int k = 0; k < max_steps && quiet < 5; ++k) {
+    if (std::abs(arm_->finger_opening_m() - goal_m) < 2e-4) break;
+    if (!arm_->StepTo(arm_->commanded(), still, phase)) return false;
+    const double now_m = arm_->finger_opening_m();
+    quiet = std::abs(now_m - last_m) < 0.05 * config_.finger_speed_mps * dt ? quiet + 1 : 0;
+    last_m = now_m;
+  }
+  return true;
+}
+
 MoveResult Teleop::SetGripper(double finger_m_target) {
   if (model_.finger < 0) return {false, "the robot has no gripper", 0};
   if (held_) return {false, "a cube is held: release it first", 0};
   const robot::Joint& j = model_.tree.position_joint(model_.finger);
-  double target = std::clamp(finger_m_target, j.lower, j.upper);
-  // closing stops where the pads touch a cube between them
-  if (target < finger_m()) {
-    for (const scene::Box& b : scene_.blocks) {
-      if (const auto c = ContactOpening(b)) target = std::max(target, std::min(*c, finger_m()));
-    }
-  }
-  Eigen::VectorXd q = q_;
-  q[model_.finger] = target;
-  return MoveTo(q);
+  const double target_m = std::clamp(finger_m_target, j.lower, std::min(j.upper, config_.max_opening_m));
+  // the hand's motor drives the fingers there at its speed; closing, they stop on what they meet
+  return Run([&] {
+    arm_->set_finger_goal(target_m);
+    // the first StepTo takes the goal into the command
+    return arm_->StepTo(arm_->commanded(), Eigen::VectorXd::Zero(q_.size()), "gripper") && StepFingers("gripper");
+  });
 }
 
 MoveResult Teleop::Grasp() {
   if (held_) return {false, "already holding " + held_->block, 0};
+  // a grasp over nothing is refused before the hand moves (Close() closes on air)
   const std::optional<std::string> cube = CubeBetweenFingers();
   if (!cube) return {false, "no cube between the fingers", 0};
-  const scene::Box& b = *scene_.FindBlock(*cube);
-  Eigen::VectorXd q = q_;
-  q[model_.finger] = std::min(*ContactOpening(b), finger_m());
-  MoveResult r = MoveTo(q);
-  // the cube is held where it is now, relative to the tool
-  const Eigen::Isometry3d X_TB = ToolPose().inverse() * world_->BodyPose(*cube);
-  world_->Attach(*cube, model_.tool_link, X_TB);
-  held_ = Held{*cube, X_TB};
+  MoveResult r = Run([&] { return arm_->Grasp(*cube, "grasp " + *cube); });
+  if (r.ok) held_ = Held{*cube, ToolPose().inverse() * world().BodyPose(*cube)};
   return r;
 }
 
 MoveResult Teleop::Release() {
   if (!held_) return {false, "no cube is held", 0};
-  world_->Detach(held_->block);
+  const std::string cube = held_->block;
   held_.reset();
   const robot::Joint& j = model_.tree.position_joint(model_.finger);
-  Eigen::VectorXd q = q_;
-  q[model_.finger] = std::clamp(std::max(options_.open_finger_m, finger_m()), j.lower, j.upper);
-  MoveResult r = MoveTo(q);
-  // the cube drops and comes to rest
-  stepped_ = true;
-  const sim::SettleResult s = world_->Settle(options_.release_settle_s);
-  const int steps = static_cast<int>(std::lround(s.simulated_s / world_->options().time_step_s));
-  r.steps += steps;
-  time_s_ += s.simulated_s;
-  return r;
+  const double open_m = std::clamp(std::max(options_.open_finger_m, finger_m()), j.lower,
+                                   std::min(j.upper, config_.max_opening_m));
+  // the fingers open at the hand's speed, then the cube drops and comes to rest
+  return Run([&] {
+    if (!arm_->Release(open_m, "release " + cube)) return false;
+    arm_->Settle(options_.release_settle_s);
+    return true;
+  });
 }
 
 MoveResult Teleop::Wait(int steps) {
   if (steps < 0) throw Error("teleop: wait needs steps >= 0, got " + std::to_string(steps));
-  if (steps > 0) stepped_ = true;
-  world_->Step(steps);
-  time_s_ += steps * world_->options().time_step_s;
-  return {true, "", steps};
+  if (steps == 0) return {true, "", 0};
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(q_.size());
+  return Run([&] {
+    for (int k = 0; k < steps; ++k) {
+      if (!arm_->StepTo(arm_->commanded(), still, "wait")) return false;
+    }
+    return true;
+  });
 }
 
 MoveResult Teleop::Push(push::PushExecutor& executor, const push::PushAction& action, push::PushResult* result) {
@@ -249,7 +293,7 @@ MoveResult Teleop::Push(push::PushExecutor& executor, const push::PushAction& ac
   MoveResult out;
   out.ok = r.valid_i;
   out.reason = r.reason_i;
-  out.steps = static_cast<int>(std::lround(r.simulated_s / world_->options().time_step_s));
+  out.steps = static_cast<int>(std::lround(r.simulated_s / world().options().time_step_s));
   Reset({r.scene_after, r.q_after.size() == q_.size() ? r.q_after : q_, std::nullopt, time_s_ + r.simulated_s});
   if (result) *result = std::move(r);
   return out;

@@ -2,9 +2,11 @@
 
 // teleoperation of the robot in a bullet world: joint jogs (clamped to the urdf limits), cartesian
 // tool jogs through ik (translation and yaw about world z, the hand kept as it points), the
-// gripper, grasp and release of a cube, and a manual push on the grid. the arm is moved as
-// kinematic bodies over simulated steps, so cubes and walls react to it. the world only advances
-// inside these calls: the same calls on the same start state give the same state (see Snapshot).
+// gripper, grasp and release of a cube, and a manual push on the grid. the robot is the physical
+// panda of engine/execute (execute::PhysicalArm): every move is a joint path timed within the
+// published limits that the motors follow, the hand's motor closes the fingers with its force and
+// a cube is held only by the pads' friction. the world only advances inside these calls: the same
+// calls on the same start state give the same state (see Snapshot).
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "engine/execute/physical_arm.h"
 #include "engine/robot/inverse_kinematics.h"
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
@@ -28,9 +31,10 @@ struct PushResult;
 namespace pushtamp::teleop {
 
 struct TeleopOptions {
-  // joint speed of every move, as a fraction of each joint's urdf velocity limit
+  // joint speed of every move, as a fraction of each joint's velocity limit (robot.json, the
+  // urdf's); the acceleration is execute.json's fraction of the limits
   double speed_fraction = 0.5;
-  // simulated steps after every move, so what the arm set moving goes on moving a little
+  // simulated steps after every move with the arm holding still, so what it set moving goes on
   int settle_steps = 0;
   // a cartesian jog is refused when ik would move any joint more than this (a jump to another
   // branch); the seed is the current configuration and ik makes no random restarts
@@ -42,6 +46,11 @@ struct TeleopOptions {
   double open_finger_m = 0.04;
   // simulated seconds a released cube gets to come to rest
   double release_settle_s = 1.0;
+  // the collision reflex: the contact force on the robot, averaged over 50 ms, that stops a move
+  // (force_limit); the hand's own squeeze on the cube between its pads does not count. 0: none.
+  // higher than the plans' 20 N (robot.json), which a teleoperated push of one cube passes
+  // (docs/record.md)
+  double collision_force_n = 60.0;
   robot::IkOptions ik;
   TeleopOptions() {
     ik.max_attempts = 1;
@@ -49,7 +58,9 @@ struct TeleopOptions {
   }
 };
 
-// what one call did
+// what one call did. a failure the physical arm reports (execute/failure.h) is !ok with reason
+// "NAME: what" ("tracking_error: ...", "force_limit: ...", "slip: ...", "dropped: ...",
+// "grasp_missed: ..."); the robot then recovers where it stopped and takes the next call
 struct MoveResult {
   bool ok = false;
   std::string reason;  // why not, when !ok
@@ -60,7 +71,9 @@ class Teleop {
  public:
   // a world from the scene with the robot at the scene's start configuration
   Teleop(const robot::RobotModel& model, const scene::Scene& scene, const TeleopOptions& options = {});
-  // a world from a snapshot (the held block attached where the snapshot has it)
+  // a world from a snapshot; a held block is held by friction: the cube where the scene has it,
+  // the fingers at the snapshot's opening, the hand's motor closed with its force for 0.1 s (the
+  // grip built up; those steps are not counted in time_s). throws when the fingers cannot hold it
   Teleop(const robot::RobotModel& model, const Snapshot& snapshot, const TeleopOptions& options = {});
   ~Teleop();
   Teleop(const Teleop&) = delete;
@@ -72,15 +85,18 @@ class Teleop {
   MoveResult JogTool(const Eigen::Vector3d& dp_W, double dyaw_rad);
   // the arm to q_arm (7 values, clamped) in one joint-space move
   MoveResult MoveArmTo(const Eigen::VectorXd& q_arm);
-  // the fingers to an opening (each finger from the centre, clamped to the joint's limits); while
-  // closing they stop where they touch a cube between them
+  // the fingers to an opening (each finger from the centre, clamped to the joint's limits) at the
+  // hand's speed; while closing they stop on whatever they meet (a cube between them is squeezed
+  // with the grasp force, but not held: Grasp is)
   MoveResult SetGripper(double finger_m);
   MoveResult Open() { return SetGripper(options_.open_finger_m); }
   MoveResult Close() { return SetGripper(0.0); }
-  // closes on the cube between the fingers and attaches it to the hand; fails (and moves nothing)
-  // when no cube is between them or one is already held
+  // closes the fingers with the hand's motor on the cube between them until the pads stop and the
+  // grip builds up (execute::PhysicalArm::Grasp); from then on the cube is held by friction alone.
+  // refused, moving nothing, when no cube is between the pads (CubeBetweenFingers) or one is
+  // held; grasp_missed when the fingers closed past it
   MoveResult Grasp();
-  // detaches the held cube, opens the fingers and lets the cube settle
+  // opens the fingers and lets the cube settle (at most release_settle_s)
   MoveResult Release();
   // simulated steps with the arm still
   MoveResult Wait(int steps);
@@ -99,29 +115,40 @@ class Teleop {
 
   const robot::RobotModel& model() const { return model_; }
   const TeleopOptions& options() const { return options_; }
+  // the joints as measured (the snapshot's until the world is stepped); jogs start from the command
   const Eigen::VectorXd& q() const { return q_; }
+  // where the motors are commanded to hold the arm (the finger entry: the hand's goal)
+  const Eigen::VectorXd& q_commanded() const { return arm_->commanded(); }
   Eigen::VectorXd q_arm() const { return model_.ArmPositions(q_); }
   double finger_m() const { return model_.finger >= 0 ? q_[model_.finger] : 0.0; }
   Eigen::Isometry3d ToolPose() const { return model_.ToolPose(q_); }
   const std::optional<Held>& held() const { return held_; }
   double time_s() const { return time_s_; }
-  sim::World& world() { return *world_; }
-  const sim::World& world() const { return *world_; }
+  sim::World& world() { return arm_->world(); }
+  const sim::World& world() const { return arm_->world(); }
+  const execute::PhysicalArm& arm() const { return *arm_; }
   // the scene as simulated now
   scene::Scene Scene() const;
 
  private:
   void Build(const Snapshot& snapshot);
-  // joint-space move to q_full over as many steps as the speed limit needs
+  // joint-space move of the arm to q_full's arm entries, timed within the limits
   MoveResult MoveTo(const Eigen::VectorXd& q_full);
+  // runs `motion` on the arm: the steps it took, a failure as the result (then the arm recovers)
+  template <typename F>
+  MoveResult Run(F motion);
+  // steps with the arm holding still until the fingers reach the hand's goal or stop
+  bool StepFingers(const std::string& phase);
   // the finger opening at which the pads touch `block`, if it lies between them
   std::optional<double> ContactOpening(const scene::Box& block) const;
 
   const robot::RobotModel& model_;
   TeleopOptions options_;
   robot::InverseKinematics ik_;
+  execute::ExecuteConfig config_;  // execute.json's, at speed_fraction of the velocity limits
   scene::Scene scene_;  // static parts and the start poses; blocks read back on demand
-  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<execute::PhysicalArm> arm_;
+  Snapshot start_;      // what the world was built from: the state until it is stepped
   Eigen::VectorXd q_;
   std::optional<Held> held_;
   double time_s_ = 0.0;

@@ -45,8 +45,13 @@ int main(int argc, char** argv) {
     fs::copy_file(from, out / "recording-lz4.bag", fs::copy_options::overwrite_existing);
     const std::string info = record::kInfoTopic, actions = record::kActionTopic, scenes = record::kSceneTopic;
     Variant(from, out / "recording-none.bag", [](record::BagMessage&, json&) { return true; });
-    Variant(from, out / "near-version-2.bag", [&](record::BagMessage& m, json& j) {
-      if (m.topic == info) j["version"] = 2;
+    // the kinematic teleop's version (its own error) and one this build does not know
+    Variant(from, out / "near-version-1.bag", [&](record::BagMessage& m, json& j) {
+      if (m.topic == info) j["version"] = 1;
+      return true;
+    });
+    Variant(from, out / "near-version-next.bag", [&](record::BagMessage& m, json& j) {
+      if (m.topic == info) j["version"] = record::kFormatVersion + 1;
       return true;
     });
     Variant(from, out / "near-no-start-state.bag", [&](record::BagMessage& m, json& j) {

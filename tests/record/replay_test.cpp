@@ -72,6 +72,35 @@ TEST(Replay, ATeleoperationDemoReplaysWithEverySnapshotReproduced) {
   std::filesystem::remove(path);
 }
 
+TEST(Replay, ARecordingThatStartsWithACubeInTheHandReplays) {
+  // grasped and lifted before the recording: its start state holds the cube, and the replay's
+  // world is rebuilt from it with the fingers squeezing the cube (no attachment)
+  const auto path = ReplayTemp("pushtamp_replay_held.bag");
+  ActionContext context;
+  teleop::Teleop t(Model(), Cubes({{0.5, 0.0}}));
+  for (const nlohmann::json& a : testing::PickSession(t.q())) {
+    Apply(t, a, "session", context);
+    if (a["type"] == "grasp") break;
+  }
+  ASSERT_TRUE(t.held());
+  ASSERT_TRUE(t.JogTool(Eigen::Vector3d(0, 0, 0.03), 0.0).ok);
+  {
+    Recorder r(path, t, context);
+    ASSERT_TRUE(t.held());
+    EXPECT_TRUE(r.Apply(JogToolAction(Eigen::Vector3d(0, 0.04, 0.01), 0.1)).ok);
+    EXPECT_TRUE(r.Apply(ReleaseAction()).ok);
+    r.Close();
+  }
+  const Recording rec = ReadRecording(path, Model());
+  ASSERT_TRUE(rec.start.held);
+  EXPECT_NEAR(rec.snapshots[0].scene.blocks[0].p_WB.y(), 0.04, 3e-3);  // carried in the hand
+  const ReplayReport report = Replay(path, Model(), context);
+  EXPECT_TRUE(report.reproduced) << report.ToJson().dump();
+  EXPECT_EQ(report.max_position_error_m, 0.0);
+  EXPECT_EQ(report.max_joint_error_rad, 0.0);
+  std::filesystem::remove(path);
+}
+
 TEST(Replay, AChangedSnapshotIsReportedAsNotReproduced) {
   const auto path = ReplayTemp("pushtamp_replay_src.bag");
   const auto tampered = ReplayTemp("pushtamp_replay_tampered.bag");
@@ -138,6 +167,16 @@ TEST(Replay, BadRecordingsNameTheFile) {
     return true;
   });
   expect(field, "action 3: field 'dp_m'");
+  // a recording of the kinematic teleop (version 1): told to record again
+  const auto old = ReplayTemp("pushtamp_replay_version1.bag");
+  CopyBag(path, old, [](BagMessage& m) {
+    if (m.topic != kInfoTopic) return true;
+    nlohmann::json j = nlohmann::json::parse(m.text);
+    j["version"] = 1;
+    m.text = j.dump();
+    return true;
+  });
+  expect(old, "version 1 was recorded with the kinematic teleop");
   // a truncated file
   const auto cut = ReplayTemp("pushtamp_replay_cut.bag");
   {
@@ -146,7 +185,7 @@ TEST(Replay, BadRecordingsNameTheFile) {
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() * 2 / 3);
   }
   expect(cut, "not a readable ros bag");
-  for (const auto& p : {path, other, dropped, garbled, field, cut}) std::filesystem::remove(p);
+  for (const auto& p : {path, other, dropped, garbled, field, old, cut}) std::filesystem::remove(p);
 }
 
 TEST(Replay, AManualPushReplaysInBullet) {
