@@ -13,7 +13,7 @@
 
 namespace pushtamp::teleop {
 
-// the block held in the hand: its pose in the tool frame
+// the block held in the hand (between the pads): its pose in the tool frame
 struct Held {
   std::string block;
   Eigen::Isometry3d X_TB = Eigen::Isometry3d::Identity();
@@ -21,10 +21,11 @@ struct Held {
 
 // everything the next call depends on: the scene (block and wall poses as simulated), the robot's
 // full configuration and the held block. a world rebuilt from a snapshot (Teleop(model, snapshot))
-// behaves like a fresh world: bodies at rest.
+// behaves like a fresh world: bodies at rest, the motors holding q, a held block squeezed by the
+// fingers at their opening in q (held by friction, not attached).
 struct Snapshot {
   scene::Scene scene;
-  Eigen::VectorXd q;  // the tree's full position vector
+  Eigen::VectorXd q;  // the tree's full position vector as measured (the finger joint included)
   std::optional<Held> held;
   double time_s = 0.0;  // simulated time since the teleop session began
 };

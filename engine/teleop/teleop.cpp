@@ -58,25 +58,27 @@ Teleop::Teleop(const robot::RobotModel& model, const Snapshot& snapshot, const T
 Teleop::~Teleop() = default;
 
 void Teleop::Build(const Snapshot& snapshot) {
-  scene_ = snapshot.scene;
-  start_ = snapshot;
-  arm_ = std::make_unique<execute::PhysicalArm>(model_, scene_, config_, snapshot.q);
+  auto arm = std::make_unique<execute::PhysicalArm>(model_, snapshot.scene, config_, snapshot.q);
   // a teleoperator touches and pushes cubes on purpose: no contact rules, but the collision
   // reflex (the contact force on the robot, the grip's own squeeze aside) and the tracking of
   // every joint stop it as they would the real robot; the held cube is watched
-  arm_->set_watch_contacts(false);
-  arm_->set_force_limit_n(options_.collision_force_n);
-  q_ = snapshot.q;
-  held_ = snapshot.held;
-  if (held_) {
+  arm->set_watch_contacts(false);
+  arm->set_force_limit_n(options_.collision_force_n);
+  if (snapshot.held) {
     // the cube between the pads where the scene has it, the fingers at the snapshot's opening:
     // the hand's motor closes on it with its force and the grip builds up
-    if (!arm_->Hold(held_->block, "hold " + held_->block)) {
-      const execute::FailureEvent& f = arm_->failures().front();
-      throw Error("teleop: the snapshot holds " + held_->block + " but the fingers do not: " +
+    if (!arm->Hold(snapshot.held->block, "hold " + snapshot.held->block)) {
+      const execute::FailureEvent& f = arm->failures().front();
+      throw Error("teleop: the snapshot holds " + snapshot.held->block + " but the fingers do not: " +
                   execute::ToString(f.kind) + ": " + f.what);
     }
   }
+  // nothing changed until the new world stands
+  arm_ = std::move(arm);
+  scene_ = snapshot.scene;
+  start_ = snapshot;
+  q_ = snapshot.q;
+  held_ = snapshot.held;
   time_s_ = snapshot.time_s;
   stepped_ = false;
 }

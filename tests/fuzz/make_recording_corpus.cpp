@@ -3,6 +3,10 @@
 // (so mutations reach the json), and near-misses of it, each uncompressed. built on demand only:
 //   ninja -C build fuzz_recording_corpus
 //   build/tests/fuzz/fuzz_recording_corpus REC.bag tests/fuzz/corpus/recording
+// the seeds' recording (demo bag version 2, the physical teleop):
+//   build/app/pushtamp scene --generate uniform --blocks 1 --seed 2 --out S.json
+//   echo '{"type": "gripper", "finger_m": 0.04}' > A.jsonl
+//   build/app/pushtamp teleop S.json --script A.jsonl --record REC.bag
 #include <cstdio>
 #include <filesystem>
 #include <functional>

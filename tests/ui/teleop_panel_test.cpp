@@ -199,7 +199,9 @@ TEST(TeleopPanel, AGamepadJogsGraspsAndReleases) {
   ASSERT_TRUE(rec.snapshots[36].held);
   EXPECT_NEAR(rec.snapshots[36].scene.blocks[0].p_WB.z(), 0.055, 2e-3);
   EXPECT_FALSE(rec.snapshots[37].held);
-  EXPECT_NEAR(model.ArmPositions(rec.snapshots[39].q)[1] - model.ArmPositions(rec.snapshots[37].q)[1], M_PI / 180.0, 1e-6);
+  // two half-degree jogs of joint 2: the snapshots hold the joints as measured, which follow the
+  // motors' command within their tracking (1.3e-5 rad here)
+  EXPECT_NEAR(model.ArmPositions(rec.snapshots[39].q)[1] - model.ArmPositions(rec.snapshots[37].q)[1], M_PI / 180.0, 1e-4);
   for (const auto& p : {scene, script, bag}) fs::remove(p);
 #endif
 }
