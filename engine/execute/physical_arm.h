@@ -38,6 +38,7 @@ class PhysicalArm {
   // the cube the hand is about to grasp, holds or has just released: the hand and the pads may
   // touch it ("" for none). a cube released stays watched until the target changes: if it moves
   // beyond the neighbour tolerance (dragged by a pad, lifted with the hand) the release failed
+  // (a contact rule: off with set_watch_contacts(false), as for the teleop)
   void set_target(const std::string& block);
   // the held cube may rest on the plate's top face (the end of a place)
   void set_placing(bool placing) { placing_ = placing; }
@@ -58,12 +59,22 @@ class PhysicalArm {
   // closes the fingers at the hand's speed with its grasp force until they stop; grasp missed when
   // they closed past the cube's width or the cube is not between the pads
   bool Grasp(const std::string& block, const std::string& phase);
+  // a cube already between the pads (a world rebuilt while holding it): the hand's motor commanded
+  // closed with its grasp force and the grip built up with the arm still, then held as after a
+  // Grasp; grasp missed as there
+  bool Hold(const std::string& block, const std::string& phase);
   // opens the fingers to opening_m (per finger)
   bool Release(double opening_m, const std::string& phase);
   // a cube watched by WatchNeighbours moved beyond the neighbour tolerance
   bool CheckNeighbours(const std::string& phase);
   // physics with the arm holding still, then the scene as bullet has it
   void Settle();
+  // the same for at most max_time_s, until the cubes and walls are still
+  sim::SettleResult Settle(double max_time_s);
+  // the robot's error recovery: the failures cleared, the arm commanded to hold where it stopped
+  // (the hand keeps its command); a dropped cube is no longer held, one that slipped is held where
+  // it is now. a teleoperator goes on after a failure, a plan does not (tamp::ExecutePlan)
+  void Recover();
   void ReadBack(scene::Scene& scene) const;
 
   bool failed() const { return !failures_.empty(); }
@@ -77,6 +88,7 @@ class PhysicalArm {
   double pad_gap_m() const;         // between the two fingers' frames along the closing axis, measured
   const Eigen::VectorXd& commanded() const { return q_cmd_; }
   sim::World& world() { return *world_; }
+  const sim::World& world() const { return *world_; }
   const robot::RobotModel& model() const { return model_; }
   const ExecuteConfig& config() const { return config_; }
 
@@ -92,6 +104,8 @@ class PhysicalArm {
   enum class BodyKind { kFloor, kWall, kBlock, kPlate, kRobot, kGripper };
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
+  void WatchRise();
+  bool TakeHold(const std::string& block, double width_m, const std::string& phase);
   void WatchHeld(const std::string& phase);
   // the cube the hand let go must stay where it was let go (within the neighbour tolerance)
   void WatchReleased(const std::string& phase);
