@@ -37,6 +37,10 @@ struct ExecuteConfig {
   double drop_distance_m = 0.02;  // the cube this far from where the hand held it: dropped
   double neighbour_tolerance_m = 0.002, neighbour_tolerance_rad = 0.02;
   double settle_s = 1.0;  // physics after the last step before the cubes are counted
+  // set in code, not in execute.json: > 0 records the run's ExecutionTrace at this simulated rate
+  // (engine/execute/trace.h; the studio asks for it). off (0) by default: evaluate and the
+  // benchmarks record nothing
+  double trace_rate_hz = 0.0;
 };
 
 // errors name the file and the field

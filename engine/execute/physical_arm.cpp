@@ -126,6 +126,8 @@ Eigen::Isometry3d PhysicalArm::ToolPose() const { return model_.tree.LinkPose(wo
 
 void PhysicalArm::Fail(Failure kind, const std::string& what) {
   failures_.push_back(FailureEvent{kind, what, world_->time_s()});
+  // the moment of the failure, for a replay to stop at
+  if (trace_) trace_->SampleNow(*world_, last_phase_, trace_action_);
 }
 
 void PhysicalArm::WatchNeighbours() {
@@ -257,6 +259,10 @@ bool PhysicalArm::StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_
   world_->Step(1);
   ++steps_;
   q_cmd_ = q;
+  if (trace_) {
+    if (phase != last_phase_) last_phase_ = phase;  // what a failure's frame is named after
+    Trace(phase);
+  }
   // tracking and effort of the arm
   const Eigen::VectorXd& measured = world_->robot_positions();
   const Eigen::VectorXd effort = world_->RobotEfforts();
@@ -400,12 +406,30 @@ void PhysicalArm::StepHolding() {
   world_->DriveRobot(q_cmd_, Eigen::VectorXd::Zero(q_cmd_.size()));
   world_->Step(1);
   ++steps_;
+  Trace(last_phase_.empty() ? "holding" : last_phase_);
 }
 
 void PhysicalArm::Settle() {
   const Eigen::VectorXd hold = q_cmd_;
   world_->DriveRobot(hold, Eigen::VectorXd::Zero(hold.size()));
-  world_->Settle(config_.settle_s);
+  if (!trace_) {
+    world_->Settle(config_.settle_s);
+    return;
+  }
+  trace_action_ = -1;
+  world_->Settle(config_.settle_s, sim::kSettleSpeedTolerance_mps, [this] { Trace("settle"); });
+}
+
+void PhysicalArm::StartTrace(double rate_hz) {
+  trace_ = std::make_unique<TraceRecorder>(rate_hz, scene_);
+  Trace("start");
+}
+
+std::optional<ExecutionTrace> PhysicalArm::TakeTrace() {
+  if (!trace_) return std::nullopt;
+  std::optional<ExecutionTrace> out = trace_->Finish(*world_, failures_);
+  trace_.reset();
+  return out;
 }
 
 void PhysicalArm::ReadBack(scene::Scene& scene) const { world_->ReadBack(scene); }

@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 
 #include "engine/execute/execute_config.h"
 #include "engine/execute/failure.h"
+#include "engine/execute/trace.h"
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
 #include "engine/sim/world.h"
@@ -62,6 +64,14 @@ class PhysicalArm {
   void Settle();
   void ReadBack(scene::Scene& scene) const;
 
+  // records every step from now on into a trace at rate_hz of simulated time (a frame now first)
+  void StartTrace(double rate_hz);
+  // the plan step the frames recorded from now on belong to (-1: none)
+  void set_trace_action(int action) { trace_action_ = action; }
+  // the trace so far, ended with a frame of the world now and the first failure marked; none when
+  // StartTrace was not called. once: recording stops
+  std::optional<ExecutionTrace> TakeTrace();
+
   bool failed() const { return !failures_.empty(); }
   const std::vector<FailureEvent>& failures() const { return failures_; }
   const std::string& held() const { return held_; }
@@ -85,6 +95,9 @@ class PhysicalArm {
   bool StepTo(const Eigen::VectorXd& q_des, const Eigen::VectorXd& v_des, const std::string& phase);
  private:
   void Fail(Failure kind, const std::string& what);
+  void Trace(const std::string& phase) {
+    if (trace_) trace_->Sample(*world_, phase, trace_action_);
+  }
   enum class BodyKind { kFloor, kWall, kBlock, kPlate, kRobot, kGripper };
   BodyKind KindOf(const std::string& body) const;
   void WatchContacts(const std::string& phase);
@@ -116,6 +129,9 @@ class PhysicalArm {
   bool watch_contacts_ = true;
   double force_limit_n_ = 0.0;
   std::deque<double> recent_force_n_;  // the contact force on the robot, the last steps
+  std::unique_ptr<TraceRecorder> trace_;  // null unless StartTrace
+  int trace_action_ = -1;
+  std::string last_phase_;  // what StepHolding's frames are named after
 };
 
 }  // namespace pushtamp::execute

@@ -180,6 +180,7 @@ StepStatus HybridPlanner::StepStage() {
     case Stage::kExecute: {
       execute::ExecuteConfig how = execute::DefaultExecuteConfig();
       if (config_.execution) how.mode = *config_.execution;
+      how.trace_rate_hz = config_.trace_rate_hz;
       execution_ = tamp::ExecutePlan(oracle_.model(), truth_, last_solve_, oracle_.motion(), how);
       truth_ = scene_ = execution_->scene_after;
       // the execution is part of the budget: a run that went over it is no success

@@ -32,6 +32,9 @@ struct HybridConfig {
   bool execute = true;     // run the final plan in bullet (false: SOLVED when a plan is found)
   // how: physical or kinematic (engine/execute); unset: assets/config/execute.json's mode
   std::optional<execute::ExecutionMode> execution;
+  // > 0: the execution records its trace at this simulated rate (execution()->trace; the
+  // studio's run replays it). 0: none (evaluate and the benchmarks pay nothing)
+  double trace_rate_hz = 0.0;
 };
 
 // what the next step() does
@@ -92,6 +95,7 @@ class HybridPlanner {
   // the solver's last result (the plan once solvable) and how many times it was asked
   const tamp::SolveResult& last_solve() const { return last_solve_; }
   int solves() const { return solves_; }
+  // the final plan's execution once run (with its trace when config.trace_rate_hz asked for it)
   const std::optional<tamp::ExecutionResult>& execution() const { return execution_; }
   int blocks_on_plate() const { return execution_ ? execution_->blocks_on_plate : 0; }
   // seconds spent inside initialize() and step() so far (what the budget counts)

@@ -191,12 +191,17 @@ double World::FastestBodySpeed() const {
 }
 
 SettleResult World::Settle(double max_time_s, double speed_tolerance_mps) {
+  return Settle(max_time_s, speed_tolerance_mps, {});
+}
+
+SettleResult World::Settle(double max_time_s, double speed_tolerance_mps, const std::function<void()>& after_step) {
   Impl& w = *impl_;
   SettleResult r;
   constexpr int kQuietStepsNeeded = 12;
   int quiet = 0;
   while (r.simulated_s < max_time_s) {
     Step(1);
+    if (after_step) after_step();
     r.simulated_s += w.options.time_step_s;
     const double fastest = FastestBodySpeed();
     r.max_speed_mps = fastest;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ struct WorldOptions {
   // bullet's iterative solver holds (the pads gave way on lifting, docs/execute.md)
   double finger_mass_kg = 0.2;
 };
+
+// World::Settle's default: every block and wall slower than this is at rest
+inline constexpr double kSettleSpeedTolerance_mps = 1e-3;
 
 // a contact or near-contact between two named bodies; distance < 0 means interpenetration
 struct Contact {
@@ -113,7 +117,9 @@ class World {
   const WorldOptions& options() const;
 
   // step until every block and wall moves slower than the tolerance, or max_time_s passes
-  SettleResult Settle(double max_time_s = 2.0, double speed_tolerance_mps = 1e-3);
+  SettleResult Settle(double max_time_s = 2.0, double speed_tolerance_mps = kSettleSpeedTolerance_mps);
+  // the same, calling after_step after each step (a trace samples the world there)
+  SettleResult Settle(double max_time_s, double speed_tolerance_mps, const std::function<void()>& after_step);
   // the fastest any point of a block or wall moves now (|v| + |omega| * half-diagonal), m/s
   double FastestBodySpeed() const;
 

@@ -41,7 +41,7 @@ namespace internal {
 // sample, a pick attaches the cube to the hand where the plan's grasp has it, contacts up to
 // 2 mm deep are not counted
 ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
-                                 const motion::MotionConfig& motion) {
+                                 const motion::MotionConfig& motion, double trace_rate_hz) {
   constexpr double check_resolution_rad = 0.02, penetration_tolerance_m = 0.002;
   constexpr double grasp_tolerance_m = 0.004, grasp_tolerance_rad = 0.04;
   ExecutionResult out;
@@ -54,6 +54,12 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
   const Eigen::VectorXd home = plan.home.size() ? plan.home : model.FullPositions(
       Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
   world.SetRobotPositions(home);
+  std::optional<execute::TraceRecorder> trace;
+  int action = -1;
+  if (trace_rate_hz > 0.0) {
+    trace.emplace(trace_rate_hz, scene);
+    trace->Sample(world, "start", action);
+  }
   motion::RobotCollisionChecker checker(model, world, motion, home);
   sim::CollisionFilter filter = checker.full_filter();
   filter.max_distance_m = -penetration_tolerance_m;
@@ -77,14 +83,17 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
             std::string who = contacts.empty() ? "self" : contacts[0].body_a + " / " + contacts[0].body_b;
             out.problems.push_back(what + ": collision (" + who + ")");
             out.failures.push_back({execute::Failure::kUnplannedContact, what + ": " + who, world.time_s()});
+            if (trace) trace->SampleNow(world, what, action);
           }
           ++out.collisions;
         }
         world.Step(1);
+        if (trace) trace->Sample(world, what, action);
       }
     }
   };
   for (const PlanStep& s : plan.steps) {
+    ++action;
     const std::string tag = s.action + " " + s.block;
     go(s.to, false, tag + " to");
     go(s.approach, false, tag + " approach");
@@ -100,6 +109,7 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
         std::snprintf(what, sizeof what, ": the block is %.0f mm and %.3f rad from the planned grasp", off_m * 1000.0, off_rad);
         out.problems.push_back(tag + what);
         out.failures.push_back({execute::Failure::kGraspMissed, tag + what, world.time_s()});
+        if (trace) trace->SampleNow(world, tag + " grasp", action);
       } else {
         world.Attach(s.block, model.tool_link, X_TB);
       }
@@ -111,7 +121,13 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
     go(s.approach, true, tag + " retreat");
     go(s.back, true, tag + " back");
   }
-  world.Settle(2.0);
+  action = -1;
+  if (trace) {
+    world.Settle(2.0, sim::kSettleSpeedTolerance_mps, [&] { trace->Sample(world, "settle", action); });
+    out.trace = trace->Finish(world, out.failures);
+  } else {
+    world.Settle(2.0);
+  }
   out.simulated_s = world.time_s();
   world.ReadBack(out.scene_after);
   CountOnPlate(scene.plate, out);
@@ -122,7 +138,9 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
 
 ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
                             const motion::MotionConfig& motion, const execute::ExecuteConfig& config) {
-  if (config.mode == execute::ExecutionMode::kKinematic) return internal::ExecuteKinematic(model, scene, plan, motion);
+  if (config.mode == execute::ExecutionMode::kKinematic) {
+    return internal::ExecuteKinematic(model, scene, plan, motion, config.trace_rate_hz);
+  }
   return internal::ExecutePhysical(model, scene, plan, config);
 }
 
@@ -139,12 +157,15 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
   const Eigen::VectorXd home = plan.home.size() ? plan.home : model.FullPositions(
       Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
   execute::PhysicalArm arm(model, scene, config, home);
+  if (config.trace_rate_hz > 0.0) arm.StartTrace(config.trace_rate_hz);
   auto reversed = [](std::vector<Eigen::VectorXd> p) {
     std::reverse(p.begin(), p.end());
     return p;
   };
-  for (const PlanStep& s : plan.steps) {
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
     const std::string tag = s.action + " " + s.block;
+    arm.set_trace_action(static_cast<int>(i));
     arm.set_target(s.block);
     arm.WatchNeighbours();
     if (s.action == "pick") {
@@ -169,6 +190,7 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
     if (arm.failed() || !out.problems.empty()) break;
   }
   arm.Settle();
+  out.trace = arm.TakeTrace();
   out.simulated_s = arm.simulated_s();
   out.steps = arm.steps();
   out.max_tracking_error_rad = arm.max_tracking_error_rad();

@@ -10,6 +10,7 @@
 
 #include "engine/execute/execute_config.h"
 #include "engine/execute/failure.h"
+#include "engine/execute/trace.h"
 #include "engine/motion/motion_config.h"
 #include "engine/robot/robot_model.h"
 #include "engine/scene/scene.h"
@@ -27,6 +28,9 @@ struct ExecutionResult {
   int steps = 0;                      // physics steps
   double max_tracking_error_rad = 0.0;
   double max_torque_fraction = 0.0;   // the largest arm torque over its limit
+  // the run as bullet had it, when the config asked for one (ExecuteConfig::trace_rate_hz > 0):
+  // its frames' action is the index of the plan step; its last frame is scene_after
+  std::optional<execute::ExecutionTrace> trace;
   bool all_on_plate() const { return blocks_on_plate == static_cast<int>(scene_after.blocks.size()); }
   // the one success rule: every cube on the plate, no failure and no problem at all
   bool succeeded() const { return all_on_plate() && failures.empty() && problems.empty(); }
@@ -47,7 +51,7 @@ ExecutionResult ExecutePlan(const robot::RobotModel& model, const scene::Scene& 
 
 namespace internal {
 ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
-                                 const motion::MotionConfig& motion);
+                                 const motion::MotionConfig& motion, double trace_rate_hz = 0.0);
 ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Scene& scene, const SolveResult& plan,
                                 const execute::ExecuteConfig& config);
 }  // namespace internal

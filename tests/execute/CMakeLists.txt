@@ -1,1 +1,1 @@
-pushtamp_add_test(test_execute SOURCES joint_profile_test.cpp execute_config_test.cpp LIBS pushtamp_execute)
+pushtamp_add_test(test_execute SOURCES joint_profile_test.cpp execute_config_test.cpp trace_test.cpp LIBS pushtamp_execute)

@@ -148,9 +148,12 @@ TEST(HybridPlanner, BadSettingsAndStepBeforeInitializeAreErrors) {
 
 // the execute stage fails when the execution has a problem, and says which: here the cube moved
 // between the plan and its execution (a robot's re-observed scene), so the pick finds it 5 cm
-// from the planned grasp and does not carry it
+// from the planned grasp and does not carry it. asked for a trace, the planner keeps the
+// execution's, with the failure's moment marked (the studio replays it)
 TEST(HybridPlanner, AnExecutionWithAProblemIsAFailureNamingTheProblem) {
-  HybridPlanner planner(*World().oracle, nullptr, HybridConfig{}, 1);
+  HybridConfig config;
+  config.trace_rate_hz = 60.0;
+  HybridPlanner planner(*World().oracle, nullptr, config, 1);
   planner.initialize(pusher::testing::OneBlock(0.5, 0.0));
   ASSERT_EQ(planner.step(), StepStatus::IN_PROGRESS);
   ASSERT_EQ(planner.stage(), Stage::kExecute);
@@ -169,6 +172,14 @@ TEST(HybridPlanner, AnExecutionWithAProblemIsAFailureNamingTheProblem) {
   EXPECT_NE(planner.outcome().find("grasp_missed: pick block_0 grasp: the fingers closed"), std::string::npos)
       << planner.outcome();
   EXPECT_EQ(planner.blocks_on_plate(), 0);
+  const std::optional<execute::ExecutionTrace>& trace = planner.execution()->trace;
+  ASSERT_TRUE(trace.has_value());
+  EXPECT_EQ(trace->rate_hz, 60.0);
+  ASSERT_TRUE(trace->failure_t_s.has_value());
+  EXPECT_EQ(*trace->failure_t_s, planner.execution()->failures.front().t_s);
+  ASSERT_GE(trace->failure_frame, 0);
+  EXPECT_EQ(trace->PhaseOf(trace->frames[trace->failure_frame]), "pick block_0 grasp");
+  EXPECT_GT(trace->frames.back().t_s, *trace->failure_t_s);
 }
 
 // the budget covers the execution too: a clock that stands still until the plan has been executed
@@ -185,6 +196,7 @@ TEST(HybridPlanner, ABudgetSpentDuringTheExecutionIsATimeout) {
     const StepStatus status = planner.search();
     ASSERT_TRUE(planner.execution().has_value()) << planner.outcome();
     EXPECT_TRUE(planner.execution()->succeeded());
+    EXPECT_FALSE(planner.execution()->trace.has_value());  // none unless asked for
     EXPECT_DOUBLE_EQ(planner.elapsed_s(), 100.0);
     if (budget_s < 100.0) {
       EXPECT_EQ(status, StepStatus::TIMEOUT) << planner.outcome();

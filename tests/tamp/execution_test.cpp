@@ -284,6 +284,7 @@ TEST(PhysicalExecution, ACentredGraspHoldsAFreeCubeBetweenThePadsToThePlate) {
   EXPECT_EQ(e.status(), "success");
   EXPECT_EQ(e.blocks_on_plate, 2);
   EXPECT_GT(e.steps, 1000);  // physics ran at 240 Hz through the motions
+  EXPECT_FALSE(e.trace.has_value());  // recorded only when asked for
 }
 
 // the cube moved 5 cm along the pads (clear of the open fingers): the fingers close on nothing
@@ -389,6 +390,137 @@ TEST(PhysicalExecution, APathIntoAWallIsUnplannedContactEvenOneMillimetreDeep) {
   EXPECT_FALSE(e.succeeded());
   EXPECT_EQ(e.status(), "unplanned_contact") << Joined(e.problems);
   EXPECT_TRUE(AnyHas(e.problems, {"wall_y_min"})) << Joined(e.problems);
+}
+
+// --- the trace (ExecuteConfig::trace_rate_hz): what the studio replays ---
+
+// the frames of one phase, e.g. "pick block_1 grasp"
+std::vector<const execute::TraceFrame*> FramesOf(const execute::ExecutionTrace& t, const std::string& phase) {
+  std::vector<const execute::TraceFrame*> out;
+  for (const execute::TraceFrame& f : t.frames) {
+    if (t.PhaseOf(f) == phase) out.push_back(&f);
+  }
+  return out;
+}
+
+// a traced pick and place: frames at 60 Hz of simulated time from 0 to the end, the fingers
+// closing on the cube to its half edge, the cube riding in the hand through the lift and carry,
+// the last frame the scene read back
+TEST(PhysicalExecution, ATraceShowsTheFingersCloseOnTheCubeAndTheCubeRidingInTheHand) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  execute::ExecuteConfig c = Physical();
+  c.trace_rate_hz = 60.0;
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), p.scene, p.plan, motion::DefaultMotionConfig(), c);
+  ASSERT_TRUE(e.succeeded()) << Joined(e.problems);
+  ASSERT_TRUE(e.trace.has_value());
+  const execute::ExecutionTrace& t = *e.trace;
+  const robot::RobotModel& model = TheSolver().model();
+  // the rate: every period from 0, then the end of the run
+  ASSERT_GT(t.frames.size(), 60u);
+  EXPECT_EQ(t.frames.front().t_s, 0.0);
+  EXPECT_NEAR(t.frames.back().t_s, e.simulated_s, 1e-9);
+  for (size_t i = 1; i + 1 < t.frames.size(); ++i) {
+    ASSERT_NEAR(t.frames[i].t_s - t.frames[i - 1].t_s, 1.0 / 60.0, 1e-6) << "frame " << i;
+  }
+  EXPECT_GT(t.frames.back().t_s - t.frames[t.frames.size() - 2].t_s, 0.0);
+  EXPECT_LE(t.frames.back().t_s - t.frames[t.frames.size() - 2].t_s, 1.0 / 60.0 + 1e-6);
+  EXPECT_FALSE(t.failure_t_s.has_value());
+  EXPECT_EQ(t.failure_frame, -1);
+  // the grasp of the first pick: the fingers close until the pads stop on the cube, at its half edge
+  const PlanStep& pick = p.plan.steps[0];
+  const int cube = t.BodyIndex(pick.block);
+  ASSERT_GE(cube, 0);
+  const double half_edge_m = p.scene.FindBlock(pick.block)->size_m.y() / 2.0;
+  const auto grasp = FramesOf(t, "pick " + pick.block + " grasp");
+  ASSERT_GT(grasp.size(), 5u);
+  EXPECT_GT(grasp.front()->q[model.finger], half_edge_m + 0.004);  // open when it began (5 mm beyond)
+  for (size_t i = 1; i < grasp.size(); ++i) {
+    EXPECT_LE(grasp[i]->q[model.finger], grasp[i - 1]->q[model.finger] + 1e-4) << "grasp frame " << i;
+    EXPECT_EQ(grasp[i]->action, 0);
+  }
+  EXPECT_NEAR(grasp.back()->q[model.finger], half_edge_m, 0.001);
+  // the lift and the carries: the cube keeps its place in the hand as the hand moves it away
+  std::vector<const execute::TraceFrame*> held = FramesOf(t, "pick " + pick.block + " lift");
+  for (const std::string& phase : {"pick " + pick.block + " carry", "place " + pick.block + " carry"}) {
+    const auto more = FramesOf(t, phase);
+    held.insert(held.end(), more.begin(), more.end());
+  }
+  ASSERT_GT(held.size(), 30u);
+  const Eigen::Isometry3d X_TB0 = model.ToolPose(held.front()->q).inverse() * held.front()->X_WB[cube];
+  double moved_m = 0.0, highest_m = 0.0;
+  for (const execute::TraceFrame* f : held) {
+    const Eigen::Isometry3d X_TB = model.ToolPose(f->q).inverse() * f->X_WB[cube];
+    EXPECT_LT((X_TB.translation() - X_TB0.translation()).norm(), 0.005) << "t " << f->t_s;
+    moved_m = std::max(moved_m, (f->X_WB[cube].translation() - held.front()->X_WB[cube].translation()).norm());
+    highest_m = std::max(highest_m, f->X_WB[cube].translation().z());
+  }
+  EXPECT_GT(moved_m, 0.1);
+  EXPECT_GT(highest_m, half_edge_m + 0.03);
+  // the last frame is the scene the execution read back
+  for (const scene::Box& b : e.scene_after.blocks) {
+    const int k = t.BodyIndex(b.name);
+    ASSERT_GE(k, 0) << b.name;
+    EXPECT_LT((t.frames.back().X_WB[k].translation() - b.p_WB).norm(), 1e-9) << b.name;
+  }
+}
+
+// a failed run's trace marks the failure's time and goes on through the settle after it
+TEST(PhysicalExecution, AFailedRunsTraceMarksTheFailureAndGoesOnPastIt) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  scene::Scene moved = p.scene;
+  const std::string block = p.plan.steps[0].block;
+  moved.FindBlock(block)->p_WB = Eigen::Vector3d(0.50, 0.0, moved.FindBlock(block)->p_WB.z());  // gone from the grasp
+  execute::ExecuteConfig c = Physical();
+  c.trace_rate_hz = 30.0;
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), moved, p.plan, motion::DefaultMotionConfig(), c);
+  ASSERT_EQ(e.status(), "grasp_missed") << Joined(e.problems);
+  ASSERT_TRUE(e.trace.has_value());
+  const execute::ExecutionTrace& t = *e.trace;
+  ASSERT_TRUE(t.failure_t_s.has_value());
+  EXPECT_EQ(*t.failure_t_s, e.failures.front().t_s);
+  EXPECT_GT(*t.failure_t_s, 0.5);
+  // a frame at the failure's step, in the phase that failed, with the fingers closed on nothing
+  ASSERT_GE(t.failure_frame, 0);
+  const execute::TraceFrame& at = t.frames[t.failure_frame];
+  EXPECT_NEAR(at.t_s, *t.failure_t_s, 1e-9);
+  EXPECT_EQ(t.PhaseOf(at), "pick " + block + " grasp");
+  EXPECT_EQ(at.action, 0);
+  EXPECT_LT(at.q[TheSolver().model().finger], 0.02);
+  // it ends after the failure, with the settle, and at the run's end
+  EXPECT_GT(t.frames.back().t_s, *t.failure_t_s);
+  EXPECT_EQ(t.PhaseOf(t.frames.back()), "settle");
+  EXPECT_NEAR(t.frames.back().t_s, e.simulated_s, 1e-9);
+  // 30 Hz around the failure's frame
+  for (size_t i = 1; i + 1 < t.frames.size(); ++i) {
+    if (static_cast<int>(i) == t.failure_frame || static_cast<int>(i) == t.failure_frame + 1) continue;
+    ASSERT_NEAR(t.frames[i].t_s - t.frames[i - 1].t_s, 1.0 / 30.0, 1e-6) << "frame " << i;
+  }
+}
+
+// the kinematic run traces too: the cube attached in the hand, the last frame its scene
+TEST(Execution, AKinematicRunIsTracedWhenAsked) {
+  const Planned& p = TwoCubes();
+  ASSERT_TRUE(p.plan.solved());
+  execute::ExecuteConfig c = Kinematic();
+  c.trace_rate_hz = 60.0;
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), p.scene, p.plan, motion::DefaultMotionConfig(), c);
+  ASSERT_TRUE(e.succeeded()) << Joined(e.problems);
+  ASSERT_TRUE(e.trace.has_value());
+  const execute::ExecutionTrace& t = *e.trace;
+  EXPECT_NEAR(t.frames.back().t_s, e.simulated_s, 1e-9);
+  const PlanStep& pick = p.plan.steps[0];
+  const int cube = t.BodyIndex(pick.block);
+  const auto carry = FramesOf(t, "pick " + pick.block + " back");
+  ASSERT_FALSE(carry.empty());
+  for (const execute::TraceFrame* f : carry) {
+    const Eigen::Isometry3d X_TB = TheSolver().model().ToolPose(f->q).inverse() * f->X_WB[cube];
+    EXPECT_LT((X_TB.translation() - pick.X_TB.translation()).norm(), 1e-4) << "t " << f->t_s;
+  }
+  for (const scene::Box& b : e.scene_after.blocks) {
+    EXPECT_LT((t.frames.back().X_WB[t.BodyIndex(b.name)].translation() - b.p_WB).norm(), 1e-9) << b.name;
+  }
 }
 
 // the mode is read by name; a wrong one names the choices
