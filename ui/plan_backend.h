@@ -33,6 +33,31 @@ struct Plan {
   std::string summary;
 };
 
+// a plan as physics ran it (engine/execute's trace, the studio's own copy): what the 3d view
+// plays once the plan was executed, instead of the planned trajectory with its cube attached
+struct ExecutedRun {
+  struct Frame {
+    double t_s = 0.0;                     // simulated time
+    Eigen::VectorXd q;                    // the robot's measured full positions (fingers too)
+    std::vector<Eigen::Isometry3d> X_WB;  // every body of `bodies`, in order
+    int phase = -1;                       // index into phases
+    int action = -1;                      // the plan action running (-1: none, the settle)
+  };
+  double rate_hz = 0.0;
+  std::vector<std::string> bodies;  // the cubes, then the walls
+  std::vector<std::string> phases;  // "pick block_1 grasp", ...
+  std::vector<Frame> frames;
+  std::string status;        // "success", a failure's name (e.g. "unplanned_contact"), "not_on_plate"
+  std::string failure;       // "" or e.g. "unplanned_contact in place block_3 lower at 12.4 s"
+  std::string failure_what;  // the failure as the engine words it (which bodies, how far)
+  int failure_frame = -1;    // the first frame at or after the failure
+  scene::Scene scene_after;  // the scene the execution read back (its last frame)
+  // "" for none
+  const std::string& PhaseOf(int frame) const;
+  // the scene with every traced body where the frame has it
+  scene::Scene SceneAt(const scene::Scene& scene, int frame) const;
+};
+
 // the studio's view of the tamp solver; the adapter is compiled in once engine/tamp exists
 // a solve is stepped (Start, then Step until it returns true, then Result) so the ui keeps
 // drawing while the solver works

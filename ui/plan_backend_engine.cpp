@@ -47,6 +47,32 @@ Plan PlanFromSolveResult(const tamp::SolveResult& r, const robot::RobotModel& ro
   return plan;
 }
 
+ExecutedRun ExecutedRunFrom(const tamp::ExecutionResult& r) {
+  ExecutedRun run;
+  run.status = r.status();
+  run.scene_after = r.scene_after;
+  if (r.trace) {
+    const execute::ExecutionTrace& t = *r.trace;
+    run.rate_hz = t.rate_hz;
+    run.bodies = t.bodies;
+    run.phases = t.phases;
+    run.frames.reserve(t.frames.size());
+    for (const execute::TraceFrame& f : t.frames) run.frames.push_back({f.t_s, f.q, f.X_WB, f.phase, f.action});
+    run.failure_frame = t.failure_frame;
+  }
+  if (!r.failures.empty()) {
+    const execute::FailureEvent& f = r.failures.front();
+    run.failure_what = f.what;
+    // the phase is what the engine names first ("place block_3 lower: ..."); the trace has it too
+    std::string phase = run.PhaseOf(run.failure_frame);
+    if (phase.empty()) phase = f.what.substr(0, f.what.find(':'));
+    char at[48];
+    std::snprintf(at, sizeof at, " at %.1f s", f.t_s);
+    run.failure = std::string(execute::ToString(f.kind)) + " in " + phase + at;
+  }
+  return run;
+}
+
 namespace {
 
 class EnginePlanBackend : public PlanBackend {

@@ -109,6 +109,9 @@ struct HybridView {
   LiveSolver live;                    // the solver while it works (copied each frame)
   int live_frames_with_plan = 0;      // frames that showed an optimistic plan during a solve
   std::vector<std::string> stages;    // every stage stepped, in order
+  // once the plan was executed: "success", a failure's name or "not_on_plate", and the failure as
+  // the timeline names it ("unplanned_contact in place block_3 lower at 12.4 s"; "" for none)
+  std::string execution_status, execution_failure;
 };
 
 }  // namespace pushtamp::ui

@@ -40,6 +40,7 @@ float PusherView::EndProbability(int start_cell, int end_cell) const {
 }
 
 int PlanView::total_steps() const {
+  if (replaying_executed()) return static_cast<int>(executed->frames.size());
   int n = 0;
   for (const auto& a : plan.actions) n += static_cast<int>(a.trajectory.size());
   return n;
@@ -356,6 +357,35 @@ void StudioState::ShowPlan(Plan p, bool play) {
   plan.playing = play && plan.total_steps() > 0;
 }
 
+void StudioState::ShowExecutedPlan(Plan p, ExecutedRun run, bool play) {
+  ShowPlan(std::move(p), false);
+  plan.executed = std::move(run);
+  plan.playing = play && plan.total_steps() > 0;
+  if (plan.replaying_executed()) StepPlan(0);
+}
+
+void StudioState::ShowPlanned(bool planned) {
+  if (!plan.executed || planned == plan.planned) return;
+  plan.planned = planned;
+  plan.step = 0;
+  plan.playing = false;
+  plan.play_accumulator = 0.0;
+  if (plan.total_steps() > 0) StepPlan(0);
+  log.Info(std::string("3d view: playing the ") + plan.replay_label() + " run");
+}
+
+bool StudioState::JumpToFailure() {
+  if (!plan.executed || plan.executed->failure_frame < 0) {
+    log.Warning("no failure to show: the plan's execution did not fail");
+    return false;
+  }
+  ShowPlanned(false);
+  plan.playing = false;
+  plan.step = 0;
+  StepPlan(plan.executed->failure_frame);
+  return true;
+}
+
 void StudioState::StepPlan(int delta) {
   const int total = plan.total_steps();
   if (total == 0) {
@@ -363,6 +393,12 @@ void StudioState::StepPlan(int delta) {
     return;
   }
   plan.step = std::clamp(plan.step + delta, 0, total - 1);
+  if (plan.replaying_executed()) {
+    // the frame's action (the settle at the end belongs to none: the last one stays selected)
+    const int a = plan.executed->frames[plan.step].action;
+    if (a >= 0 && a < static_cast<int>(plan.plan.actions.size())) plan.action = a;
+    return;
+  }
   // the action that owns this step
   int n = 0;
   for (int i = 0; i < static_cast<int>(plan.plan.actions.size()); ++i) {
@@ -386,7 +422,9 @@ void StudioState::TogglePlay() {
 
 void StudioState::AdvancePlayback(float dt_s) {
   if (!plan.playing) return;
-  plan.play_accumulator += dt_s * config.playback_steps_per_s;
+  // an executed run plays in simulated time, a planned trajectory at the config's steps a second
+  const double rate = plan.replaying_executed() ? plan.executed->rate_hz : config.playback_steps_per_s;
+  plan.play_accumulator += dt_s * rate;
   const int steps = static_cast<int>(plan.play_accumulator);
   if (steps <= 0) return;
   plan.play_accumulator -= steps;
@@ -395,6 +433,10 @@ void StudioState::AdvancePlayback(float dt_s) {
 }
 
 Eigen::VectorXd StudioState::DisplayedRobotPositions() const {
+  if (plan.replaying_executed()) {
+    const Eigen::VectorXd& q = plan.executed->frames[std::clamp(plan.step, 0, plan.total_steps() - 1)].q;
+    return q.size() == robot.tree.num_positions() ? q : robot_q;
+  }
   int n = 0;
   for (const auto& a : plan.plan.actions) {
     for (const auto& q : a.trajectory) {
@@ -405,6 +447,7 @@ Eigen::VectorXd StudioState::DisplayedRobotPositions() const {
 }
 
 scene::Scene StudioState::DisplayedScene() const {
+  if (plan.replaying_executed()) return plan.executed->SceneAt(scene, std::clamp(plan.step, 0, plan.total_steps() - 1));
   scene::Scene shown = scene;
   if (plan.plan.actions.empty() || plan.action < 0) return shown;
   // replay the actions up to the current step: which block is held, where placed ones stand

@@ -56,10 +56,18 @@ struct HoveredPixel {
 struct PlanView {
   Plan plan;
   int action = -1;  // the selected action, -1 = none
-  int step = 0;     // trajectory step over all actions
+  int step = 0;     // trajectory step over all actions, or the executed run's frame
   bool playing = false;
   double play_accumulator = 0.0;
+  // the plan as physics ran it (a hybrid run's execution, with its trace): while it has frames and
+  // `planned` is off, playback runs through its frames instead of the planned trajectory
+  std::optional<ExecutedRun> executed;
+  bool planned = false;  // with an executed run: play the planned trajectory instead
+  bool replaying_executed() const { return executed && !executed->frames.empty() && !planned; }
+  // the executed run's frames, or the trajectory's steps
   int total_steps() const;
+  // what plays: "executed (physics)" or "planned"
+  const char* replay_label() const { return replaying_executed() ? "executed (physics)" : "planned"; }
 };
 
 struct MetricsTable;  // ui/metrics_csv.h
@@ -140,6 +148,7 @@ class StudioState {
   // ---- the 3d view ----
   OrbitCamera view_camera;
   int view_renders = 0;  // how many times the 3d view was rendered (skipped while nothing changed)
+  std::string view_replay_label;  // what the 3d view said plays, last frame ("" with no plan)
 
   // ---- what the panels drew last frame (scripts and tests aim at these) ----
   std::optional<HoveredPixel> hovered_pixel;
@@ -167,6 +176,14 @@ class StudioState {
   void CommitPush(const PushOutcome& outcome, const std::string& label);
   // shows a plan for the current scene and plays it from the start
   void ShowPlan(Plan plan, bool play);
+  // the same for a plan that was executed: its trace plays (from the current scene, the one the
+  // execution started from), the planned trajectory one click away (ShowPlanned)
+  void ShowExecutedPlan(Plan plan, ExecutedRun run, bool play);
+  // with an executed plan: play the planned trajectory (true) or the executed physics (false),
+  // from the start, paused
+  void ShowPlanned(bool planned);
+  // pauses the executed run at its failure's frame; false (and a warning) when none failed
+  bool JumpToFailure();
   bool UndoPush();
   void Select(const std::string& body);  // "" clears
   // the box of a block, wall or the plate by name; nullptr if none
@@ -179,10 +196,12 @@ class StudioState {
   void TogglePlay();
   void AdvancePlayback(float dt_s);
 
-  // what the 3d view draws: the plan's trajectory at the current step, else robot_q
+  // what the 3d view draws: the executed run's measured joints at the current frame, else the
+  // plan's trajectory at the current step, else robot_q
   Eigen::VectorXd DisplayedRobotPositions() const;
-  // the scene as the 3d view draws it: with a plan, blocks picked so far ride in the hand or
-  // stand where they were placed at the current step
+  // the scene as the 3d view draws it: replaying an executed run, every cube and wall where bullet
+  // had it at the frame; with a plan, blocks picked so far ride in the hand or stand where they
+  // were placed at the current step
   scene::Scene DisplayedScene() const;
 
  private:

@@ -2,6 +2,7 @@
 // copy of the world without touching the scene, then applied; a hybrid run stepped stage by
 // stage to every cube on the plate, with the solver's optimistic plan shown while it solved.
 // the background jobs run for real (engine/pusher, engine/hybrid on worker threads).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/error.h"
+#include "engine/scene/scene_json.h"
 #include "ui/headless.h"
 #include "ui/metrics_csv.h"
 #include "ui/script.h"
@@ -169,6 +171,69 @@ TEST(Workstation, ProposalsArePreviewedWithoutChangingTheSceneThenApplied) {
   EXPECT_TRUE(SameBlocks(s.scene, before));
 }
 
+// a hybrid run's execution plays in the 3d view as physics had it: at the trace's last frame
+// the view shows the scene the execution read back, mid-carry the held cube where bullet had it,
+// between the pads; the planned trajectory is a click away and ends elsewhere (the plan's poses)
+void ExpectTheExecutedPhysicsPlays(Rig& r) {
+  StudioState& st = r.studio->state();
+  ASSERT_TRUE(st.plan.executed.has_value());
+  ASSERT_TRUE(st.plan.replaying_executed());
+  const ExecutedRun& run = *st.plan.executed;
+  ASSERT_GT(run.frames.size(), 60u);
+  EXPECT_EQ(st.plan.total_steps(), static_cast<int>(run.frames.size()));
+  r.Play(R"({"steps": [{"do": "show_panel", "title": "Plan"}]})");
+  st.plan.playing = false;
+  // the last frame: the execution's scene after, every cube
+  st.StepPlan(st.plan.total_steps());
+  r.Frame();
+  const scene::Scene last = st.DisplayedScene();
+  ASSERT_EQ(last.blocks.size(), run.scene_after.blocks.size());
+  for (const scene::Box& b : run.scene_after.blocks) {
+    const scene::Box* shown = last.FindBlock(b.name);
+    ASSERT_NE(shown, nullptr) << b.name;
+    EXPECT_LT((shown->p_WB - b.p_WB).norm(), 1e-9) << b.name;
+    EXPECT_LT(shown->q_WB.angularDistance(b.q_WB), 1e-9) << b.name;
+  }
+  EXPECT_EQ(st.view_replay_label.rfind("executed (physics)", 0), 0u) << st.view_replay_label;
+  // mid-carry to the plate: the cube where the trace has it, lifted, between the pads
+  std::vector<int> carry;
+  for (int k = 0; k < static_cast<int>(run.frames.size()); ++k) {
+    const std::string& phase = run.PhaseOf(k);
+    if (phase.rfind("place ", 0) == 0 && phase.size() > 6 && phase.compare(phase.size() - 6, 6, " carry") == 0) {
+      carry.push_back(k);
+    }
+  }
+  ASSERT_FALSE(carry.empty());
+  const int mid = carry[carry.size() / 2];
+  const std::string phase = run.PhaseOf(mid);
+  const std::string cube = phase.substr(6, phase.size() - 12);  // "place <cube> carry"
+  const int body = static_cast<int>(std::find(run.bodies.begin(), run.bodies.end(), cube) - run.bodies.begin());
+  ASSERT_LT(body, static_cast<int>(run.bodies.size())) << cube;
+  st.StepPlan(mid - st.plan.step);
+  r.Frame();
+  ASSERT_EQ(st.plan.step, mid);
+  const scene::Box* held = st.DisplayedScene().FindBlock(cube);
+  ASSERT_NE(held, nullptr);
+  EXPECT_LT((held->p_WB - run.frames[mid].X_WB[body].translation()).norm(), 1e-9);
+  EXPECT_GT(held->p_WB.z(), held->size_m.z() / 2.0 + 0.02);
+  const Eigen::VectorXd q = st.DisplayedRobotPositions();
+  EXPECT_TRUE(q.isApprox(run.frames[mid].q, 1e-12));
+  EXPECT_LT((st.robot.ToolPose(q).inverse() * held->X_WB()).translation().norm(), 0.02);
+  EXPECT_NEAR(q[st.robot.finger], held->size_m.y() / 2.0, 0.001);  // the fingers on the cube
+  EXPECT_NE(st.view_replay_label.find(phase), std::string::npos) << st.view_replay_label;
+  // the plan as planned: its own steps, its last one the plan's placed poses (not bullet's)
+  r.ClickByHand("plan.replay.planned");
+  ASSERT_FALSE(st.plan.replaying_executed());
+  st.StepPlan(st.plan.total_steps());
+  r.Frame();
+  EXPECT_EQ(st.view_replay_label.rfind("planned", 0), 0u) << st.view_replay_label;
+  double off_m = 0.0;
+  for (const scene::Box& b : run.scene_after.blocks) off_m = std::max(off_m, (st.DisplayedScene().FindBlock(b.name)->p_WB - b.p_WB).norm());
+  EXPECT_GT(off_m, 1e-6);
+  r.ClickByHand("plan.replay.executed");
+  EXPECT_TRUE(st.plan.replaying_executed());
+}
+
 TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   Rig& r = GetRig();
 #ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
@@ -240,6 +305,54 @@ TEST(Workstation, HybridRunSteppedStageByStageEndsWithEveryCubeOnThePlate) {
   EXPECT_FALSE(r.studio->plan().actions.empty());
   EXPECT_TRUE(r.studio->playing());
   EXPECT_FALSE(SameBlocks(s.scene, initial));
+  r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
+  EXPECT_EQ(s.hybrid.execution_status, "success");
+  EXPECT_EQ(s.hybrid.execution_failure, "");
+  ExpectTheExecutedPhysicsPlays(r);
+}
+
+// a run whose execution fails (one 3 kg cube at friction 0.1: the pads hold 2 x 0.1 x 70 N = 14 N
+// of its 29 N) names its failure on the timeline, and the 3d view jumps to the failure's frame
+TEST(Workstation, AFailedExecutionIsNamedOnTheTimelineAndShownAtItsFrame) {
+  Rig& r = GetRig();
+#ifndef PUSHTAMP_TEST_UI_HAVE_PUSHER
+  ExpectNoPusherPanels(r);
+  GTEST_SKIP() << "NOT RUN: built without engine/pusher and engine/hybrid (PUSHTAMP_UI_WITH_PUSHER)";
+#endif
+  scene::Scene slippery = scene::LoadScene(kScene);
+  slippery.blocks.resize(1);
+  slippery.blocks[0].p_WB.head<2>() = Eigen::Vector2d(0.5, 0.0);
+  slippery.blocks[0].mass_kg = 3.0;
+  slippery.blocks[0].friction = 0.1;
+  const std::string path = (ui_tests::TempDir() / "slippery.json").string();
+  scene::SaveScene(slippery, path);
+  r.Play(R"({"steps": [{"do": "load_scene", "path": ")" + path + R"("},
+           {"do": "hybrid.start", "pusher": "none", "budget_s": 300, "timeout_s": 300},
+           {"do": "hybrid.play", "timeout_s": 300}, {"do": "frames", "count": 2}]})");
+  StudioState& s = r.studio->state();
+  ASSERT_TRUE(s.hybrid.done);
+  EXPECT_FALSE(s.hybrid.success);
+  ASSERT_EQ(s.hybrid.stages.back(), "execute") << s.hybrid.outcome;
+  EXPECT_TRUE(s.hybrid.execution_status == "slip" || s.hybrid.execution_status == "dropped") << s.hybrid.execution_status;
+  // "slip in pick block_0 lift at 7.9 s"
+  const std::string& named = s.hybrid.execution_failure;
+  EXPECT_EQ(named.rfind(s.hybrid.execution_status + " in ", 0), 0u) << named;
+  EXPECT_NE(named.find(" block_0 "), std::string::npos) << named;
+  EXPECT_NE(named.find(" at "), std::string::npos) << named;
+  ASSERT_NE(r.studio->widgets().Find("hybrid.execution"), nullptr);
+  ASSERT_TRUE(s.plan.executed.has_value());
+  const ExecutedRun& run = *s.plan.executed;
+  ASSERT_GE(run.failure_frame, 0);
+  EXPECT_EQ(named, run.failure);
+  EXPECT_EQ(run.failure.find(run.PhaseOf(run.failure_frame)), s.hybrid.execution_status.size() + 4) << run.failure;
+  // the jump: paused at the failure's frame, the cube out of its place in the hand
+  r.ClickByHand("hybrid.failure");
+  EXPECT_FALSE(s.plan.playing);
+  EXPECT_EQ(s.plan.step, run.failure_frame);
+  EXPECT_TRUE(s.plan.replaying_executed());
+  r.Frame();
+  EXPECT_NE(s.view_replay_label.find(run.PhaseOf(run.failure_frame) + "  (the failure)"), std::string::npos)
+      << s.view_replay_label;
   r.Play(R"({"steps": [{"do": "wait_idle", "timeout_s": 60}]})");
 }
 

@@ -1,7 +1,8 @@
 // the hybrid panel: the paper's loop (solve; while unsolvable: propose, push, solve; then
 // execute) on a copy of the scene, one stage per Step on a worker thread, or played to the end;
 // a timeline of the pushes with thumbnails; the solver's optimistic plan, stream plan and
-// bindings while it works; on success the final pick-and-place plays in the 3d view
+// bindings while it works; once the plan was executed, its run as physics had it (the trace)
+// plays in the 3d view, and a failed execution names its failure on the timeline
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,8 @@ namespace pushtamp::ui {
 namespace {
 
 const char* kPushers[] = {"learned", "heuristic", "random", "none"};
+// the execution's trace: one frame per drawn frame of the studio (60 Hz), played in real time
+constexpr double kTraceRateHz = 60.0;
 
 // one run: its world (own oracle and gl context), pusher and planner; used by one job at a time
 struct HybridRun {
@@ -30,9 +33,10 @@ struct HybridRun {
 // what the ui shows of a run, taken on the worker after a step
 struct Snapshot {
   HybridView view;
-  bool solved_execution = false;
+  bool executed = false;  // this step ran the plan: its trace replaces the 3d view's plan
   scene::Scene scene_before_execute;
   Plan plan;
+  ExecutedRun run;
 };
 
 Snapshot Take(const HybridRun& run, const std::string& last_stage, const scene::Scene* before_execute) {
@@ -63,10 +67,16 @@ Snapshot Take(const HybridRun& run, const std::string& last_stage, const scene::
   }
   for (const auto& q : p.proposals()) v.proposals.push_back(ProposalFrom(q));
   if (p.chosen()) v.chosen = CellsOf(*p.chosen());
-  if (before_execute && p.execution()) {
-    s.solved_execution = v.success;
-    s.scene_before_execute = *before_execute;
-    s.plan = PlanFromSolveResult(p.last_solve(), *run.world->world.model);
+  if (p.execution()) {
+    const ExecutedRun executed = ExecutedRunFrom(*p.execution());
+    v.execution_status = executed.status;
+    v.execution_failure = executed.failure;
+    if (before_execute) {
+      s.executed = true;
+      s.scene_before_execute = *before_execute;
+      s.plan = PlanFromSolveResult(p.last_solve(), *run.world->world.model);
+      s.run = executed;
+    }
   }
   return s;
 }
@@ -162,6 +172,24 @@ class HybridPanel : public Panel {
 
   void DrawTimeline(StudioState& s) {
     const HybridView& v = s.hybrid;
+    if (v.pushes.empty() && v.execution_status.empty()) return;
+    DrawPushes(s);
+    if (v.execution_status.empty()) return;
+    // the plan's execution closes the timeline: its outcome, the failure with a jump to it
+    ImGui::Text("%d. execution:", static_cast<int>(v.pushes.size() + 1));
+    ImGui::SameLine();
+    StatusText(s, v.execution_status == "success",
+               v.execution_failure.empty() ? v.execution_status : "failed: " + v.execution_failure);
+    RecordWidget(s, "hybrid.execution");
+    const bool can_jump = s.plan.executed && s.plan.executed->failure_frame >= 0;
+    if (can_jump) {
+      if (ImGui::SmallButton("show failure")) s.JumpToFailure();
+      RecordWidget(s, "hybrid.failure");
+    }
+  }
+
+  void DrawPushes(StudioState& s) {
+    const HybridView& v = s.hybrid;
     if (v.pushes.empty()) return;
     ImGui::Text("pushes:");
     RecordWidget(s, "hybrid.timeline");
@@ -200,6 +228,7 @@ class HybridPanel : public Panel {
     run_ = run;
     const scene::Scene scene = s.scene;
     hybrid::HybridConfig config;
+    config.trace_rate_hz = kTraceRateHz;
     config.budget_s = s.hybrid_settings.budget_s;
     config.max_pushes = s.hybrid_settings.max_pushes;
     std::shared_ptr<LiveSolverBox> live = live_;
@@ -256,10 +285,15 @@ class HybridPanel : public Panel {
     s.hybrid.stages = stages;
     s.log.Info("hybrid: " + snap.view.last_stage + " -> next " + snap.view.next_stage + " (" + snap.view.status + ")" +
                (snap.view.outcome.empty() ? "" : ": " + snap.view.outcome));
-    if (snap.solved_execution) {
-      // the run's scene before its pick-and-place, and the plan playing in the 3d view
-      s.SetScene(snap.scene_before_execute, "hybrid: the scene the pushes left; playing the final plan", false);
-      s.ShowPlan(snap.plan, true);
+    if (snap.executed) {
+      // the run's scene before its pick-and-place, and its execution (the physics) playing in the
+      // 3d view; the planned trajectory is a click away in the plan panel
+      const bool traced = !snap.run.frames.empty();
+      s.SetScene(snap.scene_before_execute,
+                 std::string("hybrid: the scene the pushes left; playing the final plan ") +
+                     (traced ? "as executed (physics)" : "as planned (no trace)"),
+                 false);
+      s.ShowExecutedPlan(snap.plan, snap.run, true);
     }
   }
 

@@ -55,9 +55,12 @@ class PlanPanel : public Panel {
     RecordWidget(s, "plan.step", has_trajectory);
     int step = v.step;
     ImGui::SetNextItemWidth(-1);
-    if (ImGui::SliderInt("##step", &step, 0, std::max(total - 1, 0), "step %d")) s.StepPlan(step - v.step);
+    if (ImGui::SliderInt("##step", &step, 0, std::max(total - 1, 0), v.replaying_executed() ? "frame %d" : "step %d")) {
+      s.StepPlan(step - v.step);
+    }
     RecordWidget(s, "plan.slider", has_trajectory);
     ImGui::EndDisabled();
+    DrawReplay(s);
     ImGui::Separator();
     if (v.plan.actions.empty()) {
       ImGui::TextDisabled(s.solving ? "solving..." : available ? "no plan: press Solve" : "no plan: the solver is not available");
@@ -71,9 +74,14 @@ class PlanPanel : public Panel {
       label += ")##" + std::to_string(i);
       if (ImGui::Selectable(label.c_str(), v.action == i)) {
         v.action = i;
-        // jump to the action's first trajectory step
+        // jump to the action's first trajectory step, or its first executed frame
         int first = 0;
-        for (int k = 0; k < i; ++k) first += static_cast<int>(v.plan.actions[k].trajectory.size());
+        if (v.replaying_executed()) {
+          const auto& frames = v.executed->frames;
+          while (first + 1 < static_cast<int>(frames.size()) && frames[first].action < i) ++first;
+        } else {
+          for (int k = 0; k < i; ++k) first += static_cast<int>(v.plan.actions[k].trajectory.size());
+        }
         if (total > 0) v.step = std::min(first, total - 1);
       }
       RecordWidget(s, "plan.action." + std::to_string(i));
@@ -82,6 +90,35 @@ class PlanPanel : public Panel {
   }
 
  private:
+  // what the 3d view plays: the executed physics or the planned trajectory (a choice once the
+  // plan was executed), the time and phase of the frame shown, the failure and a jump to it
+  static void DrawReplay(StudioState& s) {
+    PlanView& v = s.plan;
+    if (v.plan.actions.empty()) return;
+    if (v.executed && !v.executed->frames.empty()) {
+      int planned = v.planned ? 1 : 0;
+      if (ImGui::RadioButton("executed (physics)", &planned, 0)) s.ShowPlanned(false);
+      RecordWidget(s, "plan.replay.executed");
+      ImGui::SameLine();
+      if (ImGui::RadioButton("planned", &planned, 1)) s.ShowPlanned(true);
+      RecordWidget(s, "plan.replay.planned");
+    }
+    if (v.replaying_executed()) {
+      const ExecutedRun& run = *v.executed;
+      const int k = std::clamp(v.step, 0, static_cast<int>(run.frames.size()) - 1);
+      ImGui::Text("playing: executed (physics)  t %.2f / %.2f s  %s", run.frames[k].t_s, run.frames.back().t_s,
+                  run.PhaseOf(k).c_str());
+      if (!run.failure.empty()) {
+        StatusText(s, false, "failed: " + run.failure);
+        if (ImGui::SmallButton("show failure##plan")) s.JumpToFailure();
+        RecordWidget(s, "plan.failure", run.failure_frame >= 0);
+      }
+    } else {
+      ImGui::Text("playing: planned%s", v.executed ? " (not what physics did)" : "");
+    }
+    RecordWidget(s, "plan.replay");
+  }
+
   LiveSolver live_;
 };
 

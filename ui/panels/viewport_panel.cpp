@@ -2,6 +2,7 @@
 // changed); orbit, pan, zoom; click picks a body, shift+click a push-grid cell
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -71,6 +72,7 @@ class ViewportPanel : public Panel {
     // gl textures run bottom-up
     ImGui::GetWindowDrawList()->AddImage(target_->imgui_id(), p0, ImVec2(p0.x + size.x, p0.y + size.y), ImVec2(0, 1),
                                          ImVec2(1, 0));
+    DrawReplayLabel(s, p0);
     if (const scene::Box* box = s.FindBody(s.selected)) {
       ImGui::Text("%s: %s", box->name.c_str(), FormatPose(*box).c_str());
     } else {
@@ -79,6 +81,27 @@ class ViewportPanel : public Panel {
   }
 
  private:
+  // which run plays, in the view's corner: "executed (physics)  t 12.40 s  pick block_1 grasp" or
+  // "planned  step 40 / 212"
+  static void DrawReplayLabel(StudioState& s, const ImVec2& p0) {
+    const PlanView& v = s.plan;
+    s.view_replay_label.clear();
+    if (v.plan.actions.empty() || v.total_steps() == 0) return;
+    char text[200];
+    if (v.replaying_executed()) {
+      const ExecutedRun& run = *v.executed;
+      const int k = std::clamp(v.step, 0, static_cast<int>(run.frames.size()) - 1);
+      const char* when = run.failure_frame < 0 || k < run.failure_frame ? ""
+                         : k == run.failure_frame                       ? "  (the failure)"
+                                                                        : "  (after the failure)";
+      std::snprintf(text, sizeof text, "executed (physics)  t %.2f s  %s%s", run.frames[k].t_s, run.PhaseOf(k).c_str(), when);
+    } else {
+      std::snprintf(text, sizeof text, "planned  step %d / %d", v.step + 1, v.total_steps());
+    }
+    ImGui::GetWindowDrawList()->AddText(ImVec2(p0.x + 6, p0.y + 4), ImGui::GetColorU32(ImGuiCol_Text), text);
+    s.view_replay_label = text;
+  }
+
   void HandleMouse(StudioState& s, const ImVec2& p0, const ImVec2& size) {
     const ImGuiIO& io = ImGui::GetIO();
     OrbitCamera& orbit = s.view_camera;
@@ -187,7 +210,7 @@ class ViewportPanel : public Panel {
                              o.target_m.y(), o.target_m.z(), o.yaw_rad, o.pitch_rad, o.distance_m, o.fov_y_rad,
                              static_cast<double>(s.scene_version), static_cast<double>(s.plan.plan.actions.size()),
                              static_cast<double>(s.plan.step), static_cast<double>(s.plan.action),
-                             grid_in_3d_ ? 1.0 : 0.0};
+                             s.plan.replaying_executed() ? 1.0 : 0.0, grid_in_3d_ ? 1.0 : 0.0};
     for (const auto& c : {s.push_start, s.push_end}) {
       v.push_back(c ? c->x() : -1.0);
       v.push_back(c ? c->y() : -1.0);
