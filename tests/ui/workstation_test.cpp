@@ -334,7 +334,7 @@ TEST(Workstation, AFailedExecutionIsNamedOnTheTimelineAndShownAtItsFrame) {
   EXPECT_FALSE(s.hybrid.success);
   ASSERT_EQ(s.hybrid.stages.back(), "execute") << s.hybrid.outcome;
   EXPECT_TRUE(s.hybrid.execution_status == "slip" || s.hybrid.execution_status == "dropped") << s.hybrid.execution_status;
-  // "slip in pick block_0 lift at 7.9 s"
+  // e.g. "dropped in pick block_0 lift at 3.6 s"
   const std::string& named = s.hybrid.execution_failure;
   EXPECT_EQ(named.rfind(s.hybrid.execution_status + " in ", 0), 0u) << named;
   EXPECT_NE(named.find(" block_0 "), std::string::npos) << named;
