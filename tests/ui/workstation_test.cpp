@@ -228,7 +228,10 @@ void ExpectTheExecutedPhysicsPlays(Rig& r) {
   r.Frame();
   EXPECT_EQ(st.view_replay_label.rfind("planned", 0), 0u) << st.view_replay_label;
   double off_m = 0.0;
-  for (const scene::Box& b : run.scene_after.blocks) off_m = std::max(off_m, (st.DisplayedScene().FindBlock(b.name)->p_WB - b.p_WB).norm());
+  const scene::Scene planned_end = st.DisplayedScene();
+  for (const scene::Box& b : run.scene_after.blocks) {
+    off_m = std::max(off_m, (planned_end.FindBlock(b.name)->p_WB - b.p_WB).norm());
+  }
   EXPECT_GT(off_m, 1e-6);
   r.ClickByHand("plan.replay.executed");
   EXPECT_TRUE(st.plan.replaying_executed());
@@ -333,7 +336,8 @@ TEST(Workstation, AFailedExecutionIsNamedOnTheTimelineAndShownAtItsFrame) {
   ASSERT_TRUE(s.hybrid.done);
   EXPECT_FALSE(s.hybrid.success);
   ASSERT_EQ(s.hybrid.stages.back(), "execute") << s.hybrid.outcome;
-  EXPECT_TRUE(s.hybrid.execution_status == "slip" || s.hybrid.execution_status == "dropped") << s.hybrid.execution_status;
+  const std::string& status = s.hybrid.execution_status;
+  EXPECT_TRUE(status == "slip" || status == "dropped") << status;
   // e.g. "dropped in pick block_0 lift at 3.6 s"
   const std::string& named = s.hybrid.execution_failure;
   EXPECT_EQ(named.rfind(s.hybrid.execution_status + " in ", 0), 0u) << named;

@@ -106,7 +106,7 @@ class PlanPanel : public Panel {
     if (v.replaying_executed()) {
       const ExecutedRun& run = *v.executed;
       const int k = std::clamp(v.step, 0, static_cast<int>(run.frames.size()) - 1);
-      ImGui::Text("playing: executed (physics)  t %.2f / %.2f s  %s", run.frames[k].t_s, run.frames.back().t_s,
+      ImGui::TextWrapped("playing: executed (physics)  t %.2f / %.2f s  %s", run.frames[k].t_s, run.frames.back().t_s,
                   run.PhaseOf(k).c_str());
       if (!run.failure.empty()) {
         StatusText(s, false, "failed: " + run.failure);
@@ -114,7 +114,7 @@ class PlanPanel : public Panel {
         RecordWidget(s, "plan.failure", run.failure_frame >= 0);
       }
     } else {
-      ImGui::Text("playing: planned%s", v.executed ? " (not what physics did)" : "");
+      ImGui::TextWrapped("playing: planned%s", v.executed ? " (not what physics did)" : "");
     }
     RecordWidget(s, "plan.replay");
   }

@@ -94,7 +94,8 @@ class ViewportPanel : public Panel {
       const char* when = run.failure_frame < 0 || k < run.failure_frame ? ""
                          : k == run.failure_frame                       ? "  (the failure)"
                                                                         : "  (after the failure)";
-      std::snprintf(text, sizeof text, "executed (physics)  t %.2f s  %s%s", run.frames[k].t_s, run.PhaseOf(k).c_str(), when);
+      std::snprintf(text, sizeof text, "executed (physics)  t %.2f s  %s%s", run.frames[k].t_s, run.PhaseOf(k).c_str(),
+                    when);
     } else {
       std::snprintf(text, sizeof text, "planned  step %d / %d", v.step + 1, v.total_steps());
     }
