@@ -26,9 +26,9 @@ struct CubeEstimatorConfig {
   int refine_levels = 5;             // halvings of the pose steps when fitting squares to a blob
   double refine_position_px = 2.0;   // first step of the fit, cells
   double refine_yaw_rad = 0.07;      // first step of the fit
-  // what a solver planning on these estimates keeps clear on top of its own clearances: the 95th
-  // percentile of the estimator's position error (docs/hybrid.md, "Perception in the loop")
-  double planning_clearance_m = 0.0016;
+  // what a solver planning on these estimates keeps clear on top of its own clearances (shipped: 0;
+  // the 95th percentile of the position error, 1.6 mm, measured worse: docs/hybrid.md)
+  double planning_clearance_m = 0.0;
 };
 
 // assets/config/depth_noise.json's "cube_estimator" (edge_m from scene_defaults.json's

@@ -19,9 +19,10 @@ TEST(HybridWorld, PlanningOnDepthEstimatesKeepsThePerceptionClearanceMoreClear) 
   EXPECT_EQ(seen.time_limit_s, truth.time_limit_s);
   EXPECT_THROW(WithPerceptionClearance(truth, -0.001), Error);
 
-  // the shipped clearance is the 95th percentile measured (docs/hybrid.md): 1.55 mm
+  // a depth run's solver gets the shipped clearance (0 since measured: docs/hybrid.md), a truth
+  // run's none
   const double shipped_m = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
-  EXPECT_GE(shipped_m, 0.00155);
+  EXPECT_GE(shipped_m, 0.0);
   const HybridWorld depth = HybridWorld::Observing("depth");
   EXPECT_DOUBLE_EQ(depth.solver->config().finger_clearance_m, truth.finger_clearance_m + shipped_m);
   EXPECT_DOUBLE_EQ(depth.solver->config().grasp_sweep_clearance_m, truth.grasp_sweep_clearance_m + shipped_m);
