@@ -20,7 +20,6 @@
 #include "engine/distributed/group.h"
 #include "engine/hybrid/hybrid_planner.h"
 #include "engine/hybrid/hybrid_world.h"
-#include "engine/perception/cube_estimator.h"
 #include "engine/plot/plot.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
@@ -107,7 +106,6 @@ using internal::ReadShards;
 using internal::RowLine;
 
 namespace {
-
 
 struct Item {
   int cubes = 0;
@@ -234,86 +232,6 @@ const std::map<int, std::pair<int, int>>& AuthorsFig9() {
   static const std::map<int, std::pair<int, int>> fig9 = {{4, {97, 100}}, {5, {96, 100}}, {6, {77, 98}}, {7, {31, 72}}, {8, {12, 39}}};
   return fig9;
 }
-
-namespace internal {
-
-nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
-  nlohmann::json j = {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s},
-                      {"max_pushes", o.max_pushes}, {"regions_m", regions}, {"settle_s", o.settle_s},
-                      {"observe", o.observe}, {"execution", ExecutionName(o)}};
-  // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
-  if (o.observe == "depth") j["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
-  return j;
-}
-
-std::string ExecutionName(const EvaluateOptions& o) {
-  return o.execution.empty() ? execute::ToString(execute::DefaultExecuteConfig().mode) : o.execution;
-}
-
-namespace {
-
-std::string Metres(const nlohmann::json& side) {
-  if (!side.is_number()) return side.dump();
-  std::ostringstream s;
-  s << side.get<double>() << " m";
-  return s.str();
-}
-
-}  // namespace
-
-void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
-  // rows in the shards are keyed by (cubes, seed, method) alone: a rerun with other options into
-  // the same folder would mix two runs' results in one table. the scenes of a count depend on its
-  // square too, which the uniform generator draws from every seed of the run (--scenes): the
-  // squares used are kept per count, and a rerun that would use another is refused
-  const fs::path path = o.out_dir / "options.json";
-  nlohmann::json mine = RunOptions(o, regions);
-  if (fs::exists(path)) {
-    nlohmann::json theirs;
-    try {
-      std::ifstream in(path);
-      theirs = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw FileError(path.string(), std::string("not a json object of run options: ") + e.what());
-    }
-    if (!theirs.is_object()) throw FileError(path.string(), "not a json object of run options");
-    for (const auto& [key, value] : mine.items()) {
-      if (key == "regions_m" && theirs.contains(key) && theirs[key].is_object()) continue;
-      // folders from before the physical execution ran kinematically
-      if (key == "execution" && !theirs.contains(key) && value == "kinematic") continue;
-      // a folder from before --observe planned on the truth
-      if (key == "observe" && !theirs.contains(key) && value == "truth") continue;
-      if (!theirs.contains(key) || theirs[key] != value) {
-        throw FileError(path.string(), "this folder holds a run with another " + key + " (" +
-                                           (theirs.contains(key) ? theirs[key].dump() : "none") + ", now " +
-                                           value.dump() + "): give another --out, or remove the folder");
-      }
-    }
-    // a count run before keeps its square; a count new to the folder adds its own
-    nlohmann::json& kept = theirs["regions_m"];
-    bool added = false;
-    for (const auto& [cubes, side] : regions.items()) {
-      if (!kept.contains(cubes)) {
-        kept[cubes] = side;
-        added = true;
-        continue;
-      }
-      const nlohmann::json& was = kept[cubes];
-      const bool same = was.is_number() && side.is_number() ? std::abs(was.get<double>() - side.get<double>()) < 1e-12
-                                                           : was == side;
-      if (!same) {
-        throw FileError(path.string(), "region for " + cubes + " cubes was " + Metres(was) + ", this run would use " +
-                                           Metres(side) + " (the uniform square holds every seed of --scenes): " +
-                                           "give another --out, or rerun with the folder's --scenes");
-      }
-    }
-    if (added && distributed::Group::World().is_root()) WriteTextFileAtomic(path, theirs.dump(2) + "\n");
-    return;
-  }
-  if (distributed::Group::World().is_root()) WriteTextFileAtomic(path, mine.dump(2) + "\n");
-}
-
-}  // namespace internal
 
 uint64_t SceneSeed(uint64_t seed, int cubes, int index) {
   return seed * 1000000ULL + static_cast<uint64_t>(cubes) * 10000ULL + static_cast<uint64_t>(index);
