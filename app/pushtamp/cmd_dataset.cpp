@@ -323,8 +323,8 @@ void RegisterDatasetCommand(CLI::App& app) {
   cmd->add_option("--count", args->count, "scenes to generate")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "json lines file (OUT.partial and OUT.progress while it runs; a rerun resumes)")
       ->required();
-  cmd->add_option("--generator", args->generator, "uniform (default), interlock, cluster or dropped")
-      ->check(CLI::IsMember({"uniform", "interlock", "cluster", "dropped"}));
+  cmd->add_option("--generator", args->generator, "uniform (default), interlock, cluster, dropped or authors (the paper's fig. 9 scenes)")
+      ->check(CLI::IsMember({"uniform", "interlock", "cluster", "dropped", "authors"}));
   cmd->add_option("--first-seed", args->first_seed, "seed of the first scene; the others follow");
   cmd->add_option("--time-limit", args->time_limit_s, "seconds per scene (default: tamp.json)")->check(CLI::PositiveNumber);
   cmd->add_option("--region", args->region, "generator centre region X,Y in metres (default scene_defaults.json)");

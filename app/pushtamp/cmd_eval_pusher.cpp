@@ -67,8 +67,8 @@ void RegisterEvalPusherCommand(CLI::App& app) {
       ->check(CLI::IsMember({"learned", "random", "heuristic"}));
   cmd->add_option("--policy", args->policy, "policy file for the learned pusher (default assets/models/pusher-5cubes.pt)");
   cmd->add_flag("--sample", args->sample, "learned: draw each push from the policy instead of the most likely one");
-  cmd->add_option("--generator", args->generator, "interlock (default), uniform, cluster or dropped")
-      ->check(CLI::IsMember({"uniform", "interlock", "cluster", "dropped"}));
+  cmd->add_option("--generator", args->generator, "interlock (default), uniform, cluster, dropped or authors (the paper's fig. 9 scenes)")
+      ->check(CLI::IsMember({"uniform", "interlock", "cluster", "dropped", "authors"}));
   cmd->add_option("--region", args->region, "generator centre region X,Y in metres (default scene_defaults.json)");
   cmd->add_option("--blocks", args->blocks, "blocks per scene")->check(CLI::Range(1, 8));
   cmd->add_option("--scenes", args->scenes, "unsolvable scenes to evaluate")->check(CLI::PositiveNumber);

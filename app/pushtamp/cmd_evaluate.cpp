@@ -14,7 +14,7 @@ namespace pushtamp::app {
 namespace {
 
 struct EvaluateArgs {
-  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform",
+  std::string blocks = "4,5,6,7,8", methods = "solver,learned,random,heuristic", policy, out, generator = "uniform", tamp_config,
               observe = "truth";
   std::string execution;
   int scenes = 100, jobs = 1, max_pushes = 10;
@@ -49,6 +49,7 @@ void Run(const EvaluateArgs& a) {
   o.jobs = a.jobs;
   o.generator = a.generator;
   o.execution = a.execution;
+  o.tamp_config = a.tamp_config;
   o.observe = a.observe;
   o.out_dir = a.out;
   o.progress = !a.no_progress;
@@ -114,15 +115,21 @@ void RegisterEvaluateCommand(CLI::App& app) {
   cmd->add_option("--generator", args->generator,
                   "uniform (default: apart, in the smallest square that holds them), dropped (the authors': released "
                   "over the 0.10 m square and settled) or cluster (side by side)")
-      ->check(CLI::IsMember({"uniform", "dropped", "cluster"}));
+      ->check(CLI::IsMember({"uniform", "dropped", "cluster", "authors"}));
   cmd->add_option("--observe", args->observe,
                   "truth (default: plan on the true scene) or depth (plan on the scene estimated from noisy depth renders, "
                   "again after every push; pushes and the execution run in the true scene)")
       ->check(CLI::IsMember({"truth", "depth"}));
   cmd->add_option("--jobs", args->jobs, "worker processes (under mpirun: 1 per rank, use -np)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "results.csv, summary.json, success.png (and shards/ to resume)")->required();
-  cmd->add_option("--execution", args->execution, "physical or kinematic (default: assets/config/execute.json's mode)")
-      ->check(CLI::IsMember({"physical", "kinematic"}));
+  cmd->add_option("--execution", args->execution,
+                  "physical or kinematic (default: assets/config/execute.json's mode), or none: not executed, success is "
+                  "a plan found (the authors' criterion)")
+      ->check(CLI::IsMember({"physical", "kinematic", "none"}));
+  cmd->add_option("--tamp-config", args->tamp_config,
+                  "the solver's settings (default assets/config/tamp.json; assets/config/tamp-authors.json is the "
+                  "authors' solver as a configuration)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });

@@ -84,7 +84,7 @@ scene::Scene TouchingScene(int n, unsigned long long seed, const scene::Generato
     }
   }
   if (!placed) throw Error("perceive: no room for the cubes beside the touching row (seed " + std::to_string(seed) + ")");
-  s.provenance = scene::Provenance{"touching", seed};
+  s.provenance = scene::Provenance{"touching", seed, std::nullopt};
   return s;
 }
 

@@ -47,6 +47,25 @@ void PrintScene(const scene::Scene& s) {
   if (!s.provenance.generator.empty()) {
     std::printf("made by: %s, seed %llu\n", s.provenance.generator.c_str(), s.provenance.seed);
   }
+  if (s.provenance.physics_left) {
+    const scene::PhysicsLeft& l = *s.provenance.physics_left;
+    auto pairs = [](const char* what, const std::vector<std::pair<std::string, std::string>>& v) {
+      std::printf("  %-16s", what);
+      for (const auto& [a, b] : v) std::printf(" %s-%s", a.c_str(), b.c_str());
+      std::printf("%s\n", v.empty() ? " none" : "");
+    };
+    auto names = [](const char* what, const std::vector<std::string>& v) {
+      std::printf("  %-16s", what);
+      for (const auto& a : v) std::printf(" %s", a.c_str());
+      std::printf("%s\n", v.empty() ? " none" : "");
+    };
+    std::printf("what physics left%s:\n", l.settled ? "" : " (NOT at rest when the settle stopped)");
+    pairs("touching", l.touching);
+    names("tilted", l.tilted);
+    pairs("resting on", l.resting_on);
+    pairs("leaning on wall", l.leaning_on_wall);
+    names("uprighted", l.uprighted);
+  }
 }
 
 void Run(const SceneArgs& a) {
@@ -73,7 +92,7 @@ void Run(const SceneArgs& a) {
 void RegisterSceneCommand(CLI::App& app) {
   auto args = std::make_shared<SceneArgs>();
   CLI::App* cmd = app.add_subcommand("scene", "generate a scene (--generate) or show one (--show)");
-  cmd->add_option("--generate", args->generate, "generator: uniform, interlock, cluster (cubes side by side) or dropped (cubes released over the bin centre and settled in physics)");
+  cmd->add_option("--generate", args->generate, "generator: uniform, interlock, cluster (cubes side by side) , dropped (cubes released over the bin centre one by one and settled in physics) or authors (the paper's fig. 9 scenes: every cube spawned at once, overlapping, and 0.5 s of physics, never redrawn)");
   cmd->add_option("--blocks", args->blocks, "number of cubes")->check(CLI::Range(0, 16));
   cmd->add_option("--seed", args->seed, "random seed (same seed, same scene)");
   cmd->add_option("--out", args->out, "write the scene json here");

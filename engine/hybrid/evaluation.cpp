@@ -23,6 +23,7 @@
 #include "engine/plot/plot.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/authors_scene.h"
 #include "engine/sim/dropped_scene.h"
 #include "engine/sim/world.h"
 
@@ -123,6 +124,8 @@ scene::Scene MakeScene(const Item& item, const EvaluateOptions& o, const HybridW
   scene::Scene s;
   if (o.generator == "cluster") {
     s = scene::GenerateCluster(item.cubes, item.seed, g);
+  } else if (o.generator == "authors") {
+    s = sim::GenerateAuthors(item.cubes, item.seed, g);
   } else if (o.generator == "dropped") {
     g.drop.square_m = item.region_m;
     s = sim::GenerateDropped(item.cubes, item.seed, g);
@@ -152,7 +155,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   }
   std::ofstream out(shard, std::ios::app);
   if (!out) throw FileError(shard.string(), "cannot append results");
-  HybridWorld world = HybridWorld::Observing(o.observe);
+  HybridWorld world = HybridWorld::Observing(o.observe, o.tamp_config);
   const pusher::PusherGeometry geometry = pusher::PusherGeometry::Default();
   std::map<std::string, std::unique_ptr<pusher::Pusher>> pushers;
   for (const std::string& m : o.methods) {
@@ -165,7 +168,9 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
   HybridConfig config;
   config.budget_s = o.budget_s;
   config.max_pushes = o.max_pushes;
-  config.execution = execute::ExecutionModeByName(internal::ExecutionName(o));
+  const std::string execution = internal::ExecutionName(o);
+  config.execute = execution != "none";
+  if (config.execute) config.execution = execute::ExecutionModeByName(execution);
   int written = 0;
   // the methods of one scene come one after another: its scene is made once (a dropped scene
   // costs up to a second of physics); the scene depends only on the item's count and seed
@@ -269,12 +274,14 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
     if (!kMethods.count(m)) throw Error("evaluate: unknown method '" + m + "' (expected solver, learned, random, heuristic)");
   }
   if (o.out_dir.empty()) throw Error("evaluate: --out is required");
-  if (o.generator != "uniform" && o.generator != "dropped" && o.generator != "cluster") {
-    throw Error("evaluate: unknown --generator '" + o.generator + "' (expected uniform, dropped or cluster)");
+  if (o.generator != "uniform" && o.generator != "dropped" && o.generator != "cluster" && o.generator != "authors") {
+    throw Error("evaluate: unknown --generator '" + o.generator + "' (expected uniform, dropped, cluster or authors)");
   }
-  if (!o.execution.empty() && o.execution != "physical" && o.execution != "kinematic") {
-    throw Error("evaluate: unknown --execution '" + o.execution + "' (expected physical or kinematic)");
+  if (!o.execution.empty() && o.execution != "physical" && o.execution != "kinematic" && o.execution != "none") {
+    throw Error("evaluate: unknown --execution '" + o.execution + "' (expected physical, kinematic or none)");
   }
+  // a bad solver file fails now, naming its field, not in every worker
+  if (!o.tamp_config.empty()) tamp::LoadTampConfig(o.tamp_config);
   if (o.observe != "truth" && o.observe != "depth") {
     throw Error("evaluate: unknown --observe '" + o.observe + "' (expected truth or depth)");
   }
@@ -301,11 +308,14 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   for (int cubes : o.blocks) {
     std::vector<uint64_t> seeds;
     for (int i = 0; i < o.scenes; ++i) seeds.push_back(SceneSeed(o.seed, cubes, i));
-    // the cluster generator has no region: its shape decides the extent
+    // the cluster generator has no region: its shape decides the extent; the authors' square is
+    // their own (scene_defaults.json)
     const double region = o.generator == "uniform" ? RegionFor(cubes, seeds, o.start_region_m)
                           : o.generator == "dropped" ? o.start_region_m
                                                      : 0.0;
-    regions[std::to_string(cubes)] = o.generator == "cluster" ? nlohmann::json(nullptr) : nlohmann::json(region);
+    regions[std::to_string(cubes)] = o.generator == "cluster"   ? nlohmann::json(nullptr)
+                                     : o.generator == "authors" ? nlohmann::json(scene::DefaultGeneratorConfig().authors.square_m)
+                                                                : nlohmann::json(region);
     for (int i = 0; i < o.scenes; ++i) {
       for (const std::string& m : o.methods) items.push_back({cubes, i, seeds[static_cast<size_t>(i)], region, m});
     }

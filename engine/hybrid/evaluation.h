@@ -34,7 +34,10 @@ struct EvaluateOptions {
   std::string generator = "uniform";
   double start_region_m = 0.10;  // the authors' centred square
   double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
-  std::string execution;     // "physical" or "kinematic" (engine/execute); "": execute.json's mode
+  // "physical" or "kinematic" (engine/execute); "": execute.json's mode; "none": not executed,
+  // success is a plan found (the authors' criterion, ../shared/reference/pusher.md)
+  std::string execution;
+  std::filesystem::path tamp_config;  // the solver's settings; "" = assets/config/tamp.json
   // what the planner plans on: "truth" (the true scene) or "depth" (the scene estimated from noisy
   // depth renders of it, DepthEstimator; pushes and the execution run in the true scene)
   std::string observe = "truth";

@@ -21,6 +21,11 @@ nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& region
   nlohmann::json j = {{"generator", o.generator}, {"policy", o.policy}, {"budget_s", o.budget_s},
                       {"max_pushes", o.max_pushes}, {"regions_m", regions}, {"settle_s", o.settle_s},
                       {"observe", o.observe}, {"execution", ExecutionName(o)}};
+  // the solver's settings as read (a rerun with an edited file is another run)
+  if (!o.tamp_config.empty()) {
+    j["tamp_config"] = o.tamp_config.filename().string();
+    j["tamp_settings"] = nlohmann::json::parse(ReadTextFile(o.tamp_config));
+  }
   // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
   if (o.observe == "depth") j["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
   return j;

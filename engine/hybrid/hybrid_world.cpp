@@ -18,10 +18,16 @@ HybridWorld HybridWorld::WithTamp(const tamp::TampConfig& tamp, const pusher::Re
 }
 
 HybridWorld HybridWorld::Observing(const std::string& observe, const pusher::RewardConfig& reward) {
-  if (observe == "truth") return Default(reward);
+  return Observing(observe, std::filesystem::path(), reward);
+}
+
+HybridWorld HybridWorld::Observing(const std::string& observe, const std::filesystem::path& tamp_config,
+                                   const pusher::RewardConfig& reward) {
+  const tamp::TampConfig tamp = tamp_config.empty() ? tamp::DefaultTampConfig() : tamp::LoadTampConfig(tamp_config);
+  if (observe == "truth") return WithTamp(tamp, reward);
   if (observe == "depth") {
     const double clearance_m = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
-    return WithTamp(WithPerceptionClearance(tamp::DefaultTampConfig(), clearance_m), reward);
+    return WithTamp(WithPerceptionClearance(tamp, clearance_m), reward);
   }
   throw Error("hybrid: observe must be truth or depth, got '" + observe + "'");
 }

@@ -21,6 +21,9 @@ struct HybridWorld {
   // for a run that observes the scene as `observe` says ("truth" or "depth"): planning on depth
   // estimates, the solver's clearances grow by the estimator's planning clearance
   static HybridWorld Observing(const std::string& observe, const pusher::RewardConfig& reward = {});
+  // the same with the solver's settings from a file ("" = assets/config/tamp.json)
+  static HybridWorld Observing(const std::string& observe, const std::filesystem::path& tamp_config,
+                               const pusher::RewardConfig& reward = {});
 };
 
 // a solver configuration for planning on estimated poses: the finger and grasp-sweep clearances

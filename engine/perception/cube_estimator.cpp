@@ -321,7 +321,7 @@ scene::Scene SceneFromCubes(const scene::Scene& like_scene, const std::vector<Cu
                             const CubeEstimatorConfig& config) {
   scene::Scene s = like_scene;
   s.blocks.clear();
-  s.provenance = scene::Provenance{"depth", 0};
+  s.provenance = scene::Provenance{"depth", 0, std::nullopt};
   for (size_t i = 0; i < cubes.size(); ++i) {
     scene::Box b = block;
     b.name = "block_" + std::to_string(i);

@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -49,10 +50,22 @@ struct RobotStart {
   double finger_m = 0.02;  // each finger's opening from the centre
 };
 
+// what physics left in a scene it made ("authors"), as the generator found it: names of blocks
+// and walls. pairs are (block, what it touches / rests on / leans on)
+struct PhysicsLeft {
+  std::vector<std::pair<std::string, std::string>> touching;  // block pairs in contact, each once
+  std::vector<std::string> tilted;                            // no face flat on what is under it
+  std::vector<std::pair<std::string, std::string>> resting_on;  // a block not on the floor, on another
+  std::vector<std::pair<std::string, std::string>> leaning_on_wall;  // a tilted block against a wall
+  std::vector<std::string> uprighted;  // set upright by the authors' rule before the settle
+  bool settled = true;                 // every body came to rest
+};
+
 // how a scene was made, kept for reproducibility
 struct Provenance {
-  std::string generator;  // "uniform", "interlock", "cluster", "dropped", or "" for hand-made
+  std::string generator;  // "uniform", "interlock", "cluster", "dropped", "authors", or "" for hand-made
   unsigned long long seed = 0;
+  std::optional<PhysicsLeft> physics_left;  // "authors": what the generator's physics left
 };
 
 struct Scene {

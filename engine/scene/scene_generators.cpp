@@ -159,6 +159,24 @@ GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
   c.drop.tilt_tolerance_rad = drop.Positive("tilt_tolerance_rad");
   c.drop.wall_tolerance_m = drop.Positive("wall_tolerance_m");
   if (c.drop.fall_s > 60 || c.drop.rest_max_s > 60) throw FieldError(source, "dropped", "fall_s and rest_max_s must be <= 60");
+  // optional (files written before it keep loading): the authors' procedure
+  if (root.Has("authors")) {
+    const JsonReader authors = root.Object("authors");
+    c.authors.square_m = authors.Positive("square_m");
+    c.authors.spawn_above_rest_m = authors.NonNegative("spawn_above_rest_m");
+    c.authors.fall_s = authors.NonNegative("fall_s");
+    c.authors.gravity_mps2 = authors.Positive("gravity_mps2");
+    c.authors.fall_solver_iterations = static_cast<int>(authors.Integer("fall_solver_iterations"));
+    if (c.authors.fall_solver_iterations < 1 || c.authors.fall_solver_iterations > 1000) {
+      throw FieldError(source, "authors.fall_solver_iterations", "must be in [1, 1000]");
+    }
+    c.authors.fall_split_impulse_depth_m = authors.NonNegative("fall_split_impulse_depth_m");
+    c.authors.upright_tilt_rad = authors.Positive("upright_tilt_rad");
+    c.authors.settle_max_s = authors.NonNegative("settle_max_s");
+    if (c.authors.fall_s > 60 || c.authors.settle_max_s > 60) {
+      throw FieldError(source, "authors", "fall_s and settle_max_s must be <= 60");
+    }
+  }
   c.max_attempts = static_cast<int>(root.Integer("max_attempts"));
   if (c.max_attempts < 1) throw FieldError(source, "max_attempts", "must be >= 1");
   if (c.interlock_pitch_m < c.block_edge_m) {
@@ -183,7 +201,7 @@ Scene GenerateUniform(int num_blocks, std::uint64_t seed, const GeneratorConfig&
   Rng rng(seed);
   for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
     Scene s = EmptyScene(c);
-    s.provenance = {"uniform", seed};
+    s.provenance = {"uniform", seed, std::nullopt};
     if (PlaceRandomBlocks(s, num_blocks, c.uniform_min_gap_m, 0, c.uniform_min_gap_m, c, rng)) return s;
   }
   throw Error("uniform generator: could not place " + std::to_string(num_blocks) + " blocks in the centre region after " +
@@ -195,7 +213,7 @@ Scene GenerateInterlock(int num_blocks, std::uint64_t seed, const GeneratorConfi
   Rng rng(seed);
   for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
     Scene s = EmptyScene(c);
-    s.provenance = {"interlock", seed};
+    s.provenance = {"interlock", seed, std::nullopt};
     // the 2 x 2 lattice, rotated together, centred within the jitter of the bin centre
     const double yaw = rng.Uniform(-M_PI / 4, M_PI / 4);
     const double j = c.interlock_centre_jitter_m;
@@ -240,7 +258,7 @@ Scene GenerateCluster(int num_blocks, std::uint64_t seed, const GeneratorConfig&
     const Eigen::Vector2d centre = c.bin.center_xy_m + Eigen::Vector2d(rng.Uniform(-j, j), rng.Uniform(-j, j));
     const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
     Scene s = EmptyScene(c);
-    s.provenance = {"cluster", seed};
+    s.provenance = {"cluster", seed, std::nullopt};
     bool fits = true;
     for (int i = 0; i < num_blocks && fits; ++i) {
       const Eigen::Vector2d xy = centre + R * ((cells[i].cast<double>() - mean) * pitch);
@@ -275,12 +293,28 @@ Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, 
   return b;
 }
 
+Box AuthorsSpawn(int index, std::uint64_t seed, const GeneratorConfig& c) {
+  // one draw per cube, in the order they draw theirs: x, y, yaw
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(index), 0x61757468u};
+  Rng rng(seq);
+  const Eigen::Vector2d centre = c.bin.center_xy_m;
+  const double half = c.authors.square_m / 2.0;
+  const Eigen::Vector2d xy(rng.Uniform(centre.x() - half, centre.x() + half),
+                           rng.Uniform(centre.y() - half, centre.y() + half));
+  Box b = MakeBlock(c, index, xy, rng.Uniform(-M_PI, M_PI));
+  b.p_WB.z() += c.authors.spawn_above_rest_m;
+  return b;
+}
+
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& c) {
   if (generator == "uniform") return GenerateUniform(num_blocks, seed, c);
   if (generator == "interlock") return GenerateInterlock(num_blocks, seed, c);
   if (generator == "cluster") return GenerateCluster(num_blocks, seed, c);
-  if (generator == "dropped") throw Error("the dropped scene generator needs physics: use sim::GenerateScene");
-  throw Error("unknown scene generator '" + generator + "' (expected uniform, interlock, cluster or dropped)");
+  if (generator == "dropped" || generator == "authors") {
+    throw Error("the " + generator + " scene generator needs physics: use sim::GenerateScene");
+  }
+  throw Error("unknown scene generator '" + generator + "' (expected uniform, interlock, cluster, dropped or authors)");
 }
 
 }  // namespace pushtamp::scene

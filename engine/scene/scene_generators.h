@@ -40,6 +40,21 @@ struct GeneratorConfig {
     double tilt_tolerance_rad = 0.02;  // and a face this close to flat on the floor
     double wall_tolerance_m = 0.002;   // and no wall moved farther
   } drop;
+  // "authors" (engine/sim/authors_scene.h): the authors' fig. 9 procedure, every cube spawned at
+  // once (overlapping), a short fall, no redraws (../shared/reference/pusher.md)
+  struct Authors {
+    double square_m = 0.10;            // side of the centred square the cube centres are drawn in
+    double spawn_above_rest_m = 0.005; // spawn height of a centre above its resting height (their z = 0.03)
+    double fall_s = 0.5;               // their physics after the spawn
+    double gravity_mps2 = 10.0;        // their gravity
+    int fall_solver_iterations = 50;   // pybullet's default
+    // ours (docs/foundation.md): bullet's default 0.04 m lets the contact solver fling cubes
+    // spawned inside each other out of the bin; 0 pushes every overlap apart without velocity
+    double fall_split_impulse_depth_m = 0.0;
+    double upright_tilt_rad = 0.5;     // then a cube tilted this much or more is set upright where it lies
+    // ours: then physics until every body rests (at most this long; 0: the scene as the fall left it)
+    double settle_max_s = 3.0;
+  } authors;
 };
 
 GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path);
@@ -66,7 +81,12 @@ Scene GenerateCluster(int num_blocks, std::uint64_t seed, const GeneratorConfig&
 // each (seed, index, try_index) draws its own pose.
 Box DropCandidate(const Scene& s, int index, std::uint64_t seed, int try_index, const GeneratorConfig& config);
 
-// by name ("uniform", "interlock" or "cluster"; "dropped" needs physics: sim::GenerateScene); throws pushtamp::Error for an unknown name
+// a cube for the "authors" generator (engine/sim/authors_scene.h): block_<index> at a uniform
+// random centre in the centred square of side config.authors.square_m, uniform yaw in [-pi, pi],
+// config.authors.spawn_above_rest_m above its resting height, with no regard for the others
+Box AuthorsSpawn(int index, std::uint64_t seed, const GeneratorConfig& config);
+
+// by name ("uniform", "interlock" or "cluster"; "dropped" and "authors" need physics: sim::GenerateScene); throws pushtamp::Error for an unknown name
 Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed, const GeneratorConfig& config);
 
 // true if two boxes' footprints come closer than gap_m (separating-axis test on the rectangles)

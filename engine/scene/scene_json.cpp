@@ -58,6 +58,56 @@ std::vector<Box> ReadBoxes(const JsonReader& root, const std::string& key) {
   return boxes;
 }
 
+json PairsToJson(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  json out = json::array();
+  for (const auto& [a, b] : pairs) out.push_back({a, b});
+  return out;
+}
+
+json ProvenanceToJson(const Provenance& p) {
+  json out = {{"generator", p.generator}, {"seed", p.seed}};
+  if (p.physics_left) {
+    const PhysicsLeft& l = *p.physics_left;
+    out["physics_left"] = {{"touching", PairsToJson(l.touching)},     {"tilted", l.tilted},
+                           {"resting_on", PairsToJson(l.resting_on)}, {"leaning_on_wall", PairsToJson(l.leaning_on_wall)},
+                           {"uprighted", l.uprighted},                {"settled", l.settled}};
+  }
+  return out;
+}
+
+std::vector<std::string> ReadNames(const JsonReader& r, const std::string& key) {
+  const json& a = r.Array(key);
+  std::vector<std::string> out;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_string()) throw FieldError(r.source(), r.Child(key) + "[" + std::to_string(i) + "]", "expected a name");
+    out.push_back(a[i].get<std::string>());
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ReadPairs(const JsonReader& r, const std::string& key) {
+  const json& a = r.Array(key);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (!a[i].is_array() || a[i].size() != 2 || !a[i][0].is_string() || !a[i][1].is_string()) {
+      throw FieldError(r.source(), r.Child(key) + "[" + std::to_string(i) + "]", "expected a pair of names");
+    }
+    out.emplace_back(a[i][0].get<std::string>(), a[i][1].get<std::string>());
+  }
+  return out;
+}
+
+PhysicsLeft ReadPhysicsLeft(const JsonReader& r) {
+  PhysicsLeft l;
+  l.touching = ReadPairs(r, "touching");
+  l.tilted = ReadNames(r, "tilted");
+  l.resting_on = ReadPairs(r, "resting_on");
+  l.leaning_on_wall = ReadPairs(r, "leaning_on_wall");
+  l.uprighted = ReadNames(r, "uprighted");
+  l.settled = r.Bool("settled");
+  return l;
+}
+
 }  // namespace
 
 json ToJson(const Scene& scene) {
@@ -78,7 +128,7 @@ json ToJson(const Scene& scene) {
       {"blocks", blocks},
       {"plate", BoxToJson(scene.plate)},
       {"robot", {{"q_start_rad", scene.robot.q_rad}, {"finger_m", scene.robot.finger_m}}},
-      {"provenance", {{"generator", scene.provenance.generator}, {"seed", scene.provenance.seed}}},
+      {"provenance", ProvenanceToJson(scene.provenance)},
   };
 }
 
@@ -118,6 +168,7 @@ Scene FromJson(const json& j, const std::string& source, bool check_placement) {
       throw FieldError(source, "provenance.seed", "expected a non-negative integer");
     }
     s.provenance.seed = seed.get<unsigned long long>();
+    if (prov.Has("physics_left")) s.provenance.physics_left = ReadPhysicsLeft(prov.Object("physics_left"));
   }
   Validate(s, source, check_placement);
   return s;

@@ -4,6 +4,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/rotation.h"
+#include "engine/sim/authors_scene.h"
 #include "engine/sim/world.h"
 
 namespace pushtamp::sim {
@@ -78,7 +79,7 @@ scene::Scene GenerateDropped(int num_blocks, std::uint64_t seed, const scene::Ge
   for (int attempt = 0; attempt < c.max_attempts; ++attempt) {
     ++r.attempts;
     scene::Scene s = empty;
-    s.provenance = {"dropped", seed};
+    s.provenance = {"dropped", seed, std::nullopt};
     bool complete = true;
     for (int i = 0; i < num_blocks && complete; ++i) complete = DropOne(s, empty, i, seed, attempt, c, r);
     if (!complete) continue;
@@ -99,6 +100,7 @@ scene::Scene GenerateDropped(int num_blocks, std::uint64_t seed, const scene::Ge
 scene::Scene GenerateScene(const std::string& generator, int num_blocks, std::uint64_t seed,
                            const scene::GeneratorConfig& c) {
   if (generator == "dropped") return GenerateDropped(num_blocks, seed, c);
+  if (generator == "authors") return GenerateAuthors(num_blocks, seed, c);
   return scene::Generate(generator, num_blocks, seed, c);
 }
 

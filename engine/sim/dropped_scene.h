@@ -28,7 +28,8 @@ struct DropReport {
 scene::Scene GenerateDropped(int num_blocks, std::uint64_t seed, const scene::GeneratorConfig& config,
                              DropReport* report = nullptr);
 
-// every generator by name: "uniform" and "interlock" (engine/scene), "dropped" (above)
+// every generator by name: "uniform", "interlock" and "cluster" (engine/scene), "dropped" (above),
+// "authors" (engine/sim/authors_scene.h)
 scene::Scene GenerateScene(const std::string& generator, int num_blocks, std::uint64_t seed,
                            const scene::GeneratorConfig& config);
 

@@ -27,6 +27,7 @@ World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const
   }
   w.world->setGravity(btVector3(0, 0, -options.gravity_mps2));
   w.world->getSolverInfo().m_numIterations = options.solver_iterations;
+  w.world->getSolverInfo().m_splitImpulsePenetrationThreshold = -options.split_impulse_depth_m;
 
   w.Add("floor", Role::kFloor, std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0.0), 0.0, 1.0,
         Eigen::Isometry3d::Identity());

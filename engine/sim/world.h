@@ -18,6 +18,10 @@ struct WorldOptions {
   int solver_iterations = 20;
   double collision_margin_m = 0.001;  // bullet's default 4 cm would round 5 cm cubes
   double gravity_mps2 = 9.81;
+  // bodies interpenetrating deeper than this are pushed apart by split impulse, which moves them
+  // without giving them velocity; shallower ones by the contact's velocity (bullet's baumgarte
+  // term, which sets them moving). bullet's default is 0.04 m; 0: split impulse for every depth
+  double split_impulse_depth_m = 0.04;
   // blocks and walls start asleep (bullet's sleeping state): a scene that is at rest stays
   // exactly where it is until something touches it (the robot or a body it set moving), and
   // bodies nothing touches cost no solver time. for settled scenes only: a body that should

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -36,6 +37,9 @@ scene::Box BoxAt(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, c
 }
 
 namespace {
+
+// an obstacle whose top is at most this far above a grasped cube's bottom lies under it
+constexpr double kUnderCubeTolerance_m = 0.001;
 
 ValuePtr Make(Value v) { return std::make_shared<const Value>(std::move(v)); }
 
@@ -147,14 +151,27 @@ std::vector<scene::Box> BinPickingStreams::FingerBoxes(const Eigen::Isometry3d& 
 
 BinPickingStreams::GraspFootprints BinPickingStreams::FootprintsOf(int block, const Eigen::Isometry3d& X_WB,
                                                                     const Eigen::Isometry3d& X_TB) const {
-  return {FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_)};
+  GraspFootprints f{FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_)};
+  f.fingers_bottom_z_m = std::numeric_limits<double>::infinity();
+  for (const scene::Box& finger : f.fingers) f.fingers_bottom_z_m = std::min(f.fingers_bottom_z_m, BoxAabb(finger.size_m, finger.X_WB()).first.z());
+  f.cube_bottom_z_m = BoxAabb(scene_.blocks[block].size_m, X_WB).first.z();
+  return f;
 }
 
 bool BinPickingStreams::Clears(const GraspFootprints& f, const scene::Box& obstacle) const {
-  for (const scene::Box& finger : f.fingers) {
-    if (scene::FootprintsOverlap(finger, obstacle, config_.finger_clearance_m)) return false;
+  // the footprints are compared in the floor plane; an obstacle wholly below the fingers (a cube
+  // under the one grasped) cannot meet them, and one under the grasped cube is not swept by its turn
+  const double obstacle_top_z = BoxAabb(obstacle.size_m, obstacle.X_WB()).second.z();
+  if (obstacle_top_z + config_.finger_clearance_m > f.fingers_bottom_z_m) {
+    for (const scene::Box& finger : f.fingers) {
+      if (scene::FootprintsOverlap(finger, obstacle, config_.finger_clearance_m)) return false;
+    }
   }
-  return f.sweep.Clears(obstacle, config_.grasp_sweep_clearance_m);
+  if (obstacle_top_z + config_.grasp_sweep_clearance_m > f.fingers_bottom_z_m &&
+      !f.sweep.PadsClear(obstacle, config_.grasp_sweep_clearance_m)) {
+    return false;
+  }
+  return obstacle_top_z <= f.cube_bottom_z_m + kUnderCubeTolerance_m || f.sweep.TurnClears(obstacle, config_.grasp_sweep_clearance_m);
 }
 
 bool BinPickingStreams::GraspClears(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,

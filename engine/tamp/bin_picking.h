@@ -67,6 +67,8 @@ class BinPickingStreams {
   struct GraspFootprints {
     std::vector<scene::Box> fingers;
     GraspSweep sweep;
+    double fingers_bottom_z_m = 0.0;  // the lowest point of the footprint-checked gripper shapes
+    double cube_bottom_z_m = 0.0;     // the lowest point of the grasped cube
   };
   GraspFootprints FootprintsOf(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
   bool Clears(const GraspFootprints& f, const scene::Box& obstacle) const;

@@ -97,10 +97,19 @@ std::vector<scene::Box> GraspSweep::Footprints() const {
 }
 
 bool GraspSweep::Clears(const scene::Box& obstacle, double clearance_m) const {
+  return PadsClear(obstacle, clearance_m) && TurnClears(obstacle, clearance_m);
+}
+
+bool GraspSweep::PadsClear(const scene::Box& obstacle, double clearance_m) const {
   const double gap_m = clearance_m + kGraspSweepStepM;
   for (const scene::Box& p : pads_) {
     if (scene::FootprintsOverlap(p, obstacle, gap_m)) return false;
   }
+  return true;
+}
+
+bool GraspSweep::TurnClears(const scene::Box& obstacle, double clearance_m) const {
+  const double gap_m = clearance_m + kGraspSweepStepM;
   if (steps_ < 0 || !scene::FootprintsOverlap(disc_, obstacle, gap_m)) return true;
   for (const scene::Box& c : Turns()) {
     if (scene::FootprintsOverlap(c, obstacle, gap_m)) return false;

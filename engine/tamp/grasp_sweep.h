@@ -40,6 +40,9 @@ class GraspSweep {
   // true if no footprint comes within clearance_m (+ kGraspSweepStepM) of the obstacle's; the
   // turned cube is listed only where the square around the disc its corners stay in reaches it
   bool Clears(const scene::Box& obstacle, double clearance_m) const;
+  // the same, of the pads alone and of the turned cube alone
+  bool PadsClear(const scene::Box& obstacle, double clearance_m) const;
+  bool TurnClears(const scene::Box& obstacle, double clearance_m) const;
   // the pads' boxes, then the turned cube
   std::vector<scene::Box> Footprints() const;
 

@@ -67,6 +67,25 @@ TEST(BinPicking, TheGraspCheckRejectsAHandTurnedTowardsANeighbourTwoMillimetresF
   EXPECT_FALSE(zero->GraspClears(0, X_WB, *FindTopGrasp(*zero, 0, 0.1, 0.0), s.blocks[1]));
 }
 
+// a cube resting on another (the authors' scenes leave them so): the fingers closing on the top
+// cube are above the one under it, which they clear though the footprints overlap; the same cube
+// beside it on the floor is in the fingers' way, and a cube on top of a grasped one still is
+TEST(BinPicking, TheFingersOfAGraspOnACubeOnAnotherClearTheCubeUnderIt) {
+  scene::Box top = GraspTestCube(0, 0.50, 0.0, 0.5);
+  top.p_WB.z() = 0.0749;
+  const scene::Box under = GraspTestCube(1, 0.51, 0.01);
+  const scene::Scene s = GraspTestScene({top, under});
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  scene::Box beside = under;
+  beside.p_WB.z() = top.p_WB.z();
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Isometry3d X_TB = *FindTopGrasp(*streams, k, 0.0, 0.0);
+    EXPECT_TRUE(streams->GraspClears(0, top.X_WB(), X_TB, under)) << k;
+    EXPECT_FALSE(streams->GraspClears(0, top.X_WB(), X_TB, beside)) << k;
+    EXPECT_FALSE(streams->GraspClears(1, under.X_WB(), *FindTopGrasp(*streams, k, 0.0, 0.0), top)) << k;
+  }
+}
+
 TEST(BinPicking, TheApproachStreamExcludesTheTurnedGraspWhileTheNeighbourIsThere) {
   // every grasp the stream yields (nothing left out as dominated) through the approach test
   // against block_1: the turned centred grasps with the pads on the y faces fail it, and pass

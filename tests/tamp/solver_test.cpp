@@ -12,6 +12,7 @@
 #include "engine/common/rotation.h"
 #include "engine/robot/inverse_kinematics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/authors_scene.h"
 #include "engine/sim/world.h"
 
 namespace pushtamp::tamp {
@@ -25,6 +26,42 @@ using tamp_tests::TheSolver;
 scene::Scene SpreadOut5() {
   return SceneWith({Cube(0, 0.44, -0.10), Cube(1, 0.56, -0.10), Cube(2, 0.44, 0.10), Cube(3, 0.56, 0.10),
                     Cube(4, 0.50, 0.0, 0.4)});
+}
+
+// the authors' scene of 4 cubes, seed 7 (tests/sim/authors_scene_test.cpp pins it): block_2
+// rests on block_0. the plan picks the top cube first and the physical execution earns it
+TEST(Solver, ACubeOnAnotherIsPickedFirstAndThePlanExecutesInPhysics) {
+  const scene::Scene s = sim::GenerateAuthors(4, 7, scene::DefaultGeneratorConfig());
+  ASSERT_EQ(s.provenance.physics_left->resting_on, (std::vector<std::pair<std::string, std::string>>{{"block_2", "block_0"}}));
+  const SolveResult r = TheSolver().solve(s, 20.0, Algorithm::kAdaptive);
+  ASSERT_EQ(r.status, Status::SOLVED) << StatsJson(r.stats).dump();
+  auto pick_index = [&](const std::string& block) {
+    for (size_t i = 0; i < r.steps.size(); ++i) {
+      if (r.steps[i].action == "pick" && r.steps[i].block == block) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  ASSERT_GE(pick_index("block_2"), 0);
+  EXPECT_LT(pick_index("block_2"), pick_index("block_0"));
+  execute::ExecuteConfig physical = execute::DefaultExecuteConfig();
+  physical.mode = execute::ExecutionMode::kPhysical;
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig(), physical);
+  EXPECT_TRUE(e.succeeded()) << (e.problems.empty() ? "" : e.problems.front());
+  EXPECT_EQ(e.blocks_on_plate, 4);
+
+  // the bottom cube first, as a plan that did not see the top one: physics lifts the top cube
+  // along or knocks it off, and the execution says so
+  scene::Scene without_top = s;
+  without_top.blocks.erase(without_top.blocks.begin() + 2);
+  const SolveResult blind = TheSolver().solve(without_top, 20.0, Algorithm::kAdaptive);
+  ASSERT_TRUE(blind.solved());
+  ASSERT_EQ(blind.steps.front().block, "block_0") << "the blind plan must start under the top cube";
+  const ExecutionResult knocked = ExecutePlan(TheSolver().model(), s, blind, motion::DefaultMotionConfig(), physical);
+  EXPECT_FALSE(knocked.succeeded());
+  // the fingers or the lifted cube meet the top cube: the first failure names it
+  ASSERT_FALSE(knocked.problems.empty());
+  EXPECT_TRUE(knocked.status() == "unplanned_contact" || knocked.status() == "neighbour_disturbed") << knocked.status();
+  EXPECT_NE(knocked.problems.front().find("block_2"), std::string::npos) << knocked.problems.front();
 }
 
 TEST(Solver, SpreadOutFiveBlocksAreSolvedAndTheExecutedPlanLeavesThemOnThePlate) {

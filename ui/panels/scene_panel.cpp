@@ -42,13 +42,13 @@ class ScenePanel : public Panel {
     if (ImGui::Button("Reset")) s.ResetScene();
     RecordWidget(s, "scene.reset");
     ImGui::Separator();
-    const char* generators[] = {"uniform", "interlock", "cluster", "dropped"};
+    const char* generators[] = {"uniform", "interlock", "cluster", "dropped", "authors"};
     int current = 0;
-    for (int k = 1; k < 4; ++k) {
+    for (int k = 1; k < 5; ++k) {
       if (s.generator == generators[k]) current = k;
     }
     ImGui::SetNextItemWidth(110);
-    if (ImGui::Combo("generator", &current, generators, 4)) s.generator = generators[current];
+    if (ImGui::Combo("generator", &current, generators, 5)) s.generator = generators[current];
     RecordWidget(s, "scene.generator");
     ImGui::SetNextItemWidth(110);
     ImGui::InputInt("blocks", &s.generator_blocks);
@@ -60,7 +60,7 @@ class ScenePanel : public Panel {
     RecordWidget(s, "scene.seed");
     const bool making = jobs.busy("scene.generate");
     ImGui::BeginDisabled(making);
-    if (ImGui::Button(making ? "Dropping..." : "Generate")) Generate(s, jobs);
+    if (ImGui::Button(making ? "Settling..." : "Generate")) Generate(s, jobs);
     ImGui::EndDisabled();
     RecordWidget(s, "scene.generate", !making);
     ImGui::Separator();
@@ -75,10 +75,10 @@ class ScenePanel : public Panel {
     }
   }
 
-  // a dropped scene settles in bullet (up to a second or two for 8 cubes): a job, so frames go
+  // a dropped or authors' scene settles in bullet (up to a second or two for 8 cubes): a job, so frames go
   // on; the other generators take microseconds
   static void Generate(StudioState& s, JobQueue& jobs) {
-    if (s.generator != "dropped") {
+    if (s.generator != "dropped" && s.generator != "authors") {
       s.GenerateScene(s.generator, s.generator_blocks, s.generator_seed);
       return;
     }
