@@ -3,6 +3,7 @@ add_executable(pushtamp
   pushtamp/main.cpp
   pushtamp/cli_output.cpp
   pushtamp/cmd_scene.cpp
+  pushtamp/cmd_scene_census.cpp
   pushtamp/cmd_kinematics.cpp
   pushtamp/cmd_demo.cpp
   pushtamp/cmd_render.cpp

@@ -12,6 +12,7 @@
 #include "engine/common/error.h"
 #include "engine/pddl/search.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/authors_scene.h"
 #include "engine/tamp/execution.h"
 #include "engine/tamp/solver.h"
 
@@ -29,6 +30,7 @@ struct CheckArgs {
   double reference_time_limit_s = 0;  // 0: tamp-reference.json's
   std::string default_config;         // "": assets/config/tamp.json
   std::string out;                    // json lines, one per scene; resumed when it exists
+  std::string generator = "uniform";  // or "authors" (their fig. 9 scenes; no region)
   bool json = false;
 };
 
@@ -99,7 +101,8 @@ struct CountSummary {
   std::vector<double> default_solved_cpu, default_failed_cpu;
 };
 
-double Median(std::vector<double> v) {
+// the upper median (the middle element of an odd count, the upper of the two middle ones)
+double UpperMedian(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -150,7 +153,8 @@ void Run(const CheckArgs& a) {
   int finished = 0, resumed = 0;
   for (int blocks : counts) {
     CountSummary& c = summary[blocks];
-    c.region_m = RegionFor(blocks, a, gen);
+    const bool authors = a.generator == "authors";
+    c.region_m = authors ? gen.authors.square_m : RegionFor(blocks, a, gen);
     scene::GeneratorConfig g = gen;
     g.centre_region_m = Eigen::Vector2d(c.region_m, c.region_m);
     for (int i = 0; i < a.scenes; ++i) {
@@ -160,20 +164,22 @@ void Run(const CheckArgs& a) {
       // a scene done before: its reference verdict is kept (the default is solved again when the
       // file was made with another default configuration)
       const bool have = it != done.end() && it->second.value("region_m", -1.0) == c.region_m &&
+                        it->second.value("generator", "uniform") == a.generator &&
                         it->second.value("reference_time_limit_s", -1.0) == ref_limit;
       if (have && it->second.value("default_config", "") == default_name && it->second.value("time_limit_s", -1.0) == limit) {
         d = VerdictFrom(it->second.at("default"));
         r = VerdictFrom(it->second.at("reference"));
         ++resumed;
       } else {
-        const scene::Scene s = scene::GenerateUniform(blocks, seed, g);
+        const scene::Scene s = authors ? sim::GenerateAuthors(blocks, seed, gen) : scene::GenerateUniform(blocks, seed, g);
         d = Judge(solver, s, limit);
         r = have ? VerdictFrom(it->second.at("reference")) : Judge(reference, s, ref_limit);
         if (out.is_open()) {
           const nlohmann::json line = {{"blocks", blocks},          {"seed", seed},
                                        {"region_m", c.region_m},    {"default", VerdictJson(d)},
                                        {"reference", VerdictJson(r)}, {"time_limit_s", limit},
-                                       {"reference_time_limit_s", ref_limit}, {"default_config", default_name}};
+                                       {"reference_time_limit_s", ref_limit}, {"default_config", default_name},
+                                       {"generator", a.generator}};
           out << line.dump() << "\n";
           out.flush();
         }
@@ -213,10 +219,10 @@ void Run(const CheckArgs& a) {
                    {"false_solvable_reference", c.false_solvable_reference},
                    {"reference_missed", c.reference_missed},
                    {"disagreement_seeds", c.disagreements},
-                   {"default_solved_cpu_median_s", Median(c.default_solved_cpu)},
-                   {"default_unsolved_cpu_median_s", Median(c.default_failed_cpu)}});
+                   {"default_solved_cpu_median_s", UpperMedian(c.default_solved_cpu)},
+                   {"default_unsolved_cpu_median_s", UpperMedian(c.default_failed_cpu)}});
   }
-  const nlohmann::json result = {{"default_config", default_name}, {"first_seed", a.seed},   {"scenes_per_count", a.scenes}, {"time_limit_s", limit},
+  const nlohmann::json result = {{"default_config", default_name}, {"generator", a.generator}, {"first_seed", a.seed},   {"scenes_per_count", a.scenes}, {"time_limit_s", limit},
                                  {"reference_time_limit_s", ref_limit}, {"resumed_scenes", resumed},
                                  {"counts", per}};
   PrintResult(a.json, result, [&] {
@@ -261,6 +267,10 @@ void RegisterCheckVerdictsCommand(CLI::App& app) {
   cmd->add_option("--default-config", args->default_config, "the default side's tamp json (default: assets/config/tamp.json)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "json lines, one per scene; an existing file is resumed");
+  cmd->add_option("--generator", args->generator,
+                  "uniform (default: apart, in the smallest square from --region-m up) or authors (the paper's fig. 9 "
+                  "scenes: spawned at once, overlapping, settled)")
+      ->check(CLI::IsMember({"uniform", "authors"}));
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });
 }

@@ -65,11 +65,12 @@ void Run(const EvaluateArgs& a) {
                                   {"wall_capped_transit_runs", r["wall_capped_transit_runs"]},
                                   {"mean_pushes_when_successful", r["mean_pushes_when_successful"]},
                                   {"observe", r["observe"]},
+                                  {"success_means", r["success_means"]},
                                   {"max_pose_error_m", r["max_pose_error_m"]},
                                   {"max_rotation_error_rad", r["max_rotation_error_rad"]},
                                   {"perception_failed_runs", r["perception_failed_runs"]}};
   PrintResult(a.json, printed, [&] {
-    std::printf("success ratio, %d scenes per count (every cube on the plate in bullet):\n", a.scenes);
+    std::printf("success ratio, %d scenes per count (%s):\n", a.scenes, r["success_means"].get<std::string>().c_str());
     std::printf("%-10s", "cubes");
     for (int b : o.blocks) std::printf("%8d", b);
     std::printf("\n");

@@ -6,6 +6,7 @@ namespace pushtamp::app {
 
 // each subcommand lives in its own cmd_*.cpp and adds itself to the app here
 void RegisterSceneCommand(CLI::App& app);
+void RegisterSceneCensusCommand(CLI::App& app);
 void RegisterKinematicsCommands(CLI::App& app);
 void RegisterDemoCommand(CLI::App& app);
 void RegisterPushCommand(CLI::App& app);

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "help for every subcommand");
 
   pushtamp::app::RegisterSceneCommand(app);
+  pushtamp::app::RegisterSceneCensusCommand(app);
   pushtamp::app::RegisterKinematicsCommands(app);
   pushtamp::app::RegisterDemoCommand(app);
   pushtamp::app::RegisterPushCommand(app);

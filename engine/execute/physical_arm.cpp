@@ -6,6 +6,7 @@
 
 #include "engine/common/error.h"
 #include "engine/execute/joint_profile.h"
+#include "engine/scene/scene_generators.h"
 
 namespace pushtamp::execute {
 
@@ -446,6 +447,26 @@ bool PhysicalArm::TakeHold(const std::string& block, double width_m, const std::
     if (other == BodyKind::kRobot || other == BodyKind::kGripper) continue;
     const auto key = std::minmax(c.body_a, c.body_b);
     grandfathered_.insert({key.first, key.second});
+  }
+  // bullet's box-box test gives no point between boxes exactly face to face (as physics leaves
+  // cubes that were pushed apart): a cube beside it at the same height whose footprint comes
+  // within the distance is a neighbour it touches too
+  const scene::Box* held_box = nullptr;
+  for (const scene::Box& box : scene_.blocks) {
+    if (box.name == block) held_box = &box;
+  }
+  if (held_box) {
+    scene::Box now = *held_box;
+    now.set_X_WB(world_->BodyPose(block));
+    for (const scene::Box& other : scene_.blocks) {
+      if (other.name == block) continue;
+      scene::Box there = other;
+      there.set_X_WB(world_->BodyPose(other.name));
+      if (std::abs(there.p_WB.z() - now.p_WB.z()) >= 0.5 * (there.size_m.z() + now.size_m.z())) continue;
+      if (scene::FootprintGap_m(now, there) >= kGrandfatherDistance_m) continue;
+      const auto key = std::minmax(block, other.name);
+      grandfathered_.insert({key.first, key.second});
+    }
   }
   return true;
 }

@@ -468,7 +468,10 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   series.push_back(paper_hybrid);
   plot::Panel panel{"success ratio, " + o.generator + " scenes (" + std::to_string(o.scenes) +
                         " per count, 95 % wilson intervals)",
-                    "cubes in the bin", "success ratio (every cube on the plate)", series};
+                    "cubes in the bin",
+                    internal::ExecutionName(o) == "none" ? "success ratio (a plan found, not executed)"
+                                                         : "success ratio (every cube on the plate)",
+                    series};
   panel.x_lo = *std::min_element(o.blocks.begin(), o.blocks.end()) - 0.4;
   panel.x_hi = *std::max_element(o.blocks.begin(), o.blocks.end()) + 0.4;
   panel.y_lo = 0;
@@ -483,6 +486,10 @@ nlohmann::json Evaluate(const EvaluateOptions& o) {
   summary["regions_m"] = regions;
   summary["generator"] = o.generator;
   summary["observe"] = o.observe;
+  summary["execution"] = internal::ExecutionName(o);
+  summary["success_means"] = internal::ExecutionName(o) == "none" ? "a plan found (not executed)"
+                                                                  : "every cube on the plate in bullet";
+  summary["tamp_config"] = o.tamp_config.empty() ? "tamp.json" : o.tamp_config.filename().string();
   summary["scenes"] = o.scenes;
   summary["blocks"] = o.blocks;
   summary["methods"] = o.methods;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -104,6 +105,30 @@ bool FootprintsOverlap(const Box& a, const Box& b, double gap_m) {
     if (std::abs(n.dot(d)) >= ra + rb) return false;
   }
   return true;
+}
+
+namespace {
+
+double PointSegment_m(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+double FootprintGap_m(const Box& a, const Box& b) {
+  // convex footprints apart: the nearest corner of one to an edge of the other
+  if (FootprintsOverlap(a, b, 0.0)) return 0.0;
+  const auto ca = FootprintCorners(a), cb = FootprintCorners(b);
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      best = std::min(best, PointSegment_m(ca[i], cb[j], cb[(j + 1) % 4]));
+      best = std::min(best, PointSegment_m(cb[i], ca[j], ca[(j + 1) % 4]));
+    }
+  }
+  return best;
 }
 
 GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {

@@ -91,5 +91,7 @@ Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed,
 
 // true if two boxes' footprints come closer than gap_m (separating-axis test on the rectangles)
 bool FootprintsOverlap(const Box& a, const Box& b, double gap_m);
+// the distance between two boxes' footprints (0 when they overlap or touch)
+double FootprintGap_m(const Box& a, const Box& b);
 
 }  // namespace pushtamp::scene

@@ -23,26 +23,6 @@ double LowestCorner_m(const scene::Box& b) {
   return b.p_WB.z() - h.z();
 }
 
-double PointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
-  return (a + t * ab - p).norm();
-}
-
-// two convex footprints' distance: 0 when they overlap, else the nearest corner to edge
-double FootprintGap_m(const scene::Box& a, const scene::Box& b) {
-  if (scene::FootprintsOverlap(a, b, 0.0)) return 0.0;
-  const auto ca = scene::FootprintCorners(a), cb = scene::FootprintCorners(b);
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      best = std::min(best, PointSegment(ca[i], cb[j], cb[(j + 1) % 4]));
-      best = std::min(best, PointSegment(cb[i], ca[j], ca[(j + 1) % 4]));
-    }
-  }
-  return best;
-}
-
 }  // namespace
 
 double TiltFromFlat_rad(const scene::Box& b) {
@@ -81,6 +61,18 @@ scene::PhysicsLeft Census(const scene::Scene& s, const CensusTolerances& tol) {
       left.touching.emplace_back(std::min(c.body_a, c.body_b), std::max(c.body_a, c.body_b));
     }
   }
+  // bullet's box-box test finds no point between boxes exactly face to face (as physics leaves
+  // cubes pushed apart without velocity): cubes side by side touch when their footprints do
+  for (size_t i = 0; i < s.blocks.size(); ++i) {
+    for (size_t j = i + 1; j < s.blocks.size(); ++j) {
+      const scene::Box &a = s.blocks[i], &b = s.blocks[j];
+      if (std::abs(a.p_WB.z() - b.p_WB.z()) >= 0.5 * std::min(a.size_m.z(), b.size_m.z())) continue;
+      if (scene::FootprintGap_m(a, b) >= tol.touch_m) continue;
+      left.touching.emplace_back(std::min(a.name, b.name), std::max(a.name, b.name));
+      touches.emplace(a.name, b.name);
+      touches.emplace(b.name, a.name);
+    }
+  }
   std::sort(left.touching.begin(), left.touching.end());
   left.touching.erase(std::unique(left.touching.begin(), left.touching.end()), left.touching.end());
   for (const scene::Box& b : s.blocks) {
@@ -104,7 +96,7 @@ std::vector<double> NearestGaps_m(const scene::Scene& s) {
   std::vector<double> out(s.blocks.size(), std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < s.blocks.size(); ++i) {
     for (size_t j = i + 1; j < s.blocks.size(); ++j) {
-      const double g = FootprintGap_m(s.blocks[i], s.blocks[j]);
+      const double g = scene::FootprintGap_m(s.blocks[i], s.blocks[j]);
       out[i] = std::min(out[i], g);
       out[j] = std::min(out[j], g);
     }

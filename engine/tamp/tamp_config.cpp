@@ -45,7 +45,14 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.finger_margin_m = r.NonNegative("finger_margin_m");
   c.tcp_above_centre_m = r.Number("tcp_above_centre_m");
   c.approach_height_m = r.Positive("approach_height_m");
-  c.finger_clearance_m = r.NonNegative("finger_clearance_m");
+  // a clearance may be negative down to -2 cm: the footprints may then overlap that much (the
+  // authors' solver counted a contact only beyond 1 cm of penetration, tamp-authors.json)
+  auto clearance = [&](const std::string& key) {
+    const double v = r.Number(key);
+    if (!(v >= -0.02)) throw FieldError(source, key, "must be >= -0.02 (a penetration allowance of at most 2 cm)");
+    return v;
+  };
+  c.finger_clearance_m = clearance("finger_clearance_m");
   c.obstacle_height_m = r.Positive("obstacle_height_m");
   c.placement_pitch_m = r.Numbers("placement_pitch_m", 2);
   if ((c.placement_pitch_m.array() <= 0).any()) throw FieldError(source, "placement_pitch_m", "must be positive");
@@ -65,7 +72,7 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.grasp_offsets_m = numbers("grasp_offsets_m");
   c.grasp_yaw_offsets_rad = numbers("grasp_yaw_offsets_rad");
   c.grasp_prune_dominated = r.Bool("grasp_prune_dominated");
-  c.grasp_sweep_clearance_m = r.NonNegative("grasp_sweep_clearance_m");
+  c.grasp_sweep_clearance_m = clearance("grasp_sweep_clearance_m");
   c.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
@@ -79,7 +86,7 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   if (c.motion_max_checks < 1) throw FieldError(source, "motion_max_checks", "must be >= 1");
   c.motion_avoid_cubes = r.Bool("motion_avoid_cubes");
   c.trajectory_check_resolution_rad = r.Positive("trajectory_check_resolution_rad");
-  c.trajectory_margin_m = r.NonNegative("trajectory_margin_m");
+  c.trajectory_margin_m = clearance("trajectory_margin_m");
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include "engine/execute/physical_arm.h"
 #include "engine/robot/inverse_kinematics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/authors_scene.h"
 #include "engine/sim/world.h"
 #include "engine/tamp/solver.h"
 
@@ -546,6 +547,26 @@ TEST(Execution, AKinematicRunIsTracedWhenAsked) {
   for (const scene::Box& b : e.scene_after.blocks) {
     EXPECT_LT((t.frames.back().X_WB[t.BodyIndex(b.name)].translation() - b.p_WB).norm(), 1e-9) << b.name;
   }
+}
+
+// the authors' scene of 4 cubes, seed 40002, settled as evaluate settles it: block_0 lies face to
+// face with block_3, pressed against it (bullet gives no contact point between boxes exactly face
+// to face, so the grasp saw none). lifting it rubs block_3 with a few newtons, a contact the grasp
+// began in, not an unplanned one; a neighbour it dragged would still be disturbed
+TEST(PhysicalExecution, LiftingACubeOffANeighbourItTouchesFaceToFaceIsNoUnplannedContact) {
+  scene::Scene s = sim::GenerateAuthors(4, 40002, scene::DefaultGeneratorConfig());
+  {
+    sim::World w(s, &TheSolver().model().tree);
+    w.SetRobotPositions(TheSolver().model().FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
+    w.Settle(0.5);
+    w.ReadBack(s);
+  }
+  ASSERT_LT(scene::FootprintGap_m(*s.FindBlock("block_0"), *s.FindBlock("block_3")), 1e-4);
+  const SolveResult r = TheSolver().solve(s, 20.0);
+  ASSERT_TRUE(r.solved());
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig(), Physical());
+  EXPECT_TRUE(e.succeeded()) << Joined(e.problems);
+  EXPECT_EQ(e.blocks_on_plate, 4);
 }
 
 // the mode is read by name; a wrong one names the choices
