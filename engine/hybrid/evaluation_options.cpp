@@ -74,6 +74,14 @@ void CheckRunOptions(const EvaluateOptions& o, const nlohmann::json& regions) {
                                            value.dump() + "): give another --out, or remove the folder");
       }
     }
+    // a folder planned with a solver file resumes only with the same file's settings
+    for (const char* key : {"tamp_config", "tamp_settings"}) {
+      if (theirs.contains(key) && !mine.contains(key)) {
+        throw FileError(path.string(), std::string("this folder holds a run with another ") + key + " (" +
+                                           theirs[key].dump() + ", now assets/config/tamp.json): give another --out, " +
+                                           "or remove the folder");
+      }
+    }
     // a count run before keeps its square; a count new to the folder adds its own
     nlohmann::json& kept = theirs["regions_m"];
     bool added = false;

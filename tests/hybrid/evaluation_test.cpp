@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/common/assets.h"
 #include "engine/perception/cube_estimator.h"
 #include "tests/support/test_support.h"
 
@@ -122,6 +123,37 @@ TEST(Evaluate, AFolderFromBeforeObserveResumesAsATruthRun) {
   const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
   EXPECT_NE(error.find("options.json"), std::string::npos) << error;
   EXPECT_NE(error.find("another observe"), std::string::npos) << error;
+}
+
+// the authors' fig. 9 as they judged it: their scenes, their solver's settings, success = a plan
+// found. the rows say SOLVED with no cube on the plate (nothing ran), the summary says what
+// success meant, and options.json keeps the solver's settings: a resume with others is refused
+TEST(Evaluate, TheAuthorsCriterionRunsTheirScenesAndSettingsWithoutExecuting) {
+  EvaluateOptions o = QuickDepthRun("evaluate_authors_plan_only");
+  o.observe = "truth";
+  o.budget_s = 20.0;
+  o.generator = "authors";
+  o.execution = "none";
+  o.tamp_config = AssetPath("config/tamp-authors.json");
+  const nlohmann::json r = Evaluate(o);
+  EXPECT_EQ(r["success_means"], "a plan found (not executed)");
+  EXPECT_EQ(r["tamp_config"], "tamp-authors.json");
+  const auto rows = CsvCells(o.out_dir / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  int solved = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i][7] != "SOLVED") continue;
+    ++solved;
+    EXPECT_EQ(rows[i][3], "1");
+    EXPECT_EQ(rows[i][6], "0");  // blocks on the plate: nothing was executed
+  }
+  EXPECT_GT(solved, 0);
+  const nlohmann::json options = nlohmann::json::parse(std::ifstream(o.out_dir / "options.json"));
+  EXPECT_EQ(options["tamp_settings"]["finger_clearance_m"], -0.01);
+  EXPECT_EQ(options["execution"], "none");
+  o.tamp_config.clear();
+  const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(error.find("options.json"), std::string::npos) << error;
 }
 
 TEST(Evaluate, AnUnknownObserveIsRefused) {

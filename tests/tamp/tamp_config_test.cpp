@@ -43,16 +43,33 @@ TEST(TampConfig, TheGraspModelsSettingsLoadFromBothConfigs) {
 }
 
 TEST(TampConfig, ANegativeOrMissingSweepClearanceOrPadOverlapIsRefusedNamingTheField) {
+  const std::string negative = TampConfigError(TampJsonWith("min_pad_overlap_m", -0.001));
+  EXPECT_NE(negative.find("'min_pad_overlap_m'"), std::string::npos) << negative;
+  EXPECT_NE(negative.find(">= 0"), std::string::npos) << negative;
   for (const std::string key : {"grasp_sweep_clearance_m", "min_pad_overlap_m"}) {
-    const std::string negative = TampConfigError(TampJsonWith(key, -0.001));
-    EXPECT_NE(negative.find("'" + key + "'"), std::string::npos) << negative;
-    EXPECT_NE(negative.find(">= 0"), std::string::npos) << negative;
     const std::string missing = TampConfigError(TampJsonWith(key, nullptr));
     EXPECT_NE(missing.find(key), std::string::npos) << missing;
     EXPECT_NE(TampConfigError(TampJsonWith(key, "1 mm")).find(key), std::string::npos);
     // zero is a setting (no clearance, any overlap)
     EXPECT_EQ(TampConfigError(TampJsonWith(key, 0.0)), "");
   }
+}
+
+// a clearance below zero is a penetration allowance (the authors' 1 cm, tamp-authors.json), at
+// most 2 cm
+TEST(TampConfig, AClearanceMayAllowUpToTwoCentimetresOfPenetration) {
+  for (const std::string key : {"grasp_sweep_clearance_m", "finger_clearance_m", "trajectory_margin_m"}) {
+    EXPECT_EQ(TampConfigError(TampJsonWith(key, -0.01)), "") << key;
+    const std::string deep = TampConfigError(TampJsonWith(key, -0.03));
+    EXPECT_NE(deep.find(key), std::string::npos) << deep;
+    EXPECT_NE(deep.find(">= -0.02"), std::string::npos) << deep;
+  }
+  const TampConfig authors = LoadTampConfig(AssetPath("config/tamp-authors.json"));
+  EXPECT_DOUBLE_EQ(authors.finger_clearance_m, -0.01);
+  EXPECT_EQ(authors.grasp_offsets_m, std::vector<double>{0.0});
+  EXPECT_EQ(authors.grasp_yaw_offsets_rad, std::vector<double>{0.0});
+  EXPECT_DOUBLE_EQ(authors.time_limit_s, 20.0);
+  EXPECT_EQ(authors.algorithm, "adaptive");
 }
 
 }  // namespace
