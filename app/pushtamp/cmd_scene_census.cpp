@@ -139,7 +139,7 @@ void Run(const CensusArgs& a) {
   const plot::Colour colours[] = {plot::Colour::kBlue, plot::Colour::kRed, plot::Colour::kGreen, plot::Colour::kOrange,
                                   plot::Colour::kPurple, plot::Colour::kGrey};
   for (int n : counts) {
-    plot::Panel p{std::to_string(n) + " cubes: nearest face-to-face gap", "gap bin (0: <0.5 mm, 1: 0.5-1, 2: 1-2, 3: 2-5, 4: 5-10, 5: 10-20, 6: 20-50, 7: >=50 mm)",
+    plot::Panel p{std::to_string(n) + " cubes: nearest face-to-face gap", "gap bin: 0 <0.5 mm, 1 0.5-1, 2 1-2, 3 2-5, 4 5-10, 5 10-20, 6 20-50, 7 >=50",
                   "share of cubes", {}};
     for (size_t gi = 0; gi < generators.size(); ++gi) {
       const Tally& t = tallies[{generators[gi], n}];

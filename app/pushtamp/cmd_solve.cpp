@@ -20,23 +20,28 @@ struct SolveArgs {
   std::string plan_out;
   bool execute = false;
   bool reference = false;
+  std::string config;  // a tamp json (e.g. assets/config/tamp-authors.json)
   bool json = false;
 };
 
 void Run(const SolveArgs& a) {
   const scene::Scene s = scene::LoadScene(a.scene);
+  if (a.reference && !a.config.empty()) throw Error("solve: give --reference or --config, not both");
   const tamp::Solver default_solver;
-  // the reference solver: the same solver with tamp-reference.json's richer samplers (slow)
-  const tamp::Solver solver = a.reference ? tamp::Solver(default_solver.model(), tamp::BinPickingFiles::LoadDefault(),
-                                                         tamp::ReferenceTampConfig(), motion::DefaultMotionConfig())
-                                          : default_solver;
+  // the reference solver: the same solver with tamp-reference.json's richer samplers (slow); or
+  // the settings of a file
+  const bool other = a.reference || !a.config.empty();
+  const tamp::Solver solver =
+      other ? tamp::Solver(default_solver.model(), tamp::BinPickingFiles::LoadDefault(),
+                           a.reference ? tamp::ReferenceTampConfig() : tamp::LoadTampConfig(a.config), motion::DefaultMotionConfig())
+            : default_solver;
   const tamp::Algorithm algorithm = a.algorithm.empty() ? solver.default_algorithm() : tamp::AlgorithmByName(a.algorithm);
   const double limit = a.time_limit_s > 0 ? a.time_limit_s : solver.config().time_limit_s;
   const tamp::SolveResult r = solver.solve(s, limit, algorithm);
   nlohmann::json result = tamp::ToJson(r, false);
   result["scene"] = a.scene;
   result["time_limit_s"] = limit;
-  result["config"] = a.reference ? "tamp-reference.json" : "tamp.json";
+  result["config"] = a.reference ? "tamp-reference.json" : a.config.empty() ? "tamp.json" : a.config;
   if (!a.plan_out.empty() && r.solved()) {
     WriteTextFileAtomic(a.plan_out, tamp::ToJson(r, true).dump(1) + "\n");
     result["plan_written_to"] = a.plan_out;
@@ -79,6 +84,8 @@ void RegisterSolveCommand(CLI::App& app) {
   cmd->add_flag("--execute", args->execute, "execute the plan in bullet and report where the blocks end");
   cmd->add_flag("--reference", args->reference,
                 "the reference solver (assets/config/tamp-reference.json: richer samplers, slow)");
+  cmd->add_option("--config", args->config, "the solver's settings from this file (e.g. assets/config/tamp-authors.json)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });
 }

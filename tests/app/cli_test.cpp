@@ -65,6 +65,39 @@ TEST(Cli, GenerateThenShowAsJson) {
   fs::remove(p);
 }
 
+// the authors' scene records what its physics left; the census counts it per generator and
+// writes its table, json and figure
+TEST(Cli, AnAuthorsSceneRecordsWhatPhysicsLeftAndTheCensusCountsIt) {
+  const CliRun gen = Cli("scene --generate authors --blocks 4 --seed 7 --json");
+  ASSERT_EQ(gen.code, 0) << gen.out;
+  const nlohmann::json scene = nlohmann::json::parse(gen.out);
+  EXPECT_EQ(scene["provenance"]["generator"], "authors");
+  EXPECT_EQ(scene["provenance"]["physics_left"]["resting_on"], nlohmann::json::parse(R"([["block_2", "block_0"]])"));
+  const fs::path out = Temp("census");
+  fs::remove_all(out);
+  const CliRun census = Cli("scene-census --generators authors,uniform --blocks 4 --scenes 8 --seed 0 --json --out " + out.string());
+  ASSERT_EQ(census.code, 0) << census.out;
+  const nlohmann::json j = nlohmann::json::parse(census.out.substr(census.out.find('{')));
+  ASSERT_EQ(j["rows"].size(), 2u);
+  for (const nlohmann::json& row : j["rows"]) {
+    EXPECT_EQ(row["scenes"], 8);
+    EXPECT_EQ(row["cubes_counted"], 32);
+    int binned = 0;
+    for (const auto& [bin, n] : row["nearest_gap_mm_histogram"].items()) binned += n.get<int>();
+    EXPECT_EQ(binned, 32);
+    // authors' cubes are pressed together, uniform's at least 1 mm apart
+    if (row["generator"] == "authors") {
+      EXPECT_GT(row["share_touching"], 0.5);
+    }
+    if (row["generator"] == "uniform") {
+      EXPECT_EQ(row["share_touching"], 0.0);
+    }
+  }
+  for (const char* f : {"census.csv", "census.json", "gaps.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(Cli("scene-census --generators sideways --blocks 4 --scenes 1 --out " + out.string()).out.find("sideways"),
+            std::string::npos);
+}
+
 TEST(Cli, MalformedSceneExitsNonZeroNamingTheField) {
   const fs::path p = Temp("bad.json");
   ASSERT_EQ(Cli("scene --generate uniform --blocks 4 --seed 1 --out " + p.string()).code, 0);
