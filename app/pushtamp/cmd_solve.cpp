@@ -55,6 +55,7 @@ void Run(const SolveArgs& a) {
     std::printf("%s (%s, %.3f s, %d searches, %d stream calls)\n", tamp::ToString(r.status), tamp::ToString(algorithm),
                 r.stats.total_s, r.stats.searches, r.stats.stream_calls);
     for (const std::string& step : r.pddl_plan) std::printf("  %s\n", step.c_str());
+    for (const std::string& note : r.notes) std::printf("  note: %s\n", note.c_str());
     if (result.contains("execution")) {
       std::printf("executed in bullet: %s, %d blocks on the plate, %d colliding samples\n",
                   result["execution"]["succeeded"].get<bool>() ? "succeeded" : "FAILED",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "engine/common/json_reader.h"
 #include "engine/motion/cartesian_path.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/sim/scene_census.h"
 
 namespace pushtamp::tamp {
 
@@ -285,6 +287,15 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     g.finger_m = finger_m_;
     return Make(g);
   };
+  // a cube tilted beyond what the pads close on gets no grasp
+  const double tilt_rad = sim::TiltFromFlat_rad(BoxAt(scene_.blocks[b].size_m, poses_[b]->X, block->name));
+  if (tilt_rad > config_.max_grasp_tilt_rad) {
+    char line[200];
+    std::snprintf(line, sizeof line, "%s is tilted %.2f rad from lying flat, beyond the %.2f rad the pads close on (max_grasp_tilt_rad): no grasp",
+                  block->name.c_str(), tilt_rad, config_.max_grasp_tilt_rad);
+    if (std::find(notes_.begin(), notes_.end(), line) == notes_.end()) notes_.push_back(line);
+    return ListGenerator({});
+  }
   // the four centred grasps (their hand turns k), less those with too little pad on the face
   const size_t n_first = std::min<size_t>(4, X_TB_all.size());
   std::vector<ValuePtr> first;

@@ -39,6 +39,8 @@ class BinPickingStreams {
   StreamProblem Problem() const;
   // the home configuration (the scene's start with the fingers open to the grasp width)
   const Eigen::VectorXd& home() const { return home_; }
+  // why blocks got no grasp at all (a cube tilted beyond max_grasp_tilt_rad), one line a block
+  const std::vector<std::string>& notes() const { return notes_; }
   double finger_opening_m() const { return finger_m_; }
 
   // the gripper shapes that reach below the obstacle height in a grasp, as boxes in world
@@ -88,6 +90,7 @@ class BinPickingStreams {
   const robot::RobotModel& model_;
   scene::Scene scene_;
   TampConfig config_;
+  std::vector<std::string> notes_;
   motion::MotionConfig motion_;
   double finger_m_ = 0.0;
   Eigen::VectorXd home_;

@@ -47,6 +47,7 @@ SolveResult SolveSession::result() const {
   r.stats = solver_->statistics();
   r.algorithm = algorithm_;
   r.home = streams_.home();
+  r.notes = streams_.notes();
   if (r.status != Status::SOLVED) return r;
   auto value = [&](int id) -> const Value& {
     const ValuePtr& v = solver_->object(id).value;
@@ -146,7 +147,7 @@ nlohmann::json ToJson(const SolveResult& r, bool with_paths) {
   }
   return {{"status", ToString(r.status)}, {"solved", r.solved()}, {"algorithm", ToString(r.algorithm)},
           {"pddl_plan", r.pddl_plan},      {"steps", steps},        {"home", QJson(r.home)},
-          {"stats", StatsJson(r.stats)}};
+          {"stats", StatsJson(r.stats)},   {"notes", r.notes}};
 }
 
 }  // namespace pushtamp::tamp

@@ -40,6 +40,7 @@ struct SolveResult {
   Statistics stats;
   Algorithm algorithm = Algorithm::kAdaptive;
   Eigen::VectorXd home;
+  std::vector<std::string> notes;  // why blocks had no grasp (BinPickingStreams::notes)
   bool solved() const { return status == Status::SOLVED; }
 };
 

@@ -74,6 +74,8 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.grasp_prune_dominated = r.Bool("grasp_prune_dominated");
   c.grasp_sweep_clearance_m = clearance("grasp_sweep_clearance_m");
   c.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
+  // optional: files from before tilted cubes keep loading
+  if (r.Has("max_grasp_tilt_rad")) c.max_grasp_tilt_rad = r.NonNegative("max_grasp_tilt_rad");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));

@@ -47,6 +47,9 @@ struct TampConfig {
   double grasp_sweep_clearance_m = 0.001;
   // grasps with less of a pad on the squeezed face (along the face) are not sampled
   double min_pad_overlap_m = 0.015;
+  // the hand tilts with a tilted cube (its grasps are in the cube's frame); a cube tilted more than
+  // this from lying flat gets no grasp, and the solve's notes say so
+  double max_grasp_tilt_rad = 0.3;
   int ik_attempts = 20;
   unsigned ik_seed = 1;
   // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from

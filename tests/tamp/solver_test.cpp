@@ -64,6 +64,35 @@ TEST(Solver, ACubeOnAnotherIsPickedFirstAndThePlanExecutesInPhysics) {
   EXPECT_NE(knocked.problems.front().find("block_2"), std::string::npos) << knocked.problems.front();
 }
 
+// a cube leaning on its edge (as a fall could leave one against a wall or another cube): beyond
+// max_grasp_tilt_rad it gets no grasp, and the solve fails saying which cube and why; a cube
+// tilted less is grasped along its own axes
+TEST(Solver, ACubeTiltedBeyondWhatThePadsCloseOnFailsTheSolveSayingWhy) {
+  auto tilted = [](double tilt_rad) {
+    scene::Box b = Cube(0, 0.45, -0.05);
+    const double h = b.size_m.z() / 2.0;
+    b.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()));
+    b.p_WB.z() = h * (std::cos(tilt_rad) + std::sin(tilt_rad));  // its lowest edge on the floor
+    return SceneWith({b, Cube(1, 0.55, 0.08)});
+  };
+  ASSERT_DOUBLE_EQ(TheSolver().config().max_grasp_tilt_rad, 0.3);
+  const SolveResult steep = TheSolver().solve(tilted(0.45), 20.0);
+  EXPECT_EQ(steep.status, Status::FAILED);
+  ASSERT_EQ(steep.notes.size(), 1u);
+  EXPECT_NE(steep.notes[0].find("block_0 is tilted 0.45 rad"), std::string::npos) << steep.notes[0];
+  EXPECT_NE(steep.notes[0].find("max_grasp_tilt_rad"), std::string::npos) << steep.notes[0];
+  EXPECT_EQ(ToJson(steep, false)["notes"], nlohmann::json(steep.notes));
+  // within the bound: no note, and the grasp in the cube's frame tilts the hand with it
+  const SolveResult mild = TheSolver().solve(tilted(0.1), 20.0);
+  EXPECT_TRUE(mild.notes.empty());
+  ASSERT_TRUE(mild.solved());
+  for (const PlanStep& p : mild.steps) {
+    if (p.action != "pick" || p.block != "block_0") continue;
+    const Eigen::Vector3d tool_z_W = (p.X_WB * p.X_TB.inverse()).linear().col(2);
+    EXPECT_NEAR(std::acos(-tool_z_W.z()), 0.1, 1e-6);
+  }
+}
+
 TEST(Solver, SpreadOutFiveBlocksAreSolvedAndTheExecutedPlanLeavesThemOnThePlate) {
   const scene::Scene s = SpreadOut5();
   const SolveResult r = TheSolver().solve(s, 20.0, Algorithm::kAdaptive);
