@@ -15,6 +15,16 @@ void PrintResult(bool as_json, const nlohmann::json& result, const std::function
   }
 }
 
+std::vector<std::string> ParseWordList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  std::string w;
+  while (std::getline(s, w, ',')) {
+    if (!w.empty()) out.push_back(w);
+  }
+  return out;
+}
+
 std::vector<double> ParseNumberList(const std::string& text, const std::string& what) {
   std::string cleaned = text;
   for (char& c : cleaned) {

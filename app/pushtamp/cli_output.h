@@ -17,6 +17,9 @@ struct ExitStatus {
   int code = 0;
 };
 
+// the non-empty words of a comma-separated list, e.g. "solver,learned"
+std::vector<std::string> ParseWordList(const std::string& text);
+
 // parse a comma- or space-separated list of numbers, e.g. "0,0,0,-0.5,0,0.5,0"
 std::vector<double> ParseNumberList(const std::string& text, const std::string& what);
 

@@ -23,16 +23,6 @@ struct EvaluateArgs {
   bool json = false, no_progress = false;
 };
 
-std::vector<std::string> Words(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  std::string w;
-  while (std::getline(s, w, ',')) {
-    if (!w.empty()) out.push_back(w);
-  }
-  return out;
-}
-
 void Run(const EvaluateArgs& a) {
   hybrid::EvaluateOptions o;
   o.blocks.clear();
@@ -40,7 +30,7 @@ void Run(const EvaluateArgs& a) {
     if (b != std::floor(b)) throw Error("--blocks: expected whole numbers, got " + std::to_string(b));
     o.blocks.push_back(static_cast<int>(b));
   }
-  o.methods = Words(a.methods);
+  o.methods = ParseWordList(a.methods);
   o.scenes = a.scenes;
   o.policy = a.policy;
   o.budget_s = a.budget_s;

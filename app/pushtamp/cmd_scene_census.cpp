@@ -76,19 +76,9 @@ void Count(const scene::Scene& s, Tally& t) {
   }
 }
 
-std::vector<std::string> Split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string w;
-  while (std::getline(ss, w, ',')) {
-    if (!w.empty()) out.push_back(w);
-  }
-  return out;
-}
-
 void Run(const CensusArgs& a) {
   if (a.out.empty()) throw Error("scene-census: --out is required");
-  const std::vector<std::string> generators = Split(a.generators);
+  const std::vector<std::string> generators = ParseWordList(a.generators);
   std::vector<int> counts;
   for (double b : ParseNumberList(a.blocks, "--blocks")) {
     if (b != std::floor(b) || b < 1 || b > 16) throw Error("--blocks: expected whole numbers in [1, 16]");
