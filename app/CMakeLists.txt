@@ -19,6 +19,7 @@ add_executable(pushtamp
   pushtamp/cmd_perceive.cpp
   pushtamp/cmd_teleop.cpp
   pushtamp/cmd_replay.cpp
+  pushtamp/cmd_export_policy.cpp
 )
 target_link_libraries(pushtamp PRIVATE
   pushtamp_scene pushtamp_robot pushtamp_sim pushtamp_render pushtamp_perception pushtamp_push

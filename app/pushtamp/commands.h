@@ -11,6 +11,7 @@ void RegisterDemoCommand(CLI::App& app);
 void RegisterPushCommand(CLI::App& app);
 void RegisterRenderCommand(CLI::App& app);
 void RegisterRlCommand(CLI::App& app);
+void RegisterExportPolicyCommand(CLI::App& app);
 void RegisterPlanCommand(CLI::App& app);
 void RegisterSolveCommand(CLI::App& app);
 void RegisterDatasetCommand(CLI::App& app);

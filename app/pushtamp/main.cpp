@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   pushtamp::app::RegisterPushCommand(app);
   pushtamp::app::RegisterRenderCommand(app);
   pushtamp::app::RegisterRlCommand(app);
+  pushtamp::app::RegisterExportPolicyCommand(app);
   pushtamp::app::RegisterPlanCommand(app);
   pushtamp::app::RegisterSolveCommand(app);
   pushtamp::app::RegisterDatasetCommand(app);

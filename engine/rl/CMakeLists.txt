@@ -12,6 +12,7 @@ add_library(pushtamp_rl_torch MODULE
   torch/actor_critic.cpp
   torch/policy_ops.cpp
   torch/ppo_ops.cpp
+  torch/script_export.cpp
   ${PROJECT_SOURCE_DIR}/engine/common/error.cpp
 )
 target_include_directories(pushtamp_rl_torch PRIVATE ${PROJECT_SOURCE_DIR})
@@ -23,6 +24,7 @@ add_library(pushtamp_rl
   cartpole.cpp
   checkpoint_state.cpp
   config.cpp
+  export_check.cpp
   gridpush.cpp
   metrics.cpp
   policy.cpp

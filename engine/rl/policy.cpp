@@ -23,6 +23,8 @@ std::vector<float> Policy::probabilities(const float* obs, const uint8_t* mask) 
   return internal::Torch().Probabilities(*this, obs, mask);
 }
 
+PolicyOutputs Policy::forward(const float* obs, int n) const { return internal::Torch().Forward(*this, obs, n); }
+
 int64_t Policy::num_parameters() const { return internal::Torch().NumParameters(*this); }
 
 std::vector<float> Policy::flat_parameters() const { return internal::Torch().FlatParameters(*this); }

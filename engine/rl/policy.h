@@ -15,6 +15,15 @@ namespace internal {
 struct PolicyImpl;  // the libtorch module; see engine/rl/internal/policy_net.h
 }
 
+// the network's raw outputs for n observations: every head's logits, concatenated per
+// observation ([n, mask size], head d's nvec[d] entries after those of the heads before it), and
+// the state values [n]
+struct PolicyOutputs {
+  std::vector<int> nvec;
+  std::vector<float> logits;
+  std::vector<float> values;
+};
+
 // an actor-critic network: an mlp or a cnn trunk, one categorical head per action dimension and
 // a value head (architecture in docs/rl.md). libtorch stays behind this pimpl.
 class Policy {
@@ -34,6 +43,8 @@ class Policy {
 
   // per-dimension action probabilities for one observation, concatenated (mask size floats)
   std::vector<float> probabilities(const float* obs, const uint8_t* mask) const;
+  // logits and values of n observations ([n, obs size] floats), unmasked
+  PolicyOutputs forward(const float* obs, int n) const;
 
   const PolicyConfig& config() const { return config_; }
   const ObsSpec& obs_spec() const { return obs_; }

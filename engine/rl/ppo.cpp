@@ -35,6 +35,10 @@ std::vector<NamedTensor> LoadExportedWeights(const std::filesystem::path& path, 
   return internal::Torch().LoadExportedWeights(path, architecture);
 }
 
+PolicyOutputs RunExportedForward(const std::filesystem::path& path, const float* obs, int n, int64_t obs_size) {
+  return internal::Torch().RunExportedForward(path, obs, n, obs_size);
+}
+
 void ImportPolicyWeights(Policy& policy, const std::filesystem::path& path) {
   std::string architecture;
   const std::vector<NamedTensor> tensors = LoadExportedWeights(path, &architecture);

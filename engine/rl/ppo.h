@@ -55,9 +55,10 @@ class PpoUpdater {
   std::unique_ptr<internal::UpdaterImpl> impl_;
 };
 
-// the policy's weights as a torchscript archive of named tensors (atomic write), loadable in
-// python with torch.jit.load(path); dict(m.named_parameters()) then holds 'trunk.0.weight', ...
-// (see docs/rl.md). the architecture json (Policy::describe) is stored as the attribute 'architecture'.
+// the policy as a torchscript module (atomic write): python's torch.jit.load(path) gives a module
+// whose forward(obs) returns each head's logits and the value (obs [batch, *obs_shape] floats);
+// dict(m.named_parameters()) holds 'trunk.0.weight', ... and the attribute 'architecture' the
+// architecture json (Policy::describe), 'format' "pushtamp-policy-torchscript-1" (docs/rl.md)
 void ExportPolicyWeights(const Policy& policy, const std::filesystem::path& path);
 
 struct NamedTensor {
@@ -68,6 +69,11 @@ struct NamedTensor {
 // reads an exported archive back through the torchscript loader (torch::jit::load, the loader
 // python uses): every parameter by name, and the architecture json
 std::vector<NamedTensor> LoadExportedWeights(const std::filesystem::path& path, std::string* architecture = nullptr);
+// the file's own forward (torchscript, run by torch's interpreter, as python's torch.jit.load
+// runs it) on n observations ([n, obs size] floats): logits [n, mask size] and values [n]. throws
+// Error naming the file when it is unreadable or has no forward (exports before the scripted
+// format held only the parameters; pushtamp export-policy rewrites them)
+PolicyOutputs RunExportedForward(const std::filesystem::path& path, const float* obs, int n, int64_t obs_size);
 // copies exported weights into a policy of the same architecture (throws Error on a mismatch)
 void ImportPolicyWeights(Policy& policy, const std::filesystem::path& path);
 // a policy rebuilt from an exported archive alone: the network its architecture json names,

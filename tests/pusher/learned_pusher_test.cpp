@@ -5,6 +5,7 @@
 #include "engine/common/error.h"
 #include "engine/pusher/push_oracle.h"
 #include "engine/rl/policy.h"
+#include "engine/rl/export_check.h"
 #include "engine/rl/ppo.h"
 #include "tests/pusher/pusher_fixture.h"
 
@@ -104,6 +105,23 @@ TEST(MakePusher, UnknownKindNamesTheKinds) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("heuristic"), std::string::npos);
   }
+}
+
+// the shipped model was re-exported as a torchscript module: its own forward (what python's
+// torch.jit.load runs) gives the learned pusher's policy's logits, on the pusher's observation
+TEST(LearnedPusher, TheShippedModelsForwardIsItsPolicys) {
+  LearnedPusher pusher(DefaultPolicyPath(), PusherGeometry::Default(), false);
+  std::vector<float> obs(3 * 10000);
+  ObjectsToFloats(SomeObjects(), obs.data());
+  const std::vector<float> random = rl::RandomObservations(pusher.policy().obs_spec(), 2, 3);
+  std::copy(random.begin(), random.end(), obs.begin() + 10000);
+  const rl::ExportCheck c = rl::CheckExport(pusher.policy(), DefaultPolicyPath(), obs, 3);
+  EXPECT_TRUE(c.Passed(1e-5)) << c.max_logit_diff_scripted << " " << c.max_value_diff_scripted;
+  // and the first proposal is the forward's argmax of every head
+  const rl::PolicyOutputs out = rl::RunExportedForward(DefaultPolicyPath(), obs.data(), 1, 10000);
+  const std::vector<int> greedy = rl::GreedyActions(out, 0);
+  const push::PushAction first = pusher.Propose(SomeObjects(), 1).at(0).action;
+  EXPECT_EQ(greedy, (std::vector<int>{first.sx, first.sy, first.ex, first.ey}));
 }
 
 }  // namespace

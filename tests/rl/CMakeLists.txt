@@ -3,6 +3,7 @@ pushtamp_add_test(test_rl
     cartpole_test.cpp
     checkpoint_state_test.cpp
     config_test.cpp
+    export_test.cpp
     gridpush_test.cpp
     metrics_test.cpp
     policy_test.cpp

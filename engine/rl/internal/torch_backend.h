@@ -20,6 +20,7 @@ class Policy;
 struct RolloutBuffer;
 struct UpdateStats;
 struct NamedTensor;
+struct PolicyOutputs;
 
 namespace internal {
 
@@ -43,6 +44,7 @@ class TorchBackend {
                    bool greedy, int* actions, float* logprobs, float* values) const = 0;
   virtual void Values(const Policy& policy, const float* obs, int n, float* values) const = 0;
   virtual std::vector<float> Probabilities(const Policy& policy, const float* obs, const uint8_t* mask) const = 0;
+  virtual PolicyOutputs Forward(const Policy& policy, const float* obs, int n) const = 0;
   virtual int64_t NumParameters(const Policy& policy) const = 0;
   virtual std::vector<float> FlatParameters(const Policy& policy) const = 0;
   virtual void SetThreads(int n) const = 0;
@@ -64,6 +66,9 @@ class TorchBackend {
                                                        std::string* architecture) const = 0;
   virtual void CopyWeights(Policy& policy, const std::vector<NamedTensor>& tensors,
                            const std::filesystem::path& path) const = 0;
+  // an export's own torchscript forward, run by torch's interpreter (engine/rl/ppo.h)
+  virtual PolicyOutputs RunExportedForward(const std::filesystem::path& path, const float* obs, int n,
+                                           int64_t obs_size) const = 0;
 };
 
 // the plugin, loaded on first call (thread-safe). throws pushtamp::Error naming the file when it

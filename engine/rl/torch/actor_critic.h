@@ -57,7 +57,7 @@ Evaluation EvaluateActions(const torch::Tensor& logits, const ActionSpec& spec, 
 // logits with disallowed choices pushed to a large negative number (masks: uint8 [B, mask size] or undefined)
 torch::Tensor ApplyMask(const torch::Tensor& logits, const torch::Tensor& masks);
 
-// the backend; its methods are defined in policy_ops.cpp and ppo_ops.cpp
+// the backend; its methods are defined in policy_ops.cpp, ppo_ops.cpp and script_export.cpp
 class TorchBackendImpl final : public TorchBackend {
  public:
   std::unique_ptr<PolicyImpl> MakePolicy(const PolicyConfig& config, const ObsSpec& obs, const ActionSpec& actions,
@@ -66,6 +66,7 @@ class TorchBackendImpl final : public TorchBackend {
            int* actions, float* logprobs, float* values) const override;
   void Values(const Policy& policy, const float* obs, int n, float* values) const override;
   std::vector<float> Probabilities(const Policy& policy, const float* obs, const uint8_t* mask) const override;
+  PolicyOutputs Forward(const Policy& policy, const float* obs, int n) const override;
   int64_t NumParameters(const Policy& policy) const override;
   std::vector<float> FlatParameters(const Policy& policy) const override;
   void SetThreads(int n) const override;
@@ -84,6 +85,8 @@ class TorchBackendImpl final : public TorchBackend {
                                                std::string* architecture) const override;
   void CopyWeights(Policy& policy, const std::vector<NamedTensor>& tensors,
                    const std::filesystem::path& path) const override;
+  PolicyOutputs RunExportedForward(const std::filesystem::path& path, const float* obs, int n,
+                                   int64_t obs_size) const override;
 };
 
 }  // namespace pushtamp::rl::internal

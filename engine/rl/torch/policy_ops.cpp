@@ -109,6 +109,18 @@ std::vector<float> TorchBackendImpl::Probabilities(const Policy& policy, const f
   return out;
 }
 
+PolicyOutputs TorchBackendImpl::Forward(const Policy& policy, const float* obs, int n) const {
+  torch::NoGradGuard no_grad;
+  auto [logits, value] = Net(policy)->forward(Wrap(obs, n, policy.obs_spec().size()));
+  logits = logits.contiguous();
+  value = value.contiguous();
+  PolicyOutputs out;
+  out.nvec = policy.action_spec().nvec;
+  out.logits.assign(logits.data_ptr<float>(), logits.data_ptr<float>() + logits.numel());
+  out.values.assign(value.data_ptr<float>(), value.data_ptr<float>() + value.numel());
+  return out;
+}
+
 int64_t TorchBackendImpl::NumParameters(const Policy& policy) const {
   int64_t n = 0;
   for (const auto& p : Net(policy)->parameters()) n += p.numel();

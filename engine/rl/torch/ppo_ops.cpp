@@ -12,6 +12,7 @@
 
 #include "engine/common/error.h"
 #include "engine/rl/torch/actor_critic.h"
+#include "engine/rl/torch/script_export.h"
 
 namespace pushtamp::rl::internal {
 
@@ -207,10 +208,7 @@ void TorchBackendImpl::ExportWeights(const Policy& policy, const std::string& ar
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   try {
-    torch::serialize::OutputArchive archive;
-    Net(policy)->save(archive);
-    archive.write("architecture", c10::IValue(architecture));
-    archive.save_to(tmp.string());
+    ScriptPolicy(*Net(policy), architecture).save(tmp.string());
   } catch (const c10::Error& e) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
