@@ -8,6 +8,7 @@
 #include "engine/common/json_reader.h"
 #include "engine/rl/config.h"
 #include "engine/scene/scene_json.h"
+#include "engine/sim/dropped_scene.h"
 
 namespace pushtamp::pusher {
 
@@ -26,7 +27,11 @@ std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& co
   auto s = std::make_shared<PushEnvShared>();
   s->config = config;
   s->model = std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault());
-  s->scenes = LoadSceneDatasets(config.datasets);
+  if (config.generator.empty()) {
+    s->scenes = LoadSceneDatasets(config.datasets);
+  } else {
+    s->generator = scene::DefaultGeneratorConfig();
+  }
   s->push = push::LoadPushConfig(ConfigOr(config.push_config, "config/push.json"));
   s->motion = motion::LoadMotionConfig(ConfigOr(config.motion_config, "config/motion.json"));
   s->observation = perception::LoadObservationConfig(ConfigOr(config.camera_config, "config/camera.json"));
@@ -40,7 +45,9 @@ PushEnv::PushEnv(std::shared_ptr<const PushEnvShared> shared)
     : shared_(std::move(shared)), solver_(*shared_->model, *shared_->files, shared_->tamp, shared_->motion) {
   oracle_ = std::make_unique<PushOracle>(shared_->model, shared_->push, shared_->motion, shared_->observation, solver_,
                                          shared_->config.reward);
-  set_scene(shared_->scenes.front().scene);
+  set_scene(shared_->config.generator.empty() ? shared_->scenes.front().scene
+                                              : sim::GenerateScene(shared_->config.generator, shared_->config.blocks, 0,
+                                                                   shared_->generator));
 }
 
 PushEnv::~PushEnv() = default;
@@ -64,27 +71,45 @@ void PushEnv::set_scene(const scene::Scene& scene) {
   observation_ = oracle_->Observe(scene_);
 }
 
-void PushEnv::reset() {
-  const std::vector<DatasetScene>& scenes = shared_->scenes;
-  for (int draw = 0; draw < kMaxStartDraws; ++draw) {
+scene::Scene PushEnv::DrawStart(const DatasetScene** from) {
+  if (shared_->config.generator.empty()) {
+    const std::vector<DatasetScene>& scenes = shared_->scenes;
     std::uniform_int_distribution<size_t> pick(0, scenes.size() - 1);
-    const DatasetScene& d = scenes[pick(rng_)];
-    if (shared_->config.skip_solvable_starts && oracle_->Solve(d.scene).solved()) {
+    *from = &scenes[pick(rng_)];
+    generated_seed_ = -1;
+    return (*from)->scene;
+  }
+  // a seed in [0, 2^62): drawn, so a seeded env makes the same starts
+  *from = nullptr;
+  generated_seed_ = static_cast<int64_t>(rng_() >> 2);
+  return sim::GenerateScene(shared_->config.generator, shared_->config.blocks,
+                            static_cast<uint64_t>(generated_seed_), shared_->generator);
+}
+
+void PushEnv::reset() {
+  for (int draw = 0; draw < kMaxStartDraws; ++draw) {
+    const DatasetScene* from = nullptr;
+    const scene::Scene start = DrawStart(&from);
+    if (shared_->config.skip_solvable_starts && oracle_->Solve(start).solved()) {
       ++skipped_starts_;
       continue;
     }
-    start_ = &d;
+    start_ = from;
     pushes_ = 0;
     last_ = PushOutcome{};
-    set_scene(d.scene);
+    set_scene(start);
     return;
   }
-  throw Error("push env: " + std::to_string(kMaxStartDraws) +
-              " start scenes drawn in a row were all solvable; the datasets hold no unsolvable scene for this solver");
+  throw Error("push env: " + std::to_string(kMaxStartDraws) + " start scenes drawn in a row were all solvable; " +
+              (shared_->config.generator.empty()
+                   ? std::string("the datasets hold no unsolvable scene for this solver")
+                   : "the generator '" + shared_->config.generator + "' makes no unsolvable scene with " +
+                         std::to_string(shared_->config.blocks) + " cubes"));
 }
 
 void PushEnv::reset_to(const scene::Scene& scene) {
   start_ = nullptr;
+  generated_seed_ = -1;
   pushes_ = 0;
   last_ = PushOutcome{};
   set_scene(scene);
@@ -116,6 +141,7 @@ std::string PushEnv::save_state() const {
   j["skipped_starts"] = skipped_starts_;
   j["scene"] = scene::ToJson(scene_);
   j["start"] = start_ ? static_cast<int64_t>(start_ - shared_->scenes.data()) : -1;
+  j["generated_seed"] = generated_seed_;
   return j.dump();
 }
 
@@ -130,6 +156,8 @@ void PushEnv::load_state(const std::string& state) {
     start_ = start < 0 ? nullptr : &shared_->scenes[static_cast<size_t>(start)];
     set_scene(scene::FromJson(j.at("scene"), "push env state"));
     pushes_ = j.at("pushes").get<int>();
+    // states saved before generated starts have none
+    generated_seed_ = j.value("generated_seed", int64_t{-1});
     skipped_starts_ = j.at("skipped_starts").get<int>();
     last_ = PushOutcome{};
   } catch (const nlohmann::json::exception& e) {

@@ -4,7 +4,7 @@
 // action = MultiDiscrete [21, 31, 21, 31] (start and end cell of engine/push's grid), reward =
 // -2 for an invalid push (the solver is not asked), +10 and the episode ends when the solver then
 // solves the scene within tau_work (counted solver work; tau_s only caps the wall clock), 0
-// otherwise; truncated after max_pushes.
+// otherwise; truncated after max_pushes. starts: drawn from datasets, or generated from drawn seeds.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -17,6 +17,7 @@
 #include "engine/pusher/push_oracle.h"
 #include "engine/pusher/scene_dataset.h"
 #include "engine/rl/env.h"
+#include "engine/scene/scene_generators.h"
 
 namespace pushtamp::pusher {
 
@@ -24,7 +25,8 @@ namespace pushtamp::pusher {
 struct PushEnvShared {
   PushEnvConfig config;
   std::shared_ptr<const robot::RobotModel> model;
-  std::vector<DatasetScene> scenes;
+  std::vector<DatasetScene> scenes;  // the datasets' (none with a generator)
+  scene::GeneratorConfig generator;  // scene_defaults.json, for config.generator
   push::PushConfig push;
   motion::MotionConfig motion;
   perception::ObservationConfig observation;
@@ -57,10 +59,17 @@ class PushEnv : public rl::Env {
   const PushOutcome& last_outcome() const { return last_; }
   // start scenes drawn but skipped because the solver solved them
   int skipped_starts() const { return skipped_starts_; }
+  // the dataset scene the episode started from (null after reset_to or with a generator)
   const DatasetScene* start() const { return start_; }
+  // with a generator: the seed of the episode's start scene (-1 otherwise)
+  int64_t generated_seed() const { return generated_seed_; }
+  // the oracle the pushes run through (its renders and solver)
+  PushOracle& oracle() { return *oracle_; }
 
  private:
   void set_scene(const scene::Scene& scene);
+  // the next start scene the generator draws: the dataset's, or a generated one
+  scene::Scene DrawStart(const DatasetScene** from);
 
   std::shared_ptr<const PushEnvShared> shared_;
   tamp::Solver solver_;
@@ -68,6 +77,7 @@ class PushEnv : public rl::Env {
   std::mt19937_64 rng_;
   scene::Scene scene_;
   const DatasetScene* start_ = nullptr;
+  int64_t generated_seed_ = -1;
   perception::Observation observation_;
   int pushes_ = 0;
   int skipped_starts_ = 0;

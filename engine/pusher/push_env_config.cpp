@@ -8,25 +8,10 @@
 
 namespace pushtamp::pusher {
 
-PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source) {
-  if (!params.is_object()) throw FieldError(source, "env", "expected an object");
-  const std::set<std::string> allowed = {"name",          "datasets",       "tau_s",         "tau_work",      "max_pushes",
-                                         "invalid_reward", "solved_reward", "skip_solvable_starts",
-                                         "push_config",   "motion_config",  "camera_config", "tamp_config"};
-  for (auto it = params.begin(); it != params.end(); ++it) {
-    if (!allowed.count(it.key())) throw FieldError(source, "env." + it.key(), "unknown field");
-  }
-  const JsonReader r(params, "env", source);
-  PushEnvConfig c;
-  const nlohmann::json& datasets = r.Array("datasets");
-  for (size_t i = 0; i < datasets.size(); ++i) {
-    if (!datasets[i].is_string()) throw FieldError(source, "env.datasets[" + std::to_string(i) + "]", "expected a path");
-    std::filesystem::path p = datasets[i].get<std::string>();
-    // relative paths are relative to the config file
-    if (p.is_relative()) p = std::filesystem::path(source).parent_path() / p;
-    c.datasets.push_back(p.lexically_normal().string());
-  }
-  if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
+namespace {
+
+// the fields after the start scenes'
+PushEnvConfig ParseRest(const JsonReader& r, const std::string& source, PushEnvConfig c) {
   if (r.Has("tau_s")) c.reward.tau_s = r.Positive("tau_s");
   if (r.Has("tau_work")) c.reward.tau_work = r.Positive("tau_work");
   if (r.Has("max_pushes")) {
@@ -42,6 +27,48 @@ PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string
   if (r.Has("camera_config")) c.camera_config = r.String("camera_config");
   if (r.Has("tamp_config")) c.tamp_config = r.String("tamp_config");
   return c;
+}
+
+}  // namespace
+
+PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source) {
+  if (!params.is_object()) throw FieldError(source, "env", "expected an object");
+  const std::set<std::string> allowed = {"name",          "datasets",       "generator",     "blocks",
+                                         "tau_s",         "tau_work",       "max_pushes",    "invalid_reward",
+                                         "solved_reward", "skip_solvable_starts", "push_config", "motion_config",
+                                         "camera_config", "tamp_config"};
+  for (auto it = params.begin(); it != params.end(); ++it) {
+    if (!allowed.count(it.key())) throw FieldError(source, "env." + it.key(), "unknown field");
+  }
+  const JsonReader r(params, "env", source);
+  PushEnvConfig c;
+  // the start scenes: datasets, or a generator
+  if (r.Has("generator")) {
+    if (r.Has("datasets")) throw FieldError(source, "env.generator", "give datasets or a generator, not both");
+    c.generator = r.String("generator");
+    const std::set<std::string> generators = {"uniform", "interlock", "cluster", "dropped"};
+    if (!generators.count(c.generator)) {
+      throw FieldError(source, "env.generator", "unknown generator '" + c.generator +
+                                                    "' (expected uniform, interlock, cluster or dropped)");
+    }
+    if (r.Has("blocks")) {
+      const long long n = r.Integer("blocks");
+      if (n < 1 || n > 64) throw FieldError(source, "env.blocks", "expected 1..64");
+      c.blocks = static_cast<int>(n);
+    }
+    return ParseRest(r, source, c);
+  }
+  if (r.Has("blocks")) throw FieldError(source, "env.blocks", "only with a generator");
+  const nlohmann::json& datasets = r.Array("datasets");
+  for (size_t i = 0; i < datasets.size(); ++i) {
+    if (!datasets[i].is_string()) throw FieldError(source, "env.datasets[" + std::to_string(i) + "]", "expected a path");
+    std::filesystem::path p = datasets[i].get<std::string>();
+    // relative paths are relative to the config file
+    if (p.is_relative()) p = std::filesystem::path(source).parent_path() / p;
+    c.datasets.push_back(p.lexically_normal().string());
+  }
+  if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
+  return ParseRest(r, source, c);
 }
 
 }  // namespace pushtamp::pusher

@@ -23,6 +23,10 @@ struct RewardConfig {
 
 struct PushEnvConfig {
   std::vector<std::string> datasets;  // json lines of unsolvable start scenes (pushtamp dataset)
+  // or, instead of datasets, start scenes made at each reset by this generator ("uniform",
+  // "interlock", "cluster" or "dropped", scene_defaults.json) from a seed the env's generator draws
+  std::string generator;
+  int blocks = 5;  // cubes per generated scene
   RewardConfig reward;
   int max_pushes = 10;
   // a start scene is solved first and skipped when the solver solves it (paper fig. 4): the

@@ -176,5 +176,47 @@ TEST(PushEnvConfig, DatasetOfOnlySolvableScenesIsReportedOnReset) {
   EXPECT_GT(env.skipped_starts(), 0);
 }
 
+TEST(PushEnvConfig, AGeneratorInsteadOfDatasets) {
+  const PushEnvConfig c = ParsePushEnvConfig({{"name", "push"}, {"generator", "cluster"}, {"blocks", 6}}, "c.json");
+  EXPECT_EQ(c.generator, "cluster");
+  EXPECT_EQ(c.blocks, 6);
+  EXPECT_TRUE(c.datasets.empty());
+  auto error = [](const nlohmann::json& j) {
+    return testing_support::ErrorOf([&] { ParsePushEnvConfig(j, "c.json"); });
+  };
+  EXPECT_NE(error({{"name", "push"}, {"generator", "spiral"}}).find("c.json: field 'env.generator'"), std::string::npos);
+  EXPECT_NE(error({{"name", "push"}, {"generator", "uniform"}, {"datasets", {"a.jsonl"}}}).find("not both"),
+            std::string::npos);
+  EXPECT_NE(error({{"name", "push"}, {"datasets", {"a.jsonl"}}, {"blocks", 5}}).find("env.blocks"), std::string::npos);
+  EXPECT_NE(error({{"name", "push"}, {"generator", "uniform"}, {"blocks", 0}}).find("env.blocks"), std::string::npos);
+  EXPECT_NE(error({{"name", "push"}}).find("env.datasets"), std::string::npos);
+}
+
+TEST(PushEnvConfig, GeneratedStartsAreUnsolvableAndFollowTheSeed) {
+  PushEnvConfig c;
+  c.generator = "interlock";
+  c.blocks = 5;
+  const auto shared = PushEnvShared::Load(c);
+  EXPECT_TRUE(shared->scenes.empty());
+  PushEnv a(shared), b(shared);
+  a.seed(7);
+  b.seed(7);
+  EXPECT_GE(a.generated_seed(), 0);
+  EXPECT_EQ(a.generated_seed(), b.generated_seed());
+  EXPECT_EQ(a.start(), nullptr);
+  EXPECT_EQ(scene::ToJson(a.scene()).dump(), scene::ToJson(b.scene()).dump());
+  // the start is the generator's scene of that seed, which the solver cannot solve
+  const scene::Scene start = scene::Generate("interlock", 5, static_cast<uint64_t>(a.generated_seed()),
+                                             scene::DefaultGeneratorConfig());
+  EXPECT_EQ(scene::ToJson(a.scene()).dump(), scene::ToJson(start).dump());
+  EXPECT_FALSE(a.oracle().Solve(start).solved());
+  // another seed, another start; the state carries the generated seed
+  b.seed(8);
+  EXPECT_NE(a.generated_seed(), b.generated_seed());
+  b.load_state(a.save_state());
+  EXPECT_EQ(b.generated_seed(), a.generated_seed());
+  EXPECT_EQ(scene::ToJson(b.scene()).dump(), scene::ToJson(a.scene()).dump());
+}
+
 }  // namespace
 }  // namespace pushtamp::pusher
