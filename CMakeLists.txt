@@ -14,8 +14,23 @@ option(PUSHTAMP_BUILD_BENCH "build the google benchmarks" ON)
 option(PUSHTAMP_SANITIZE "build with address and undefined-behaviour sanitizers" OFF)
 option(PUSHTAMP_FUZZ "tests/fuzz as libfuzzer binaries (clang; scripts/fuzz builds build-fuzz/)" OFF)
 option(PUSHTAMP_TSAN "thread sanitizer; only the tests of threaded code (scripts/test --tsan builds build-tsan/)" OFF)
+# the python module (python/, docs/python.md): pybind11 and debian's python 3. off in the
+# sanitizer builds (python would have to preload their runtimes)
+if(PUSHTAMP_SANITIZE OR PUSHTAMP_TSAN OR PUSHTAMP_FUZZ)
+  set(pushtamp_python_default OFF)
+else()
+  set(pushtamp_python_default ON)
+endif()
+option(PUSHTAMP_PYTHON "build the python module import pushtamp (python/, pybind11)" ${pushtamp_python_default})
 
 add_compile_options(-Wall -Wextra)
+# the python module is a shared object that links the engine's static libraries, so every object
+# is position-independent (-fPIC for all, so that the one precompiled header still fits every
+# target); without semantic interposition the compiler still inlines and optimises across the
+# engine's global functions as it does for -fPIE (docs/python.md, "build")
+if(PUSHTAMP_PYTHON)
+  add_compile_options(-fPIC -fno-semantic-interposition)
+endif()
 
 # a faster linker where one is installed (scripts/setup installs mold; docs/BENCHMARKS.md, "CI time")
 set(PUSHTAMP_LINKER "auto" CACHE STRING "linker for -fuse-ld: auto (mold, else lld, else the default), mold, lld, bfd or default")
@@ -82,6 +97,9 @@ endif()
 add_subdirectory(engine)
 add_subdirectory(ui)
 add_subdirectory(app)
+if(PUSHTAMP_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(PUSHTAMP_BUILD_TESTS)
   enable_testing()
