@@ -131,7 +131,7 @@ def test_c8_c11_reset_returns_obs_and_info(env):
     assert isinstance(obs, np.ndarray) and obs.dtype == env.observation_space.dtype
     assert obs in env.observation_space and isinstance(info, dict)
     assert set(np.unique(obs)) == {0.0, 1.0}
-    assert info["start_source"].startswith(env.core.start_source.split(":")[0])
+    assert info["start_source"] == env.core.start_source and ".jsonl:" in info["start_source"]
     assert info["blocks"] == 5
 
 

@@ -2,12 +2,13 @@
 engine's errors as pushtamp.Error with the engine's messages."""
 
 import json
+import subprocess
 
 import numpy as np
 import pytest
 
 import pushtamp
-from conftest import run_cli
+from conftest import cli, run_cli
 
 
 def test_generate_gives_the_clis_scene(tmp_path):
@@ -73,8 +74,7 @@ def test_a_malformed_scene_file_names_the_file_and_the_field(tmp_path):
     message = str(e.value)
     assert "bad_scene.json" in message and "blocks[2].pose.p_m" in message, message
     # the same message the CLI prints
-    p = __import__("subprocess").run([__import__("conftest").cli(), "scene", "--show", str(bad)],
-                                     capture_output=True, text=True)
+    p = subprocess.run([cli(), "scene", "--show", str(bad)], capture_output=True, text=True)
     assert p.returncode != 0 and message in p.stderr, p.stderr
     # not json at all
     (tmp_path / "garbage.json").write_text("{ not json")
