@@ -36,6 +36,9 @@ set_target_properties(pushtamp_python PROPERTIES
   UNITY_BUILD OFF
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/pushtamp")
 target_include_directories(pushtamp_python PRIVATE ${PROJECT_SOURCE_DIR})
+# the bindings are glue over the engine's libraries (built -O3): -O1 compiles them in 60 % of
+# -O3's time (the binding templates' code generation is most of it; docs/python.md, "build")
+target_compile_options(pushtamp_python PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1>)
 target_link_libraries(pushtamp_python PRIVATE pushtamp_scene pushtamp_sim pushtamp_perception pushtamp_push
   pushtamp_tamp pushtamp_pusher pushtamp_hybrid pushtamp_rl nlohmann_json::nlohmann_json)
 # the engine's symbols stay inside the module
