@@ -117,8 +117,8 @@ TEST(LearnedPusher, TheShippedModelsForwardIsItsPolicys) {
   std::copy(random.begin(), random.end(), obs.begin() + 10000);
   const rl::ExportCheck c = rl::CheckExport(pusher.policy(), DefaultPolicyPath(), obs, 3);
   EXPECT_TRUE(c.Passed(1e-5)) << c.max_logit_diff_scripted << " " << c.max_value_diff_scripted;
-  // and the first proposal is the forward's argmax of every head
-  const rl::PolicyOutputs out = rl::RunExportedForward(DefaultPolicyPath(), obs.data(), 1, 10000);
+  // and the first proposal is every head's argmax (the file's too: CheckExport compared them)
+  const rl::PolicyOutputs out = pusher.policy().forward(obs.data(), 1);
   const std::vector<int> greedy = rl::GreedyActions(out, 0);
   const push::PushAction first = pusher.Propose(SomeObjects(), 1).at(0).action;
   EXPECT_EQ(greedy, (std::vector<int>{first.sx, first.sy, first.ex, first.ey}));

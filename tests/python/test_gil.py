@@ -6,13 +6,17 @@ import time
 import pushtamp
 
 
-def test_python_runs_beside_a_long_engine_call():
-    window = {}
+def test_python_runs_beside_long_engine_calls():
+    windows = []
 
     def work():
-        window["start"] = time.monotonic()
-        pushtamp.generate("dropped", 6, 1)  # physics: about 0.7 s here
-        window["end"] = time.monotonic()
+        # dropped scenes (physics) until 0.3 s were spent inside the engine
+        seed = 1
+        while sum(b - a for a, b in windows) < 0.3:
+            start = time.monotonic()
+            pushtamp.generate("dropped", 6, seed)
+            windows.append((start, time.monotonic()))
+            seed += 1
 
     worker = threading.Thread(target=work)
     beats = []
@@ -21,9 +25,9 @@ def test_python_runs_beside_a_long_engine_call():
         beats.append(time.monotonic())
         time.sleep(0.002)
     worker.join()
-    span = window["end"] - window["start"]
-    assert span > 0.05, f"the call took {span:.3f} s: too short to tell"
-    # with the gil held for the whole call no python would run inside it; beats inside its
-    # middle half show that it was released
-    inner = [t for t in beats if window["start"] + span / 4 < t < window["end"] - span / 4]
-    assert len(inner) >= 5, f"{len(inner)} beats of python inside a {span:.3f} s engine call"
+    # with the gil held through a call no python would run inside it; beats inside the calls'
+    # middle halves show that it was released
+    inside = [t for t in beats
+              if any(a + (b - a) / 4 < t < b - (b - a) / 4 for a, b in windows)]
+    spent = sum(b - a for a, b in windows)
+    assert len(inside) >= 5, f"{len(inside)} beats of python inside {len(windows)} engine calls of {spent:.3f} s"
