@@ -178,9 +178,9 @@ void BindScene(py::module_& m) {
         return sim::GenerateScene(generator, blocks, seed, c);
       },
       py::arg("generator") = "interlock", py::arg("blocks") = 5, py::arg("seed") = 0, py::arg("config") = "",
-      "a scene from a generator: uniform, interlock, cluster or dropped (settled in bullet); config: a "
+      "a scene from a generator: uniform, interlock, cluster, dropped or authors (the last two made in bullet); config: a "
       "scene_defaults.json-like file (default assets/config/scene_defaults.json)");
-  m.attr("generators") = py::make_tuple("uniform", "interlock", "cluster", "dropped");
+  m.attr("generators") = py::make_tuple("uniform", "interlock", "cluster", "dropped", "authors");
   m.def(
       "empty_scene", [](const std::string& config) { return scene::EmptyScene(GeneratorConfigOf(config)); },
       py::arg("config") = "", "walls at their nominal poses, the plate and the robot's start, no blocks");

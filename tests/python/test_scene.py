@@ -29,7 +29,15 @@ def test_save_load_round_trip_is_exact(tmp_path):
         back = pushtamp.load_scene(str(path))
         assert back == s
         assert np.array_equal(back.block_poses(), s.block_poses())
-    assert set(pushtamp.generators) == {"uniform", "interlock", "cluster", "dropped"}
+    assert set(pushtamp.generators) == {"uniform", "interlock", "cluster", "dropped", "authors"}
+
+
+def test_the_authors_generator_gives_their_pressed_scenes():
+    # seed 7 of 4 cubes: block_2 rests on block_0 (tests/sim/authors_scene_test.cpp pins it)
+    s = pushtamp.generate("authors", 4, 7)
+    assert s == pushtamp.generate("authors", 4, 7)
+    heights = {b.name: b.p_m[2] for b in s.blocks}
+    assert abs(heights["block_2"] - 0.075) < 0.002 and abs(heights["block_0"] - 0.025) < 0.001
 
 
 def test_block_poses_and_moving_a_block():
