@@ -61,6 +61,7 @@ set(PUSHTAMP_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 set(PUSHTAMP_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(PUSHTAMP_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 
+include(GNUInstallDirs)  # the install's folders (cmake/install.cmake; engine/common's installed include path)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -80,6 +81,7 @@ if(PUSHTAMP_PCH)
 endif()
 
 add_subdirectory(engine)
+include(cmake/install.cmake)  # cmake --install: libraries, headers, assets, find_package(pushtamp)
 add_subdirectory(ui)
 add_subdirectory(app)
 

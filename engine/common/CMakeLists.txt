@@ -6,7 +6,7 @@ add_library(pushtamp_common
   rotation.cpp
   step_status.cpp
 )
-target_include_directories(pushtamp_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(pushtamp_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(PNG REQUIRED)
 target_link_libraries(pushtamp_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
 target_compile_definitions(pushtamp_common PRIVATE

@@ -5,13 +5,34 @@
 #include <sstream>
 
 #include "engine/common/error.h"
+#include "engine/common/installed_roots.h"
 
 namespace pushtamp {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// set before main by an installed tree's registration; a function's static, so that registration
+// may run before this file's own static initialisation
+struct InstalledRoots {
+  fs::path assets, shaders;
+};
+InstalledRoots& Installed() {
+  static InstalledRoots roots;
+  return roots;
+}
+
+}  // namespace
+
+bool SetInstalledRoots(const fs::path& assets, const fs::path& shaders) {
+  Installed() = InstalledRoots{assets, shaders};
+  return true;
+}
+
 fs::path AssetRoot() {
   if (const char* env = std::getenv("PUSHTAMP_ASSETS"); env && *env) return fs::path(env);
+  if (!Installed().assets.empty()) return Installed().assets;
   return fs::path(PUSHTAMP_ASSET_DIR);
 }
 
@@ -25,6 +46,7 @@ fs::path AssetPath(const std::string& relative) {
 
 fs::path ShaderRoot() {
   if (const char* env = std::getenv("PUSHTAMP_SHADERS"); env && *env) return fs::path(env);
+  if (!Installed().shaders.empty()) return Installed().shaders;
   return fs::path(PUSHTAMP_SHADER_DIR);
 }
 

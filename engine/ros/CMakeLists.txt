@@ -17,7 +17,7 @@ endif()
 set(PUSHTAMP_HAVE_ROS ON CACHE INTERNAL "")
 # debian's ros 1 message headers do not compile as c++20 (they rebind std::allocator<void>): the
 # one file that includes them is built as c++17 behind plain types (ros_io.h)
-add_library(pushtamp_ros_io ros_io.cpp ros_config.cpp)
+add_library(pushtamp_ros_io ros_io.cpp ros_config.cpp gripper_goal.cpp)
 set_target_properties(pushtamp_ros_io PROPERTIES CXX_STANDARD 17)
 target_link_libraries(pushtamp_ros_io PUBLIC pushtamp_common ${OpenCV_LIBS} PRIVATE PkgConfig::PUSHTAMP_ROS)
 target_include_directories(pushtamp_ros_io SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -179,7 +179,7 @@ std::optional<Bridge::Seen> Bridge::Observe(double not_before_s) {
       seen.scene = seen.estimate.scene;
       RosIo::LogInfo("pushtamp: " + std::to_string(seen.scene.blocks.size()) + " cube(s) estimated from depth stamped " +
                      Num(seen.depth_stamp_s) + " in " + Num(1000.0 * (seen.estimate.observe_s + seen.estimate.estimate_s)) + " ms");
-      io_->PublishMarkers(CubeMarkers(seen.estimate.cubes.cubes, estimator_.edge_m));
+      Markers(CubeMarkers(seen.estimate.cubes.cubes, estimator_.edge_m));
       return seen;
     }
     RosIo::LogWarn("pushtamp: " + why + "; retry " + std::to_string(attempt) + "/" + std::to_string(b.retries + 1));
@@ -240,19 +240,44 @@ bool Bridge::Move(const TrajectoryMsg& trajectory, const std::string& what) {
   return true;
 }
 
-bool Bridge::Gripper(double width_m, const std::string& what) {
-  io_->PublishGripper(width_m);
-  RosIo::LogInfo("pushtamp: gripper " + what + " (width " + Num(width_m) + " m)");
+GripperGoal Bridge::MoveGoal(double width_m) const {
+  GripperGoal g;
+  g.kind = GripperGoal::Kind::kMove;
+  g.width_m = width_m;
+  g.speed_mps = config_.bridge.gripper_speed_mps;
+  return g;
+}
+
+GripperGoal Bridge::GraspGoal() const {
+  GripperGoal g;
+  g.kind = GripperGoal::Kind::kGrasp;
+  g.width_m = estimator_.edge_m;  // the cube, face to face
+  g.speed_mps = config_.bridge.gripper_speed_mps;
+  g.epsilon_inner_m = config_.bridge.grasp_epsilon_inner_m;
+  g.epsilon_outer_m = config_.bridge.grasp_epsilon_outer_m;
+  g.force_n = config_.bridge.grasp_force_n;
+  return g;
+}
+
+bool Bridge::Gripper(const GripperGoal& goal, const std::string& what) {
+  io_->PublishGripper(goal);
+  RosIo::LogInfo("pushtamp: gripper " + std::string(goal.kind == GripperGoal::Kind::kGrasp ? "grasp" : "move") + " " + what +
+                 " (width " + Num(goal.width_m) + " m)");
   WaitUntil(config_.bridge.gripper_wait_s, [] { return false; });
   return true;
+}
+
+void Bridge::Markers(const std::vector<MarkerMsg>& markers) {
+  board_.Apply(markers);
+  io_->PublishMarkers(board_.All());
 }
 
 bool Bridge::ExecutePush(const push::PushResult& push) {
   const robot::RobotModel& model = *world_.model;
   const double scale = world_.oracle->motion().velocity_scale;
-  io_->PublishMarkers({PushArrow(push.p_start_W, push.p_end_W, trajectories_sent_)});
+  Markers({PushArrow(push.p_start_W, push.p_end_W, trajectories_sent_)});
   // the fingers as the push was planned and simulated with
-  if (model.finger >= 0 && !push.trajectory.q.empty()) Gripper(2.0 * push.trajectory.q.front()[model.finger], "set for the push");
+  if (model.finger >= 0 && !push.trajectory.q.empty()) Gripper(MoveGoal(2.0 * push.trajectory.q.front()[model.finger]), "set for the push");
   if (!Move(TrajectoryFromPath(model, push.transit, scale), "push transit")) return false;
   if (!Move(TrajectoryFromTimed(model, push.trajectory), "push")) return false;
   // home again, out of the camera's view: planned on the scene the push is predicted to leave
@@ -276,7 +301,7 @@ bool Bridge::ExecutePlan(const tamp::SolveResult& plan) {
   std::vector<MarkerMsg> paths;
   int id = 0;
   for (const tamp::PlanStep& s : plan.steps) paths.push_back(ToolPath(model, s.approach, id++));
-  io_->PublishMarkers(paths);
+  Markers(paths);
   auto reversed = [](std::vector<Eigen::VectorXd> p) {
     std::reverse(p.begin(), p.end());
     return p;
@@ -284,13 +309,13 @@ bool Bridge::ExecutePlan(const tamp::SolveResult& plan) {
   for (const tamp::PlanStep& s : plan.steps) {
     const std::string tag = s.action + " " + s.block;
     // open as planned before going down to a cube
-    if (s.action == "pick") Gripper(2.0 * s.finger_m, "open for " + s.block);
+    if (s.action == "pick") Gripper(MoveGoal(2.0 * s.finger_m), "open for " + s.block);
     if (!Move(TrajectoryFromPath(model, s.to, scale), tag + " to")) return false;
     if (!Move(TrajectoryFromPath(model, s.approach, scale), tag + " approach")) return false;
     if (s.action == "pick") {
-      Gripper(config_.bridge.gripper_close_width_m, "close on " + s.block);
+      Gripper(GraspGoal(), "close on " + s.block);
     } else {
-      Gripper(2.0 * s.finger_m, "open at the plate");
+      Gripper(MoveGoal(2.0 * s.finger_m), "open at the plate");
     }
     if (!Move(TrajectoryFromPath(model, reversed(s.approach), scale), tag + " retreat")) return false;
     if (!Move(TrajectoryFromPath(model, reversed(s.back), scale), tag + " back")) return false;
@@ -301,6 +326,11 @@ bool Bridge::ExecutePlan(const tamp::SolveResult& plan) {
 bool Bridge::RunRequest() {
   Status("request: observing");
   trajectories_sent_ = 0;
+  // the last request's pushes and plan leave the picture
+  std::vector<MarkerMsg> clear(3);
+  for (MarkerMsg& m : clear) m.kind = MarkerMsg::Kind::kDeleteAll;
+  clear[0].ns = "push", clear[1].ns = "proposed", clear[2].ns = "plan";
+  Markers(clear);
   std::optional<Seen> seen = Observe(RosIo::Now());
   if (!seen) return false;
   request_depth_stamp_s_ = seen->depth_stamp_s;
@@ -318,6 +348,14 @@ bool Bridge::RunRequest() {
     // a push the planner found valid in its simulation of the estimated scene: on the robot,
     // then home and observe again
     if (planner.pushes().size() > pushes_seen) {
+      // every push the planner simulated, valid or not
+      const push::PushConfig& pc = world_.oracle->push_config();
+      std::vector<MarkerMsg> proposed;
+      for (size_t k = pushes_seen; k < planner.pushes().size(); ++k) {
+        const pusher::EpisodePush& p = planner.pushes()[k];
+        proposed.push_back(ProposedPushArrow(pc.grid, p.action, pc.push_height_m, p.valid, static_cast<int>(k)));
+      }
+      Markers(proposed);
       pushes_seen = planner.pushes().size();
       if (planner.pushes().back().valid && planner.last_push()) {
         Status("push " + std::to_string(pushes_seen) + " on the robot");

@@ -14,6 +14,7 @@
 #include "engine/perception/cube_estimator.h"
 #include "engine/pusher/pusher.h"
 #include "engine/ros/ros_config.h"
+#include "engine/ros/ros_convert.h"
 #include "engine/ros/ros_io.h"
 #include "engine/tamp/execution.h"
 
@@ -43,7 +44,12 @@ class Bridge {
   std::optional<Eigen::VectorXd> ArmNow() const;
   // send one trajectory once the arm is at its start, and wait until the arm is at its end
   bool Move(const TrajectoryMsg& trajectory, const std::string& what);
-  bool Gripper(double width_m, const std::string& what);
+  // franka_gripper's move (to a width) and grasp (the cube, with the config's tolerances and force)
+  bool Gripper(const GripperGoal& goal, const std::string& what);
+  GripperGoal MoveGoal(double width_m) const;
+  GripperGoal GraspGoal() const;
+  // rviz: these markers join (or, a delete-all, clear a namespace of) the latched picture
+  void Markers(const std::vector<MarkerMsg>& markers);
   bool ExecutePush(const push::PushResult& push);
   bool ExecutePlan(const tamp::SolveResult& plan);
   void Status(const std::string& text);
@@ -60,6 +66,7 @@ class Bridge {
   perception::DepthObservationOptions depth_options_;
   perception::CubeEstimatorConfig estimator_;
   std::unique_ptr<RosIo> io_;
+  MarkerBoard board_;
   // the latest of each message and when it came (ros time)
   std::optional<DepthMsg> depth_;
   std::optional<InfoMsg> info_;

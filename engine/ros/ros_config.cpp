@@ -36,10 +36,13 @@ RosConfig LoadRosConfig(const std::filesystem::path& path) {
   c.topics.camera_info = Topic(t, "camera_info");
   c.topics.joint_states = Topic(t, "joint_states");
   c.topics.trajectory = Topic(t, "trajectory");
-  c.topics.gripper = Topic(t, "gripper");
+  c.topics.gripper_move = Topic(t, "gripper_move");
+  c.topics.gripper_grasp = Topic(t, "gripper_grasp");
   c.topics.request = Topic(t, "request");
   c.topics.status = Topic(t, "status");
   c.topics.markers = Topic(t, "markers");
+  c.topics.points = Topic(t, "points");
+  c.topics.sim_scene = Topic(t, "sim_scene");
   c.topics.sim_report = Topic(t, "sim_report");
   c.topics.sim_fault = Topic(t, "sim_fault");
   JsonReader b = root.Object("bridge");
@@ -54,7 +57,10 @@ RosConfig LoadRosConfig(const std::filesystem::path& path) {
   br.start_tolerance_rad = b.Positive("start_tolerance_rad");
   br.motion_timeout_factor = b.Positive("motion_timeout_factor");
   br.motion_timeout_extra_s = b.NonNegative("motion_timeout_extra_s");
-  br.gripper_close_width_m = b.NonNegative("gripper_close_width_m");
+  br.grasp_epsilon_inner_m = b.NonNegative("grasp_epsilon_inner_m");
+  br.grasp_epsilon_outer_m = b.NonNegative("grasp_epsilon_outer_m");
+  br.grasp_force_n = b.Positive("grasp_force_n");
+  br.gripper_speed_mps = b.Positive("gripper_speed_mps");
   br.gripper_wait_s = b.NonNegative("gripper_wait_s");
   br.pusher = b.String("pusher");
   if (br.pusher != "learned" && br.pusher != "random" && br.pusher != "heuristic" && br.pusher != "none") {
@@ -75,6 +81,11 @@ RosConfig LoadRosConfig(const std::filesystem::path& path) {
   if (noise_seed < 0) throw FieldError(source, s.Child("noise_seed"), "must be >= 0");
   c.sim.noise_seed = static_cast<unsigned long long>(noise_seed);
   c.sim.attach_distance_m = s.Positive("attach_distance_m");
+  c.sim.robot_description = s.String("robot_description");
+  if (!c.sim.robot_description.empty() && c.sim.robot_description[0] != '/') {
+    throw FieldError(source, s.Child("robot_description"), "expected an absolute parameter name (starting with /) or empty");
+  }
+  c.sim.points_stride = Count(s, "points_stride", 1, 64);
   return c;
 }
 

@@ -8,7 +8,14 @@
 namespace pushtamp::ros_bridge {
 
 struct RosTopics {
-  std::string depth, camera_info, joint_states, trajectory, gripper, request, status, markers, sim_report, sim_fault;
+  std::string depth, camera_info, joint_states;
+  // a joint_trajectory_controller's command topic (trajectory_msgs/JointTrajectory)
+  std::string trajectory;
+  // franka_gripper's two actions' goals, field for field (json in std_msgs/String; docs/ros.md)
+  std::string gripper_move, gripper_grasp;
+  std::string request, status, markers;
+  // the sim's: its depth camera's point cloud (sensor_msgs/PointCloud2), its true scene (markers)
+  std::string points, sim_scene, sim_report, sim_fault;
 };
 
 struct RosFrames {
@@ -28,7 +35,12 @@ struct BridgeConfig {
   double start_tolerance_rad = 0.02;    // a trajectory is sent only if the arm is this close to its start
   double motion_timeout_factor = 3.0;   // a motion fails after factor * duration + extra
   double motion_timeout_extra_s = 10.0;
-  double gripper_close_width_m = 0.046; // the width sent to grasp a cube
+  // a grasp (franka_gripper's grasp goal): the cube's edge as the width, held when the fingers
+  // stop within [width - inner, width + outer]; both gripper goals at this speed (m/s of the width)
+  double grasp_epsilon_inner_m = 0.004;
+  double grasp_epsilon_outer_m = 0.004;
+  double grasp_force_n = 70.0;
+  double gripper_speed_mps = 0.1;
   double gripper_wait_s = 0.6;
   std::string pusher = "learned";
   unsigned long long seed = 0;
@@ -44,6 +56,8 @@ struct SimConfig {
   std::string noise = "config/depth_noise.json";  // under assets/, or a path
   unsigned long long noise_seed = 1;
   double attach_distance_m = 0.04;      // the report's held cube: its centre this close to the tool, the pads closed on it
+  std::string robot_description = "/robot_description";  // the parameter the urdf is put in (rviz, robot_state_publisher); empty: none
+  int points_stride = 2;                // the point cloud takes every n-th pixel of every n-th row
 };
 
 struct RosConfig {

@@ -4,8 +4,11 @@
 #include "engine/execute/joint_profile.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/common/json_reader.h"
 
 namespace pushtamp::ros_bridge {
 
@@ -132,7 +135,7 @@ std::vector<MarkerMsg> CubeMarkers(const std::vector<perception::CubePose>& cube
     m.ns = "cubes";
     m.id = static_cast<int>(i);
     m.p_W = Eigen::Vector3d(cubes[i].p_WB_xy_m.x(), cubes[i].p_WB_xy_m.y(), 0.5 * edge_m);
-    m.yaw_rad = cubes[i].yaw_rad;
+    m.q_W = Eigen::Quaterniond(Eigen::AngleAxisd(cubes[i].yaw_rad, Eigen::Vector3d::UnitZ()));
     m.scale = Eigen::Vector3d::Constant(edge_m);
     m.r = 0.2f, m.g = 0.6f, m.b = 1.0f, m.a = 0.7f;
     out.push_back(m);
@@ -151,6 +154,18 @@ MarkerMsg PushArrow(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W, 
   return m;
 }
 
+MarkerMsg ProposedPushArrow(const push::PushGrid& grid, const push::PushAction& action, double height_m, bool valid, int id) {
+  MarkerMsg m;
+  m.kind = MarkerMsg::Kind::kArrow;
+  m.ns = "proposed";
+  m.id = id;
+  const Eigen::Vector2d a = grid.CellCentre(action.sx, action.sy), b = grid.CellCentre(action.ex, action.ey);
+  m.points_W = {Eigen::Vector3d(a.x(), a.y(), height_m), Eigen::Vector3d(b.x(), b.y(), height_m)};
+  m.scale = Eigen::Vector3d(0.004, 0.009, 0.012);
+  m.r = valid ? 0.1f : 0.9f, m.g = valid ? 0.8f : 0.1f, m.b = 0.1f, m.a = 0.8f;
+  return m;
+}
+
 MarkerMsg ToolPath(const robot::RobotModel& model, const std::vector<Eigen::VectorXd>& path, int id) {
   MarkerMsg m;
   m.kind = MarkerMsg::Kind::kLineStrip;
@@ -160,6 +175,87 @@ MarkerMsg ToolPath(const robot::RobotModel& model, const std::vector<Eigen::Vect
   m.r = 0.0f, m.g = 0.8f, m.b = 0.3f, m.a = 1.0f;
   for (const Eigen::VectorXd& q : path) m.points_W.push_back(model.ToolPose(q).translation());
   return m;
+}
+
+std::vector<MarkerMsg> SceneMarkers(const scene::Scene& scene) {
+  std::vector<MarkerMsg> out;
+  auto box = [&](const scene::Box& b, const std::string& ns, int id, float r, float g, float bl, float a) {
+    MarkerMsg m;
+    m.kind = MarkerMsg::Kind::kCube;
+    m.ns = ns;
+    m.id = id;
+    m.p_W = b.p_WB;
+    m.q_W = b.q_WB;
+    m.scale = b.size_m;
+    m.r = r, m.g = g, m.b = bl, m.a = a;
+    out.push_back(m);
+  };
+  for (size_t i = 0; i < scene.walls.size(); ++i) box(scene.walls[i], "walls", static_cast<int>(i), 0.55f, 0.45f, 0.35f, 0.6f);
+  box(scene.plate, "plate", 0, 0.85f, 0.85f, 0.9f, 0.8f);
+  for (size_t i = 0; i < scene.blocks.size(); ++i) box(scene.blocks[i], "true_cubes", static_cast<int>(i), 1.0f, 0.55f, 0.1f, 0.35f);
+  return out;
+}
+
+void MarkerBoard::Apply(const std::vector<MarkerMsg>& markers) {
+  for (const MarkerMsg& m : markers) {
+    if (m.kind == MarkerMsg::Kind::kDeleteAll) {
+      std::erase_if(markers_, [&](const auto& kv) { return kv.first.first == m.ns; });
+    } else {
+      markers_[{m.ns, m.id}] = m;
+    }
+  }
+}
+
+std::vector<MarkerMsg> MarkerBoard::All() const {
+  MarkerMsg clear;
+  clear.kind = MarkerMsg::Kind::kDeleteAll;
+  std::vector<MarkerMsg> out = {clear};
+  for (const auto& kv : markers_) out.push_back(kv.second);
+  return out;
+}
+
+std::string RobotDescription(const std::string& urdf_text, const std::filesystem::path& urdf_dir) {
+  // <mesh filename="..."/>: urdf's only file reference
+  std::string out;
+  size_t at = 0;
+  const std::string key = "filename=\"";
+  for (size_t k = urdf_text.find(key); k != std::string::npos; k = urdf_text.find(key, at)) {
+    const size_t begin = k + key.size(), end = urdf_text.find('"', begin);
+    if (end == std::string::npos) break;
+    const std::string name = urdf_text.substr(begin, end - begin);
+    out += urdf_text.substr(at, begin - at);
+    const bool uri = name.find("://") != std::string::npos;
+    out += uri ? name : "file://" + (std::filesystem::path(name).is_absolute() ? name : (urdf_dir / name).lexically_normal().string());
+    at = end;
+  }
+  return out + urdf_text.substr(at);
+}
+
+std::filesystem::path DefaultUrdfPath() {
+  const std::string source = AssetPath("config/robot.json").string();
+  const nlohmann::json j = ParseJsonFile(source);
+  const std::string urdf = JsonReader(j, "", source).String("urdf");
+  return std::filesystem::path(urdf).is_absolute() ? std::filesystem::path(urdf) : AssetPath(urdf);
+}
+
+PointsMsg PointsFromDepth(const DepthMsg& depth, const InfoMsg& info, int stride) {
+  if (!(info.fx > 0.0 && info.fy > 0.0)) throw Error("camera_info: K has no focal length");
+  if (depth.depth.type() != CV_16U && depth.depth.type() != CV_32F) throw Error("depth image: expected CV_16U or CV_32F");
+  if (stride < 1) throw Error("point cloud: stride must be >= 1");
+  PointsMsg p;
+  p.stamp_s = depth.stamp_s;
+  p.frame_id = depth.frame_id;
+  const bool mm = depth.depth.type() == CV_16U;
+  for (int v = 0; v < depth.depth.rows; v += stride) {
+    for (int u = 0; u < depth.depth.cols; u += stride) {
+      const double z = mm ? 0.001 * depth.depth.at<std::uint16_t>(v, u) : depth.depth.at<float>(v, u);
+      if (!(z > 0.0) || !std::isfinite(z)) continue;
+      p.xyz.push_back(static_cast<float>((u - info.cx) * z / info.fx));
+      p.xyz.push_back(static_cast<float>((v - info.cy) * z / info.fy));
+      p.xyz.push_back(static_cast<float>(z));
+    }
+  }
+  return p;
 }
 
 }  // namespace pushtamp::ros_bridge

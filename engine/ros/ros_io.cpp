@@ -11,8 +11,8 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/Empty.h>
-#include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -74,8 +74,57 @@ struct RosIo::Impl {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> tf_static;
   std::vector<ros::Subscriber> subs;
-  ros::Publisher trajectory, gripper, status, markers, depth, info, joints, report;
+  ros::Publisher trajectory, gripper_move, gripper_grasp, status, markers, depth, info, joints, report, points, scene;
 };
+
+namespace {
+
+visualization_msgs::MarkerArray MarkerArrayOf(const std::vector<MarkerMsg>& markers, const std::string& frame) {
+  visualization_msgs::MarkerArray array;
+  for (const MarkerMsg& mk : markers) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame;
+    m.header.stamp = ros::Time::now();
+    m.ns = mk.ns;
+    m.id = mk.id;
+    m.action = mk.kind == MarkerMsg::Kind::kDeleteAll ? static_cast<int>(visualization_msgs::Marker::DELETEALL)
+                                                      : static_cast<int>(visualization_msgs::Marker::ADD);
+    m.type = mk.kind == MarkerMsg::Kind::kArrow       ? static_cast<int>(visualization_msgs::Marker::ARROW)
+             : mk.kind == MarkerMsg::Kind::kLineStrip ? static_cast<int>(visualization_msgs::Marker::LINE_STRIP)
+                                                      : static_cast<int>(visualization_msgs::Marker::CUBE);
+    m.pose.position = Point(mk.p_W);
+    const Eigen::Quaterniond q = mk.q_W.normalized();
+    m.pose.orientation.w = q.w();
+    m.pose.orientation.x = q.x();
+    m.pose.orientation.y = q.y();
+    m.pose.orientation.z = q.z();
+    m.scale.x = mk.scale.x();
+    m.scale.y = mk.scale.y();
+    m.scale.z = mk.scale.z();
+    m.color.r = mk.r;
+    m.color.g = mk.g;
+    m.color.b = mk.b;
+    m.color.a = mk.a;
+    for (const Eigen::Vector3d& p : mk.points_W) m.points.push_back(Point(p));
+    array.markers.push_back(std::move(m));
+  }
+  return array;
+}
+
+// a gripper goal's json from the topic it came on; a bad one is logged and dropped
+void OnGripperGoal(GripperGoal::Kind kind, const std::string& text, const std::function<void(const GripperGoal&)>& on) {
+  if (!on) return;
+  GripperGoal goal;
+  try {
+    goal = GripperGoalFromJson(kind, text);
+  } catch (const pushtamp::Error& e) {
+    ROS_WARN_STREAM("pushtamp: gripper goal ignored: " << e.what());
+    return;
+  }
+  on(goal);
+}
+
+}  // namespace
 
 void RosIo::Init(int& argc, char** argv, const std::string& node_name) {
   // rosconsole writes to stdout: line by line, so a log file shows each line as it happens
@@ -137,7 +186,8 @@ RosIo::RosIo(const RosConfig& config, RosRole role) : impl_(std::make_unique<Imp
       if (on_request) on_request();
     }));
     m.trajectory = m.nh.advertise<trajectory_msgs::JointTrajectory>(t.trajectory, 1);
-    m.gripper = m.nh.advertise<std_msgs::Float64>(t.gripper, 1);
+    m.gripper_move = m.nh.advertise<std_msgs::String>(t.gripper_move, 1);
+    m.gripper_grasp = m.nh.advertise<std_msgs::String>(t.gripper_grasp, 1);
     m.status = m.nh.advertise<std_msgs::String>(t.status, 10, true);
     m.markers = m.nh.advertise<visualization_msgs::MarkerArray>(t.markers, 1, true);
   } else {
@@ -153,8 +203,11 @@ RosIo::RosIo(const RosConfig& config, RosRole role) : impl_(std::make_unique<Imp
           }
           on_trajectory(tr);
         }));
-    m.subs.push_back(m.nh.subscribe<std_msgs::Float64>(t.gripper, 2, [this](const std_msgs::Float64ConstPtr& msg) {
-      if (on_gripper) on_gripper(msg->data);
+    m.subs.push_back(m.nh.subscribe<std_msgs::String>(t.gripper_move, 2, [this](const std_msgs::StringConstPtr& msg) {
+      OnGripperGoal(GripperGoal::Kind::kMove, msg->data, on_gripper);
+    }));
+    m.subs.push_back(m.nh.subscribe<std_msgs::String>(t.gripper_grasp, 2, [this](const std_msgs::StringConstPtr& msg) {
+      OnGripperGoal(GripperGoal::Kind::kGrasp, msg->data, on_gripper);
     }));
     m.subs.push_back(m.nh.subscribe<std_msgs::String>(t.sim_fault, 10, [this](const std_msgs::StringConstPtr& msg) {
       if (on_fault) on_fault(msg->data);
@@ -163,6 +216,8 @@ RosIo::RosIo(const RosConfig& config, RosRole role) : impl_(std::make_unique<Imp
     m.info = m.nh.advertise<sensor_msgs::CameraInfo>(t.camera_info, 1);
     m.joints = m.nh.advertise<sensor_msgs::JointState>(t.joint_states, 10);
     m.report = m.nh.advertise<std_msgs::String>(t.sim_report, 1, true);
+    m.points = m.nh.advertise<sensor_msgs::PointCloud2>(t.points, 1);
+    m.scene = m.nh.advertise<visualization_msgs::MarkerArray>(t.sim_scene, 1);
   }
 }
 
@@ -181,10 +236,10 @@ void RosIo::PublishTrajectory(const TrajectoryMsg& tr) {
   impl_->trajectory.publish(msg);
 }
 
-void RosIo::PublishGripper(double width_m) {
-  std_msgs::Float64 msg;
-  msg.data = width_m;
-  impl_->gripper.publish(msg);
+void RosIo::PublishGripper(const GripperGoal& goal) {
+  std_msgs::String msg;
+  msg.data = GripperGoalJson(goal);
+  (goal.kind == GripperGoal::Kind::kGrasp ? impl_->gripper_grasp : impl_->gripper_move).publish(msg);
 }
 
 void RosIo::PublishStatus(const std::string& text) {
@@ -194,32 +249,7 @@ void RosIo::PublishStatus(const std::string& text) {
 }
 
 void RosIo::PublishMarkers(const std::vector<MarkerMsg>& markers) {
-  visualization_msgs::MarkerArray array;
-  for (const MarkerMsg& mk : markers) {
-    visualization_msgs::Marker m;
-    m.header.frame_id = impl_->config.frames.world;
-    m.header.stamp = ros::Time::now();
-    m.ns = mk.ns;
-    m.id = mk.id;
-    m.action = mk.kind == MarkerMsg::Kind::kDeleteAll ? static_cast<int>(visualization_msgs::Marker::DELETEALL)
-                                                      : static_cast<int>(visualization_msgs::Marker::ADD);
-    m.type = mk.kind == MarkerMsg::Kind::kArrow       ? static_cast<int>(visualization_msgs::Marker::ARROW)
-             : mk.kind == MarkerMsg::Kind::kLineStrip ? static_cast<int>(visualization_msgs::Marker::LINE_STRIP)
-                                                      : static_cast<int>(visualization_msgs::Marker::CUBE);
-    m.pose.position = Point(mk.p_W);
-    m.pose.orientation.w = std::cos(0.5 * mk.yaw_rad);
-    m.pose.orientation.z = std::sin(0.5 * mk.yaw_rad);
-    m.scale.x = mk.scale.x();
-    m.scale.y = mk.scale.y();
-    m.scale.z = mk.scale.z();
-    m.color.r = mk.r;
-    m.color.g = mk.g;
-    m.color.b = mk.b;
-    m.color.a = mk.a;
-    for (const Eigen::Vector3d& p : mk.points_W) m.points.push_back(Point(p));
-    array.markers.push_back(std::move(m));
-  }
-  impl_->markers.publish(array);
+  impl_->markers.publish(MarkerArrayOf(markers, impl_->config.frames.world));
 }
 
 bool RosIo::LookupTransform(const std::string& parent, const std::string& child, Eigen::Isometry3d* X, std::string* error) {
@@ -284,6 +314,39 @@ void RosIo::PublishReport(const std::string& json) {
   msg.data = json;
   impl_->report.publish(msg);
 }
+
+bool RosIo::PointsWanted() const { return impl_->points.getNumSubscribers() > 0; }
+bool RosIo::SceneWanted() const { return impl_->scene.getNumSubscribers() > 0; }
+
+void RosIo::PublishSceneMarkers(const std::vector<MarkerMsg>& markers) {
+  impl_->scene.publish(MarkerArrayOf(markers, impl_->config.frames.world));
+}
+
+void RosIo::PublishPoints(const PointsMsg& p) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header.stamp = ros::Time(p.stamp_s);
+  msg.header.frame_id = p.frame_id;
+  msg.height = 1;
+  msg.width = static_cast<std::uint32_t>(p.xyz.size() / 3);
+  const char* names[] = {"x", "y", "z"};
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    sensor_msgs::PointField f;
+    f.name = names[i];
+    f.offset = 4 * i;
+    f.datatype = sensor_msgs::PointField::FLOAT32;
+    f.count = 1;
+    msg.fields.push_back(f);
+  }
+  msg.is_bigendian = false;
+  msg.point_step = 12;
+  msg.row_step = msg.point_step * msg.width;
+  msg.is_dense = true;
+  msg.data.resize(static_cast<size_t>(msg.row_step));
+  if (!p.xyz.empty()) std::memcpy(msg.data.data(), p.xyz.data(), msg.data.size());
+  impl_->points.publish(msg);
+}
+
+void RosIo::SetParam(const std::string& name, const std::string& value) { ros::param::set(name, value); }
 
 void RosIo::BroadcastStaticTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& X) {
   geometry_msgs::TransformStamped t;

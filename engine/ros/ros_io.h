@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "engine/ros/gripper_goal.h"
 #include "engine/ros/ros_config.h"
 
 namespace pushtamp::ros_bridge {
@@ -48,10 +49,17 @@ struct MarkerMsg {
   std::string ns;
   int id = 0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
-  double yaw_rad = 0.0;
+  Eigen::Quaterniond q_W = Eigen::Quaterniond::Identity();
   Eigen::Vector3d scale = Eigen::Vector3d::Constant(0.01);
   std::vector<Eigen::Vector3d> points_W;  // arrow: from, to; line strip: the points
   float r = 1, g = 1, b = 1, a = 1;
+};
+
+// a point cloud: x y z (metres, float) of each point in frame_id (sensor_msgs/PointCloud2)
+struct PointsMsg {
+  std::vector<float> xyz;
+  double stamp_s = 0.0;
+  std::string frame_id;
 };
 
 // a sensor_msgs/Image's fields -> cv::Mat (a copy): 16UC1 (or mono16) -> CV_16U, 32FC1 -> CV_32F;
@@ -83,12 +91,12 @@ class RosIo {
   std::function<void(const JointsMsg&)> on_joints;
   std::function<void()> on_request;
   std::function<void(const TrajectoryMsg&)> on_trajectory;
-  std::function<void(double)> on_gripper;
+  std::function<void(const GripperGoal&)> on_gripper;
   std::function<void(const std::string&)> on_fault;
 
   // bridge side
   void PublishTrajectory(const TrajectoryMsg& trajectory);
-  void PublishGripper(double width_m);
+  void PublishGripper(const GripperGoal& goal);  // on the move or the grasp topic
   void PublishStatus(const std::string& text);
   void PublishMarkers(const std::vector<MarkerMsg>& markers);
   // X_parent_child from tf; false with the reason when there is none
@@ -98,6 +106,12 @@ class RosIo {
   void PublishInfo(const InfoMsg& info);
   void PublishJoints(const JointsMsg& joints);
   void PublishReport(const std::string& json);
+  // rviz: the depth camera's points and the true scene, each only worth making while someone listens
+  bool PointsWanted() const;
+  void PublishPoints(const PointsMsg& points);
+  bool SceneWanted() const;
+  void PublishSceneMarkers(const std::vector<MarkerMsg>& markers);
+  static void SetParam(const std::string& name, const std::string& value);
   void BroadcastStaticTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& X);
 
   // rosconsole: info, warn, error

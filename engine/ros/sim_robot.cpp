@@ -50,10 +50,16 @@ SimRobot::SimRobot(const RosConfig& config, const scene::Scene& scene, std::file
   noise_ = perception::LoadDepthNoiseConfig(noise_path);
   io_ = std::make_unique<RosIo>(config_, RosRole::kSim);
   io_->on_trajectory = [this](const TrajectoryMsg& m) { OnTrajectory(m); };
-  io_->on_gripper = [this](double w) { OnGripper(w); };
+  io_->on_gripper = [this](const GripperGoal& g) { OnGripper(g); };
   io_->on_fault = [this](const std::string& f) { OnFault(f); };
   // the camera's pose for the bridge's tf lookup
   io_->BroadcastStaticTransform(config_.frames.world, config_.frames.camera, observer_->config().camera.X_WC);
+  // rviz and robot_state_publisher: the robot's base at the world's origin, and its urdf
+  io_->BroadcastStaticTransform(config_.frames.world, model_.base_link, Eigen::Isometry3d::Identity());
+  if (!config_.sim.robot_description.empty()) {
+    const std::filesystem::path urdf = DefaultUrdfPath();
+    RosIo::SetParam(config_.sim.robot_description, RobotDescription(ReadTextFile(urdf), urdf.parent_path()));
+  }
   RosIo::LogInfo("pushtamp-ros-sim: " + std::to_string(scene_.blocks.size()) + " cubes, rendering with " + context_->description());
 }
 
@@ -84,10 +90,11 @@ void SimRobot::OnTrajectory(const TrajectoryMsg& msg) {
   }
 }
 
-void SimRobot::OnGripper(double width_m) {
-  // the hand's motor drives the fingers there at its speed and presses with its force: whatever it
-  // closes on is held by friction, or not
-  finger_target_m_ = std::clamp(0.5 * width_m, 0.0, 0.04);
+void SimRobot::OnGripper(const GripperGoal& goal) {
+  // the hand's motor drives the fingers to a move's width, or closes them on the cube down to a
+  // grasp's inner tolerance, at the hand's own speed and with its own force (robot.json; the
+  // goal's speed and force are the real hand's): whatever it closes on is held by friction, or not
+  finger_target_m_ = std::clamp(0.5 * GripperTargetWidth(goal), 0.0, 0.04);
   arm_->set_finger_goal(finger_target_m_);
 }
 
@@ -208,6 +215,11 @@ void SimRobot::PublishDepth() {
   d.stamp_s = stamp;
   d.frame_id = config_.frames.camera;
   io_->PublishDepth(d);
+  // what a realsense driver's point cloud would be (rviz)
+  if (io_->PointsWanted()) {
+    InfoMsg info = InfoFromCamera(camera, config_.frames.camera);
+    io_->PublishPoints(PointsFromDepth(d, info, config_.sim.points_stride));
+  }
 }
 
 void SimRobot::Report() {
@@ -231,6 +243,7 @@ void SimRobot::Report() {
                             {"moving", active_.has_value()},        {"cubes", cubes}};
   const std::string text = r.dump();
   io_->PublishReport(text);
+  if (io_->SceneWanted()) io_->PublishSceneMarkers(SceneMarkers(now_scene));
   if (!report_path_.empty() && text != last_report_) WriteTextFileAtomic(report_path_, text + "\n");
   last_report_ = text;
 }

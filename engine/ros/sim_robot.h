@@ -45,7 +45,7 @@ class SimRobot {
 
  private:
   void OnTrajectory(const TrajectoryMsg& msg);
-  void OnGripper(double width_m);
+  void OnGripper(const GripperGoal& goal);
   void OnFault(const std::string& faults);
   void Step();  // one physics step: the trajectory, the gripper, held cubes
   void PublishJoints();

@@ -1,11 +1,13 @@
 #include "engine/common/assets.h"
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "engine/common/installed_roots.h"
 #include "tests/support/test_support.h"
 
 namespace pushtamp {
@@ -23,6 +25,25 @@ TEST(Assets, MissingAssetNamesThePath) {
 }
 
 TEST(Assets, DefaultAssetsExist) { EXPECT_TRUE(fs::exists(AssetPath("robots/panda/panda.urdf"))); }
+
+TEST(Assets, InstalledRootsComeAfterTheEnvironmentAndBeforeTheSourceTree) {
+  const char* env = std::getenv("PUSHTAMP_ASSETS");
+  const std::string saved = env ? env : "";
+  unsetenv("PUSHTAMP_ASSETS");
+  const fs::path source_tree = AssetRoot();
+  SetInstalledRoots("/opt/p/share/pushtamp/assets", "/opt/p/share/pushtamp/shaders");
+  EXPECT_EQ(AssetRoot(), fs::path("/opt/p/share/pushtamp/assets"));
+  if (!std::getenv("PUSHTAMP_SHADERS")) {
+    EXPECT_EQ(ShaderRoot(), fs::path("/opt/p/share/pushtamp/shaders"));
+  }
+  setenv("PUSHTAMP_ASSETS", "/elsewhere", 1);
+  EXPECT_EQ(AssetRoot(), fs::path("/elsewhere"));
+  // none registered: the source tree again
+  SetInstalledRoots({}, {});
+  unsetenv("PUSHTAMP_ASSETS");
+  EXPECT_EQ(AssetRoot(), source_tree);
+  if (!saved.empty()) setenv("PUSHTAMP_ASSETS", saved.c_str(), 1);
+}
 
 TEST(Assets, AtomicWriteReplacesAndFailedWriteKeepsOldFile) {
   const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "pushtamp_atomic";

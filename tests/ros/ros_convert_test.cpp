@@ -1,18 +1,22 @@
 // the ros side's messages <-> engine types: depth bytes in both encodings, camera info,
-// trajectories, joint states, and the config
+// trajectories, joint states, gripper goals, point clouds, rviz markers and robot_description,
+// and the config
 #include "engine/ros/ros_convert.h"
 
 #include <cstring>
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/render/camera.h"
 #include "engine/ros/ros_config.h"
 #include "engine/ros/ros_io.h"
+#include "engine/scene/scene.h"
 
 namespace pushtamp::ros_bridge {
 namespace {
@@ -110,9 +114,126 @@ TEST(RosConvert, TrajectoriesCarryTheArmJointsAndTimes) {
   EXPECT_NEAR(q[6], 0.7, 1e-12);
 }
 
+TEST(RosConvert, GripperGoalsCarryFrankaGrippersFields) {
+  GripperGoal grasp;
+  grasp.kind = GripperGoal::Kind::kGrasp;
+  grasp.width_m = 0.05;
+  grasp.speed_mps = 0.1;
+  grasp.epsilon_inner_m = 0.004;
+  grasp.epsilon_outer_m = 0.006;
+  grasp.force_n = 40.0;
+  // franka_gripper's GraspGoal: width, epsilon {inner, outer}, speed, force
+  const nlohmann::json j = nlohmann::json::parse(GripperGoalJson(grasp));
+  EXPECT_EQ(j, nlohmann::json::parse(R"({"width": 0.05, "epsilon": {"inner": 0.004, "outer": 0.006}, "speed": 0.1, "force": 40.0})"));
+  const GripperGoal back = GripperGoalFromJson(GripperGoal::Kind::kGrasp, j.dump());
+  EXPECT_DOUBLE_EQ(back.epsilon_outer_m, 0.006);
+  EXPECT_DOUBLE_EQ(back.force_n, 40.0);
+  // the fingers close on the cube, at most to its inner tolerance
+  EXPECT_NEAR(GripperTargetWidth(back), 0.046, 1e-12);
+  // MoveGoal: width, speed only
+  GripperGoal move;
+  move.width_m = 0.08;
+  move.speed_mps = 0.05;
+  EXPECT_EQ(nlohmann::json::parse(GripperGoalJson(move)), nlohmann::json::parse(R"({"width": 0.08, "speed": 0.05})"));
+  EXPECT_DOUBLE_EQ(GripperTargetWidth(GripperGoalFromJson(GripperGoal::Kind::kMove, GripperGoalJson(move))), 0.08);
+  // a grasp needs its tolerances and force; errors name the field
+  try {
+    GripperGoalFromJson(GripperGoal::Kind::kGrasp, R"({"width": 0.05, "speed": 0.1, "force": 20})");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("epsilon"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(GripperGoalFromJson(GripperGoal::Kind::kMove, R"({"width": -0.01, "speed": 0.1})"), Error);
+  EXPECT_THROW(GripperGoalFromJson(GripperGoal::Kind::kMove, "0.046"), Error);
+  EXPECT_THROW(GripperGoalFromJson(GripperGoal::Kind::kMove, "{"), Error);
+}
+
+TEST(RosConvert, DepthPointsLieWhereTheCameraSawThem) {
+  const render::Camera c = render::Camera::Perspective(8, 6, 60.0 * M_PI / 180.0, 0.1, 2.0, Eigen::Isometry3d::Identity());
+  const InfoMsg info = InfoFromCamera(c, "cam");
+  DepthMsg d;
+  d.frame_id = "cam";
+  d.stamp_s = 12.5;
+  d.depth = cv::Mat(6, 8, CV_16U, cv::Scalar(500));
+  d.depth.at<std::uint16_t>(2, 4) = 0;  // a hole
+  d.depth.at<std::uint16_t>(4, 6) = 750;
+  const PointsMsg all = PointsFromDepth(d, info, 1);
+  EXPECT_EQ(all.frame_id, "cam");
+  EXPECT_EQ(all.stamp_s, 12.5);
+  ASSERT_EQ(all.xyz.size(), 3u * (48 - 1));
+  // pixel (u 6, v 4) is point 4 * 8 + 6 less the hole before it
+  const size_t k = 3 * (4 * 8 + 6 - 1);
+  const Eigen::Vector3d p(all.xyz[k], all.xyz[k + 1], all.xyz[k + 2]);
+  EXPECT_LT((p - c.BackProject(6, 4, 0.75)).norm(), 1e-6) << p.transpose();
+  EXPECT_LT((c.Project(p) - Eigen::Vector2d(6, 4)).norm(), 1e-4);
+  // every second pixel of every second row (12 of them, the hole and a nan among them); metres
+  // work the same
+  cv::Mat m;
+  d.depth.convertTo(m, CV_32F, 0.001);
+  m.at<float>(0, 0) = std::nanf("");
+  d.depth = m;
+  EXPECT_EQ(PointsFromDepth(d, info, 2).xyz.size(), 3u * (12 - 2));
+  EXPECT_THROW(PointsFromDepth(d, InfoMsg{}, 1), Error);
+}
+
+TEST(RosConvert, MarkerBoardKeepsThePictureAndClearsANamespace) {
+  MarkerBoard board;
+  board.Apply(CubeMarkers({perception::CubePose{}, perception::CubePose{}}, 0.05));
+  board.Apply({PushArrow({0.5, 0, 0.02}, {0.55, 0, 0.02}, 3)});
+  std::vector<MarkerMsg> all = board.All();
+  // one global delete-all first (rviz's DELETEALL ignores the namespace), then what is kept
+  ASSERT_EQ(all.size(), 4u);
+  EXPECT_EQ(all[0].kind, MarkerMsg::Kind::kDeleteAll);
+  // new estimates replace the cubes only: the push stays
+  board.Apply(CubeMarkers({perception::CubePose{}}, 0.05));
+  all = board.All();
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(std::count_if(all.begin(), all.end(), [](const MarkerMsg& m) { return m.ns == "push"; }), 1);
+  EXPECT_EQ(std::count_if(all.begin(), all.end(), [](const MarkerMsg& m) { return m.ns == "cubes"; }), 1);
+  // a proposed push on the grid, at the push height
+  const push::PushGrid grid;
+  const MarkerMsg p = ProposedPushArrow(grid, push::PushAction{0, 0, 20, 30}, 0.025, false, 0);
+  ASSERT_EQ(p.points_W.size(), 2u);
+  EXPECT_LT((p.points_W[1] - Eigen::Vector3d(0.60, 0.15, 0.025)).norm(), 1e-12);
+  EXPECT_GT(p.r, p.g);  // invalid: red
+  // the true scene: four walls, the plate, each cube, as they lie
+  scene::Scene s;
+  s.walls = scene::MakeWalls(s.bin);
+  s.plate = scene::MakeDefaultPlate();
+  s.blocks.resize(2);
+  s.blocks[1].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()));
+  const std::vector<MarkerMsg> truth = SceneMarkers(s);
+  ASSERT_EQ(truth.size(), 7u);
+  EXPECT_TRUE(truth.back().q_W.isApprox(s.blocks[1].q_WB));
+}
+
+TEST(RosConvert, RobotDescriptionMakesMeshPathsAbsolute) {
+  const std::string urdf =
+      R"(<robot name="r"><link name="a"><visual><geometry><mesh filename="meshes/a.dae"/></geometry></visual>)"
+      R"(<visual><geometry><mesh filename="package://p/b.stl"/></geometry></visual>)"
+      R"(<visual><geometry><mesh filename="/abs/c.stl"/></geometry></visual></link></robot>)";
+  const std::string out = RobotDescription(urdf, "/x/robots/r");
+  EXPECT_NE(out.find(R"(filename="file:///x/robots/r/meshes/a.dae")"), std::string::npos) << out;
+  EXPECT_NE(out.find(R"(filename="package://p/b.stl")"), std::string::npos) << out;
+  EXPECT_NE(out.find(R"(filename="file:///abs/c.stl")"), std::string::npos) << out;
+  // the panda's urdf has primitives only: published as it is
+  const std::string panda = ReadTextFile(DefaultUrdfPath());
+  EXPECT_EQ(RobotDescription(panda, DefaultUrdfPath().parent_path()), panda);
+}
+
 TEST(RosConfig, DefaultLoadsAndErrorsNameTheField) {
   const RosConfig c = DefaultRosConfig();
+  // the command topic of franka_ros' position_joint_trajectory_controller (a ros_control
+  // joint_trajectory_controller), joint names panda_joint1..7
   EXPECT_EQ(c.topics.trajectory, "/position_joint_trajectory_controller/command");
+  const robot::RobotModel model = robot::RobotModel::LoadDefault();
+  const std::vector<std::string> names = ArmJointNames(model);
+  ASSERT_EQ(names.size(), 7u);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(names[i], "panda_joint" + std::to_string(i + 1));
+  EXPECT_EQ(c.topics.gripper_move, "/pushtamp/gripper/move");
+  EXPECT_EQ(c.topics.gripper_grasp, "/pushtamp/gripper/grasp");
+  EXPECT_EQ(c.topics.points, "/camera/depth/points");
+  EXPECT_EQ(c.sim.robot_description, "/robot_description");
   EXPECT_EQ(c.frames.world, "world");
   const std::string path = ::testing::TempDir() + "bad_ros.json";
   std::string text = ReadTextFile(AssetPath("config/ros.json"));
