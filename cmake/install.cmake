@@ -20,6 +20,10 @@ foreach(m IN LISTS PUSHTAMP_MODULES)
 endforeach()
 # the installed headers need c++20 (the build sets it for itself; ros_io alone is c++17 inside)
 target_compile_features(pushtamp_common INTERFACE $<INSTALL_INTERFACE:cxx_std_20>)
+# libraries built with the sanitizers (scripts/test --sanitize) link only with their runtimes
+if(PUSHTAMP_SANITIZE)
+  target_link_options(pushtamp_common INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
 
 install(TARGETS ${pushtamp_install_targets} EXPORT pushtamp-targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
