@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # rviz (debian's) with assets/ros/pushtamp.rviz against the ros sim, under its own xvfb screen:
-# roscore on a free port, pushtamp-ros-sim (robot_description, tf, joint states, depth and its
+# a ros master on a free port, pushtamp-ros-sim (robot_description, tf, joint states, depth and its
 # point cloud, the true scene), robot_state_publisher and rviz. passes only when rviz subscribed
 # to every topic the config names, each but the bridge's markers has a publisher (the bridge is
 # left out: it loads for half a minute on a busy machine, and ros_end_to_end runs it), no node
@@ -12,7 +12,7 @@ config="$2"
 grab="$3"
 shot="${4:-}"
 rsp=/usr/lib/robot_state_publisher/robot_state_publisher
-for tool in roscore rostopic rosparam rviz xvfb-run python3 "$rsp"; do
+for tool in rosmaster rostopic rviz xvfb-run python3 "$rsp"; do
   command -v "$tool" >/dev/null || { echo "FAIL: $tool not found (ros-core, rviz, ros-robot-state-publisher, xvfb); run scripts/setup" >&2; exit 1; }
 done
 # an x screen of its own: the rest runs inside xvfb-run
@@ -61,32 +61,44 @@ mapfile -t topics < <(sed -n 's/^ *\(Marker \)\{0,1\}Topic: *\(\/[^ ]*\) *$/\2/p
 ((${#topics[@]} >= 3)) || fail "the config names ${#topics[@]} topics (expected the point cloud and two marker arrays)"
 topics+=(/tf /tf_static)
 
-t0=$SECONDS
-start roscore roscore -p "$port"
-until_ok 30 rostopic list || fail "roscore did not come up"
-start sim "$sim"
-# robot_state_publisher reads robot_description once, at its start: after the sim has set it
-until_ok 60 rosparam get /robot_description || fail "the sim set no /robot_description"
-echo "$((SECONDS - t0)) s: /robot_description set"
-start rsp "$rsp"
-start rviz rviz -d "$config"
-# wait (asking the master directly: one process, not a rostopic per poll) until rviz subscribed to
-# every topic, then check each with rostopic info
-python3 - "$ROS_MASTER_URI" 60 "${topics[@]}" <<'PY' || fail "rviz did not subscribe to every topic in 60 s"
-import sys, time, xmlrpc.client
-master, limit, topics = xmlrpc.client.ServerProxy(sys.argv[1]), float(sys.argv[2]), sys.argv[3:]
+# waits on the master over xml-rpc (one short python, not a rostopic per poll):
+#   master_wait SECONDS param NAME | subscribed TOPIC...
+master_wait() {
+  python3 - "$ROS_MASTER_URI" "$@" <<'PY'
+import socket, sys, time, xmlrpc.client
+master, limit, what, names = xmlrpc.client.ServerProxy(sys.argv[1]), float(sys.argv[2]), sys.argv[3], sys.argv[4:]
 end = time.time() + limit
 while True:
-    _, _, (pubs, subs, _) = master.getSystemState("/rviz_test")
-    by_topic = {t: nodes for t, nodes in subs}
-    missing = [t for t in topics if not any(n.startswith("/rviz") for n in by_topic.get(t, []))]
+    try:
+        if what == "param":
+            missing = [n for n in names if not master.hasParam("/rviz_test", n)[2]]
+        else:
+            _, _, (_, subs, _) = master.getSystemState("/rviz_test")
+            by_topic = {t: nodes for t, nodes in subs}
+            missing = [t for t in names if not any(n.startswith("/rviz") for n in by_topic.get(t, []))]
+    except (OSError, socket.error):
+        missing = ["the master"]
     if not missing:
         sys.exit(0)
     if time.time() > end:
-        print("not subscribed:", " ".join(missing))
+        print("missing after", limit, "s:", " ".join(missing))
         sys.exit(1)
     time.sleep(0.2)
 PY
+}
+
+t0=$SECONDS
+# the master alone (roscore's roslaunch gives it 10 s to start, too few on a loaded machine; the
+# /rosout aggregator roscore adds is not needed)
+start roscore rosmaster --core -p "$port" -w 3
+start sim "$sim"
+# robot_state_publisher reads robot_description once, at its start: after the sim has set it
+master_wait 90 param /robot_description || fail "the sim set no /robot_description"
+echo "$((SECONDS - t0)) s: /robot_description set"
+start rsp "$rsp"
+start rviz rviz -d "$config"
+# every topic subscribed by rviz, then each checked with rostopic info
+master_wait 90 subscribed "${topics[@]}" || fail "rviz did not subscribe to every topic"
 # one rostopic info per topic, side by side (each is a python start-up of a second or two)
 info_pids=()
 for i in "${!topics[@]}"; do
