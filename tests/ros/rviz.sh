@@ -23,7 +23,7 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/pushtamp_rviz.XXXXXX")"
 port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOSTNAME=127.0.0.1 ROS_HOME="$work" ROS_LOG_DIR="$work/log"
 pids=()
-# roscore ends its rosmaster (a process group of its own) on TERM, given a moment
+# TERM first, and a moment to end, then KILL
 cleanup() {
   for p in "${pids[@]}"; do kill -TERM -- "-$p" 2>/dev/null; done
   for _ in 1 2 3 4 5 6 7 8 9 10; do
@@ -37,7 +37,7 @@ cleanup() {
 trap cleanup EXIT
 fail() {
   echo "FAIL: $*" >&2
-  for f in sim rsp rviz roscore; do echo "---- $f.log (tail)" >&2; tail -n 20 "$work/$f.log" >&2; done
+  for f in sim rsp rviz master; do echo "---- $f.log (tail)" >&2; tail -n 20 "$work/$f.log" >&2; done
   echo "logs in $work" >&2
   exit 1
 }
@@ -49,12 +49,6 @@ start() {
   eval "${name}_pid=$!"
 }
 alive() { kill -0 "$1" 2>/dev/null; }
-# until SECONDS COMMAND...: true once the command succeeds
-until_ok() {
-  local end=$((SECONDS + $1)); shift
-  until "$@" >/dev/null 2>&1; do ((SECONDS < end)) || return 1; sleep 0.3; done
-}
-
 # the topics rviz shows: every "Topic:" and "Marker Topic:" of the config, and tf (the robot
 # model and the tf display read it)
 mapfile -t topics < <(sed -n 's/^ *\(Marker \)\{0,1\}Topic: *\(\/[^ ]*\) *$/\2/p' "$config" | sort -u)
@@ -90,7 +84,7 @@ PY
 t0=$SECONDS
 # the master alone (roscore's roslaunch gives it 10 s to start, too few on a loaded machine; the
 # /rosout aggregator roscore adds is not needed)
-start roscore rosmaster --core -p "$port" -w 3
+start master rosmaster --core -p "$port" -w 3
 start sim "$sim"
 # robot_state_publisher reads robot_description once, at its start: after the sim has set it
 master_wait 90 param /robot_description || fail "the sim set no /robot_description"
@@ -120,11 +114,13 @@ for n in sim rsp rviz; do alive "$(eval echo "\$${n}_pid")" || fail "$n died"; d
 # rviz draws at 10 Hz: a few frames after the first clouds the rainbow points are on the screen
 out="${shot:-$work/rviz.png}"
 ok=0
-for _ in $(seq 1 20); do
+shot_end=$((SECONDS + 30))
+while ((SECONDS < shot_end)); do
   sleep 0.5
   coloured="$("$grab" "$out" | python3 -c 'import json, sys; print(json.load(sys.stdin)["coloured"])')" || fail "no screenshot"
   python3 -c "import sys; sys.exit(0 if $coloured > 0.01 else 1)" && { ok=1; break; }
 done
 ((ok)) || fail "rviz drew no point cloud: $coloured of the screen coloured (expected > 0.01), see $out"
-echo "screenshot $out: $coloured of the screen coloured"
+echo "screenshot: $coloured of the screen coloured${shot:+ ($shot)}"
+rm -rf "$work"
 echo "PASS in $((SECONDS - t0)) s"
