@@ -104,8 +104,9 @@ void RegisterEvaluateCommand(CLI::App& app) {
   cmd->add_option("--max-pushes", args->max_pushes, "most pushes per scene")->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->seed, "seed of the scenes");
   cmd->add_option("--generator", args->generator,
-                  "uniform (default: apart, in the smallest square that holds them), dropped (the authors': released "
-                  "over the 0.10 m square and settled) or cluster (side by side)")
+                  "uniform (default: apart, in the smallest square that holds them), dropped (released one by one over "
+                  "the 0.10 m square and settled), cluster (side by side) or authors (the paper's fig. 9 scenes: "
+                  "spawned at once, overlapping, settled)")
       ->check(CLI::IsMember({"uniform", "dropped", "cluster", "authors"}));
   cmd->add_option("--observe", args->observe,
                   "truth (default: plan on the true scene) or depth (plan on the scene estimated from noisy depth renders, "

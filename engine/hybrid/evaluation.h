@@ -29,8 +29,9 @@ struct EvaluateOptions {
   uint64_t seed = 0;
   int jobs = 1;              // worker processes
   // the scenes: "uniform" (placed apart in the smallest centred square from start_region_m up that
-  // holds every seed's cubes), "dropped" (released over the start_region_m square and settled, as
-  // the authors did: engine/sim/dropped_scene.h) or "cluster" (side by side, millimetre gaps)
+  // holds every seed's cubes), "dropped" (released one by one over the start_region_m square and
+  // settled: engine/sim/dropped_scene.h), "cluster" (side by side, millimetre gaps) or "authors"
+  // (the paper's fig. 9 scenes: spawned at once, overlapping, settled: engine/sim/authors_scene.h)
   std::string generator = "uniform";
   double start_region_m = 0.10;  // the authors' centred square
   double settle_s = 0.5;     // physics before the first solve (the authors' 0.5 s)
