@@ -2,6 +2,7 @@ add_library(pushtamp_tamp
   stream.cpp
   stream_solver.cpp
   bin_picking.cpp
+  bin_picking_grasps.cpp
   grasp_sweep.cpp
   tamp_config.cpp
   solver.cpp

@@ -27,6 +27,12 @@ AlgorithmOptions MakeAlgorithmOptions(const TampConfig& config, Algorithm algori
 // a box in world (for footprint tests)
 scene::Box BoxAt(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WB, const std::string& name = "");
 
+namespace internal {
+// what bin_picking.cpp and bin_picking_grasps.cpp share: a value made shared, a box's world aabb
+ValuePtr MakeValue(Value v);
+std::pair<Eigen::Vector3d, Eigen::Vector3d> BoxAabb(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X);
+}  // namespace internal
+
 // the streams of one scene: owns a bullet world of the scene (for ik and motion checks) and the
 // values of blocks, the plate and the initial poses
 class BinPickingStreams {
