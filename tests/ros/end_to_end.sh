@@ -12,9 +12,8 @@ for tool in roscore rostopic python3; do
   command -v "$tool" >/dev/null || { echo "FAIL: $tool not found: ROS 1 (ros-core) is not installed; run scripts/setup" >&2; exit 1; }
 done
 work="$(mktemp -d "${TMPDIR:-/tmp}/pushtamp_ros_e2e.XXXXXX")"
-port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOSTNAME=127.0.0.1 ROS_HOME="$work" ROS_LOG_DIR="$work/log"
-pids=()
+# shellcheck source=tests/ros/ros_env.sh
+source "$(dirname "${BASH_SOURCE[0]}")/ros_env.sh"
 cleanup() {
   for p in "${pids[@]}"; do kill -TERM -- "-$p" 2>/dev/null; done
   sleep 1
@@ -27,13 +26,6 @@ fail() {
   echo "logs in $work" >&2
   exit 1
 }
-# each node in its own process group, so cleanup ends it and everything it started
-start() {
-  local name="$1"; shift
-  setsid "$@" >"$work/$name.log" 2>&1 &
-  pids+=("$!")
-  eval "${name}_pid=$!"
-}
 wait_for() {  # wait_for SECONDS FILE PATTERN
   local end=$((SECONDS + $1))
   while ((SECONDS < end)); do
@@ -42,7 +34,6 @@ wait_for() {  # wait_for SECONDS FILE PATTERN
   done
   return 1
 }
-alive() { kill -0 "$1" 2>/dev/null; }
 pub() { rostopic pub -1 "$1" std_msgs/String "data: '$2'" >/dev/null 2>&1 || fail "rostopic pub $1 $2"; }
 
 echo "roscore on port $port, logs in $work"

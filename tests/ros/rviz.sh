@@ -20,9 +20,8 @@ if [ -z "${PUSHTAMP_RVIZ_XVFB:-}" ]; then
   PUSHTAMP_RVIZ_XVFB=1 exec xvfb-run -a -s '-screen 0 960x600x24' "$0" "$@"
 fi
 work="$(mktemp -d "${TMPDIR:-/tmp}/pushtamp_rviz.XXXXXX")"
-port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
-export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_HOSTNAME=127.0.0.1 ROS_HOME="$work" ROS_LOG_DIR="$work/log"
-pids=()
+# shellcheck source=tests/ros/ros_env.sh
+source "$(dirname "${BASH_SOURCE[0]}")/ros_env.sh"
 # TERM first, and a moment to end, then KILL
 cleanup() {
   for p in "${pids[@]}"; do kill -TERM -- "-$p" 2>/dev/null; done
@@ -41,14 +40,6 @@ fail() {
   echo "logs in $work" >&2
   exit 1
 }
-# each node in its own process group, so cleanup ends it and everything it started
-start() {
-  local name="$1"; shift
-  setsid "$@" >"$work/$name.log" 2>&1 &
-  pids+=("$!")
-  eval "${name}_pid=$!"
-}
-alive() { kill -0 "$1" 2>/dev/null; }
 # the topics rviz shows: every "Topic:" and "Marker Topic:" of the config, and tf (the robot
 # model and the tf display read it)
 mapfile -t topics < <(sed -n 's/^ *\(Marker \)\{0,1\}Topic: *\(\/[^ ]*\) *$/\2/p' "$config" | sort -u)
