@@ -11,7 +11,7 @@ add_subdirectory(motion)   # ompl planning, collision checking, cartesian lines,
 add_subdirectory(execute)  # the panda run in physics: joint motors, a force-limited hand, friction grasps, watched failures
 add_subdirectory(push)     # the push action on a grid, executed in bullet, with validity checks
 add_subdirectory(teleop)   # jogs, gripper, grasp and release, manual pushes in bullet
-add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch); uses only common
+add_subdirectory(rl)       # ppo with cnn and mlp policies (libtorch), trained over mpi ranks too; uses common and distributed
 add_subdirectory(pddl)     # pddl parser, grounding, axioms, heuristic search; uses only common
 add_subdirectory(tamp)     # pddlstream-style solver for bin picking; uses pddl and motion
 add_subdirectory(pusher)   # the pusher: push env (solver reward), learned / random / heuristic pushers, episodes

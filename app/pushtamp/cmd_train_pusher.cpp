@@ -4,6 +4,7 @@
 
 #include "app/pushtamp/cli_output.h"
 #include "app/pushtamp/commands.h"
+#include "engine/distributed/group.h"
 #include "engine/pusher/training.h"
 
 namespace pushtamp::app {
@@ -29,10 +30,12 @@ void Run(const TrainArgs& a) {
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
   const nlohmann::json r = pusher::TrainPusher(o);
+  // under mpirun rank 0 speaks for the run
+  if (!distributed::Group::World().is_root()) return;
   PrintResult(a.json, r, [&] {
-    std::printf("trained %lld of %lld steps (%lld updates) in %.1f s, %.1f steps/s%s\n",
+    std::printf("trained %lld of %lld steps (%lld updates, %d rank(s)) in %.1f s, %.1f steps/s%s\n",
                 r["steps_trained"].get<long long>(), r["total_steps"].get<long long>(), r["updates"].get<long long>(),
-                r["wall_s"].get<double>(), r["steps_per_s"].get<double>(),
+                r["ranks"].get<int>(), r["wall_s"].get<double>(), r["steps_per_s"].get<double>(),
                 r["resumed_from_step"].get<long long>() > 0 ? " (resumed)" : "");
     std::printf("last %d episodes: mean return %.2f, made solvable %.1f %%, %.2f invalid pushes per episode, %.2f pushes\n",
                 r["window_episodes"].get<int>(), r["window_mean_return"].get<double>(),
@@ -56,7 +59,8 @@ void Run(const TrainArgs& a) {
 
 void RegisterTrainPusherCommand(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
-  CLI::App* cmd = app.add_subcommand("train-pusher", "train the pusher with ppo on the solver's reward");
+  CLI::App* cmd = app.add_subcommand("train-pusher", "train the pusher with ppo on the solver's reward (under mpirun: "
+                                                     "rollouts on every rank, one update on rank 0)");
   cmd->add_option("--config", args->config, "training config (default assets/config/pusher.json)");
   cmd->add_option("--out", args->out, "output folder: metrics.csv, curves.png, checkpoint.pt, policy.pt")->required();
   cmd->add_option("--steps", args->steps, "environment steps in all (overrides ppo.total_steps)")->check(CLI::PositiveNumber);

@@ -16,8 +16,9 @@ add_library(pushtamp_pusher
   pusher.cpp
   random_pusher.cpp
   scene_dataset.cpp
+  start_sampler.cpp
 )
 target_link_libraries(pushtamp_pusher
-  PUBLIC pushtamp_push pushtamp_tamp pushtamp_rl pushtamp_render pushtamp_perception pushtamp_plot opencv_core
+  PUBLIC pushtamp_push pushtamp_tamp pushtamp_rl pushtamp_distributed pushtamp_render pushtamp_perception pushtamp_plot opencv_core
   PRIVATE opencv_imgproc)
 target_include_directories(pushtamp_pusher SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -27,11 +27,25 @@ std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& co
   auto s = std::make_shared<PushEnvShared>();
   s->config = config;
   s->model = std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault());
-  if (config.generator.empty()) {
-    s->scenes = LoadSceneDatasets(config.datasets);
-  } else {
-    s->generator = scene::DefaultGeneratorConfig();
+  s->generator = scene::DefaultGeneratorConfig();
+  // every dataset source's scenes in one list (two sources may not share a scene), with each
+  // source's range in it
+  std::vector<std::string> files;
+  for (const StartSource& source : config.starts) files.insert(files.end(), source.datasets.begin(), source.datasets.end());
+  if (!files.empty()) s->scenes = LoadSceneDatasets(files);
+  std::vector<std::pair<size_t, size_t>> ranges;
+  size_t next = 0;
+  for (const StartSource& source : config.starts) {
+    const size_t first = next;
+    for (const std::string& file : source.datasets) {
+      while (next < s->scenes.size() && s->scenes[next].source.rfind(file + ":", 0) == 0) ++next;
+    }
+    ranges.emplace_back(first, next);
+    scene::GeneratorConfig g = s->generator;
+    if (source.region_m > 0) g.centre_region_m = {source.region_m, source.region_m};
+    s->source_generators.push_back(g);
   }
+  s->sampler = std::make_shared<const StartSampler>(config.starts, ranges);
   s->push = push::LoadPushConfig(ConfigOr(config.push_config, "config/push.json"));
   s->motion = motion::LoadMotionConfig(ConfigOr(config.motion_config, "config/motion.json"));
   s->observation = perception::LoadObservationConfig(ConfigOr(config.camera_config, "config/camera.json"));
@@ -45,9 +59,10 @@ PushEnv::PushEnv(std::shared_ptr<const PushEnvShared> shared)
     : shared_(std::move(shared)), solver_(*shared_->model, *shared_->files, shared_->tamp, shared_->motion) {
   oracle_ = std::make_unique<PushOracle>(shared_->model, shared_->push, shared_->motion, shared_->observation, solver_,
                                          shared_->config.reward);
-  set_scene(shared_->config.generator.empty() ? shared_->scenes.front().scene
-                                              : sim::GenerateScene(shared_->config.generator, shared_->config.blocks, 0,
-                                                                   shared_->generator));
+  const StartSource& first = shared_->config.starts.front();
+  set_scene(!shared_->scenes.empty() ? shared_->scenes.front().scene
+                                     : sim::GenerateScene(first.generator, first.blocks.front(), 0,
+                                                          shared_->source_generators.front()));
 }
 
 PushEnv::~PushEnv() = default;
@@ -71,44 +86,49 @@ void PushEnv::set_scene(const scene::Scene& scene) {
   observation_ = oracle_->Observe(scene_);
 }
 
-scene::Scene PushEnv::DrawStart(const DatasetScene** from) {
-  if (shared_->config.generator.empty()) {
-    const std::vector<DatasetScene>& scenes = shared_->scenes;
-    std::uniform_int_distribution<size_t> pick(0, scenes.size() - 1);
-    *from = &scenes[pick(rng_)];
+scene::Scene PushEnv::DrawStart(const DatasetScene** from, int* source) {
+  const StartDraw d = shared_->sampler->Draw(rng_, progress_);
+  *source = d.source;
+  const StartSource& s = shared_->config.starts[static_cast<size_t>(d.source)];
+  if (s.generator.empty()) {
+    *from = &shared_->scenes[d.scene];
     generated_seed_ = -1;
     return (*from)->scene;
   }
-  // a seed in [0, 2^62): drawn, so a seeded env makes the same starts
+  // a drawn seed, so a seeded env makes the same starts
   *from = nullptr;
-  generated_seed_ = static_cast<int64_t>(rng_() >> 2);
-  return sim::GenerateScene(shared_->config.generator, shared_->config.blocks,
-                            static_cast<uint64_t>(generated_seed_), shared_->generator);
+  generated_seed_ = static_cast<int64_t>(d.seed);
+  return sim::GenerateScene(s.generator, d.blocks, d.seed, shared_->source_generators[static_cast<size_t>(d.source)]);
 }
 
 void PushEnv::reset() {
   for (int draw = 0; draw < kMaxStartDraws; ++draw) {
     const DatasetScene* from = nullptr;
-    const scene::Scene start = DrawStart(&from);
+    int source = -1;
+    const scene::Scene start = DrawStart(&from, &source);
     if (shared_->config.skip_solvable_starts && oracle_->Solve(start).solved()) {
       ++skipped_starts_;
       continue;
     }
     start_ = from;
+    start_source_ = source;
     pushes_ = 0;
     last_ = PushOutcome{};
     set_scene(start);
     return;
   }
   throw Error("push env: " + std::to_string(kMaxStartDraws) + " start scenes drawn in a row were all solvable; " +
-              (shared_->config.generator.empty()
+              (shared_->config.starts.size() > 1 ? std::string("the start sources make no unsolvable scene")
+               : shared_->config.starts.front().generator.empty()
                    ? std::string("the datasets hold no unsolvable scene for this solver")
-                   : "the generator '" + shared_->config.generator + "' makes no unsolvable scene with " +
-                         std::to_string(shared_->config.blocks) + " cubes"));
+                   : "the generator '" + shared_->config.starts.front().generator +
+                         "' makes no unsolvable scene with " +
+                         std::to_string(shared_->config.starts.front().blocks.front()) + " cubes"));
 }
 
 void PushEnv::reset_to(const scene::Scene& scene) {
   start_ = nullptr;
+  start_source_ = -1;
   generated_seed_ = -1;
   pushes_ = 0;
   last_ = PushOutcome{};
@@ -142,6 +162,7 @@ std::string PushEnv::save_state() const {
   j["scene"] = scene::ToJson(scene_);
   j["start"] = start_ ? static_cast<int64_t>(start_ - shared_->scenes.data()) : -1;
   j["generated_seed"] = generated_seed_;
+  j["start_source"] = start_source_;
   return j.dump();
 }
 
@@ -158,6 +179,10 @@ void PushEnv::load_state(const std::string& state) {
     pushes_ = j.at("pushes").get<int>();
     // states saved before generated starts have none
     generated_seed_ = j.value("generated_seed", int64_t{-1});
+    start_source_ = j.value("start_source", start < 0 && generated_seed_ < 0 ? -1 : 0);
+    if (start_source_ >= static_cast<int>(shared_->config.starts.size())) {
+      throw Error("push env state: start source out of range");
+    }
     skipped_starts_ = j.at("skipped_starts").get<int>();
     last_ = PushOutcome{};
   } catch (const nlohmann::json::exception& e) {

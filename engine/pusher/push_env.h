@@ -16,6 +16,7 @@
 #include "engine/pusher/push_env_config.h"
 #include "engine/pusher/push_oracle.h"
 #include "engine/pusher/scene_dataset.h"
+#include "engine/pusher/start_sampler.h"
 #include "engine/rl/env.h"
 #include "engine/scene/scene_generators.h"
 
@@ -25,8 +26,10 @@ namespace pushtamp::pusher {
 struct PushEnvShared {
   PushEnvConfig config;
   std::shared_ptr<const robot::RobotModel> model;
-  std::vector<DatasetScene> scenes;  // the datasets' (none with a generator)
-  scene::GeneratorConfig generator;  // scene_defaults.json, for config.generator
+  std::vector<DatasetScene> scenes;  // every dataset source's, in the order of config.starts
+  scene::GeneratorConfig generator;  // scene_defaults.json
+  std::vector<scene::GeneratorConfig> source_generators;  // per source: generator with its region
+  std::shared_ptr<const StartSampler> sampler;
   push::PushConfig push;
   motion::MotionConfig motion;
   perception::ObservationConfig observation;
@@ -50,6 +53,8 @@ class PushEnv : public rl::Env {
   void observe(float* out) const override;
   std::string save_state() const override;
   void load_state(const std::string& state) override;
+  // the start mix's curriculum follows the training progress (the next resets draw by it)
+  void set_progress(double progress) override { progress_ = progress; }
 
   // start an episode from this scene (tests, the workstation); the generator is left as it is
   void reset_to(const scene::Scene& scene);
@@ -63,13 +68,15 @@ class PushEnv : public rl::Env {
   const DatasetScene* start() const { return start_; }
   // with a generator: the seed of the episode's start scene (-1 otherwise)
   int64_t generated_seed() const { return generated_seed_; }
+  // the source of config.starts the episode's start was drawn from (-1 after reset_to)
+  int start_source() const { return start_source_; }
   // the oracle the pushes run through (its renders and solver)
   PushOracle& oracle() { return *oracle_; }
 
  private:
   void set_scene(const scene::Scene& scene);
   // the next start scene the generator draws: the dataset's, or a generated one
-  scene::Scene DrawStart(const DatasetScene** from);
+  scene::Scene DrawStart(const DatasetScene** from, int* source);
 
   std::shared_ptr<const PushEnvShared> shared_;
   tamp::Solver solver_;
@@ -78,6 +85,8 @@ class PushEnv : public rl::Env {
   scene::Scene scene_;
   const DatasetScene* start_ = nullptr;
   int64_t generated_seed_ = -1;
+  int start_source_ = -1;
+  double progress_ = 0;
   perception::Observation observation_;
   int pushes_ = 0;
   int skipped_starts_ = 0;

@@ -21,10 +21,34 @@ struct RewardConfig {
   float solved_reward = 10.0F;   // r_s when the solver then solves (eq. 3)
 };
 
+// one source of start scenes in the mix ("starts" of the env block): a dataset (its scenes drawn
+// evenly), or a generator whose scenes of each count in `blocks` are made from drawn seeds
+struct StartSource {
+  std::vector<std::string> datasets;  // one file; several only for the older "datasets" form (one pool)
+  std::string generator;              // or a generator (uniform, interlock, cluster, dropped, authors)
+  std::vector<int> blocks;            // generator: the cube counts, drawn evenly
+  double region_m = 0;                // generator: > 0 sets the centred square (uniform's "dense" scenes)
+  double weight = 1;                  // share of the starts, relative to the other sources
+  // a curriculum: the weight at the end of training, linear in the training progress from weight
+  // (< 0: constant weight)
+  double final_weight = -1;
+  // the older "generator" form: seeds drawn in [0, 2^62). the "starts" form draws them in
+  // [2^32, 2^62), apart from every held-out or validation seed (those are below 2^32)
+  bool legacy_seeds = false;
+  std::string field;  // "env.starts[2]", for messages
+  double WeightAt(double progress) const {
+    return final_weight < 0 ? weight : weight + (final_weight - weight) * progress;
+  }
+};
+
 struct PushEnvConfig {
-  std::vector<std::string> datasets;  // json lines of unsolvable start scenes (pushtamp dataset)
-  // or, instead of datasets, start scenes made at each reset by this generator ("uniform",
-  // "interlock", "cluster" or "dropped", scene_defaults.json) from a seed the env's generator draws
+  // the start scenes, in every form: the older "datasets" (one source, every file one pool) and
+  // "generator" + "blocks" (one source) are read into it too
+  std::vector<StartSource> starts;
+  // the older forms as written (empty with "starts"): json lines of unsolvable start scenes
+  // (pushtamp dataset), or, instead, start scenes made at each reset by this generator
+  // ("uniform", "interlock", "cluster", "dropped" or "authors") from a seed the env's generator draws
+  std::vector<std::string> datasets;
   std::string generator;
   int blocks = 5;  // cubes per generated scene
   RewardConfig reward;

@@ -4,10 +4,12 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
+#include "engine/distributed/group.h"
 #include "engine/plot/plot.h"
 #include "engine/push/push_executor.h"
 #include "engine/pusher/push_env.h"
@@ -117,52 +119,71 @@ void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double i
 
 nlohmann::json TrainPusher(const TrainingOptions& o) {
   RegisterPushEnv();
+  // every rank of an mpirun collects rollouts; rank 0 alone learns and writes the files
+  const distributed::Group& group = distributed::Group::World();
+  const bool root = group.is_root();
   const fs::path config_path = o.config.empty() ? AssetPath("config/pusher.json") : o.config;
   rl::TrainConfig config = rl::LoadTrainConfig(config_path.string());
   if (config.env_name != "push") {
     throw FileError(config_path.string(), "env.name is '" + config.env_name + "'; train-pusher trains the 'push' env");
   }
   if (o.seed) config.seed = *o.seed;
+  const int64_t per_update = config.batch_size() * group.size();
   if (o.steps) {
-    if (*o.steps < config.batch_size()) {
+    if (*o.steps < per_update) {
       throw Error("train-pusher: --steps " + std::to_string(*o.steps) + " is less than one rollout (" +
-                  std::to_string(config.batch_size()) + " steps)");
+                  std::to_string(per_update) + " steps" +
+                  (group.size() > 1 ? " over " + std::to_string(group.size()) + " ranks" : std::string()) + ")");
     }
     config.ppo.total_steps = *o.steps;
   }
   const PushEnvConfig env = ParsePushEnvConfig(config.env_params, config_path.string());
   if (o.out_dir.empty()) throw Error("train-pusher: --out is required");
-  fs::create_directories(o.out_dir);
+  if (root) fs::create_directories(o.out_dir);
   const fs::path checkpoint = o.out_dir / "checkpoint.pt", metrics = o.out_dir / "metrics.csv",
                  curves = o.out_dir / "curves.png", policy = o.out_dir / "policy.pt";
 
-  rl::Trainer trainer(config);
+  rl::Trainer trainer(config, &group);
   trainer.initialize();
-  const bool resumed = o.resume && fs::exists(checkpoint);
+  // rank 0's folder decides (the other ranks may run on machines without it)
+  const bool resumed = group.BroadcastFromRoot(root && o.resume && fs::exists(checkpoint) ? "1" : "0") == "1";
   if (resumed) {
     trainer.load_checkpoint(checkpoint);
-    TrimMetrics(metrics, trainer.updates_done());
+    if (root) TrimMetrics(metrics, trainer.updates_done());
   }
-  rl::MetricsCsv csv(metrics, resumed);
+  std::optional<rl::MetricsCsv> csv;
+  if (root) csv.emplace(metrics, resumed);
   const int64_t start_step = trainer.global_step();
   rl::ProgressBar bar(o.progress_out ? *o.progress_out : std::cerr, config.ppo.total_steps - start_step,
-                      o.progress && o.progress_out);
+                      root && o.progress && o.progress_out);
   const auto t0 = std::chrono::steady_clock::now();
   const long long wall_capped_before = WallCappedSolves(), work_capped_before = WorkCappedSolves();
   const long long transits_capped_before = push::WallCappedTransits();
   rl::Status status = rl::Status::IN_PROGRESS;
   int64_t updates_here = 0;
-  while (trainer.updates_done() < config.num_updates()) {
+  while (trainer.updates_done() < trainer.num_updates()) {
     const int64_t step_before = trainer.global_step();
     status = trainer.step();
     const rl::UpdateMetrics& m = trainer.history().back();
-    csv.write(m);
-    // a snapshot before the checkpoint: a kill between the two redoes the update and rewrites it
-    if (o.snapshot_every_steps > 0 &&
-        trainer.global_step() / o.snapshot_every_steps > step_before / o.snapshot_every_steps) {
-      trainer.export_policy(o.out_dir / "snapshots" / ("policy-" + std::to_string(trainer.global_step()) + ".pt"));
+    // rank 0 writes; a failure there stops every rank
+    std::string error;
+    if (root) {
+      try {
+        csv->write(m);
+        // a snapshot before the checkpoint: a kill between the two redoes the update and rewrites it
+        if (o.snapshot_every_steps > 0 &&
+            trainer.global_step() / o.snapshot_every_steps > step_before / o.snapshot_every_steps) {
+          trainer.export_policy(o.out_dir / "snapshots" / ("policy-" + std::to_string(trainer.global_step()) + ".pt"));
+        }
+        trainer.save_checkpoint(checkpoint);
+      } catch (const std::exception& e) {
+        if (group.size() == 1) throw;
+        error = e.what();
+      }
     }
-    trainer.save_checkpoint(checkpoint);
+    if (!group.AllOk(error.empty())) {
+      throw Error(error.empty() ? "train-pusher: rank 0 could not write its outputs (its message says why)" : error);
+    }
     ++updates_here;
     const double invalid =
         InvalidPushesPerEpisode(m.mean_return, m.success_rate, env.reward.invalid_reward, env.reward.solved_reward);
@@ -175,18 +196,33 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
   }
   bar.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  trainer.export_policy(policy);
-  PlotPusherCurves(metrics, curves, env.reward.invalid_reward, env.reward.solved_reward,
-                   "pusher ppo, seed " + std::to_string(config.seed));
+  if (root) {
+    trainer.export_policy(policy);
+    PlotPusherCurves(metrics, curves, env.reward.invalid_reward, env.reward.solved_reward,
+                     "pusher ppo, seed " + std::to_string(config.seed));
+  }
+  // the clock's decisions of every rank
+  long long capped[3] = {WallCappedSolves() - wall_capped_before, WorkCappedSolves() - work_capped_before,
+                         push::WallCappedTransits() - transits_capped_before};
+  if (group.size() > 1) {
+    const std::vector<std::string> counts =
+        group.GatherToRoot(nlohmann::json{capped[0], capped[1], capped[2]}.dump());
+    capped[0] = capped[1] = capped[2] = 0;
+    for (const std::string& c : counts) {
+      const nlohmann::json j = nlohmann::json::parse(c);
+      for (int i = 0; i < 3; ++i) capped[i] += j[static_cast<size_t>(i)].get<long long>();
+    }
+  }
 
   const rl::UpdateMetrics last = trainer.history().empty() ? rl::UpdateMetrics{} : trainer.history().back();
   nlohmann::json r;
   r["config"] = config_path.string();
   r["seed"] = config.seed;
+  r["ranks"] = group.size();
   r["total_steps"] = config.ppo.total_steps;
   r["steps_trained"] = trainer.global_step();
   r["updates"] = trainer.updates_done();
-  r["finished"] = trainer.global_step() >= config.num_updates() * config.batch_size();
+  r["finished"] = trainer.updates_done() >= trainer.num_updates();
   r["resumed_from_step"] = resumed ? start_step : 0;
   r["status"] = ToString(status);
   r["window_episodes"] = last.window_episodes;
@@ -196,11 +232,11 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
       InvalidPushesPerEpisode(last.mean_return, last.success_rate, env.reward.invalid_reward, env.reward.solved_reward);
   r["window_mean_pushes"] = last.mean_length;
   r["wall_s"] = wall_s;
-  // rewards the wall clock decided in this process (0: every reward was the counted verdict's)
-  r["wall_capped_solves"] = WallCappedSolves() - wall_capped_before;
-  r["work_capped_solves"] = WorkCappedSolves() - work_capped_before;
+  // rewards the wall clock decided (0: every reward was the counted verdict's), every rank's
+  r["wall_capped_solves"] = capped[0];
+  r["work_capped_solves"] = capped[1];
   // pushes whose transit the wall-clock safety cap cut: their -2 (or not) may be the clock's
-  r["wall_capped_transits"] = push::WallCappedTransits() - transits_capped_before;
+  r["wall_capped_transits"] = capped[2];
   r["steps_per_s"] = wall_s > 0 ? static_cast<double>(trainer.global_step() - start_step) / wall_s : 0.0;
   r["policy_parameters"] = trainer.policy().num_parameters();
   if (o.snapshot_every_steps > 0) r["snapshots"] = (o.out_dir / "snapshots").string();

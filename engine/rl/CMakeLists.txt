@@ -30,6 +30,7 @@ add_library(pushtamp_rl
   policy.cpp
   ppo.cpp
   rollout.cpp
+  rollout_exchange.cpp
   selftest.cpp
   torch_backend.cpp
   trainer.cpp
@@ -37,6 +38,7 @@ add_library(pushtamp_rl
 )
 target_link_libraries(pushtamp_rl
   PUBLIC pushtamp_common nlohmann_json::nlohmann_json
+  PRIVATE pushtamp_distributed
   PRIVATE opencv_core opencv_imgproc Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(pushtamp_rl SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(pushtamp_rl PRIVATE PUSHTAMP_RL_TORCH_PLUGIN="$<TARGET_FILE:pushtamp_rl_torch>")

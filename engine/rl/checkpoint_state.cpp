@@ -87,7 +87,29 @@ TrainerState ParseTrainerState(const std::string& text) {
     }
     t.window.push_back({e[0].get<float>(), static_cast<int>(e[1].get<long long>()), e[2].get<bool>(), 0});
   }
+  // older checkpoints and single-process runs have no other ranks
+  if (s.contains("ranks")) {
+    const json& ranks = s.at("ranks");
+    if (!ranks.is_array() || ranks.size() > 65536) throw Error("'ranks' is not a list of at most 65536 ranks");
+    for (const json& r : ranks) {
+      if (!r.is_object()) throw Error("'ranks' holds an entry that is not an object");
+      RankState rank{String(r, "rng"), String(r, "envs")};
+      std::mt19937_64 g;
+      std::istringstream rin(rank.rng);
+      rin >> g;
+      if (!rin) throw Error("'ranks' holds an 'rng' that is not a generator state");
+      t.ranks.push_back(std::move(rank));
+    }
+  }
   return t;
+}
+
+std::string RankStateText(const RankState& state) { return json{{"rng", state.rng}, {"envs", state.envs}}.dump(); }
+
+RankState ParseRankState(const std::string& text) {
+  const json s = Parse(text, "the rank state");
+  if (!s.is_object()) throw Error("the rank state is not a json object");
+  return {String(s, "rng"), String(s, "envs")};
 }
 
 PolicyArchitecture ParseArchitecture(const std::string& text) {

@@ -14,12 +14,22 @@
 
 namespace pushtamp::rl {
 
+// an mpi rank's own part of a run: its generator and its environments
+struct RankState {
+  std::string rng, envs;
+};
+
 struct TrainerState {
   std::string rng;  // the trainer's std::mt19937_64, as operator<< wrote it
   int64_t update = 0, global_step = 0, solved_step = -1;
   std::string envs;  // VecEnv::save_state()
   std::vector<EpisodeInfo> window;
+  std::vector<RankState> ranks;  // a run over mpi: ranks 1.. (rank 0's are rng and envs above)
 };
+
+// a rank's state as json text ({"rng", "envs"}), and back (throws Error saying what is wrong)
+std::string RankStateText(const RankState& state);
+RankState ParseRankState(const std::string& text);
 
 // throws pushtamp::Error saying what is wrong (the caller adds the file)
 TrainerState ParseTrainerState(const std::string& text);

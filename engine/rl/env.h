@@ -59,6 +59,11 @@ class Env {
   virtual bool has_action_mask() const { return false; }
   virtual void action_mask(uint8_t* out) const;
 
+  // the training's progress, 0 at its start to 1 at its end, set before every rollout: an env
+  // may change what its resets draw with it (a curriculum). it is not part of the state (the
+  // trainer sets it again from its update count after a resume)
+  virtual void set_progress(double /*progress*/) {}
+
   // the full state (generator included) as text, so a checkpoint can resume exactly
   virtual std::string save_state() const = 0;
   virtual void load_state(const std::string& state) = 0;

@@ -29,6 +29,8 @@ int64_t Policy::num_parameters() const { return internal::Torch().NumParameters(
 
 std::vector<float> Policy::flat_parameters() const { return internal::Torch().FlatParameters(*this); }
 
+void Policy::set_flat_parameters(const std::vector<float>& values) { internal::Torch().SetFlatParameters(*this, values); }
+
 std::string Policy::describe() const {
   nlohmann::json j;
   j["type"] = config_.type;

@@ -52,6 +52,9 @@ class Policy {
   int64_t num_parameters() const;
   // every parameter, flattened in registration order (for tests and exact comparisons)
   std::vector<float> flat_parameters() const;
+  // sets every parameter from flat_parameters()'s layout (the trainer's broadcast to mpi ranks);
+  // throws Error when the count differs
+  void set_flat_parameters(const std::vector<float>& values);
   // the architecture as json: identifies which checkpoints and exports fit this network
   std::string describe() const;
 

@@ -7,11 +7,46 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/error.h"
+#include "engine/distributed/group.h"
 #include "engine/rl/checkpoint_state.h"
+#include "engine/rl/rollout_exchange.h"
 
 namespace pushtamp::rl {
 
-Trainer::Trainer(TrainConfig config) : config_(std::move(config)) {}
+Trainer::Trainer(TrainConfig config, const distributed::Group* group) : config_(std::move(config)), group_(group) {
+  if (group_ && group_->size() > 1) {
+    rank_ = group_->rank();
+    ranks_ = group_->size();
+  } else {
+    group_ = nullptr;
+  }
+}
+
+int64_t Trainer::steps_per_update() const { return config_.batch_size() * ranks_; }
+
+int64_t Trainer::num_updates() const { return config_.ppo.total_steps / steps_per_update(); }
+
+void Trainer::agree(const std::string& error, const char* what) const {
+  if (!group_) {
+    if (!error.empty()) throw Error(error);
+    return;
+  }
+  if (group_->AllOk(error.empty())) return;
+  throw Error(!error.empty() ? error
+                             : std::string("rl trainer: ") + what + " failed on another mpi rank (its message says why)");
+}
+
+RankState Trainer::own_state() const {
+  std::ostringstream rng;
+  rng << rng_;
+  return {rng.str(), envs_->save_state()};
+}
+
+void Trainer::broadcast_parameters() {
+  if (!group_) return;
+  const std::string bytes = group_->BroadcastFromRoot(rank_ == 0 ? PackFloats(policy_->flat_parameters()) : "");
+  if (rank_ != 0) policy_->set_flat_parameters(UnpackFloats(bytes));
+}
 
 Trainer::~Trainer() = default;
 
@@ -20,12 +55,14 @@ void Trainer::initialize() {
   const PpoConfig& p = config_.ppo;
   envs_ = std::make_unique<VecEnv>(MakeEnvFactory(config_.env_name, config_.env_params, config_.source), p.num_envs,
                                    config_.env_threads);
-  envs_->seed(config_.seed);
+  // rank r's environments are r * num_envs.. of all ranks'; its generator is its own
+  envs_->seed(config_.seed, rank_ * p.num_envs);
   policy_ = std::make_unique<Policy>(config_.policy, envs_->obs_spec(), envs_->action_spec(), config_.seed);
   updater_ = std::make_unique<PpoUpdater>(*policy_, p);
   buffer_ = RolloutBuffer(p.num_steps, p.num_envs, envs_->obs_spec().size(), envs_->action_spec().dims(),
                           envs_->has_action_mask() ? envs_->action_spec().mask_size() : 0);
-  rng_.seed(config_.seed ^ 0x5DEECE66DULL);
+  rng_.seed((config_.seed ^ 0x5DEECE66DULL) + static_cast<uint64_t>(rank_) * 0x9E3779B97F4A7C15ULL);
+  rank_states_.assign(static_cast<size_t>(ranks_ - 1), RankState{});
   actions_.assign(static_cast<size_t>(p.num_envs * envs_->action_spec().dims()), 0);
   window_.clear();
   history_.clear();
@@ -34,6 +71,8 @@ void Trainer::initialize() {
   solved_step_ = -1;
   start_ = std::chrono::steady_clock::now();
   initialized_ = true;
+  // the same seed makes the same network on every rank; the broadcast makes sure of it
+  broadcast_parameters();
 }
 
 void Trainer::add_episodes(const std::vector<EpisodeInfo>& episodes) {
@@ -41,6 +80,7 @@ void Trainer::add_episodes(const std::vector<EpisodeInfo>& episodes) {
     window_.push_back(e);
     if (static_cast<int>(window_.size()) > config_.solve.window) window_.pop_front();
   }
+  rollout_episodes_.insert(rollout_episodes_.end(), episodes.begin(), episodes.end());
   finished_this_update_ += static_cast<int>(episodes.size());
 }
 
@@ -63,7 +103,8 @@ void Trainer::collect_rollout() {
                  buffer_.values.data() + row);
     for (size_t i = 0; i < actions_.size(); ++i) buffer_.actions[row * dims + i] = actions_[i];
     envs_->step(actions_.data());
-    global_step_ += n;
+    // every rank steps as many environments at once
+    global_step_ += static_cast<int64_t>(n) * ranks_;
     for (int e = 0; e < n; ++e) {
       float reward = envs_->rewards()[e];
       // a time-limit cut is not a terminal state: bootstrap from the value of where it stopped
@@ -81,15 +122,60 @@ void Trainer::collect_rollout() {
   ComputeGae(buffer_, last_values.data(), gamma, static_cast<float>(config_.ppo.gae_lambda));
 }
 
+UpdateStats Trainer::update() {
+  const int64_t updates = num_updates();
+  if (!group_) return updater_->update(buffer_, update_, updates, rng_);
+  // every rank's transitions, episodes and state to the learner
+  const std::vector<std::string> packed =
+      group_->GatherToRoot(rank_ == 0 ? std::string() : PackRankRollout(buffer_, rollout_episodes_, RankStateText(own_state())));
+  std::string error;
+  UpdateStats stats;
+  std::string control;
+  if (rank_ == 0) {
+    try {
+      std::vector<RankRollout> others;
+      for (size_t r = 1; r < packed.size(); ++r) others.push_back(UnpackRankRollout(packed[r]));
+      std::vector<const RolloutBuffer*> all = {&buffer_};
+      for (size_t r = 0; r < others.size(); ++r) {
+        all.push_back(&others[r].buffer);
+        rank_states_[r] = ParseRankState(others[r].state);
+        // their episodes join the window after rank 0's, in rank order
+        for (EpisodeInfo e : others[r].episodes) {
+          e.env += static_cast<int>(r + 1) * config_.ppo.num_envs;
+          window_.push_back(e);
+          if (static_cast<int>(window_.size()) > config_.solve.window) window_.pop_front();
+          ++finished_this_update_;
+        }
+      }
+      const RolloutBuffer joined = JoinRollouts(all);
+      stats = updater_->update(joined, update_, updates, rng_);
+    } catch (const std::exception& e) {
+      error = std::string("rl trainer: the update on rank 0: ") + e.what();
+    }
+  }
+  agree(error, "the update");
+  broadcast_parameters();
+  return stats;
+}
+
 Status Trainer::step() {
   if (!initialized_) throw Error("rl trainer: step() before initialize()");
-  const int64_t num_updates = config_.num_updates();
+  const int64_t num_updates = this->num_updates();
   if (update_ >= num_updates) return solved() ? Status::SOLVED : Status::TIMEOUT;
   const auto t0 = std::chrono::steady_clock::now();
   finished_this_update_ = 0;
-  collect_rollout();
+  rollout_episodes_.clear();
+  envs_->set_progress(static_cast<double>(update_) / static_cast<double>(num_updates));
+  std::string error;
+  try {
+    collect_rollout();
+  } catch (const std::exception& e) {
+    if (!group_) throw;
+    error = std::string("rl trainer: the rollout on rank ") + std::to_string(rank_) + ": " + e.what();
+  }
+  agree(error, "the rollout");
   UpdateMetrics m;
-  m.ppo = updater_->update(buffer_, update_, num_updates, rng_);
+  m.ppo = update();
   ++update_;
   const auto t1 = std::chrono::steady_clock::now();
 
@@ -107,16 +193,26 @@ Status Trainer::step() {
     m.mean_length /= static_cast<double>(window_.size());
     m.success_rate /= static_cast<double>(window_.size());
   }
-  m.steps_per_s = static_cast<double>(buffer_.size()) / std::chrono::duration<double>(t1 - t0).count();
+  m.steps_per_s = static_cast<double>(buffer_.size()) * ranks_ / std::chrono::duration<double>(t1 - t0).count();
   m.wall_s = std::chrono::duration<double>(t1 - start_).count();
   history_.push_back(m);
 
-  // a diverged update (nan or inf loss) ends the run
-  if (!std::isfinite(m.ppo.policy_loss) || !std::isfinite(m.ppo.value_loss)) return Status::FAILED;
-  // solved: the window is full and its metric reaches the threshold
+  // a diverged update (nan or inf loss) ends the run; solved: the window is full and its metric
+  // reaches the threshold. rank 0 decides both (it holds the window and the losses) for every rank
   const SolveConfig& s = config_.solve;
-  const double metric = s.metric == "success" ? m.success_rate : m.mean_return;
-  if (solved_step_ < 0 && m.window_episodes >= s.window && metric >= s.threshold) solved_step_ = global_step_;
+  bool failed = false;
+  if (rank_ == 0) {
+    failed = !std::isfinite(m.ppo.policy_loss) || !std::isfinite(m.ppo.value_loss);
+    const double metric = s.metric == "success" ? m.success_rate : m.mean_return;
+    if (solved_step_ < 0 && m.window_episodes >= s.window && metric >= s.threshold) solved_step_ = global_step_;
+  }
+  if (group_) {
+    const nlohmann::json verdict = nlohmann::json::parse(
+        group_->BroadcastFromRoot(rank_ == 0 ? nlohmann::json{{"failed", failed}, {"solved_step", solved_step_}}.dump() : ""));
+    failed = verdict.at("failed").get<bool>();
+    solved_step_ = verdict.at("solved_step").get<int64_t>();
+  }
+  if (failed) return Status::FAILED;
   if (solved() && s.stop_when_solved) return Status::SOLVED;
   if (update_ >= num_updates) return solved() ? Status::SOLVED : Status::TIMEOUT;
   return Status::IN_PROGRESS;
@@ -138,11 +234,14 @@ std::string Trainer::fingerprint() const {
   j["num_envs"] = config_.ppo.num_envs;
   j["num_steps"] = config_.ppo.num_steps;
   j["policy"] = nlohmann::json::parse(policy_->describe());
+  // a run over mpi resumes only with as many ranks (a single process's checkpoint has no field)
+  if (ranks_ > 1) j["mpi_ranks"] = ranks_;
   return j.dump();
 }
 
 void Trainer::save_checkpoint(const std::filesystem::path& path) const {
   if (!initialized_) throw Error("rl trainer: save_checkpoint() before initialize()");
+  if (rank_ != 0) return;
   nlohmann::json s;
   std::ostringstream rng;
   rng << rng_;
@@ -153,26 +252,47 @@ void Trainer::save_checkpoint(const std::filesystem::path& path) const {
   s["envs"] = envs_->save_state();
   for (const EpisodeInfo& e : window_) s["window"].push_back({e.episode_return, e.length, e.success});
   if (!s.contains("window")) s["window"] = nlohmann::json::array();
+  for (const RankState& r : rank_states_) s["ranks"].push_back({{"rng", r.rng}, {"envs", r.envs}});
   updater_->save_checkpoint(path, fingerprint(), s.dump());
 }
 
 void Trainer::load_checkpoint(const std::filesystem::path& path) {
   if (!initialized_) initialize();
-  const std::string state = updater_->load_checkpoint(path, fingerprint());
+  // rank 0 reads the file (weights, adam state, its own part); the other ranks get their part
+  std::string state, error;
+  if (rank_ == 0) {
+    try {
+      state = updater_->load_checkpoint(path, fingerprint());
+    } catch (const std::exception& e) {
+      if (!group_) throw;
+      error = e.what();
+    }
+  }
+  agree(error, "reading the checkpoint");
+  if (group_) state = group_->BroadcastFromRoot(state);
+  error.clear();
   try {
     const TrainerState s = ParseTrainerState(state);
-    std::istringstream rng(s.rng);
+    if (static_cast<int>(s.ranks.size()) != ranks_ - 1) {
+      throw Error("it holds " + std::to_string(s.ranks.size() + 1) + " ranks, this run " + std::to_string(ranks_));
+    }
+    const std::string& own_rng = rank_ == 0 ? s.rng : s.ranks[static_cast<size_t>(rank_ - 1)].rng;
+    std::istringstream rng(own_rng);
     rng >> rng_;
     update_ = s.update;
     global_step_ = s.global_step;
     solved_step_ = s.solved_step;
-    envs_->load_state(s.envs);
-    window_.assign(s.window.begin(), s.window.end());
-  } catch (const nlohmann::json::exception& e) {
-    throw FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what());
-  } catch (const Error& e) {
-    throw FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what());
+    envs_->load_state(rank_ == 0 ? s.envs : s.ranks[static_cast<size_t>(rank_ - 1)].envs);
+    if (rank_ == 0) {
+      window_.assign(s.window.begin(), s.window.end());
+      rank_states_ = s.ranks;
+    }
+  } catch (const std::exception& e) {
+    error = FileError(path.string(), std::string("checkpoint trainer state is corrupt: ") + e.what()).what();
+    if (!group_) throw Error(error);
   }
+  agree(error, "loading the checkpoint");
+  broadcast_parameters();
   history_.clear();
 }
 

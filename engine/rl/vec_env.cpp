@@ -52,14 +52,18 @@ VecEnv::~VecEnv() {
   for (std::thread& t : threads_) t.join();
 }
 
-void VecEnv::seed(uint64_t seed) {
+void VecEnv::seed(uint64_t seed, int first_index) {
   for (int i = 0; i < num_envs(); ++i) {
-    envs_[i]->seed(Mix(seed * 0x100000001B3ULL + static_cast<uint64_t>(i)));
+    envs_[i]->seed(Mix(seed * 0x100000001B3ULL + static_cast<uint64_t>(first_index + i)));
     running_return_[i] = 0.0F;
     running_length_[i] = 0;
     finished_[i].clear();
     refresh(i);
   }
+}
+
+void VecEnv::set_progress(double progress) {
+  for (auto& e : envs_) e->set_progress(progress);
 }
 
 void VecEnv::refresh(int env) {

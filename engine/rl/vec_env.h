@@ -30,9 +30,12 @@ class VecEnv {
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
 
-  // environment i is seeded from (seed, i) and reset
-  void seed(uint64_t seed);
+  // environment i is seeded from (seed, first_index + i) and reset (an mpi rank's vector starts
+  // at its first environment's index among all ranks')
+  void seed(uint64_t seed, int first_index = 0);
   void step(const int* actions);  // num_envs() * action_spec().dims() actions
+  // Env::set_progress on every environment
+  void set_progress(double progress);
 
   int num_envs() const { return static_cast<int>(envs_.size()); }
   const ObsSpec& obs_spec() const { return obs_spec_; }

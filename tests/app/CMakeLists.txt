@@ -1,5 +1,5 @@
 # the cli, run as a user would: exit codes, messages, --json output
-add_executable(test_cli cli_test.cpp dataset_test.cpp teleop_cli_test.cpp)
+add_executable(test_cli cli_test.cpp dataset_test.cpp teleop_cli_test.cpp train_mpi_test.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${PROJECT_SOURCE_DIR})
 find_program(PUSHTAMP_MPIRUN mpirun REQUIRED)

@@ -47,6 +47,7 @@ class TorchBackend {
   virtual PolicyOutputs Forward(const Policy& policy, const float* obs, int n) const = 0;
   virtual int64_t NumParameters(const Policy& policy) const = 0;
   virtual std::vector<float> FlatParameters(const Policy& policy) const = 0;
+  virtual void SetFlatParameters(Policy& policy, const std::vector<float>& values) const = 0;
   virtual void SetThreads(int n) const = 0;
 
   // the ppo update and its checkpoints (engine/rl/ppo.h)

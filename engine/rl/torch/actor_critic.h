@@ -69,6 +69,7 @@ class TorchBackendImpl final : public TorchBackend {
   PolicyOutputs Forward(const Policy& policy, const float* obs, int n) const override;
   int64_t NumParameters(const Policy& policy) const override;
   std::vector<float> FlatParameters(const Policy& policy) const override;
+  void SetFlatParameters(Policy& policy, const std::vector<float>& values) const override;
   void SetThreads(int n) const override;
 
   std::unique_ptr<UpdaterImpl> MakeUpdater(Policy& policy, const PpoConfig& config) const override;

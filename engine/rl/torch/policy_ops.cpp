@@ -136,6 +136,22 @@ std::vector<float> TorchBackendImpl::FlatParameters(const Policy& policy) const 
   return out;
 }
 
+void TorchBackendImpl::SetFlatParameters(Policy& policy, const std::vector<float>& values) const {
+  torch::NoGradGuard no_grad;
+  int64_t total = 0;
+  for (const auto& p : Net(policy)->parameters()) total += p.numel();
+  if (total != static_cast<int64_t>(values.size())) {
+    throw Error("policy: " + std::to_string(values.size()) + " parameter values for a network of " +
+                std::to_string(total));
+  }
+  int64_t at = 0;
+  for (auto& p : Net(policy)->parameters()) {
+    const int64_t n = p.numel();
+    p.copy_(torch::from_blob(const_cast<float*>(values.data()) + at, p.sizes(), torch::kFloat32));
+    at += n;
+  }
+}
+
 void TorchBackendImpl::SetThreads(int n) const {
   torch::set_num_threads(std::max(1, n));
   // debian's libtorch calls the system blas (libblas.so.3). where that is openblas, its own thread
