@@ -16,6 +16,7 @@ struct TrainArgs {
   long long steps = 0;
   long long seed = -1;
   long long snapshot_every = 0;
+  int env_threads = 0;
   bool resume = false, json = false, no_progress = false;
 };
 
@@ -25,6 +26,7 @@ void Run(const TrainArgs& a) {
   o.out_dir = a.out;
   if (a.steps > 0) o.steps = a.steps;
   if (a.seed >= 0) o.seed = static_cast<uint64_t>(a.seed);
+  if (a.env_threads > 0) o.env_threads = a.env_threads;
   o.resume = a.resume;
   o.snapshot_every_steps = a.snapshot_every;
   o.progress = !a.no_progress;
@@ -65,6 +67,8 @@ void RegisterTrainPusherCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "output folder: metrics.csv, curves.png, checkpoint.pt, policy.pt")->required();
   cmd->add_option("--steps", args->steps, "environment steps in all (overrides ppo.total_steps)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "seed (overrides the config's)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--env-threads", args->env_threads, "environment threads of each process (overrides env_threads; "
+                  "under mpirun: per rank)")->check(CLI::PositiveNumber);
   cmd->add_option("--snapshot-every", args->snapshot_every, "also export OUT/snapshots/policy-STEP.pt every this many steps")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--resume", args->resume, "continue from OUT/checkpoint.pt when it exists (exactly where it stopped)");

@@ -26,16 +26,17 @@ std::string ConfigOr(const std::string& path, const char* asset) {
 std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& config) {
   auto s = std::make_shared<PushEnvShared>();
   s->config = config;
+  s->config.starts = EffectiveStarts(config);
   s->model = std::make_shared<const robot::RobotModel>(robot::RobotModel::LoadDefault());
   s->generator = scene::DefaultGeneratorConfig();
   // every dataset source's scenes in one list (two sources may not share a scene), with each
   // source's range in it
   std::vector<std::string> files;
-  for (const StartSource& source : config.starts) files.insert(files.end(), source.datasets.begin(), source.datasets.end());
+  for (const StartSource& source : s->config.starts) files.insert(files.end(), source.datasets.begin(), source.datasets.end());
   if (!files.empty()) s->scenes = LoadSceneDatasets(files);
   std::vector<std::pair<size_t, size_t>> ranges;
   size_t next = 0;
-  for (const StartSource& source : config.starts) {
+  for (const StartSource& source : s->config.starts) {
     const size_t first = next;
     for (const std::string& file : source.datasets) {
       while (next < s->scenes.size() && s->scenes[next].source.rfind(file + ":", 0) == 0) ++next;
@@ -45,7 +46,7 @@ std::shared_ptr<const PushEnvShared> PushEnvShared::Load(const PushEnvConfig& co
     if (source.region_m > 0) g.centre_region_m = {source.region_m, source.region_m};
     s->source_generators.push_back(g);
   }
-  s->sampler = std::make_shared<const StartSampler>(config.starts, ranges);
+  s->sampler = std::make_shared<const StartSampler>(s->config.starts, ranges);
   s->push = push::LoadPushConfig(ConfigOr(config.push_config, "config/push.json"));
   s->motion = motion::LoadMotionConfig(ConfigOr(config.motion_config, "config/motion.json"));
   s->observation = perception::LoadObservationConfig(ConfigOr(config.camera_config, "config/camera.json"));

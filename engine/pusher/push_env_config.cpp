@@ -131,7 +131,8 @@ PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string
   const JsonReader r(params, "env", source);
   PushEnvConfig c;
   const int forms = (r.Has("starts") ? 1 : 0) + (r.Has("generator") ? 1 : 0) + (r.Has("datasets") ? 1 : 0);
-  if (forms > 1) throw FieldError(source, "env", "give one of starts, datasets or a generator");
+  if (forms > 1) throw FieldError(source, r.Has("generator") ? "env.generator" : "env.starts",
+                                  "give starts, datasets or a generator, not both");
   // the mix of sources
   if (r.Has("starts")) {
     if (r.Has("blocks")) throw FieldError(source, "env.blocks", "only with a generator (in starts: each entry's blocks)");
@@ -142,12 +143,7 @@ PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string
   if (r.Has("generator")) {
     c.generator = CheckedGenerator(r, "generator");
     if (r.Has("blocks")) c.blocks = CheckedBlocks(r.Get("blocks"), source, "env.blocks");
-    StartSource s;
-    s.generator = c.generator;
-    s.blocks = {c.blocks};
-    s.legacy_seeds = true;
-    s.field = "env.generator";
-    c.starts = {s};
+    c.starts = EffectiveStarts(c);
     return ParseRest(r, source, c);
   }
   if (r.Has("blocks")) throw FieldError(source, "env.blocks", "only with a generator");
@@ -157,11 +153,23 @@ PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string
     c.datasets.push_back(DatasetPath(datasets[i], source, "env.datasets[" + std::to_string(i) + "]"));
   }
   if (c.datasets.empty()) throw FieldError(source, "env.datasets", "needs at least one file");
-  StartSource s;
-  s.datasets = c.datasets;
-  s.field = "env.datasets";
-  c.starts = {s};
+  c.starts = EffectiveStarts(c);
   return ParseRest(r, source, c);
+}
+
+std::vector<StartSource> EffectiveStarts(const PushEnvConfig& c) {
+  if (!c.starts.empty()) return c.starts;
+  StartSource s;
+  if (!c.generator.empty()) {
+    s.generator = c.generator;
+    s.blocks = {c.blocks};
+    s.legacy_seeds = true;
+    s.field = "env.generator";
+  } else {
+    s.datasets = c.datasets;
+    s.field = "env.datasets";
+  }
+  return {s};
 }
 
 }  // namespace pushtamp::pusher

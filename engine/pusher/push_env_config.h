@@ -59,6 +59,10 @@ struct PushEnvConfig {
   std::string push_config, motion_config, camera_config, tamp_config;  // "" = assets/config defaults
 };
 
+// the start sources of a config: its starts, or the one source its older fields (datasets, or
+// generator + blocks) describe (configs made in code may set only those)
+std::vector<StartSource> EffectiveStarts(const PushEnvConfig& config);
+
 // reads the env block of a training config (the fields above, plus "name"); errors name source
 PushEnvConfig ParsePushEnvConfig(const nlohmann::json& params, const std::string& source);
 

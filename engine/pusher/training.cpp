@@ -128,6 +128,10 @@ nlohmann::json TrainPusher(const TrainingOptions& o) {
     throw FileError(config_path.string(), "env.name is '" + config.env_name + "'; train-pusher trains the 'push' env");
   }
   if (o.seed) config.seed = *o.seed;
+  if (o.env_threads) {
+    if (*o.env_threads < 1) throw Error("train-pusher: --env-threads must be at least 1");
+    config.env_threads = *o.env_threads;
+  }
   const int64_t per_update = config.batch_size() * group.size();
   if (o.steps) {
     if (*o.steps < per_update) {

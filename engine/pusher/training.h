@@ -17,6 +17,7 @@ struct TrainingOptions {
   std::filesystem::path out_dir;
   std::optional<int64_t> steps;  // overrides ppo.total_steps
   std::optional<uint64_t> seed;
+  std::optional<int> env_threads;  // overrides env_threads (e.g. 1 per rank with as many ranks as cores)
   bool resume = false;           // continue from out_dir/checkpoint.pt when it exists
   // > 0: the policy is also exported as out_dir/snapshots/policy-<step>.pt after the update that
   // reaches each multiple of this many steps (for the learned result against training steps)

@@ -7,5 +7,6 @@ pushtamp_add_test(test_pusher
     push_env_test.cpp
     push_episode_test.cpp
     scene_dataset_test.cpp
+    start_sampler_test.cpp
     training_test.cpp
   LIBS pushtamp_pusher)
