@@ -27,7 +27,7 @@ Plan PlanFromSolveResult(const tamp::SolveResult& r, const robot::RobotModel& ro
     a.X_WG = s.X_WB * s.X_TB.inverse();  // the tool when it holds the block at X_WB
     a.has_pose = true;
     a.X_WO = s.X_WB;
-    // to, approach, (attach or detach), approach reversed, back reversed
+    // to, approach, (attach or detach), the lift (or the approach reversed), back reversed
     auto add = [&](const std::vector<Eigen::VectorXd>& path, bool reversed) {
       for (size_t k = 0; k < path.size(); ++k) {
         const Eigen::VectorXd& q = reversed ? path[path.size() - 1 - k] : path[k];
@@ -40,7 +40,7 @@ Plan PlanFromSolveResult(const tamp::SolveResult& r, const robot::RobotModel& ro
     const int at_grasp = static_cast<int>(a.trajectory.size());
     if (s.action == "pick") a.attach_index = at_grasp;
     if (s.action == "place") a.detach_index = at_grasp;
-    add(s.approach, true);
+    add(tamp::LiftPath(s), false);
     add(s.back, true);
     plan.actions.push_back(a);
   }

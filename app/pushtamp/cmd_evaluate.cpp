@@ -20,7 +20,7 @@ struct EvaluateArgs {
   int scenes = 100, jobs = 1, max_pushes = 10;
   double budget_s = 20.0;
   unsigned long long seed = 0;
-  bool json = false, no_progress = false;
+  bool json = false, no_progress = false, save_scenes = false;
 };
 
 void Run(const EvaluateArgs& a) {
@@ -42,6 +42,7 @@ void Run(const EvaluateArgs& a) {
   o.tamp_config = a.tamp_config;
   o.observe = a.observe;
   o.out_dir = a.out;
+  o.save_scenes = a.save_scenes;
   o.progress = !a.no_progress;
   o.progress_out = &std::cerr;
   const nlohmann::json r = hybrid::Evaluate(o);
@@ -122,6 +123,8 @@ void RegisterEvaluateCommand(CLI::App& app) {
                   "the solver's settings (default assets/config/tamp.json; assets/config/tamp-authors.json is the "
                   "authors' solver as a configuration)")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--save-scenes", args->save_scenes,
+                "write each scene as its runs got it (settled) to OUT/scenes/CUBES-SEED.json (rerun one with pushtamp hybrid)");
   cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   cmd->add_flag("--json", args->json, "print one json object");
   cmd->callback([args] { Run(*args); });

@@ -23,6 +23,7 @@
 #include "engine/plot/plot.h"
 #include "engine/rl/metrics.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/scene/scene_json.h"
 #include "engine/sim/authors_scene.h"
 #include "engine/sim/dropped_scene.h"
 #include "engine/sim/world.h"
@@ -182,6 +183,11 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     if (made_for != std::make_pair(item.seed, item.cubes)) {
       s = MakeScene(item, o, world);
       made_for = {item.seed, item.cubes};
+      if (o.save_scenes) {
+        const fs::path scene_file = o.out_dir / "scenes" / (std::to_string(item.cubes) + "-" + std::to_string(item.seed) + ".json");
+        fs::create_directories(scene_file.parent_path());
+        scene::SaveScene(s, scene_file, false);
+      }
     }
     pusher::Pusher* pusher = item.method == "solver" ? nullptr : pushers.at(item.method).get();
     HybridPlanner planner(*world.oracle, pusher, config, item.seed);

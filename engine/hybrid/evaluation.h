@@ -43,6 +43,9 @@ struct EvaluateOptions {
   // depth renders of it, DepthEstimator; pushes and the execution run in the true scene)
   std::string observe = "truth";
   std::filesystem::path out_dir;
+  // each scene as the runs got it (settled) in out_dir/scenes/<cubes>-<seed>.json, for
+  // `pushtamp hybrid` to rerun one
+  bool save_scenes = false;
   bool progress = true;
   std::ostream* progress_out = nullptr;
 };

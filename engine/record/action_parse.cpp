@@ -56,6 +56,8 @@ tamp::SolveResult PlanFromJson(const json& j, const std::string& source) {
     step.X_TB = ReadPose(s.Object("grasp_X_TB"));
     step.to = ReadPath(s, "to", n);
     step.approach = ReadPath(s, "approach", n);
+    // optional: a pick that slides the cube off a pressed neighbour before lifting it
+    if (s.Has("lift")) step.lift = ReadPath(s, "lift", n);
     step.back = ReadPath(s, "back", n);
     plan.steps.push_back(std::move(step));
   }

@@ -317,7 +317,7 @@ bool Bridge::ExecutePlan(const tamp::SolveResult& plan) {
     } else {
       Gripper(MoveGoal(2.0 * s.finger_m), "open at the plate");
     }
-    if (!Move(TrajectoryFromPath(model, reversed(s.approach), scale), tag + " retreat")) return false;
+    if (!Move(TrajectoryFromPath(model, tamp::LiftPath(s), scale), tag + (s.action == "pick" ? " lift" : " retreat"))) return false;
     if (!Move(TrajectoryFromPath(model, reversed(s.back), scale), tag + " back")) return false;
   }
   return true;

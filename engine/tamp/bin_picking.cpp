@@ -54,6 +54,9 @@ namespace {
 using internal::BoxAabb;
 ValuePtr Make(Value v) { return internal::MakeValue(std::move(v)); }
 
+// after a peel the cube rises straight until its bottom is this far above where its top was
+constexpr double kPeelClearRise_m = 0.01;
+
 }  // namespace
 
 BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene::Scene& scene,
@@ -83,7 +86,8 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
     held_only_.push_back(world_->MakeCollisionFilter(others, world_->robot_link_bodies(), {}));
   }
 
-  // gripper shapes in the tool frame, kept when they reach below the obstacle height in a grasp
+  // gripper shapes in the tool frame: the fingers, which reach below the obstacle height in a grasp,
+  // and the hand above them (it meets only a cube standing on another)
   const std::vector<Eigen::Isometry3d> X_WL = model.tree.LinkPoses(home_);
   const Eigen::Isometry3d X_TW = X_WL[model.tool].inverse();
   int root = model.tool;
@@ -103,7 +107,11 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
       const auto [lo, hi] = BoxAabb(s.box_size_m, X_TS);
       // tool z points down in a grasp: the largest tool z is the lowest point
       const double bottom = edge / 2.0 + config.tcp_above_centre_m - hi.z();
-      if (bottom < config.obstacle_height_m) gripper_.push_back({X_TS, s.box_size_m});
+      if (bottom < config.obstacle_height_m) {
+        gripper_.push_back({X_TS, s.box_size_m});
+      } else {
+        hand_.push_back({X_TS, s.box_size_m});
+      }
     }
   }
 
@@ -183,9 +191,10 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
     }
   }
   // fingers (open and closing) against the walls first: cheap
-  const GraspFootprints f = FootprintsOf(pose.block, pose.X, grasp.X);
+  const bool pick = AtInitialPose(pose);
+  const GraspFootprints f = FootprintsOf(pose.block, pose.X, grasp.X, grasp.peel_B_m, pick);
   for (const scene::Box& w : scene_.walls) {
-    if (!Clears(f, w)) return {};
+    if (!Clears(f, w, false)) return {};
   }
   const Eigen::Isometry3d X_WT = pose.X * grasp.X.inverse();
   Eigen::Isometry3d X_WT_above = X_WT;
@@ -224,12 +233,41 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
   const motion::CartesianPath line = motion::PlanCartesianLine(model_, ik_, q_above, X_WT, config_.cartesian_step_m,
                                                                motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
   if (!line.success) return {};
+  // a peeling grasp at a pick: the way up slides the cube along the floor first, lifts it straight
+  // until its bottom is a centimetre above its top at the grasp (clear of the cubes beside it),
+  // then goes on in a line to the approach configuration (the peel undone above the cubes)
+  std::vector<Eigen::VectorXd> lift;
+  const Eigen::Vector2d peel_W = PeelInWorld(pose.X, grasp.peel_B_m);
+  if (pick && f.lift_rule && peel_W.norm() > 0.0) {
+    Eigen::Isometry3d X_WT_peeled = X_WT;
+    X_WT_peeled.translation().head<2>() += peel_W;
+    const motion::CartesianPath slide = motion::PlanCartesianLine(model_, ik_, line.q.back(), X_WT_peeled, config_.cartesian_step_m,
+                                                                  motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    if (!slide.success) return {};
+    Eigen::Isometry3d X_WT_clear = X_WT_peeled;
+    X_WT_clear.translation().z() += std::min(config_.approach_height_m, f.cube_top_z_m - f.cube_bottom_z_m + kPeelClearRise_m);
+    const motion::CartesianPath rise = motion::PlanCartesianLine(model_, ik_, slide.q.back(), X_WT_clear, config_.cartesian_step_m,
+                                                                 motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    if (!rise.success) return {};
+    const motion::CartesianPath up = motion::PlanCartesianLine(model_, ik_, rise.q.back(), X_WT_above, config_.cartesian_step_m,
+                                                               motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    if (!up.success) return {};
+    // it ends where the carry starts: the approach configuration itself
+    const double last_jump_rad = (up.q.back() - q_above).cwiseAbs().maxCoeff();
+    if (last_jump_rad > motion_.max_joint_jump_rad) return {};
+    lift = slide.q;
+    lift.insert(lift.end(), rise.q.begin() + 1, rise.q.end());
+    lift.insert(lift.end(), up.q.begin() + 1, up.q.end());
+    lift.front() = line.q.back();
+    lift.back() = q_above;
+  }
   Value q;
   q.kind = Value::Kind::kConf;
   q.q = q_above;
   Value t;
   t.kind = Value::Kind::kTraj;
   t.path = line.q;
+  t.lift = std::move(lift);
   return {{Make(q), Make(t)}};
 }
 
@@ -436,7 +474,8 @@ StreamRegistry BinPickingStreams::Registry() {
                                   auto f = approach_footprints_.find({in[1], in[2]});
                                   if (f == approach_footprints_.end()) {
                                     f = approach_footprints_.emplace(std::make_pair(in[1], in[2]),
-                                                                     FootprintsOf(in[0]->block, in[1]->X, in[2]->X)).first;
+                                                                     FootprintsOf(in[0]->block, in[1]->X, in[2]->X, in[2]->peel_B_m,
+                                                                                  AtInitialPose(*in[1]))).first;
                                   }
                                   return Clears(f->second, BoxAt(scene_.blocks[in[3]->block].size_m, in[4]->X));
                                 });

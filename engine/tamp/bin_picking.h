@@ -51,6 +51,8 @@ class BinPickingStreams {
 
   // the gripper shapes that reach below the obstacle height in a grasp, as boxes in world
   std::vector<scene::Box> FingerBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
+  // the hand's shapes above them, as boxes in world
+  std::vector<scene::Box> HandBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
   // the top grasps of a cube at yaw k * pi / 2, k = 0..3 (both face axes, both hand yaws): X_TB
   std::vector<Eigen::Isometry3d> TopGrasps() const;
   // the finger pads (the gripper shapes above) in the tool frame at the open width
@@ -77,9 +79,29 @@ class BinPickingStreams {
     GraspSweep sweep;
     double fingers_bottom_z_m = 0.0;  // the lowest point of the footprint-checked gripper shapes
     double cube_bottom_z_m = 0.0;     // the lowest point of the grasped cube
+    double cube_top_z_m = 0.0;
+    // the hand above the fingers and its lowest point: a cube on another reaches it
+    std::vector<scene::Box> hand;
+    double hand_bottom_z_m = 0.0;
+    // a pick under the lift rule (TampConfig::lift_press_gap_m): the cube where the lift starts
+    // (after the grasp's peel) and the fingers there (none without a peel)
+    bool lift_rule = false;
+    scene::Box cube_lifted;
+    std::vector<scene::Box> fingers_peeled, hand_peeled;
   };
-  GraspFootprints FootprintsOf(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const;
-  bool Clears(const GraspFootprints& f, const scene::Box& obstacle) const;
+  // pick: at the cube's initial pose (the lift rule and the grasp's peel apply there)
+  GraspFootprints FootprintsOf(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
+                               const Eigen::Vector2d& peel_B_m = Eigen::Vector2d::Zero(), bool pick = false) const;
+  // obstacle_is_cube: the lift rule keeps cubes lift_press_gap_m away; a wall only meets a peel
+  bool Clears(const GraspFootprints& f, const scene::Box& obstacle, bool obstacle_is_cube = true) const;
+  // the peels a pick of the block may take, in its frame (TampConfig::peel_distance_m long): none
+  // (one zero entry) when no cube presses on it at the initial poses or the rule is off; else the
+  // direction that opens the gap to the most pressed cubes, and one that opens it to a pressed cube
+  // the first does not (a cube between two gets free of one once the other is gone)
+  std::vector<Eigen::Vector2d> PeelsOf(int block) const;
+  // the peel's offset in world at a pose
+  static Eigen::Vector2d PeelInWorld(const Eigen::Isometry3d& X_WB, const Eigen::Vector2d& peel_B_m);
+  bool AtInitialPose(const Value& pose) const;
   // the grasps of a block in batches: the four centred ones, the other offsets, the other yaws;
   // with grasp_prune_dominated the dominated grasps are left out
   std::unique_ptr<Generator> GraspGenerator(const ValuePtr& block);
@@ -120,6 +142,7 @@ class BinPickingStreams {
   // whether the arm alone (cubes ignored) clears the straight segment home -> conf
   std::map<ValuePtr, bool> arm_segment_clear_;
   std::vector<PadBox> gripper_;
+  std::vector<PadBox> hand_;  // the gripper's other box shapes (the hand), above obstacle_height_m in a grasp
   std::vector<ValuePtr> blocks_, poses_;
   ValuePtr plate_;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();

@@ -94,29 +94,150 @@ std::vector<scene::Box> BinPickingStreams::FingerBoxes(const Eigen::Isometry3d& 
   return out;
 }
 
+Eigen::Vector2d BinPickingStreams::PeelInWorld(const Eigen::Isometry3d& X_WB, const Eigen::Vector2d& peel_B_m) {
+  // along the floor: the cube's frame turned about z (a mildly tilted cube slides flat)
+  const Eigen::Vector3d d_W = X_WB.linear() * Eigen::Vector3d(peel_B_m.x(), peel_B_m.y(), 0.0);
+  const Eigen::Vector2d flat = d_W.head<2>();
+  return flat.norm() > 0.0 ? Eigen::Vector2d(flat.normalized() * peel_B_m.norm()) : Eigen::Vector2d::Zero();
+}
+
+bool BinPickingStreams::AtInitialPose(const Value& pose) const {
+  return pose.block >= 0 && pose.block < static_cast<int>(poses_.size()) && poses_[pose.block].get() == &pose;
+}
+
+std::vector<scene::Box> BinPickingStreams::HandBoxes(const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB) const {
+  std::vector<scene::Box> out;
+  const Eigen::Isometry3d X_WT = X_WB * X_TB.inverse();
+  for (const PadBox& g : hand_) out.push_back(BoxAt(g.size_m, X_WT * g.X_TS, "hand"));
+  return out;
+}
+
 BinPickingStreams::GraspFootprints BinPickingStreams::FootprintsOf(int block, const Eigen::Isometry3d& X_WB,
-                                                                    const Eigen::Isometry3d& X_TB) const {
-  GraspFootprints f{FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_)};
+                                                                    const Eigen::Isometry3d& X_TB,
+                                                                    const Eigen::Vector2d& peel_B_m, bool pick) const {
+  GraspFootprints f{FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_), 0.0, 0.0, 0.0,
+                    HandBoxes(X_WB, X_TB), 0.0, false, scene::Box{}, {}, {}};
+  f.hand_bottom_z_m = std::numeric_limits<double>::infinity();
+  for (const scene::Box& h : f.hand) f.hand_bottom_z_m = std::min(f.hand_bottom_z_m, BoxAabb(h.size_m, h.X_WB()).first.z());
   f.fingers_bottom_z_m = std::numeric_limits<double>::infinity();
   for (const scene::Box& finger : f.fingers) f.fingers_bottom_z_m = std::min(f.fingers_bottom_z_m, BoxAabb(finger.size_m, finger.X_WB()).first.z());
-  f.cube_bottom_z_m = BoxAabb(scene_.blocks[block].size_m, X_WB).first.z();
+  const auto [cube_lo, cube_hi] = BoxAabb(scene_.blocks[block].size_m, X_WB);
+  f.cube_bottom_z_m = cube_lo.z();
+  f.cube_top_z_m = cube_hi.z();
+  f.lift_rule = pick && config_.lift_press_gap_m > 0.0;
+  if (f.lift_rule) {
+    Eigen::Isometry3d X_WB_lifted = X_WB;
+    const Eigen::Vector2d peel_W = PeelInWorld(X_WB, peel_B_m);
+    X_WB_lifted.translation().head<2>() += peel_W;
+    f.cube_lifted = BoxAt(scene_.blocks[block].size_m, X_WB_lifted, scene_.blocks[block].name);
+    if (peel_W.norm() > 0.0) {
+      f.fingers_peeled = FingerBoxes(X_WB_lifted, X_TB);
+      f.hand_peeled = HandBoxes(X_WB_lifted, X_TB);
+    }
+  }
   return f;
 }
 
-bool BinPickingStreams::Clears(const GraspFootprints& f, const scene::Box& obstacle) const {
+bool BinPickingStreams::Clears(const GraspFootprints& f, const scene::Box& obstacle, bool obstacle_is_cube) const {
   // the footprints are compared in the floor plane; an obstacle wholly below the fingers (a cube
   // under the one grasped) cannot meet them, and one under the grasped cube is not swept by its turn
-  const double obstacle_top_z = BoxAabb(obstacle.size_m, obstacle.X_WB()).second.z();
+  const auto [obstacle_lo, obstacle_hi] = BoxAabb(obstacle.size_m, obstacle.X_WB());
+  const double obstacle_top_z = obstacle_hi.z();
   if (obstacle_top_z + config_.finger_clearance_m > f.fingers_bottom_z_m) {
     for (const scene::Box& finger : f.fingers) {
       if (scene::FootprintsOverlap(finger, obstacle, config_.finger_clearance_m)) return false;
+    }
+    // the fingers where the peel takes them
+    for (const scene::Box& finger : f.fingers_peeled) {
+      if (scene::FootprintsOverlap(finger, obstacle, config_.finger_clearance_m)) return false;
+    }
+  }
+  // the hand above the fingers against a cube standing on another (the arm's collision checks
+  // leave the cubes out; walls are theirs)
+  if (obstacle_is_cube && obstacle_top_z + config_.finger_clearance_m > f.hand_bottom_z_m) {
+    for (const std::vector<scene::Box>* boxes : {&f.hand, &f.hand_peeled}) {
+      for (const scene::Box& h : *boxes) {
+        if (scene::FootprintsOverlap(h, obstacle, config_.finger_clearance_m)) return false;
+      }
     }
   }
   if (obstacle_top_z + config_.grasp_sweep_clearance_m > f.fingers_bottom_z_m &&
       !f.sweep.PadsClear(obstacle, config_.grasp_sweep_clearance_m)) {
     return false;
   }
+  // the lift rule: a cube beside the grasped one (not under, not on it) keeps lift_press_gap_m
+  // from it where the lift starts; a wall only has to clear a peel (the cube slides, not the wall)
+  if (f.lift_rule && obstacle_top_z > f.cube_bottom_z_m + kUnderCubeTolerance_m &&
+      obstacle_lo.z() < f.cube_top_z_m - kUnderCubeTolerance_m && (obstacle_is_cube || !f.fingers_peeled.empty()) &&
+      scene::FootprintGap_m(f.cube_lifted, obstacle) < config_.lift_press_gap_m) {
+    return false;
+  }
   return obstacle_top_z <= f.cube_bottom_z_m + kUnderCubeTolerance_m || f.sweep.TurnClears(obstacle, config_.grasp_sweep_clearance_m);
+}
+
+std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
+  const std::vector<Eigen::Vector2d> none{Eigen::Vector2d::Zero()};
+  if (config_.lift_press_gap_m <= 0.0 || config_.peel_distance_m <= 0.0) return none;
+  const Eigen::Isometry3d& X_WB = poses_[block]->X;
+  const scene::Box cube = BoxAt(scene_.blocks[block].size_m, X_WB);
+  const auto [cube_lo, cube_hi] = BoxAabb(cube.size_m, X_WB);
+  auto beside = [&](const scene::Box& o) {
+    const auto [lo, hi] = BoxAabb(o.size_m, o.X_WB());
+    return hi.z() > cube_lo.z() + kUnderCubeTolerance_m && lo.z() < cube_hi.z() - kUnderCubeTolerance_m;
+  };
+  std::vector<scene::Box> others, pressed;
+  for (size_t j = 0; j < scene_.blocks.size(); ++j) {
+    if (static_cast<int>(j) == block) continue;
+    const scene::Box o = BoxAt(scene_.blocks[j].size_m, poses_[j]->X);
+    if (!beside(o)) continue;
+    others.push_back(o);
+    if (scene::FootprintGap_m(cube, o) < config_.lift_press_gap_m) pressed.push_back(o);
+  }
+  if (pressed.empty()) return none;
+  // the eight directions of the cube's faces and corners: which pressed cubes each frees, and how
+  // close it comes to anything beside (a wall it would meet rules it out)
+  struct Candidate {
+    Eigen::Vector2d peel_B_m;
+    uint64_t frees = 0;
+    int count = 0;
+    double closest_m = 0.0;
+  };
+  std::vector<Candidate> candidates;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4.0;
+    Candidate c{config_.peel_distance_m * Eigen::Vector2d(std::cos(a), std::sin(a))};
+    Eigen::Isometry3d X_WB_moved = X_WB;
+    X_WB_moved.translation().head<2>() += PeelInWorld(X_WB, c.peel_B_m);
+    const scene::Box moved = BoxAt(cube.size_m, X_WB_moved);
+    bool walled = false;
+    for (const scene::Box& w : scene_.walls) walled |= beside(w) && scene::FootprintGap_m(moved, w) < config_.lift_press_gap_m;
+    if (walled) continue;
+    for (size_t i = 0; i < pressed.size() && i < 64; ++i) {
+      if (scene::FootprintGap_m(moved, pressed[i]) >= config_.lift_press_gap_m) {
+        c.frees |= uint64_t{1} << i;
+        ++c.count;
+      }
+    }
+    c.closest_m = std::numeric_limits<double>::infinity();
+    for (const scene::Box& o : others) c.closest_m = std::min(c.closest_m, scene::FootprintGap_m(moved, o));
+    if (c.count > 0) candidates.push_back(c);
+  }
+  if (candidates.empty()) return none;
+  auto better = [](const Candidate& x, const Candidate& y) {
+    return x.count != y.count ? x.count > y.count : x.closest_m > y.closest_m + 1e-9;
+  };
+  const Candidate* first = &candidates.front();
+  for (const Candidate& c : candidates) {
+    if (better(c, *first)) first = &c;
+  }
+  std::vector<Eigen::Vector2d> out{first->peel_B_m};
+  const Candidate* second = nullptr;
+  for (const Candidate& c : candidates) {
+    if ((c.frees & ~first->frees) == 0) continue;
+    if (!second || better(c, *second)) second = &c;
+  }
+  if (second) out.push_back(second->peel_B_m);
+  return out;
 }
 
 bool BinPickingStreams::GraspClears(int block, const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_TB,
@@ -131,13 +252,14 @@ bool BinPickingStreams::PadsOnFace(int block, const Eigen::Isometry3d& X_TB) con
 std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& block) {
   const int b = block->block;
   const std::vector<Eigen::Isometry3d> X_TB_all = TopGrasps();
-  auto grasp = [this, block, b](const Eigen::Isometry3d& X_TB) {
+  auto grasp = [this, block, b](const Eigen::Isometry3d& X_TB, const Eigen::Vector2d& peel_B_m) {
     Value g;
     g.kind = Value::Kind::kGrasp;
     g.name = block->name;
     g.block = b;
     g.X = X_TB;
     g.finger_m = finger_m_;
+    g.peel_B_m = peel_B_m;
     return MakeGrasp(g);
   };
   // a cube tilted beyond what the pads close on gets no grasp
@@ -149,27 +271,32 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     if (std::find(notes_.begin(), notes_.end(), line) == notes_.end()) notes_.push_back(line);
     return ListGenerator({});
   }
+  // each grasp once per peel the cube may take (one, none, where no cube presses on it)
+  const std::vector<Eigen::Vector2d> peels = PeelsOf(b);
+  const int n_peels = static_cast<int>(peels.size());
   // the four centred grasps (their hand turns k), less those with too little pad on the face
   const size_t n_first = std::min<size_t>(4, X_TB_all.size());
   std::vector<ValuePtr> first;
   std::vector<int> first_turn;
   for (size_t i = 0; i < n_first; ++i) {
     if (!PadsOnFace(b, X_TB_all[i])) continue;
-    first.push_back(grasp(X_TB_all[i]));
-    first_turn.push_back(static_cast<int>(i));
+    for (int pi = 0; pi < n_peels; ++pi) {
+      first.push_back(grasp(X_TB_all[i], peels[pi]));
+      first_turn.push_back(static_cast<int>(i) + 4 * pi);
+    }
   }
-  auto rest = [this, b, X_TB_all, n_first, first, first_turn, grasp] {
+  auto rest = [this, b, X_TB_all, n_first, first, first_turn, grasp, peels, n_peels] {
     const size_t per_yaw = 4 * config_.grasp_offsets_m.size();
     const size_t n_blocks = scene_.blocks.size();
     const bool prune = config_.grasp_prune_dominated && n_blocks <= 64;
     const Eigen::Isometry3d& X_WB = poses_[b]->X;
     // the cubes (bits) whose initial footprints a grasp's fingers meet at this cube's initial
     // pose (the approach test's verdict there), and whether they meet a wall (the ik's)
-    auto blockers = [&](const Eigen::Isometry3d& X_TB, bool& wall) {
+    auto blockers = [&](const Eigen::Isometry3d& X_TB, const Eigen::Vector2d& peel_B_m, bool& wall) {
       uint64_t bits = 0;
       wall = false;
-      const GraspFootprints f = FootprintsOf(b, X_WB, X_TB);
-      for (const scene::Box& w : scene_.walls) wall |= !Clears(f, w);
+      const GraspFootprints f = FootprintsOf(b, X_WB, X_TB, peel_B_m, true);
+      for (const scene::Box& w : scene_.walls) wall |= !Clears(f, w, false);
       for (size_t j = 0; j < n_blocks; ++j) {
         if (static_cast<int>(j) == b) continue;
         if (!Clears(f, BoxAt(scene_.blocks[j].size_m, poses_[j]->X))) bits |= uint64_t{1} << j;
@@ -184,40 +311,45 @@ std::unique_ptr<Generator> BinPickingStreams::GraspGenerator(const ValuePtr& blo
     };
     std::vector<Kept> kept;
     bool wall = false;
-    for (size_t i = 0; i < first.size() && prune; ++i) kept.push_back({first[i], first_turn[i], blockers(first[i]->X, wall), std::nullopt});
+    for (size_t i = 0; i < first.size() && prune; ++i) {
+      kept.push_back({first[i], first_turn[i], blockers(first[i]->X, first[i]->peel_B_m, wall), std::nullopt});
+    }
     std::vector<ValuePtr> out;
     std::vector<size_t> ends;
     for (size_t i = n_first; i < X_TB_all.size(); ++i) {
       if (i == per_yaw && i > n_first) ends.push_back(out.size());
       if (!PadsOnFace(b, X_TB_all[i])) continue;
-      if (!prune) {
-        out.push_back(grasp(X_TB_all[i]));
-        continue;
-      }
-      const int turn = static_cast<int>(i % 4);
-      const uint64_t bits = blockers(X_TB_all[i], wall);
-      // a wall in the way at the initial pose: the cube can never be picked with it
-      if (wall) continue;
-      // dominated: an earlier grasp of the same hand turn reaches the cube and meets only cubes this one meets
-      bool dominated = false;
-      for (Kept& k : kept) {
-        if (k.turn != turn || (k.bits & ~bits) != 0) continue;
-        if (!k.reachable) {
-          std::vector<Eigen::VectorXd> earlier;
-          FirstIk ik;
-          ik.result = InverseKinematics(*poses_[b], *k.grasp, 0, earlier);
-          if (!earlier.empty()) ik.q_above = earlier.front();
-          k.reachable = !ik.result.empty();
-          first_ik_[{poses_[b].get(), k.grasp.get()}] = std::move(ik);
+      for (int pi = 0; pi < n_peels; ++pi) {
+        if (!prune) {
+          out.push_back(grasp(X_TB_all[i], peels[pi]));
+          continue;
         }
-        if (*k.reachable) {
-          dominated = true;
-          break;
+        // a grasp is compared with the earlier ones of its hand turn and peel
+        const int turn = static_cast<int>(i % 4) + 4 * pi;
+        const uint64_t bits = blockers(X_TB_all[i], peels[pi], wall);
+        // a wall in the way at the initial pose: the cube can never be picked with it
+        if (wall) continue;
+        // dominated: an earlier grasp of the same hand turn reaches the cube and meets only cubes this one meets
+        bool dominated = false;
+        for (Kept& k : kept) {
+          if (k.turn != turn || (k.bits & ~bits) != 0) continue;
+          if (!k.reachable) {
+            std::vector<Eigen::VectorXd> earlier;
+            FirstIk ik;
+            ik.result = InverseKinematics(*poses_[b], *k.grasp, 0, earlier);
+            if (!earlier.empty()) ik.q_above = earlier.front();
+            k.reachable = !ik.result.empty();
+            first_ik_[{poses_[b].get(), k.grasp.get()}] = std::move(ik);
+          }
+          if (*k.reachable) {
+            dominated = true;
+            break;
+          }
         }
+        if (dominated) continue;
+        kept.push_back({grasp(X_TB_all[i], peels[pi]), turn, bits, std::nullopt});
+        out.push_back(kept.back().grasp);
       }
-      if (dominated) continue;
-      kept.push_back({grasp(X_TB_all[i]), turn, bits, std::nullopt});
-      out.push_back(kept.back().grasp);
     }
     return std::make_pair(std::move(out), std::move(ends));
   };

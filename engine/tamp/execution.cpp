@@ -118,7 +118,11 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
     } else {
       out.problems.push_back(tag + ": the block is not held");
     }
-    go(s.approach, true, tag + " retreat");
+    if (s.action == "pick" && !s.lift.empty()) {
+      go(s.lift, false, tag + " lift");
+    } else {
+      go(s.approach, true, tag + " retreat");
+    }
     go(s.back, true, tag + " back");
   }
   action = -1;
@@ -176,7 +180,7 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
       arm.Move(s.to, tag + " to");
       arm.Move(s.approach, tag + " approach", near);
       arm.Grasp(s.block, tag + " grasp");
-      arm.Move(reversed(s.approach), tag + " lift", near);
+      arm.Move(LiftPath(s), tag + " lift", near);
       arm.Move(reversed(s.back), tag + " carry");
     } else {
       if (arm.held() != s.block && !arm.failed()) out.problems.push_back(tag + ": the block is not held");

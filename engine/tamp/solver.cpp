@@ -65,6 +65,7 @@ SolveResult SolveSession::result() const {
     s.finger_m = value(a.args[2]).finger_m;
     s.q_above = value(a.args[3]).q;
     s.approach = value(a.args[4]).path;
+    if (a.action == "pick") s.lift = value(a.args[4]).lift;
     s.to = value(a.args[5]).path;
     s.back = value(a.args[6]).path;
     r.steps.push_back(std::move(s));
@@ -133,6 +134,11 @@ nlohmann::json StatsJson(const Statistics& s) {
           {"work_capped", s.work_capped},     {"wall_capped", s.wall_capped}};
 }
 
+std::vector<Eigen::VectorXd> LiftPath(const PlanStep& step) {
+  if (step.action == "pick" && !step.lift.empty()) return step.lift;
+  return {step.approach.rbegin(), step.approach.rend()};
+}
+
 nlohmann::json ToJson(const SolveResult& r, bool with_paths) {
   nlohmann::json steps = nlohmann::json::array();
   for (const PlanStep& s : r.steps) {
@@ -141,6 +147,7 @@ nlohmann::json ToJson(const SolveResult& r, bool with_paths) {
     if (with_paths) {
       j["to"] = PathJson(s.to);
       j["approach"] = PathJson(s.approach);
+      if (!s.lift.empty()) j["lift"] = PathJson(s.lift);
       j["back"] = PathJson(s.back);
     }
     steps.push_back(std::move(j));

@@ -31,7 +31,14 @@ struct PlanStep {
   double finger_m = 0.0;
   Eigen::VectorXd q_above;
   std::vector<Eigen::VectorXd> to, approach, back;
+  // a pick's way up from the grasp when it slides the cube off a pressed neighbour first (the
+  // grasp's peel, TampConfig::lift_press_gap_m); empty: the approach reversed
+  std::vector<Eigen::VectorXd> lift;
 };
+
+// the path a pick lifts the cube along (lift, or the approach reversed); a place's retreat is
+// always its approach reversed
+std::vector<Eigen::VectorXd> LiftPath(const PlanStep& step);
 
 struct SolveResult {
   Status status = Status::FAILED;

@@ -47,8 +47,14 @@ struct Value {
   int block = -1;                                        // kBlock: index into the scene's blocks
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();   // kPose: X_WB; kGrasp: X_TB (block in tool)
   double finger_m = 0.0;                                 // kGrasp: each finger's opening
+  // kGrasp: where a pick slides the cube along the floor before lifting it (in the cube's frame,
+  // zero for none): a cube pressed against a neighbour drags it up when lifted straight
+  Eigen::Vector2d peel_B_m = Eigen::Vector2d::Zero();
   Eigen::VectorXd q;                                     // kConf: full configuration
   std::vector<Eigen::VectorXd> path;                     // kTraj: full configurations
+  // kTraj (a pick's approach with a peeling grasp): the way up from the grasp, the slide then the
+  // line to path.front(); empty: the approach reversed
+  std::vector<Eigen::VectorXd> lift;
   std::string held;                                      // kTraj: the block held along it ("" = none)
   // kTraj: world aabbs (min, max) swept by the robot (and held block), filled on first use
   mutable std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> swept;

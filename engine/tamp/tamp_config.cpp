@@ -76,6 +76,12 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   c.min_pad_overlap_m = r.NonNegative("min_pad_overlap_m");
   // optional: files from before tilted cubes keep loading
   if (r.Has("max_grasp_tilt_rad")) c.max_grasp_tilt_rad = r.NonNegative("max_grasp_tilt_rad");
+  // optional: files from before the lift rule keep loading (with the defaults above)
+  if (r.Has("lift_press_gap_m")) c.lift_press_gap_m = r.NonNegative("lift_press_gap_m");
+  if (r.Has("peel_distance_m")) c.peel_distance_m = r.NonNegative("peel_distance_m");
+  if (c.lift_press_gap_m > 0.0 && c.peel_distance_m > 0.0 && c.peel_distance_m <= c.lift_press_gap_m) {
+    throw FieldError(source, "peel_distance_m", "must exceed lift_press_gap_m (a peel must open the gap the lift needs)");
+  }
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));

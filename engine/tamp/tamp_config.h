@@ -50,6 +50,13 @@ struct TampConfig {
   // the hand tilts with a tilted cube (its grasps are in the cube's frame); a cube tilted more than
   // this from lying flat gets no grasp, and the solve's notes say so
   double max_grasp_tilt_rad = 0.3;
+  // a cube lifted straight drags up a neighbour it presses on (the arm's tracking error of about
+  // 0.2 mm pushes it into the neighbour's face, and cube-on-cube friction does the rest; docs/tamp.md):
+  // a pick needs every cube beside the cube at least lift_press_gap_m away when the lift starts,
+  // which a grasp meets by sliding the cube peel_distance_m away from its pressed neighbours first
+  // (the grasp's peel, tested against the other cubes and the walls). 0 turns the rule off
+  double lift_press_gap_m = 0.0005;
+  double peel_distance_m = 0.002;
   int ik_attempts = 20;
   unsigned ik_seed = 1;
   // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from
