@@ -186,12 +186,14 @@ std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
     return hi.z() > cube_lo.z() + kUnderCubeTolerance_m && lo.z() < cube_hi.z() - kUnderCubeTolerance_m;
   };
   std::vector<scene::Box> others, pressed;
+  std::vector<bool> is_pressed;  // per entry of others
   for (size_t j = 0; j < scene_.blocks.size(); ++j) {
     if (static_cast<int>(j) == block) continue;
     const scene::Box o = BoxAt(scene_.blocks[j].size_m, poses_[j]->X);
     if (!beside(o)) continue;
     others.push_back(o);
-    if (scene::FootprintGap_m(cube, o) < config_.lift_press_gap_m) pressed.push_back(o);
+    is_pressed.push_back(scene::FootprintGap_m(cube, o) < config_.lift_press_gap_m);
+    if (is_pressed.back()) pressed.push_back(o);
   }
   if (pressed.empty()) return none;
   // the eight directions of the cube's faces and corners: which pressed cubes each frees, and how
@@ -200,7 +202,8 @@ std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
     Eigen::Vector2d peel_B_m;
     uint64_t frees = 0;
     int count = 0;
-    double closest_m = 0.0;
+    double opened_m = 0.0;   // the smallest gap it opens to a pressed cube it frees
+    double closest_m = 0.0;  // to the cubes beside that were not pressed
   };
   std::vector<Candidate> candidates;
   for (int k = 0; k < 8; ++k) {
@@ -212,19 +215,26 @@ std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
     bool walled = false;
     for (const scene::Box& w : scene_.walls) walled |= beside(w) && scene::FootprintGap_m(moved, w) < config_.lift_press_gap_m;
     if (walled) continue;
+    c.opened_m = c.closest_m = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < pressed.size() && i < 64; ++i) {
-      if (scene::FootprintGap_m(moved, pressed[i]) >= config_.lift_press_gap_m) {
+      const double gap_m = scene::FootprintGap_m(moved, pressed[i]);
+      if (gap_m >= config_.lift_press_gap_m) {
         c.frees |= uint64_t{1} << i;
         ++c.count;
+        c.opened_m = std::min(c.opened_m, gap_m);
       }
     }
-    c.closest_m = std::numeric_limits<double>::infinity();
-    for (const scene::Box& o : others) c.closest_m = std::min(c.closest_m, scene::FootprintGap_m(moved, o));
+    for (size_t i = 0; i < others.size(); ++i) {
+      if (!is_pressed[i]) c.closest_m = std::min(c.closest_m, scene::FootprintGap_m(moved, others[i]));
+    }
     if (c.count > 0) candidates.push_back(c);
   }
   if (candidates.empty()) return none;
+  // the most pressed cubes freed, then the widest gap opened to them, then the most room kept
   auto better = [](const Candidate& x, const Candidate& y) {
-    return x.count != y.count ? x.count > y.count : x.closest_m > y.closest_m + 1e-9;
+    if (x.count != y.count) return x.count > y.count;
+    if (std::abs(x.opened_m - y.opened_m) > 1e-9) return x.opened_m > y.opened_m;
+    return x.closest_m > y.closest_m + 1e-9;
   };
   const Candidate* first = &candidates.front();
   for (const Candidate& c : candidates) {

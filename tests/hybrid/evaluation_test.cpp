@@ -12,6 +12,9 @@
 
 #include "engine/common/assets.h"
 #include "engine/perception/cube_estimator.h"
+#include "engine/scene/scene_generators.h"
+#include "engine/scene/scene_json.h"
+#include "engine/sim/authors_scene.h"
 #include "tests/support/test_support.h"
 
 namespace pushtamp::hybrid {
@@ -154,6 +157,24 @@ TEST(Evaluate, TheAuthorsCriterionRunsTheirScenesAndSettingsWithoutExecuting) {
   o.tamp_config.clear();
   const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
   EXPECT_NE(error.find("options.json"), std::string::npos) << error;
+}
+
+// --save-scenes: each scene as its runs got it, which loads back as the same cubes
+TEST(Evaluate, SavedScenesAreTheScenesTheRunsGot) {
+  EvaluateOptions o = QuickDepthRun("evaluate_save_scenes");
+  o.observe = "truth";
+  o.generator = "authors";
+  o.save_scenes = true;
+  Evaluate(o);
+  for (int i = 0; i < 2; ++i) {
+    const uint64_t seed = SceneSeed(o.seed, 4, i);
+    const fs::path file = o.out_dir / "scenes" / ("4-" + std::to_string(seed) + ".json");
+    ASSERT_TRUE(fs::exists(file)) << file;
+    const scene::Scene saved = scene::LoadScene(file);
+    const scene::Scene made = sim::GenerateAuthors(4, seed, scene::DefaultGeneratorConfig());
+    ASSERT_EQ(saved.blocks.size(), made.blocks.size());
+    for (size_t b = 0; b < made.blocks.size(); ++b) EXPECT_LT((saved.blocks[b].p_WB - made.blocks[b].p_WB).norm(), 1e-6) << b;
+  }
 }
 
 TEST(Evaluate, AnUnknownObserveIsRefused) {

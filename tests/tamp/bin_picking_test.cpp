@@ -165,5 +165,82 @@ TEST(BinPicking, GraspsWithLessPadOnTheFaceThanTheMinimumAreNotSampled) {
   EXPECT_TRUE(offsets_yielded(0.023).empty());
 }
 
+// a grasp of block_0 by hand: hand turn k, centred, square, with the given peel (cube frame)
+ValuePtr HandMadeGrasp(const BinPickingStreams& streams, int k, const Eigen::Vector2d& peel_B_m) {
+  Value g;
+  g.kind = Value::Kind::kGrasp;
+  g.name = "block_0";
+  g.block = 0;
+  g.X = *FindTopGrasp(streams, k, 0.0, 0.0);
+  g.finger_m = streams.finger_opening_m();
+  g.peel_B_m = peel_B_m;
+  return std::make_shared<const Value>(g);
+}
+
+// block_1 face to face with block_0's +x face (gap 0, as physics leaves the authors' cubes): a
+// lift straight up would drag it (docs/tamp.md: the lift rule). every grasp the stream yields
+// slides block_0 away from it first; a grasp that does not peel fails the approach test, and
+// passes it with the rule off
+TEST(BinPicking, ACubePressedOnOneSideIsOnlyGraspedWithAPeelAwayFromItsNeighbour) {
+  const scene::Scene s = GraspTestScene({GraspTestCube(0, 0.50, 0.0), GraspTestCube(1, 0.55, 0.0)});
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  const std::vector<ValuePtr> grasps = YieldedGrasps(*streams, "block_0");
+  ASSERT_FALSE(grasps.empty());
+  int holding = 0;
+  for (const ValuePtr& g : grasps) {
+    EXPECT_NEAR(g->peel_B_m.norm(), 0.002, 1e-12);
+    EXPECT_LT(g->peel_B_m.x(), -1e-3) << "a peel opens the gap to block_1";
+    holding += ApproachStreamHolds(*streams, g);
+  }
+  EXPECT_GT(holding, 0);
+  EXPECT_FALSE(ApproachStreamHolds(*streams, HandMadeGrasp(*streams, 0, Eigen::Vector2d::Zero())));
+  EXPECT_TRUE(ApproachStreamHolds(*streams, HandMadeGrasp(*streams, 0, Eigen::Vector2d(-0.002, 0.0))));
+  // a peel sideways leaves the gap closed: it would drag block_1 along
+  EXPECT_FALSE(ApproachStreamHolds(*streams, HandMadeGrasp(*streams, 0, Eigen::Vector2d(0.0, 0.002))));
+  TampConfig off = DefaultTampConfig();
+  off.lift_press_gap_m = 0.0;
+  const auto no_rule = GraspTestStreams(s, off);
+  for (const ValuePtr& g : YieldedGrasps(*no_rule, "block_0")) EXPECT_EQ(g->peel_B_m, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(ApproachStreamHolds(*no_rule, HandMadeGrasp(*no_rule, 0, Eigen::Vector2d::Zero())));
+}
+
+// block_0 pressed between block_1 (+x) and block_2 (-x): no slide frees it of both, so its grasps
+// come with a peel toward each; the one toward block_1 fails the test against block_1
+TEST(BinPicking, ACubeBetweenTwoPressedNeighboursGetsAPeelTowardEachSide) {
+  const scene::Scene s =
+      GraspTestScene({GraspTestCube(0, 0.50, 0.0), GraspTestCube(1, 0.55, 0.0), GraspTestCube(2, 0.45, 0.0)});
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  int toward_plus = 0, toward_minus = 0;
+  for (const ValuePtr& g : YieldedGrasps(*streams, "block_0")) {
+    if (g->peel_B_m.x() > 1e-3) {
+      ++toward_plus;
+      EXPECT_FALSE(ApproachStreamHolds(*streams, g));
+    } else if (g->peel_B_m.x() < -1e-3) {
+      ++toward_minus;
+    } else {
+      ADD_FAILURE() << "a peel that frees neither neighbour";
+    }
+  }
+  EXPECT_GT(toward_plus, 0);
+  EXPECT_EQ(toward_plus, toward_minus);
+}
+
+// the hand above the fingers (20 cm along the closing axis) reaches a cube standing on another
+// 6 cm off the grasped cube's face, which the fingers clear; the same cube on the floor is below it
+TEST(BinPicking, TheHandAboveTheFingersMeetsACubeStandingOnAnother) {
+  scene::Box stacked = GraspTestCube(1, 0.50, 0.085);
+  stacked.p_WB.z() = 0.075;
+  const scene::Box on_floor = GraspTestCube(1, 0.50, 0.085);
+  const scene::Scene s = GraspTestScene({GraspTestCube(0, 0.50, 0.0)});
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  const Eigen::Isometry3d X_WB = s.blocks[0].X_WB();
+  for (int k : {0, 2}) {
+    EXPECT_FALSE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, k, 0.0, 0.0), stacked)) << k;
+    EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, k, 0.0, 0.0), on_floor)) << k;
+  }
+  // the hand turned a quarter (its length along x) misses it
+  EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, 1, 0.0, 0.0), stacked));
+}
+
 }  // namespace
 }  // namespace pushtamp::tamp

@@ -569,6 +569,42 @@ TEST(PhysicalExecution, LiftingACubeOffANeighbourItTouchesFaceToFaceIsNoUnplanne
   EXPECT_EQ(e.blocks_on_plate, 4);
 }
 
+// the authors' scene of 4 cubes, seed 40067 (as `pushtamp scene --generate authors` makes it):
+// block_0 is pressed against block_3. lifted straight, the arm's tracking error (about 0.2 mm)
+// presses it into block_3's face and cube-on-cube friction drags block_3 2 mm and turns it;
+// under the lift rule the plan slides block_0 2 mm off first and every cube reaches the plate
+TEST(PhysicalExecution, APickSlidesTheCubeOffAPressedNeighbourBeforeLiftingIt) {
+  const scene::Scene s = sim::GenerateAuthors(4, 40067, scene::DefaultGeneratorConfig());
+  const SolveResult r = TheSolver().solve(s, 20.0);
+  ASSERT_TRUE(r.solved());
+  int peeled = 0;
+  for (const PlanStep& step : r.steps) {
+    if (step.action != "pick" || step.lift.empty()) continue;
+    ++peeled;
+    // it starts at the grasp and ends where the carry starts
+    EXPECT_LT((step.lift.front() - step.approach.back()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((step.lift.back() - step.approach.front()).cwiseAbs().maxCoeff(), 1e-12);
+    const Eigen::Vector3d p_grasp = TheSolver().model().ToolPose(step.lift[0]).translation();
+    const Eigen::Vector3d p_slid = TheSolver().model().ToolPose(step.lift[1]).translation();
+    EXPECT_NEAR((p_slid - p_grasp).head<2>().norm(), 0.002, 1e-4);
+    EXPECT_NEAR(p_slid.z(), p_grasp.z(), 1e-4);
+  }
+  EXPECT_GT(peeled, 0);
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig(), Physical());
+  EXPECT_TRUE(e.succeeded()) << Joined(e.problems);
+  EXPECT_EQ(e.blocks_on_plate, 4);
+
+  // the same scene planned without the rule: the straight lift drags the neighbour
+  TampConfig off = DefaultTampConfig();
+  off.lift_press_gap_m = 0.0;
+  const Solver blind(TheSolver().model(), BinPickingFiles::LoadDefault(), off, motion::DefaultMotionConfig());
+  const SolveResult straight = blind.solve(s, 20.0);
+  ASSERT_TRUE(straight.solved());
+  for (const PlanStep& step : straight.steps) EXPECT_TRUE(step.lift.empty());
+  const ExecutionResult dragged = ExecutePlan(TheSolver().model(), s, straight, motion::DefaultMotionConfig(), Physical());
+  EXPECT_EQ(dragged.status(), "neighbour_disturbed") << Joined(dragged.problems);
+}
+
 // the mode is read by name; a wrong one names the choices
 TEST(PhysicalExecution, TheModeIsChosenByName) {
   EXPECT_EQ(execute::ExecutionModeByName("physical"), execute::ExecutionMode::kPhysical);

@@ -72,5 +72,18 @@ TEST(TampConfig, AClearanceMayAllowUpToTwoCentimetresOfPenetration) {
   EXPECT_EQ(authors.algorithm, "adaptive");
 }
 
+// the lift rule's two settings: optional (older files load with the defaults), a peel that could
+// not open the gap the lift needs is refused naming the field, 0 turns the rule off
+TEST(TampConfig, TheLiftRulesSettingsAreOptionalAndAPeelShorterThanTheGapIsRefused) {
+  EXPECT_DOUBLE_EQ(DefaultTampConfig().lift_press_gap_m, 0.0005);
+  EXPECT_DOUBLE_EQ(DefaultTampConfig().peel_distance_m, 0.002);
+  for (const std::string key : {"lift_press_gap_m", "peel_distance_m"}) EXPECT_EQ(TampConfigError(TampJsonWith(key, nullptr)), "") << key;
+  const std::string short_peel = TampConfigError(TampJsonWith("peel_distance_m", 0.0004));
+  EXPECT_NE(short_peel.find("'peel_distance_m'"), std::string::npos) << short_peel;
+  EXPECT_NE(short_peel.find("lift_press_gap_m"), std::string::npos) << short_peel;
+  EXPECT_NE(TampConfigError(TampJsonWith("lift_press_gap_m", -0.001)).find("lift_press_gap_m"), std::string::npos);
+  EXPECT_DOUBLE_EQ(LoadTampConfig(AssetPath("config/tamp-authors.json")).lift_press_gap_m, 0.0);
+}
+
 }  // namespace
 }  // namespace pushtamp::tamp
