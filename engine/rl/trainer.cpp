@@ -130,7 +130,6 @@ UpdateStats Trainer::update() {
       group_->GatherToRoot(rank_ == 0 ? std::string() : PackRankRollout(buffer_, rollout_episodes_, RankStateText(own_state())));
   std::string error;
   UpdateStats stats;
-  std::string control;
   if (rank_ == 0) {
     try {
       std::vector<RankRollout> others;

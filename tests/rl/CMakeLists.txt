@@ -8,6 +8,7 @@ pushtamp_add_test(test_rl
     metrics_test.cpp
     policy_test.cpp
     ppo_test.cpp
+    rollout_exchange_test.cpp
     rollout_test.cpp
     train_test.cpp
     vec_env_test.cpp
