@@ -77,6 +77,8 @@ ExecuteConfig LoadExecuteConfig(const std::filesystem::path& robot_json, const s
   c.neighbour_tolerance_m = r.Positive("neighbour_tolerance_m");
   c.neighbour_tolerance_rad = r.Positive("neighbour_tolerance_rad");
   c.settle_s = r.NonNegative("settle_s");
+  // optional: files from before it keep loading (at rest)
+  if (r.Has("scene_starts_at_rest")) c.scene_starts_at_rest = r.Bool("scene_starts_at_rest");
   return c;
 }
 

@@ -41,6 +41,10 @@ struct ExecuteConfig {
   double drop_distance_m = 0.02;  // the cube this far from where the hand held it: dropped
   double neighbour_tolerance_m = 0.002, neighbour_tolerance_rad = 0.02;
   double settle_s = 1.0;  // physics after the last step before the cubes are counted
+  // tamp::ExecutePlan: the scene a plan runs on is at rest (settled, or read back after one), so
+  // its cubes and walls start asleep in bullet and wake when touched (sim::WorldOptions::start_asleep):
+  // awake, resting cubes creep in bullet (docs/execute.md). false for a scene that may not be at rest
+  bool scene_starts_at_rest = true;
   // set in code, not in execute.json: > 0 records the run's ExecutionTrace at this simulated rate
   // (engine/execute/trace.h; the studio asks for it). off (0) by default: evaluate and the
   // benchmarks record nothing

@@ -160,7 +160,11 @@ ExecutionResult ExecutePhysical(const robot::RobotModel& model, const scene::Sce
   }
   const Eigen::VectorXd home = plan.home.size() ? plan.home : model.FullPositions(
       Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), scene.robot.finger_m);
-  execute::PhysicalArm arm(model, scene, config, home);
+  // a settled scene starts asleep in bullet: what the robot touches wakes, the rest stays exactly
+  // where it is (awake, resting cubes creep in bullet: execute.json's scene_starts_at_rest)
+  sim::WorldOptions options;
+  options.start_asleep = config.scene_starts_at_rest;
+  execute::PhysicalArm arm(model, scene, config, home, options);
   if (config.trace_rate_hz > 0.0) arm.StartTrace(config.trace_rate_hz);
   auto reversed = [](std::vector<Eigen::VectorXd> p) {
     std::reverse(p.begin(), p.end());

@@ -43,7 +43,8 @@ TEST(ExecuteConfig, ABadFieldIsRefusedNamingTheFileAndField) {
   };
   for (const Case& c : {Case{"mode", "teleport"}, Case{"tracking_tolerance_rad", -1.0}, Case{"velocity_scale", 1.5},
                         Case{"slip_tolerance_m", "far"}, Case{"approach_velocity_scale", 0.0},
-                        Case{"corner_blend_s", -0.05}, Case{"solver_iterations", 0}, Case{"solver_iterations", 2.5}}) {
+                        Case{"corner_blend_s", -0.05}, Case{"solver_iterations", 0}, Case{"solver_iterations", 2.5},
+                        Case{"scene_starts_at_rest", "yes"}}) {
     nlohmann::json j = good;
     j[c.key] = c.value;
     const fs::path file = dir / ("execute_" + c.key + ".json");
@@ -58,6 +59,17 @@ TEST(ExecuteConfig, ABadFieldIsRefusedNamingTheFileAndField) {
     }
   }
   nlohmann::json robot = ParseJsonFile(AssetPath("config/robot.json").string());
+  // scene_starts_at_rest is optional (older files load, at rest) and read when there
+  nlohmann::json without = good;
+  without.erase("scene_starts_at_rest");
+  without.erase("scene_starts_at_rest_comment");
+  const fs::path older = dir / "execute_older.json";
+  std::ofstream(older) << without.dump();
+  EXPECT_TRUE(LoadExecuteConfig(AssetPath("config/robot.json"), older).scene_starts_at_rest);
+  without["scene_starts_at_rest"] = false;
+  const fs::path awake = dir / "execute_awake.json";
+  std::ofstream(awake) << without.dump();
+  EXPECT_FALSE(LoadExecuteConfig(AssetPath("config/robot.json"), awake).scene_starts_at_rest);
   robot["limits"]["max_torque_nm"] = {87, 87, 87};
   const fs::path bad_robot = dir / "robot.json";
   std::ofstream(bad_robot) << robot.dump();

@@ -29,6 +29,15 @@ execute::ExecuteConfig Kinematic() {
   c.mode = execute::ExecutionMode::kKinematic;
   return c;
 }
+// 0.5 s of physics with the robot at home, as evaluate settles a scene before its runs
+scene::Scene SettledAsEvaluateSettlesIt(scene::Scene s) {
+  sim::World w(s, &TheSolver().model().tree);
+  w.SetRobotPositions(TheSolver().model().FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
+  w.Settle(0.5);
+  w.ReadBack(s);
+  return s;
+}
+
 execute::ExecuteConfig Physical() {
   execute::ExecuteConfig c = execute::DefaultExecuteConfig();
   c.mode = execute::ExecutionMode::kPhysical;
@@ -554,13 +563,7 @@ TEST(Execution, AKinematicRunIsTracedWhenAsked) {
 // to face, so the grasp saw none). lifting it rubs block_3 with a few newtons, a contact the grasp
 // began in, not an unplanned one; a neighbour it dragged would still be disturbed
 TEST(PhysicalExecution, LiftingACubeOffANeighbourItTouchesFaceToFaceIsNoUnplannedContact) {
-  scene::Scene s = sim::GenerateAuthors(4, 40002, scene::DefaultGeneratorConfig());
-  {
-    sim::World w(s, &TheSolver().model().tree);
-    w.SetRobotPositions(TheSolver().model().FullPositions(Eigen::Map<const Eigen::VectorXd>(s.robot.q_rad.data(), 7), s.robot.finger_m));
-    w.Settle(0.5);
-    w.ReadBack(s);
-  }
+  const scene::Scene s = SettledAsEvaluateSettlesIt(sim::GenerateAuthors(4, 40002, scene::DefaultGeneratorConfig()));
   ASSERT_LT(scene::FootprintGap_m(*s.FindBlock("block_0"), *s.FindBlock("block_3")), 1e-4);
   const SolveResult r = TheSolver().solve(s, 20.0);
   ASSERT_TRUE(r.solved());
@@ -569,12 +572,13 @@ TEST(PhysicalExecution, LiftingACubeOffANeighbourItTouchesFaceToFaceIsNoUnplanne
   EXPECT_EQ(e.blocks_on_plate, 4);
 }
 
-// the authors' scene of 4 cubes, seed 40067 (as `pushtamp scene --generate authors` makes it):
-// block_0 is pressed against block_3. lifted straight, the arm's tracking error (about 0.2 mm)
-// presses it into block_3's face and cube-on-cube friction drags block_3 2 mm and turns it;
-// under the lift rule the plan slides block_0 2 mm off first and every cube reaches the plate
+// the authors' scene of 4 cubes, seed 40008, settled as evaluate settles it: the cube picked first
+// is pressed against a neighbour. lifted straight, the arm's tracking error (about 0.2 mm, docs/tamp.md)
+// presses it into the neighbour's face and cube-on-cube friction drags the neighbour beyond the
+// neighbour rule; under the lift rule the plan slides the cube 2 mm off first and every cube
+// reaches the plate
 TEST(PhysicalExecution, APickSlidesTheCubeOffAPressedNeighbourBeforeLiftingIt) {
-  const scene::Scene s = sim::GenerateAuthors(4, 40067, scene::DefaultGeneratorConfig());
+  const scene::Scene s = SettledAsEvaluateSettlesIt(sim::GenerateAuthors(4, 40008, scene::DefaultGeneratorConfig()));
   const SolveResult r = TheSolver().solve(s, 20.0);
   ASSERT_TRUE(r.solved());
   int peeled = 0;
@@ -603,6 +607,24 @@ TEST(PhysicalExecution, APickSlidesTheCubeOffAPressedNeighbourBeforeLiftingIt) {
   for (const PlanStep& step : straight.steps) EXPECT_TRUE(step.lift.empty());
   const ExecutionResult dragged = ExecutePlan(TheSolver().model(), s, straight, motion::DefaultMotionConfig(), Physical());
   EXPECT_EQ(dragged.status(), "neighbour_disturbed") << Joined(dragged.problems);
+}
+
+// the authors' scene of 7 cubes, seed 70047, settled as evaluate settles it. awake in a fresh
+// bullet world its resting cubes creep (block_3 slides 0.7 mm and turns 0.01 rad while the arm is
+// still on its way): the first pick then fails the neighbour rule on a cube the robot never
+// touched. a settled scene starts asleep (execute.json's scene_starts_at_rest) and the plan runs
+TEST(PhysicalExecution, ASettledScenesCubesStayWhereTheyAreUntilTheRobotTouchesThem) {
+  const scene::Scene s = SettledAsEvaluateSettlesIt(sim::GenerateAuthors(7, 70047, scene::DefaultGeneratorConfig()));
+  const SolveResult r = TheSolver().solve(s, 20.0);
+  ASSERT_TRUE(r.solved());
+  ASSERT_TRUE(Physical().scene_starts_at_rest);
+  const ExecutionResult e = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig(), Physical());
+  EXPECT_TRUE(e.succeeded()) << Joined(e.problems);
+  EXPECT_EQ(e.blocks_on_plate, 7);
+  execute::ExecuteConfig awake = Physical();
+  awake.scene_starts_at_rest = false;
+  const ExecutionResult crept = ExecutePlan(TheSolver().model(), s, r, motion::DefaultMotionConfig(), awake);
+  EXPECT_EQ(crept.status(), "neighbour_disturbed") << Joined(crept.problems);
 }
 
 // the mode is read by name; a wrong one names the choices
