@@ -107,6 +107,22 @@ bool FootprintsOverlap(const Box& a, const Box& b, double gap_m) {
   return true;
 }
 
+double FootprintPenetration_m(const Box& a, const Box& b) {
+  // the separating axis test's smallest overlap over both rectangles' edge normals
+  const Eigen::Matrix2d Ra = a.q_WB.toRotationMatrix().topLeftCorner<2, 2>();
+  const Eigen::Matrix2d Rb = b.q_WB.toRotationMatrix().topLeftCorner<2, 2>();
+  const Eigen::Vector2d ha = a.size_m.head<2>() / 2.0, hb = b.size_m.head<2>() / 2.0;
+  const Eigen::Vector2d d = b.p_WB.head<2>() - a.p_WB.head<2>();
+  const Eigen::Vector2d axes[4] = {Ra.col(0), Ra.col(1), Rb.col(0), Rb.col(1)};
+  double depth = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector2d& n : axes) {
+    const double ra = ha.x() * std::abs(n.dot(Ra.col(0))) + ha.y() * std::abs(n.dot(Ra.col(1)));
+    const double rb = hb.x() * std::abs(n.dot(Rb.col(0))) + hb.y() * std::abs(n.dot(Rb.col(1)));
+    depth = std::min(depth, ra + rb - std::abs(n.dot(d)));
+  }
+  return std::max(0.0, depth);
+}
+
 namespace {
 
 double PointSegment_m(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {

@@ -93,5 +93,8 @@ Scene Generate(const std::string& generator, int num_blocks, std::uint64_t seed,
 bool FootprintsOverlap(const Box& a, const Box& b, double gap_m);
 // the distance between two boxes' footprints (0 when they overlap or touch)
 double FootprintGap_m(const Box& a, const Box& b);
+// how deep two boxes' footprints overlap: the shortest move along an edge normal that parts them
+// (0 when they are apart or touch)
+double FootprintPenetration_m(const Box& a, const Box& b);
 
 }  // namespace pushtamp::scene

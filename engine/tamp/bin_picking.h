@@ -86,7 +86,7 @@ class BinPickingStreams {
     // a pick under the lift rule (TampConfig::lift_press_gap_m): the cube where the lift starts
     // (after the grasp's peel) and the fingers there (none without a peel)
     bool lift_rule = false;
-    scene::Box cube_lifted;
+    scene::Box cube_at, cube_lifted;
     std::vector<scene::Box> fingers_peeled, hand_peeled;
   };
   // pick: at the cube's initial pose (the lift rule and the grasp's peel apply there)

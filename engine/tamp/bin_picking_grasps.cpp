@@ -19,6 +19,18 @@ namespace {
 // an obstacle whose top is at most this far above a grasped cube's bottom lies under it
 constexpr double kUnderCubeTolerance_m = 0.001;
 
+// the gap to a cube beside once the grasped cube is where its lift starts; two cubes that overlap
+// at the grasp (an estimate from depth can make them: real cubes touch at most) count as touching,
+// so a peel opens the gap by what it moves, not by what it undoes of the overlap (the footprints'
+// signed distance: the gap, or minus the overlap's depth)
+double SignedFootprintGap_m(const scene::Box& a, const scene::Box& b) {
+  const double overlap_m = scene::FootprintPenetration_m(a, b);
+  return overlap_m > 0.0 ? -overlap_m : scene::FootprintGap_m(a, b);
+}
+double LiftGap_m(const scene::Box& cube_at, const scene::Box& cube_lifted, const scene::Box& other) {
+  return SignedFootprintGap_m(cube_lifted, other) + scene::FootprintPenetration_m(cube_at, other);
+}
+
 using internal::BoxAabb;
 ValuePtr MakeGrasp(Value v) { return internal::MakeValue(std::move(v)); }
 
@@ -116,7 +128,7 @@ BinPickingStreams::GraspFootprints BinPickingStreams::FootprintsOf(int block, co
                                                                     const Eigen::Isometry3d& X_TB,
                                                                     const Eigen::Vector2d& peel_B_m, bool pick) const {
   GraspFootprints f{FingerBoxes(X_WB, X_TB), GraspSweep(scene_.blocks[block].size_m, X_WB, X_TB, gripper_), 0.0, 0.0, 0.0,
-                    HandBoxes(X_WB, X_TB), 0.0, false, scene::Box{}, {}, {}};
+                    HandBoxes(X_WB, X_TB), 0.0, false, scene::Box{}, scene::Box{}, {}, {}};
   f.hand_bottom_z_m = std::numeric_limits<double>::infinity();
   for (const scene::Box& h : f.hand) f.hand_bottom_z_m = std::min(f.hand_bottom_z_m, BoxAabb(h.size_m, h.X_WB()).first.z());
   f.fingers_bottom_z_m = std::numeric_limits<double>::infinity();
@@ -129,6 +141,7 @@ BinPickingStreams::GraspFootprints BinPickingStreams::FootprintsOf(int block, co
     Eigen::Isometry3d X_WB_lifted = X_WB;
     const Eigen::Vector2d peel_W = PeelInWorld(X_WB, peel_B_m);
     X_WB_lifted.translation().head<2>() += peel_W;
+    f.cube_at = BoxAt(scene_.blocks[block].size_m, X_WB, scene_.blocks[block].name);
     f.cube_lifted = BoxAt(scene_.blocks[block].size_m, X_WB_lifted, scene_.blocks[block].name);
     if (peel_W.norm() > 0.0) {
       f.fingers_peeled = FingerBoxes(X_WB_lifted, X_TB);
@@ -169,7 +182,7 @@ bool BinPickingStreams::Clears(const GraspFootprints& f, const scene::Box& obsta
   // from it where the lift starts; a wall only has to clear a peel (the cube slides, not the wall)
   if (f.lift_rule && obstacle_top_z > f.cube_bottom_z_m + kUnderCubeTolerance_m &&
       obstacle_lo.z() < f.cube_top_z_m - kUnderCubeTolerance_m && (obstacle_is_cube || !f.fingers_peeled.empty()) &&
-      scene::FootprintGap_m(f.cube_lifted, obstacle) < config_.lift_press_gap_m) {
+      LiftGap_m(f.cube_at, f.cube_lifted, obstacle) < config_.lift_press_gap_m) {
     return false;
   }
   return obstacle_top_z <= f.cube_bottom_z_m + kUnderCubeTolerance_m || f.sweep.TurnClears(obstacle, config_.grasp_sweep_clearance_m);
@@ -217,7 +230,7 @@ std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
     if (walled) continue;
     c.opened_m = c.closest_m = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < pressed.size() && i < 64; ++i) {
-      const double gap_m = scene::FootprintGap_m(moved, pressed[i]);
+      const double gap_m = LiftGap_m(cube, moved, pressed[i]);
       if (gap_m >= config_.lift_press_gap_m) {
         c.frees |= uint64_t{1} << i;
         ++c.count;
@@ -225,7 +238,7 @@ std::vector<Eigen::Vector2d> BinPickingStreams::PeelsOf(int block) const {
       }
     }
     for (size_t i = 0; i < others.size(); ++i) {
-      if (!is_pressed[i]) c.closest_m = std::min(c.closest_m, scene::FootprintGap_m(moved, others[i]));
+      if (!is_pressed[i]) c.closest_m = std::min(c.closest_m, LiftGap_m(cube, moved, others[i]));
     }
     if (c.count > 0) candidates.push_back(c);
   }

@@ -132,5 +132,21 @@ TEST(Generators, FootprintOverlapOfRotatedSquares) {
   EXPECT_TRUE(FootprintsOverlap(a, b, 0.0));
 }
 
+// the overlap's depth: the shortest move along an edge normal that parts the footprints
+TEST(Generators, FootprintPenetrationIsTheDepthOfTheOverlap) {
+  Box a, b;
+  a.size_m = b.size_m = Eigen::Vector3d::Constant(0.05);
+  a.set_X_WB(PoseFromXyzYaw({0, 0, 0}, 0));
+  b.set_X_WB(PoseFromXyzYaw({0.049, 0.01, 0}, 0));
+  EXPECT_NEAR(FootprintPenetration_m(a, b), 0.001, 1e-12);
+  EXPECT_DOUBLE_EQ(FootprintGap_m(a, b), 0.0);
+  b.set_X_WB(PoseFromXyzYaw({0.052, 0.0, 0}, 0));
+  EXPECT_DOUBLE_EQ(FootprintPenetration_m(a, b), 0.0);
+  EXPECT_NEAR(FootprintGap_m(a, b), 0.002, 1e-12);
+  // the 45-degree square's corner 1.4 mm into a's face
+  b.set_X_WB(PoseFromXyzYaw({0.025 + 0.025 * std::sqrt(2.0) - 0.0014, 0, 0}, M_PI / 4));
+  EXPECT_NEAR(FootprintPenetration_m(a, b), 0.0014, 1e-9);
+}
+
 }  // namespace
 }  // namespace pushtamp::scene

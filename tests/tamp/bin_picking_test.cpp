@@ -197,6 +197,13 @@ TEST(BinPicking, ACubePressedOnOneSideIsOnlyGraspedWithAPeelAwayFromItsNeighbour
   EXPECT_TRUE(ApproachStreamHolds(*streams, HandMadeGrasp(*streams, 0, Eigen::Vector2d(-0.002, 0.0))));
   // a peel sideways leaves the gap closed: it would drag block_1 along
   EXPECT_FALSE(ApproachStreamHolds(*streams, HandMadeGrasp(*streams, 0, Eigen::Vector2d(0.0, 0.002))));
+  // an estimate from depth may put the pair 1 mm into each other (real cubes touch at most): the
+  // overlap counts as touching, and the same peel frees it
+  const scene::Scene overlapping = GraspTestScene({GraspTestCube(0, 0.50, 0.0), GraspTestCube(1, 0.549, 0.0)});
+  const auto estimated = GraspTestStreams(overlapping, DefaultTampConfig());
+  EXPECT_TRUE(ApproachStreamHolds(*estimated, HandMadeGrasp(*estimated, 0, Eigen::Vector2d(-0.002, 0.0))));
+  EXPECT_TRUE(ApproachStreamHolds(*estimated, HandMadeGrasp(*estimated, 0, Eigen::Vector2d(-0.0014, 0.0014))));
+  EXPECT_FALSE(ApproachStreamHolds(*estimated, HandMadeGrasp(*estimated, 0, Eigen::Vector2d::Zero())));
   TampConfig off = DefaultTampConfig();
   off.lift_press_gap_m = 0.0;
   const auto no_rule = GraspTestStreams(s, off);
