@@ -147,7 +147,7 @@ void Run(const PerceiveArgs& a) {
     const perception::Observation rendered = observer.Observe(truth);
     const double l2 = perception::ImageDifferenceL2(rendered.objects, e.observation.objects);
     l2s.push_back(l2);
-    const perception::CubeMatching m = perception::MatchCubes(truth.blocks, e.cubes.cubes, 0.5 * est.edge_m);
+    const perception::CubeMatching m = perception::MatchCubes(truth.blocks, e.cubes.cubes, 0.5 * est.edge_m, &est);
     nlohmann::json per_cube = nlohmann::json::array();
     for (const perception::CubeMatch& c : m.matches) {
       pos_err.push_back(c.position_error_m);
@@ -155,7 +155,8 @@ void Run(const PerceiveArgs& a) {
       per_cube.push_back({{"cube", truth.blocks[c.truth].name},
                           {"position_error_mm", 1000.0 * c.position_error_m},
                           {"yaw_error_deg", c.yaw_error_rad * 180.0 / M_PI},
-                          {"blob_cubes", e.cubes.cubes[c.estimate].blob_cubes}});
+                          {"blob_cubes", e.cubes.cubes[c.estimate].blob_cubes},
+                          {"level", e.cubes.cubes[c.estimate].level}});
     }
     cubes += static_cast<int>(truth.blocks.size());
     missed += static_cast<int>(m.missed.size());
@@ -261,8 +262,8 @@ void RegisterPerceiveCommand(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--generator", args->generator,
                   "generated scenes: mixed (default: interlock, uniform and touching in turn), or every one interlock, "
-                  "uniform, touching, dropped or cluster")
-      ->check(CLI::IsMember({"mixed", "interlock", "uniform", "touching", "dropped", "cluster"}));
+                  "uniform, touching, dropped, cluster or authors")
+      ->check(CLI::IsMember({"mixed", "interlock", "uniform", "touching", "dropped", "cluster", "authors"}));
   cmd->add_option("--blocks", args->blocks, "MIN,MAX cubes of generated scenes (default 4,8)");
   cmd->add_option("--seed", args->seed, "first scene seed and the noise seed (default 1)");
   cmd->add_option("--noise", args->noise, "depth noise and estimator json (default assets/config/depth_noise.json)")

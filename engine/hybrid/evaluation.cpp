@@ -37,24 +37,29 @@ const std::set<std::string> kMethods = {"solver", "learned", "random", "heuristi
 
 namespace internal {
 
-// a depth run's rows have the pose errors before the seconds (still the last column); a truth
-// run's rows are as they were before --observe
+// a depth run's rows have the pose errors and why perception failed before the seconds (still the
+// last column); a truth run's rows are as they were before --observe
 std::string RowLine(const EvaluateRow& r, bool pose_errors) {
   std::ostringstream s;
   s << r.seed << ',' << r.cubes << ',' << r.method << ',' << (r.success ? 1 : 0) << ',' << r.pushes << ','
     << r.invalid_pushes << ',' << r.blocks_on_plate << ',' << r.status << ',' << r.transit_wall_capped << ',';
-  if (pose_errors) s << std::fixed << std::setprecision(6) << r.max_pose_error_m << ',' << r.max_rotation_error_rad << ',';
+  if (pose_errors) {
+    std::string why = r.perception;
+    std::replace(why.begin(), why.end(), ',', ';');
+    s << std::fixed << std::setprecision(6) << r.max_pose_error_m << ',' << r.max_rotation_error_rad << ',' << why << ',';
+  }
   s << std::fixed << std::setprecision(3) << r.seconds;
   return s.str();
 }
 
 std::string Header(bool pose_errors) {
   return std::string("seed,cubes,method,success,pushes,invalid_pushes,blocks_on_plate,status,transit_wall_capped,") +
-         (pose_errors ? "max_pose_error_m,max_rotation_error_rad," : "") + "seconds";
+         (pose_errors ? "max_pose_error_m,max_rotation_error_rad,perception," : "") + "seconds";
 }
 
 // complete rows of every shard; a line cut by a kill is skipped (so is a row of the other
-// --observe's width, which options.json keeps out of a folder)
+// --observe's width, which options.json keeps out of a folder; a depth row from before the
+// perception column has 12 cells)
 std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir, bool pose_errors) {
   std::map<std::string, EvaluateRow> rows;
   if (!fs::exists(dir)) return rows;
@@ -67,7 +72,9 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir, bool pose_err
       std::stringstream s(line);
       std::string cell;
       while (std::getline(s, cell, ',')) c.push_back(cell);
-      if (c.size() != (pose_errors ? 12u : 10u) || !kMethods.count(c[2])) continue;
+      // getline drops an empty last cell, never an empty inner one: seconds is always there
+      const bool width_ok = pose_errors ? (c.size() == 12u || c.size() == 13u) : c.size() == 10u;
+      if (!width_ok || !kMethods.count(c[2])) continue;
       try {
         EvaluateRow r;
         r.seed = std::stoull(c[0]);
@@ -82,6 +89,7 @@ std::map<std::string, EvaluateRow> ReadShards(const fs::path& dir, bool pose_err
         if (pose_errors) {
           r.max_pose_error_m = std::stod(c[9]);
           r.max_rotation_error_rad = std::stod(c[10]);
+          if (c.size() == 13u) r.perception = c[11];
         }
         r.seconds = std::stod(c.back());
         rows[std::to_string(r.cubes) + "," + std::to_string(r.seed) + "," + r.method] = r;
@@ -204,6 +212,7 @@ void RunWorker(const std::vector<Item>& items, const std::set<std::string>& done
     r.seconds = planner.elapsed_s();
     r.max_pose_error_m = planner.pose_errors().max_position_error_m;
     r.max_rotation_error_rad = planner.pose_errors().max_rotation_error_rad;
+    if (planner.perception_failed()) r.perception = planner.outcome();
     out << RowLine(r, o.observe == "depth") << '\n';
     out.flush();
     if (!out) throw FileError(shard.string(), "write failed");

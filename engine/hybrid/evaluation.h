@@ -60,6 +60,9 @@ struct EvaluateRow {
   // the run's largest pose errors of an estimate against the truth: columns of a depth run only,
   // before seconds (a truth run's table is as it was before --observe)
   double max_pose_error_m = 0.0, max_rotation_error_rad = 0.0;
+  // a depth run that ended PERCEPTION_FAILED: the planner's outcome, which names each cube missed
+  // or seen that is not there (DescribeMisses; commas written as ';'). a depth row's column, before seconds
+  std::string perception;
 };
 
 // the smallest centred square (start_region_m, +0.01, ...) in which the uniform generator places

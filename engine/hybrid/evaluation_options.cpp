@@ -27,7 +27,13 @@ nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& region
     j["tamp_settings"] = nlohmann::json::parse(ReadTextFile(o.tamp_config));
   }
   // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
-  if (o.observe == "depth") j["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
+  // and the estimator looks for cube tops at this many heights (1: the floor's cubes only, before
+  // stacked cubes were looked for)
+  if (o.observe == "depth") {
+    const perception::CubeEstimatorConfig estimator = perception::DefaultCubeEstimatorConfig();
+    j["planning_clearance_m"] = estimator.planning_clearance_m;
+    j["estimator_levels"] = estimator.max_levels;
+  }
   return j;
 }
 

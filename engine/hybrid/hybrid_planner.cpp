@@ -95,7 +95,7 @@ bool HybridPlanner::Believe() {
   perception_failed_ = true;
   Finish(StepStatus::FAILED, "perception: estimate " + std::to_string(estimates_) + " missed " + std::to_string(e.missed) +
                                  " of " + std::to_string(e.cubes) + " cube(s) and saw " + std::to_string(e.extra) +
-                                 " that are not there");
+                                 " that are not there: " + DescribeMisses(truth_, scene_));
   return false;
 }
 

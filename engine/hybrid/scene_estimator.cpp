@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <map>
+#include <set>
 #include <string>
 
 
@@ -75,6 +78,40 @@ PoseErrors ComparePoses(const scene::Scene& truth, const scene::Scene& estimate)
   return e;
 }
 
+std::string DescribeMisses(const scene::Scene& truth, const scene::Scene& estimate) {
+  std::set<std::string> seen, known;
+  for (const scene::Box& b : estimate.blocks) seen.insert(b.name);
+  for (const scene::Box& t : truth.blocks) known.insert(t.name);
+  std::string out;
+  auto add = [&out](const std::string& part) { out += (out.empty() ? "" : "; ") + part; };
+  char text[200];
+  for (const scene::Box& t : truth.blocks) {
+    if (seen.count(t.name)) continue;
+    // the cube's tilt: the angle between world z and the nearest of its axes
+    const Eigen::Matrix3d R = t.q_WB.normalized().toRotationMatrix();
+    const double up = std::max({std::abs(R(2, 0)), std::abs(R(2, 1)), std::abs(R(2, 2))});
+    const double tilt_rad = std::acos(std::min(1.0, up));
+    const double edge_m = t.size_m.z();
+    const double bottom_m = t.p_WB.z() - 0.5 * edge_m;  // above the floor, z = 0
+    if (tilt_rad > 0.02) {
+      std::snprintf(text, sizeof(text), "%s missed: tilted %.3f rad with its centre %.0f mm up (the estimator fits flat tops only)", t.name.c_str(),
+                    tilt_rad, 1000.0 * t.p_WB.z());
+    } else {
+      const int level = 1 + static_cast<int>(std::lround(bottom_m / edge_m));
+      std::snprintf(text, sizeof(text), "%s missed: flat at level %d (%s) with its top %.0f mm up", t.name.c_str(), level,
+                    level == 1 ? "on the floor" : "on a cube", 1000.0 * (bottom_m + edge_m));
+    }
+    add(text);
+  }
+  for (const scene::Box& b : estimate.blocks) {
+    if (known.count(b.name)) continue;
+    std::snprintf(text, sizeof(text), "%s seen at x %.3f y %.3f z %.3f m (no true cube within half an edge)", b.name.c_str(),
+                  b.p_WB.x(), b.p_WB.y(), b.p_WB.z());
+    add(text);
+  }
+  return out;
+}
+
 DepthEstimator::DepthEstimator(pusher::PushOracle& oracle, std::uint64_t seed)
     : DepthEstimator(oracle, seed, perception::DefaultDepthNoiseConfig(), perception::DefaultCubeEstimatorConfig()) {}
 
@@ -91,7 +128,7 @@ scene::Scene DepthEstimator::Estimate(const scene::Scene& truth) {
   // the true cubes' names and nearest symmetric frames: which cube is which, and a quarter turn,
   // are nothing a camera sees, but bullet's execution finds the cube by name and checks the grasp
   // against its frame
-  const perception::CubeMatching m = perception::MatchCubes(truth.blocks, e.cubes.cubes, 0.5 * estimator_.edge_m);
+  const perception::CubeMatching m = perception::MatchCubes(truth.blocks, e.cubes.cubes, 0.5 * estimator_.edge_m, &estimator_);
   for (const perception::CubeMatch& c : m.matches) {
     scene::Box& b = e.scene.blocks[static_cast<size_t>(c.estimate)];
     const scene::Box& t = truth.blocks[static_cast<size_t>(c.truth)];

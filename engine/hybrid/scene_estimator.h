@@ -42,6 +42,13 @@ struct PoseErrors {
 };
 PoseErrors ComparePoses(const scene::Scene& truth, const scene::Scene& estimate);
 
+// why an estimate is incomplete, cube by cube (empty when it is complete): each true cube it lacks
+// with what the truth shows of it (flat on the floor, flat on a cube at level k, or tilted by how
+// much, the estimator fitting flat tops only), and each cube seen that is not there with where it
+// was seen, as "block_3 missed: tilted 0.412 rad with its centre 38 mm up (the estimator fits
+// flat tops only); ..." (no commas: evaluate writes it into a csv cell)
+std::string DescribeMisses(const scene::Scene& truth, const scene::Scene& estimate);
+
 // the frame of the cube's 24 symmetric ones (q_WB times a rotation of the cube onto itself)
 // nearest to q_near, and the angle left between them
 Eigen::Quaterniond NearestCubeFrame(const Eigen::Quaterniond& q_WB, const Eigen::Quaterniond& q_near, double* angle_rad = nullptr);

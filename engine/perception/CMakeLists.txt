@@ -6,6 +6,7 @@ add_library(pushtamp_perception
   images.cpp
   observation.cpp
   observer.cpp
+  square_fit.cpp
 )
 target_include_directories(pushtamp_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(pushtamp_perception PUBLIC pushtamp_render pushtamp_scene opencv_core opencv_imgproc)

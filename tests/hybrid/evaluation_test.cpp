@@ -56,13 +56,15 @@ TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
   const nlohmann::json first = Evaluate(o);
   const auto rows = CsvCells(o.out_dir / "results.csv");
   ASSERT_EQ(rows.size(), 3u);
-  ASSERT_EQ(rows[0].size(), 12u);
+  ASSERT_EQ(rows[0].size(), 13u);
   EXPECT_EQ(rows[0][9], "max_pose_error_m");
   EXPECT_EQ(rows[0][10], "max_rotation_error_rad");
-  EXPECT_EQ(rows[0][11], "seconds");
+  EXPECT_EQ(rows[0][11], "perception");
+  EXPECT_EQ(rows[0][12], "seconds");
   double worst_m = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 12u);
+    ASSERT_EQ(rows[i].size(), 13u);
+    EXPECT_EQ(rows[i][11], "");  // no perception failure
     const double m = std::stod(rows[i][9]), rad = std::stod(rows[i][10]);
     EXPECT_GT(m, 0.0);        // the estimate is measurably off ...
     EXPECT_LT(m, 0.005);      // ... by millimetres

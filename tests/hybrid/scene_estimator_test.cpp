@@ -53,6 +53,27 @@ TEST(SceneEstimator, PosesAreComparedCubeByCubeByName) {
   EXPECT_FALSE(e.complete());
 }
 
+// why an estimate is incomplete, cube by cube, from what the truth shows of each cube it lacks (a
+// tilted one, one flat on a cube) and where each cube seen that is not there was seen; no commas
+TEST(SceneEstimator, MissesAreDescribedCubeByCube) {
+  scene::Scene truth = pusher::testing::Interlock2x2();
+  const double e = truth.blocks[0].size_m.z();
+  truth.blocks[1].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()));
+  truth.blocks[1].p_WB.z() = 0.04;
+  truth.blocks[2].p_WB.z() = 1.5 * e;
+  scene::Scene seen = truth;
+  EXPECT_EQ(DescribeMisses(truth, seen), "");
+  seen.blocks.erase(seen.blocks.begin() + 1, seen.blocks.begin() + 3);
+  seen.blocks.push_back(truth.blocks[0]);
+  seen.blocks.back().name = "unexplained_0";
+  const std::string why = DescribeMisses(truth, seen);
+  EXPECT_NE(why.find(truth.blocks[1].name + " missed: tilted 0.400 rad with its centre 40 mm up (the estimator fits flat tops only)"),
+            std::string::npos) << why;
+  EXPECT_NE(why.find(truth.blocks[2].name + " missed: flat at level 2 (on a cube) with its top 100 mm up"), std::string::npos) << why;
+  EXPECT_NE(why.find("unexplained_0 seen at x "), std::string::npos) << why;
+  EXPECT_EQ(why.find(','), std::string::npos) << why;
+}
+
 // the estimate from rendered noisy depth: the true cubes' names, off by a measurable amount of
 // millimetres, and a new noise draw for each image
 TEST(SceneEstimator, TheDepthEstimatorNamesTheTrueCubesAndIsMeasurablyOff) {
