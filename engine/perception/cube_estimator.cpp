@@ -219,6 +219,7 @@ void FitHiddenBlob(const cv::Mat& labels, int label, const cv::Rect& bounds, con
     if (c >= 0 && r >= 0 && c < blob.cols && r < blob.rows && blob.at<std::uint8_t>(r, c) != 0) above.push_back(Square{cell.x(), cell.y(), up.yaw_rad});
   }
   const RefineSteps wide{config.refine_levels + 3, 6, 8.0 * config.refine_position_px, 2.0 * config.refine_yaw_rad};
+  const RefineSteps narrow{config.refine_levels, 3, config.refine_position_px, config.refine_yaw_rad};
   const int max_cubes = std::max(1, static_cast<int>(std::ceil(all_cells / face_px)));
   const double gain_px = config.min_visible_fraction * face_px;
   // first the cubes the seen cells' area holds, split as in a blob seen whole
@@ -250,14 +251,16 @@ void FitHiddenBlob(const cv::Mat& labels, int label, const cv::Rect& bounds, con
       for (int turn = 0; turn < 4; ++turn) {
         std::vector<Square> more = squares;
         more.push_back(Square{start.col, start.row, start.yaw + turn * M_PI / 8.0});
-        RefineHidden(fit, &more, wide);
+        RefineHidden(fit, &more, wide, static_cast<int>(more.size()) - 1);
         const int c = fit.Cost(more);
         if (c < best_cost) best_cost = c, best = std::move(more);
       }
     }
     if (best.empty() || cost - best_cost < gain_px) break;
+    // the others settle around the new one
+    RefineHidden(fit, &best, narrow);
     squares = std::move(best);
-    cost = best_cost;
+    cost = fit.Cost(squares);
   }
   // each square's yaw tried from three more starts (a cube seen by a corner only fits well turned
   // by any amount near its true yaw's rival minimum)
@@ -265,11 +268,13 @@ void FitHiddenBlob(const cv::Mat& labels, int label, const cv::Rect& bounds, con
     for (int turn = 1; turn < 4; ++turn) {
       std::vector<Square> turned = squares;
       turned[i].yaw += turn * M_PI / 8.0;
-      RefineHidden(fit, &turned, wide);
+      RefineHidden(fit, &turned, wide, static_cast<int>(i));
       const int c = fit.Cost(turned);
       if (c < cost) squares = std::move(turned), cost = c;
     }
   }
+  RefineHidden(fit, &squares, narrow);
+  cost = fit.Cost(squares);
   // a square that explains too little (its cells explained by the others once they moved) goes
   for (size_t i = squares.size(); i-- > 0;) {
     std::vector<Square> fewer = squares;

@@ -88,12 +88,14 @@ std::vector<std::vector<cv::Point2f>> SplitBlob(const std::vector<cv::Point2f>& 
   return groups;
 }
 
-void RefineHidden(HiddenSquareFit& fit, std::vector<Square>* squares, const RefineSteps& steps) {
+void RefineHidden(HiddenSquareFit& fit, std::vector<Square>* squares, const RefineSteps& steps, int only) {
   double step_px = steps.position_px, step_yaw = steps.yaw_rad;
   for (int level = 0; level < steps.levels; ++level, step_px *= 0.5, step_yaw *= 0.5) {
     for (int pass = 0; pass < steps.passes; ++pass) {
       bool improved = false;
-      for (Square& s : *squares) {
+      for (size_t i = 0; i < squares->size(); ++i) {
+        if (only >= 0 && static_cast<int>(i) != only) continue;
+        Square& s = (*squares)[i];
         for (int param = 0; param < 3; ++param) {
           double* value = param == 0 ? &s.col : param == 1 ? &s.row : &s.yaw;
           const double step = param == 2 ? step_yaw : step_px;

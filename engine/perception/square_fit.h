@@ -142,8 +142,9 @@ class HiddenSquareFit {
 };
 
 // RefineSquares for a partly hidden blob: each step's cost change is counted only where the moved
-// square was or is (a blob of many touching cubes is large, its cubes small)
-void RefineHidden(HiddenSquareFit& fit, std::vector<Square>* squares, const RefineSteps& steps);
+// square was or is (a blob of many touching cubes is large, its cubes small); only >= 0 moves that
+// square alone
+void RefineHidden(HiddenSquareFit& fit, std::vector<Square>* squares, const RefineSteps& steps, int only = -1);
 
 // the largest 8-connected patch of cells (in a roi of the given size), thin slivers opened away
 std::vector<cv::Point2f> LargestPatch(const std::vector<cv::Point2f>& cells, const cv::Size& size);
