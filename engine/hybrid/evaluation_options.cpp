@@ -28,11 +28,12 @@ nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& region
   }
   // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
   // and the estimator looks for cube tops at this many heights (1: the floor's cubes only, before
-  // stacked cubes were looked for)
+  // stacked cubes were looked for; named after observe so that a resume with another observe is
+  // refused for that first, the keys being checked in order)
   if (o.observe == "depth") {
     const perception::CubeEstimatorConfig estimator = perception::DefaultCubeEstimatorConfig();
     j["planning_clearance_m"] = estimator.planning_clearance_m;
-    j["estimator_levels"] = estimator.max_levels;
+    j["observe_max_levels"] = estimator.max_levels;
   }
   return j;
 }

@@ -94,6 +94,13 @@ TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
   std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
   const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
   EXPECT_NE(error.find("another planning_clearance_m"), std::string::npos) << error;
+  // nor one planned on the estimator before it looked for cubes on cubes
+  options["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
+  ASSERT_EQ(options["observe_max_levels"], perception::DefaultCubeEstimatorConfig().max_levels);
+  options.erase("observe_max_levels");
+  std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
+  const std::string levels_error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(levels_error.find("another observe_max_levels"), std::string::npos) << levels_error;
 }
 
 // a folder's rows belong to one --observe: a resume with the other is refused naming options.json
