@@ -59,13 +59,15 @@ TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
   const nlohmann::json first = Evaluate(o);
   const auto rows = CsvCells(o.out_dir / "results.csv");
   ASSERT_EQ(rows.size(), 3u);
-  ASSERT_EQ(rows[0].size(), 12u);
+  ASSERT_EQ(rows[0].size(), 13u);
   EXPECT_EQ(rows[0][9], "max_pose_error_m");
   EXPECT_EQ(rows[0][10], "max_rotation_error_rad");
-  EXPECT_EQ(rows[0][11], "seconds");
+  EXPECT_EQ(rows[0][11], "perception");
+  EXPECT_EQ(rows[0][12], "seconds");
   double worst_m = 0;
   for (size_t i = 1; i < rows.size(); ++i) {
-    ASSERT_EQ(rows[i].size(), 12u);
+    ASSERT_EQ(rows[i].size(), 13u);
+    EXPECT_EQ(rows[i][11], "");  // no perception failure
     const double m = std::stod(rows[i][9]), rad = std::stod(rows[i][10]);
     EXPECT_GT(m, 0.0);        // the estimate is measurably off ...
     EXPECT_LT(m, 0.005);      // ... by millimetres
@@ -92,6 +94,13 @@ TEST(Evaluate, ADepthRunsPoseErrorsRoundTripThroughAResume) {
   std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
   const std::string error = testing_support::ErrorOf([&] { Evaluate(o); });
   EXPECT_NE(error.find("another planning_clearance_m"), std::string::npos) << error;
+  // nor one planned on the estimator before it looked for cubes on cubes
+  options["planning_clearance_m"] = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
+  ASSERT_EQ(options["observe_max_levels"], perception::DefaultCubeEstimatorConfig().max_levels);
+  options.erase("observe_max_levels");
+  std::ofstream(o.out_dir / "options.json") << options.dump(2) << "\n";
+  const std::string levels_error = testing_support::ErrorOf([&] { Evaluate(o); });
+  EXPECT_NE(levels_error.find("another observe_max_levels"), std::string::npos) << levels_error;
 }
 
 // a folder's rows belong to one --observe: a resume with the other is refused naming options.json
