@@ -26,13 +26,14 @@ nlohmann::json RunOptions(const EvaluateOptions& o, const nlohmann::json& region
     j["tamp_config"] = o.tamp_config.filename().string();
     j["tamp_settings"] = nlohmann::json::parse(ReadTextFile(o.tamp_config));
   }
-  // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h)
-  // and the estimator looks for cube tops at this many heights (1: the floor's cubes only, before
-  // stacked cubes were looked for; named after observe so that a resume with another observe is
-  // refused for that first, the keys being checked in order)
+  // planning on depth estimates, the solver keeps this much more clear (hybrid_world.h), the
+  // estimator looks for cube tops at this many heights (1: the floor's cubes only, before stacked
+  // cubes were looked for) and the lift rule's gap grows by this much (named after observe so that
+  // a resume with another observe is refused for that first, the keys being checked in order)
   if (o.observe == "depth") {
     const perception::CubeEstimatorConfig estimator = perception::DefaultCubeEstimatorConfig();
     j["planning_clearance_m"] = estimator.planning_clearance_m;
+    j["observe_lift_press_clearance_m"] = estimator.lift_press_clearance_m;
     j["observe_max_levels"] = estimator.max_levels;
   }
   return j;

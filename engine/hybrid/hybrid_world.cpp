@@ -26,16 +26,21 @@ HybridWorld HybridWorld::Observing(const std::string& observe, const std::filesy
   const tamp::TampConfig tamp = tamp_config.empty() ? tamp::DefaultTampConfig() : tamp::LoadTampConfig(tamp_config);
   if (observe == "truth") return WithTamp(tamp, reward);
   if (observe == "depth") {
-    const double clearance_m = perception::DefaultCubeEstimatorConfig().planning_clearance_m;
-    return WithTamp(WithPerceptionClearance(tamp, clearance_m), reward);
+    const perception::CubeEstimatorConfig estimator = perception::DefaultCubeEstimatorConfig();
+    return WithTamp(WithPerceptionClearance(tamp, estimator.planning_clearance_m, estimator.lift_press_clearance_m), reward);
   }
   throw Error("hybrid: observe must be truth or depth, got '" + observe + "'");
 }
 
-tamp::TampConfig WithPerceptionClearance(tamp::TampConfig config, double clearance_m) {
-  if (!(clearance_m >= 0.0)) throw Error("hybrid: a perception clearance must be >= 0");
+tamp::TampConfig WithPerceptionClearance(tamp::TampConfig config, double clearance_m, double lift_press_clearance_m) {
+  if (!(clearance_m >= 0.0) || !(lift_press_clearance_m >= 0.0)) throw Error("hybrid: a perception clearance must be >= 0");
   config.finger_clearance_m += clearance_m;
   config.grasp_sweep_clearance_m += clearance_m;
+  // the lift rule, where it is on: estimated gaps may be touching cubes
+  if (config.lift_press_gap_m > 0.0) {
+    config.lift_press_gap_m += lift_press_clearance_m;
+    config.peel_distance_m += lift_press_clearance_m;
+  }
   return config;
 }
 

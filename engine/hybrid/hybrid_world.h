@@ -29,6 +29,6 @@ struct HybridWorld {
 // a solver configuration for planning on estimated poses: the finger and grasp-sweep clearances
 // grow by clearance_m (the estimator's error), so a cube that stands that far from where it was
 // seen still clears
-tamp::TampConfig WithPerceptionClearance(tamp::TampConfig config, double clearance_m);
+tamp::TampConfig WithPerceptionClearance(tamp::TampConfig config, double clearance_m, double lift_press_clearance_m = 0.0);
 
 }  // namespace pushtamp::hybrid

@@ -122,6 +122,8 @@ CubeEstimatorConfig LoadCubeEstimatorConfig(const std::filesystem::path& path, d
   c.refine_position_px = e.Positive("refine_position_px");
   c.refine_yaw_rad = e.Positive("refine_yaw_rad");
   c.planning_clearance_m = e.NonNegative("planning_clearance_m");
+  // optional: files from before the lift rule keep loading
+  if (e.Has("lift_press_clearance_m")) c.lift_press_clearance_m = e.NonNegative("lift_press_clearance_m");
   // the stacked-cube fields, with their defaults for a file from before them
   if (e.Has("max_levels")) {
     const long long max_levels = e.Integer("max_levels");

@@ -34,6 +34,10 @@ struct CubeEstimatorConfig {
   // what a solver planning on these estimates keeps clear on top of its own clearances (shipped: 0;
   // the 95th percentile of the position error, 1.6 mm, measured worse: docs/hybrid.md)
   double planning_clearance_m = 0.0;
+  // what the solver's lift rule adds to its pressed gap and its peel on these estimates
+  // (tamp::TampConfig::lift_press_gap_m): cubes an estimate puts apart may touch (1 mm: on the
+  // authors' scenes 69 of 100 learned runs at 0, 80 at 1 mm, docs/hybrid.md)
+  double lift_press_clearance_m = 0.001;
   // stacked cubes: tops are looked for at floor + k edges for k = 1 .. max_levels (1: the floor only)
   int max_levels = 3;
   // a lower level's cells are possibly cube (hidden) where the camera sees something higher and a
