@@ -23,6 +23,11 @@ double LowestCorner_m(const scene::Box& b) {
   return b.p_WB.z() - h.z();
 }
 
+double HighestCorner_m(const scene::Box& b) {
+  const Eigen::Vector3d h = b.q_WB.toRotationMatrix().cwiseAbs() * (b.size_m / 2.0);
+  return b.p_WB.z() + h.z();
+}
+
 }  // namespace
 
 double TiltFromFlat_rad(const scene::Box& b) {
@@ -62,12 +67,17 @@ scene::PhysicsLeft Census(const scene::Scene& s, const CensusTolerances& tol) {
     }
   }
   // bullet's box-box test finds no point between boxes exactly face to face (as physics leaves
-  // cubes pushed apart without velocity): cubes side by side touch when their footprints do
+  // cubes pushed apart without velocity): cubes side by side touch when their footprints do, and a
+  // cube touches one under it when its bottom lies on that one's top and their footprints overlap
   for (size_t i = 0; i < s.blocks.size(); ++i) {
     for (size_t j = i + 1; j < s.blocks.size(); ++j) {
       const scene::Box &a = s.blocks[i], &b = s.blocks[j];
-      if (std::abs(a.p_WB.z() - b.p_WB.z()) >= 0.5 * std::min(a.size_m.z(), b.size_m.z())) continue;
-      if (scene::FootprintGap_m(a, b) >= tol.touch_m) continue;
+      const bool beside = std::abs(a.p_WB.z() - b.p_WB.z()) < 0.5 * std::min(a.size_m.z(), b.size_m.z()) &&
+                          scene::FootprintGap_m(a, b) < tol.touch_m;
+      const bool stacked = (std::abs(LowestCorner_m(a) - HighestCorner_m(b)) < tol.touch_m ||
+                            std::abs(LowestCorner_m(b) - HighestCorner_m(a)) < tol.touch_m) &&
+                           scene::FootprintsOverlap(a, b, 0.0);
+      if (!beside && !stacked) continue;
       left.touching.emplace_back(std::min(a.name, b.name), std::max(a.name, b.name));
       touches.emplace(a.name, b.name);
       touches.emplace(b.name, a.name);

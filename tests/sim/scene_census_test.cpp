@@ -50,6 +50,16 @@ TEST(SceneCensus, NamesTouchingStackedTiltedAndLeaningCubes) {
   EXPECT_EQ(l.leaning_on_wall[0].second, "wall_x_max");
 }
 
+// a cube exactly on another, its centre beyond the lower one's edge (held up by a neighbour, as
+// the authors' 5 cubes seed 7 leave block_4 on block_0): bullet finds no point between the faces,
+// the census still says it rests on it
+TEST(SceneCensus, ACubeExactlyOnAnotherRestsOnItThoughBulletFindsNoPoint) {
+  const scene::Scene s = CensusScene({CensusCube(0, {0.45, 0.0, 0.025}), CensusCube(1, {0.48, 0.0, 0.075})});
+  const scene::PhysicsLeft l = Census(s);
+  EXPECT_EQ(l.resting_on, (std::vector<std::pair<std::string, std::string>>{{"block_1", "block_0"}}));
+  EXPECT_EQ(l.touching, (std::vector<std::pair<std::string, std::string>>{{"block_0", "block_1"}}));
+}
+
 TEST(SceneCensus, ApartCubesTouchNothingAndTheirGapIsTheFaceDistance) {
   const scene::Scene s = CensusScene({CensusCube(0, {0.45, 0.0, 0.025}), CensusCube(1, {0.503, 0.0, 0.025}), CensusCube(2, {0.45, -0.1, 0.025})});
   const scene::PhysicsLeft l = Census(s);
