@@ -230,8 +230,13 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
   }
   earlier.push_back(q_above);
   q_above[model_.finger] = finger_m_;
-  const motion::CartesianPath line = motion::PlanCartesianLine(model_, ik_, q_above, X_WT, config_.cartesian_step_m,
-                                                               motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+  // the straight lines of an approach and a lift: ik every cartesian_step_m, the arm against the walls,
+  // the plate, the floor and itself
+  auto straight = [&](const Eigen::VectorXd& q_from, const Eigen::Isometry3d& X_WT_to) {
+    return motion::PlanCartesianLine(model_, ik_, q_from, X_WT_to, config_.cartesian_step_m, motion_.max_joint_jump_rad,
+                                     checker_.get(), &static_filter_);
+  };
+  const motion::CartesianPath line = straight(q_above, X_WT);
   if (!line.success) return {};
   // a peeling grasp at a pick: the way up slides the cube along the floor first, lifts it straight
   // until its bottom is a centimetre above its top at the grasp (clear of the cubes beside it),
@@ -241,16 +246,13 @@ std::vector<std::vector<ValuePtr>> BinPickingStreams::InverseKinematics(const Va
   if (pick && f.lift_rule && peel_W.norm() > 0.0) {
     Eigen::Isometry3d X_WT_peeled = X_WT;
     X_WT_peeled.translation().head<2>() += peel_W;
-    const motion::CartesianPath slide = motion::PlanCartesianLine(model_, ik_, line.q.back(), X_WT_peeled, config_.cartesian_step_m,
-                                                                  motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    const motion::CartesianPath slide = straight(line.q.back(), X_WT_peeled);
     if (!slide.success) return {};
     Eigen::Isometry3d X_WT_clear = X_WT_peeled;
     X_WT_clear.translation().z() += std::min(config_.approach_height_m, f.cube_top_z_m - f.cube_bottom_z_m + kPeelClearRise_m);
-    const motion::CartesianPath rise = motion::PlanCartesianLine(model_, ik_, slide.q.back(), X_WT_clear, config_.cartesian_step_m,
-                                                                 motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    const motion::CartesianPath rise = straight(slide.q.back(), X_WT_clear);
     if (!rise.success) return {};
-    const motion::CartesianPath up = motion::PlanCartesianLine(model_, ik_, rise.q.back(), X_WT_above, config_.cartesian_step_m,
-                                                               motion_.max_joint_jump_rad, checker_.get(), &static_filter_);
+    const motion::CartesianPath up = straight(rise.q.back(), X_WT_above);
     if (!up.success) return {};
     // it ends where the carry starts: the approach configuration itself
     const double last_jump_rad = (up.q.back() - q_above).cwiseAbs().maxCoeff();

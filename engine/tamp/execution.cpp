@@ -118,11 +118,7 @@ ExecutionResult ExecuteKinematic(const robot::RobotModel& model, const scene::Sc
     } else {
       out.problems.push_back(tag + ": the block is not held");
     }
-    if (s.action == "pick" && !s.lift.empty()) {
-      go(s.lift, false, tag + " lift");
-    } else {
-      go(s.approach, true, tag + " retreat");
-    }
+    go(LiftPath(s), false, tag + (s.action == "pick" ? " lift" : " retreat"));
     go(s.back, true, tag + " back");
   }
   action = -1;
