@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -25,6 +26,9 @@ namespace {
 // a scene seed tried: skipped (solvable at once) or an episode
 struct Trial {
   bool skipped = false;
+  // the generator could not make the seed's scene (the cluster generator gives up after 200
+  // attempts for some seeds): skipped like a solvable one, counted apart
+  std::string unplaceable;
   EpisodeRecord record;
 };
 
@@ -80,11 +84,19 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
           seed = next_seed++;
         }
         const auto t_scene = std::chrono::steady_clock::now();
-        const scene::Scene start = sim::GenerateScene(o.generator, o.blocks, seed, generator);
-        PushEpisode episode(oracle, *pusher, o.max_pushes, seed);
         Trial trial;
         trial.record.seed = seed;
-        if (episode.initialize(start) == StepStatus::SOLVED) {
+        std::optional<scene::Scene> start;
+        try {
+          start = sim::GenerateScene(o.generator, o.blocks, seed, generator);
+        } catch (const Error& e) {
+          trial.skipped = true;
+          trial.unplaceable = e.what();
+        }
+        PushEpisode episode(oracle, *pusher, o.max_pushes, seed);
+        if (!start) {
+          // nothing to run
+        } else if (episode.initialize(*start) == StepStatus::SOLVED) {
           trial.skipped = true;
         } else {
           episode.run();
@@ -113,9 +125,14 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   // the first `scenes` unsolvable seeds in seed order
   std::vector<EpisodeRecord> kept;
   int skipped = 0;
+  std::vector<uint64_t> unplaceable;
+  std::string first_unplaceable;
   for (const auto& [seed, t] : trials) {
     if (static_cast<int>(kept.size()) >= o.scenes) break;
-    if (t.skipped) {
+    if (!t.unplaceable.empty()) {
+      if (unplaceable.empty()) first_unplaceable = t.unplaceable;
+      unplaceable.push_back(seed);
+    } else if (t.skipped) {
       ++skipped;
     } else {
       kept.push_back(t.record);
@@ -123,7 +140,10 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   }
   if (static_cast<int>(kept.size()) < o.scenes) {
     throw Error("eval-pusher: only " + std::to_string(kept.size()) + " unsolvable scenes among " +
-                std::to_string(max_seeds) + " seeds from " + std::to_string(o.seed));
+                std::to_string(max_seeds) + " seeds from " + std::to_string(o.seed) +
+                (unplaceable.empty() ? std::string()
+                                     : " (" + std::to_string(unplaceable.size()) + " could not be made; the first: " +
+                                           first_unplaceable + ")"));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   int made = 0, invalid = 0, pushes_made = 0;
@@ -152,6 +172,8 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
   j["wall_capped_transits"] = push::WallCappedTransits() - transits_capped_before;
   j["scenes"] = o.scenes;
   j["skipped_solvable"] = skipped;
+  // seeds whose scene the generator could not make, skipped (the next seed is drawn instead)
+  j["unplaceable_seeds"] = unplaceable;
   j["made_solvable"] = made;
   j["made_solvable_fraction"] = static_cast<double>(made) / o.scenes;
   j["mean_pushes"] = made > 0 ? static_cast<double>(pushes_made) / made : 0.0;

@@ -60,10 +60,12 @@ PushEnv::PushEnv(std::shared_ptr<const PushEnvShared> shared)
     : shared_(std::move(shared)), solver_(*shared_->model, *shared_->files, shared_->tamp, shared_->motion) {
   oracle_ = std::make_unique<PushOracle>(shared_->model, shared_->push, shared_->motion, shared_->observation, solver_,
                                          shared_->config.reward);
-  const StartSource& first = shared_->config.starts.front();
-  set_scene(!shared_->scenes.empty() ? shared_->scenes.front().scene
-                                     : sim::GenerateScene(first.generator, first.blocks.front(), 0,
-                                                          shared_->source_generators.front()));
+  // until the first reset: the first dataset scene, or the empty bin (a generator may not be able
+  // to make every seed's scene)
+  scene::Scene empty;
+  empty.walls = scene::MakeWalls(empty.bin);
+  empty.plate = scene::MakeDefaultPlate();
+  set_scene(!shared_->scenes.empty() ? shared_->scenes.front().scene : empty);
 }
 
 PushEnv::~PushEnv() = default;
@@ -102,11 +104,26 @@ scene::Scene PushEnv::DrawStart(const DatasetScene** from, int* source) {
   return sim::GenerateScene(s.generator, d.blocks, d.seed, shared_->source_generators[static_cast<size_t>(d.source)]);
 }
 
+std::optional<scene::Scene> PushEnv::TryDrawStart(const DatasetScene** from, int* source) {
+  try {
+    return DrawStart(from, source);
+  } catch (const Error& e) {
+    // a generator that cannot place its cubes for a drawn seed (the cluster generator gives up after
+    // 200 attempts for some seeds): that draw makes no start, the next one is drawn
+    if (*source < 0 || shared_->config.starts[static_cast<size_t>(*source)].generator.empty()) throw;
+    ++unplaceable_starts_;
+    last_unplaceable_ = e.what();
+    return std::nullopt;
+  }
+}
+
 void PushEnv::reset() {
   for (int draw = 0; draw < kMaxStartDraws; ++draw) {
     const DatasetScene* from = nullptr;
     int source = -1;
-    const scene::Scene start = DrawStart(&from, &source);
+    const std::optional<scene::Scene> drawn = TryDrawStart(&from, &source);
+    if (!drawn) continue;
+    const scene::Scene& start = *drawn;
     if (shared_->config.skip_solvable_starts && oracle_->Solve(start).solved()) {
       ++skipped_starts_;
       continue;
@@ -117,6 +134,10 @@ void PushEnv::reset() {
     last_ = PushOutcome{};
     set_scene(start);
     return;
+  }
+  if (!last_unplaceable_.empty()) {
+    throw Error("push env: " + std::to_string(kMaxStartDraws) + " start scenes drawn in a row were solvable or could not be made (" +
+                std::to_string(unplaceable_starts_) + " could not be made so far; the last: " + last_unplaceable_ + ")");
   }
   throw Error("push env: " + std::to_string(kMaxStartDraws) + " start scenes drawn in a row were all solvable; " +
               (shared_->config.starts.size() > 1 ? std::string("the start sources make no unsolvable scene")
@@ -160,6 +181,7 @@ std::string PushEnv::save_state() const {
   j["rng"] = rng.str();
   j["pushes"] = pushes_;
   j["skipped_starts"] = skipped_starts_;
+  j["unplaceable_starts"] = unplaceable_starts_;
   j["scene"] = scene::ToJson(scene_);
   j["start"] = start_ ? static_cast<int64_t>(start_ - shared_->scenes.data()) : -1;
   j["generated_seed"] = generated_seed_;
@@ -185,6 +207,8 @@ void PushEnv::load_state(const std::string& state) {
       throw Error("push env state: start source out of range");
     }
     skipped_starts_ = j.at("skipped_starts").get<int>();
+    // states saved before unplaceable draws were counted have none
+    unplaceable_starts_ = j.value("unplaceable_starts", 0);
     last_ = PushOutcome{};
   } catch (const nlohmann::json::exception& e) {
     throw Error(std::string("push env state is corrupt: ") + e.what());

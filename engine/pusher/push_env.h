@@ -7,6 +7,7 @@
 // otherwise; truncated after max_pushes. starts: drawn from datasets, or generated from drawn seeds.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -64,6 +65,8 @@ class PushEnv : public rl::Env {
   const PushOutcome& last_outcome() const { return last_; }
   // start scenes drawn but skipped because the solver solved them
   int skipped_starts() const { return skipped_starts_; }
+  // generated starts whose generator could not place the cubes for the drawn seed (drawn again)
+  int unplaceable_starts() const { return unplaceable_starts_; }
   // the dataset scene the episode started from (null after reset_to or with a generator)
   const DatasetScene* start() const { return start_; }
   // with a generator: the seed of the episode's start scene (-1 otherwise)
@@ -77,6 +80,8 @@ class PushEnv : public rl::Env {
   void set_scene(const scene::Scene& scene);
   // the next start scene the generator draws: the dataset's, or a generated one
   scene::Scene DrawStart(const DatasetScene** from, int* source);
+  // DrawStart, or nothing when a generator source cannot make the drawn seed's scene
+  std::optional<scene::Scene> TryDrawStart(const DatasetScene** from, int* source);
 
   std::shared_ptr<const PushEnvShared> shared_;
   tamp::Solver solver_;
@@ -90,6 +95,8 @@ class PushEnv : public rl::Env {
   perception::Observation observation_;
   int pushes_ = 0;
   int skipped_starts_ = 0;
+  int unplaceable_starts_ = 0;
+  std::string last_unplaceable_;
   PushOutcome last_;
 };
 

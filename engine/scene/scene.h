@@ -59,6 +59,7 @@ struct PhysicsLeft {
   std::vector<std::pair<std::string, std::string>> leaning_on_wall;  // a tilted block against a wall
   std::vector<std::string> uprighted;  // set upright by the authors' rule before the settle
   bool settled = true;                 // every body came to rest
+  int restarts = 0;                    // fresh-world settles that moved a cube (a scene held only by contact history)
 };
 
 // how a scene was made, kept for reproducibility

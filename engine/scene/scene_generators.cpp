@@ -214,6 +214,12 @@ GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
     c.authors.fall_split_impulse_depth_m = authors.NonNegative("fall_split_impulse_depth_m");
     c.authors.upright_tilt_rad = authors.Positive("upright_tilt_rad");
     c.authors.settle_max_s = authors.NonNegative("settle_max_s");
+    // optional: configs from before the restart check keep loading (with the defaults)
+    if (authors.Has("restart_settles")) c.authors.restart_settles = static_cast<int>(authors.Integer("restart_settles"));
+    if (c.authors.restart_settles < 0 || c.authors.restart_settles > 10) {
+      throw FieldError(source, "authors.restart_settles", "expected 0..10");
+    }
+    if (authors.Has("restart_tolerance_m")) c.authors.restart_tolerance_m = authors.Positive("restart_tolerance_m");
     if (c.authors.fall_s > 60 || c.authors.settle_max_s > 60) {
       throw FieldError(source, "authors", "fall_s and settle_max_s must be <= 60");
     }

@@ -54,6 +54,10 @@ struct GeneratorConfig {
     double upright_tilt_rad = 0.5;     // then a cube tilted this much or more is set upright where it lies
     // ours: then physics until every body rests (at most this long; 0: the scene as the fall left it)
     double settle_max_s = 3.0;
+    // settles again in a fresh world from the poses read back, until one moves no cube more than
+    // restart_tolerance_m (at most this many; 0: none)
+    int restart_settles = 3;
+    double restart_tolerance_m = 0.0005;
   } authors;
 };
 

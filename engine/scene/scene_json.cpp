@@ -71,6 +71,8 @@ json ProvenanceToJson(const Provenance& p) {
     out["physics_left"] = {{"touching", PairsToJson(l.touching)},     {"tilted", l.tilted},
                            {"resting_on", PairsToJson(l.resting_on)}, {"leaning_on_wall", PairsToJson(l.leaning_on_wall)},
                            {"uprighted", l.uprighted},                {"settled", l.settled}};
+    // written only when a restart moved a cube, so the other scenes' files stay as they were
+    if (l.restarts > 0) out["physics_left"]["restarts"] = l.restarts;
   }
   return out;
 }
@@ -105,6 +107,8 @@ PhysicsLeft ReadPhysicsLeft(const JsonReader& r) {
   l.leaning_on_wall = ReadPairs(r, "leaning_on_wall");
   l.uprighted = ReadNames(r, "uprighted");
   l.settled = r.Bool("settled");
+  if (r.Has("restarts")) l.restarts = static_cast<int>(r.Integer("restarts"));
+  if (l.restarts < 0) throw FieldError(r.source(), r.Child("restarts"), "expected a count >= 0");
   return l;
 }
 

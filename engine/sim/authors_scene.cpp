@@ -1,5 +1,6 @@
 #include "engine/sim/authors_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/common/error.h"
@@ -44,6 +45,25 @@ scene::Scene GenerateAuthors(int num_blocks, std::uint64_t seed, const scene::Ge
     left.settled = world.Settle(c.authors.settle_max_s).settled;
     world.ReadBack(s);
     for (scene::Box& b : s.blocks) b = CanonicalCubeFrame(b);
+    // a restart: a fresh world from the poses read back (what every later user of the scene builds)
+    // holds what a settled world held only if nothing in it leans on contact history; settled again
+    // until a restart moves nothing
+    for (int round = 0; round < c.authors.restart_settles; ++round) {
+      scene::Scene after = s;
+      World fresh(s, nullptr);
+      const bool settled = fresh.Settle(c.authors.settle_max_s).settled;
+      fresh.ReadBack(after);
+      double moved_m = 0.0;
+      for (size_t i = 0; i < after.blocks.size(); ++i) {
+        after.blocks[i] = CanonicalCubeFrame(after.blocks[i]);
+        moved_m = std::max(moved_m, (after.blocks[i].p_WB - s.blocks[i].p_WB).norm());
+      }
+      // a scene a restart leaves in place is kept as it was (the restart's own sub-millimetre drop is not taken)
+      if (moved_m < c.authors.restart_tolerance_m) break;
+      s = std::move(after);
+      left.settled = settled;
+      ++left.restarts;
+    }
   }
 
   const scene::PhysicsLeft census = Census(s);

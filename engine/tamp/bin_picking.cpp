@@ -14,6 +14,7 @@
 #include "engine/common/json_reader.h"
 #include "engine/motion/cartesian_path.h"
 #include "engine/scene/scene_generators.h"
+#include "engine/scene/support.h"
 #include "engine/sim/scene_census.h"
 
 namespace pushtamp::tamp {
@@ -132,6 +133,25 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
   r.kind = Value::Kind::kRegion;
   r.name = "plate";
   plate_ = Make(r);
+
+  // the support test: the cubes beside a cube that does not stand on what is under it
+  held_up_by_.resize(scene_.blocks.size());
+  if (config_.support_test) {
+    scene::SupportSettings support;
+    support.margin_m = config_.support_margin_m;
+    for (size_t i = 0; i < scene_.blocks.size(); ++i) {
+      held_up_by_[i] = scene::HeldUpBy(scene_.blocks, static_cast<int>(i), support);
+      if (held_up_by_[i].empty()) continue;
+      std::string note = scene_.blocks[i].name + " does not stand on what is under it: held up by";
+      for (int j : held_up_by_[i]) note += " " + scene_.blocks[j].name;
+      notes_.push_back(note + ", which wait until it is picked");
+    }
+  }
+}
+
+bool BinPickingStreams::HoldsUp(int block, int other) const {
+  const std::vector<int>& by = held_up_by_[other];
+  return std::find(by.begin(), by.end(), block) != by.end();
 }
 
 BinPickingStreams::~BinPickingStreams() = default;
@@ -471,6 +491,10 @@ StreamRegistry BinPickingStreams::Registry() {
   r["test-cfree-approach"] = {[this](const std::vector<ValuePtr>& in) {
                                 return TestGenerator([this, in] {
                                   if (in[0]->block == in[3]->block) return true;
+                                  // the support test: a cube held up by the picked one falls when it goes
+                                  if (AtInitialPose(*in[1]) && AtInitialPose(*in[4]) && HoldsUp(in[0]->block, in[3]->block)) {
+                                    return false;
+                                  }
                                   // one test for pick and place: the closing sweep at every pose
                                   // (on the plate the slots are far enough apart for it)
                                   auto f = approach_footprints_.find({in[1], in[2]});

@@ -102,6 +102,8 @@ class BinPickingStreams {
   // the peel's offset in world at a pose
   static Eigen::Vector2d PeelInWorld(const Eigen::Isometry3d& X_WB, const Eigen::Vector2d& peel_B_m);
   bool AtInitialPose(const Value& pose) const;
+  // true when `block` may hold `other` up at their initial poses (the support test)
+  bool HoldsUp(int block, int other) const;
   // the grasps of a block in batches: the four centred ones, the other offsets, the other yaws;
   // with grasp_prune_dominated the dominated grasps are left out
   std::unique_ptr<Generator> GraspGenerator(const ValuePtr& block);
@@ -144,6 +146,8 @@ class BinPickingStreams {
   std::vector<PadBox> gripper_;
   std::vector<PadBox> hand_;  // the gripper's other box shapes (the hand), above obstacle_height_m in a grasp
   std::vector<ValuePtr> blocks_, poses_;
+  // per block: the cubes that may hold it up at the initial poses (TampConfig::support_test)
+  std::vector<std::vector<int>> held_up_by_;
   ValuePtr plate_;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };

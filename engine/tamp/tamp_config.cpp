@@ -82,6 +82,9 @@ TampConfig LoadTampConfig(const std::filesystem::path& path) {
   if (c.lift_press_gap_m > 0.0 && c.peel_distance_m > 0.0 && c.peel_distance_m <= c.lift_press_gap_m) {
     throw FieldError(source, "peel_distance_m", "must exceed lift_press_gap_m (a peel must open the gap the lift needs)");
   }
+  // optional: files from before the support test keep loading (with the defaults above)
+  if (r.Has("support_test")) c.support_test = r.Bool("support_test");
+  if (r.Has("support_margin_m")) c.support_margin_m = r.NonNegative("support_margin_m");
   c.ik_attempts = static_cast<int>(r.Integer("ik_attempts"));
   if (c.ik_attempts < 1) throw FieldError(source, "ik_attempts", "must be >= 1");
   c.ik_seed = static_cast<unsigned>(r.Integer("ik_seed"));

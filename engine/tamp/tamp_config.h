@@ -57,6 +57,11 @@ struct TampConfig {
   // (the grasp's peel, tested against the other cubes and the walls). 0 turns the rule off
   double lift_press_gap_m = 0.0005;
   double peel_distance_m = 0.002;
+  // the support test: a cube whose centre is not over where it touches the floor and the cubes
+  // under it (at least support_margin_m inside) is held up by a cube beside it (scene/support.h),
+  // and no cube it touches is picked while it is still in the bin (it would fall: docs/tamp.md)
+  bool support_test = true;
+  double support_margin_m = 0.002;
   int ik_attempts = 20;
   unsigned ik_seed = 1;
   // ik solutions per (pose, grasp), one per call: the first seeded at home, the others from

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/error.h"
+#include "engine/scene/scene_generators.h"
 #include "tests/pusher/pusher_fixture.h"
 
 namespace pushtamp::pusher {
@@ -57,6 +58,23 @@ TEST(EvaluatePusher, WritesEpisodesAndSummaryThatAgree) {
   EXPECT_EQ(summary["scenes"], 3);
   // no push transit was cut by the wall-clock safety cap: every Valid_i was the check budget's
   EXPECT_EQ(r["wall_capped_transits"], 0);
+}
+
+// a seed whose scene the generator cannot make is skipped and named, and the next seed runs in its
+// place (the seeds' validation once died on 8-cube cluster seed 2000016)
+TEST(EvaluatePusher, ASeedTheGeneratorCannotMakeIsSkippedAndNamed) {
+  EvaluationOptions o = Small(1);
+  o.generator = "cluster";
+  o.blocks = 8;
+  o.scenes = 1;
+  o.max_pushes = 1;
+  o.seed = 2000016;
+  EXPECT_THROW(scene::GenerateCluster(8, 2000016, scene::DefaultGeneratorConfig()), Error);
+  std::vector<EpisodeRecord> records;
+  const nlohmann::json r = EvaluatePusher(o, &records);
+  EXPECT_EQ(r["unplaceable_seeds"], nlohmann::json::array({2000016}));
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_GT(records[0].seed, 2000016u);
 }
 
 TEST(EvaluatePusher, BadOptionsAreErrors) {

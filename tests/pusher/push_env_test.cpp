@@ -218,5 +218,33 @@ TEST(PushEnvConfig, GeneratedStartsAreUnsolvableAndFollowTheSeed) {
   EXPECT_EQ(scene::ToJson(b.scene()).dump(), scene::ToJson(a.scene()).dump());
 }
 
+// a generator that cannot place its cubes for a drawn seed makes no start: the draw is counted and
+// another is drawn (training once died on a cluster seed that gave up after 200 attempts)
+TEST(PushEnvConfig, AStartTheGeneratorCannotMakeIsDrawnAgainAndCounted) {
+  const fs::path dir = testing_support::ProcessTempDir("pushtamp_push_env_test_");
+  StartSource interlocks;
+  interlocks.datasets = {testing::WriteDataset(dir / "interlock.jsonl", {testing::Interlock2x2()}).string()};
+  StartSource cramped;  // 8 cubes in a 6 cm square: no seed places them
+  cramped.generator = "uniform";
+  cramped.blocks = {8};
+  cramped.region_m = 0.06;
+  PushEnvConfig c;
+  c.starts = {interlocks, cramped};
+  PushEnv env(PushEnvShared::Load(c));
+  for (int i = 0; i < 10; ++i) env.reset();
+  EXPECT_GT(env.unplaceable_starts(), 0);
+  EXPECT_EQ(env.start_source(), 0);
+  // the count survives a saved state
+  PushEnv other(PushEnvShared::Load(c));
+  other.load_state(env.save_state());
+  EXPECT_EQ(other.unplaceable_starts(), env.unplaceable_starts());
+  // a source that never makes a scene is named, not reported as solvable
+  c.starts = {cramped};
+  PushEnv only(PushEnvShared::Load(c));
+  const std::string error = testing_support::ErrorOf([&] { only.seed(1); });
+  EXPECT_NE(error.find("could not be made"), std::string::npos) << error;
+  EXPECT_NE(error.find("uniform generator"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace pushtamp::pusher

@@ -1,1 +1,1 @@
-pushtamp_add_test(test_scene SOURCES scene_test.cpp scene_json_test.cpp scene_generators_test.cpp demo_config_test.cpp LIBS pushtamp_scene)
+pushtamp_add_test(test_scene SOURCES scene_test.cpp scene_json_test.cpp scene_generators_test.cpp demo_config_test.cpp support_test.cpp LIBS pushtamp_scene)

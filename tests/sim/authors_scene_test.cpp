@@ -1,5 +1,6 @@
 #include "engine/sim/authors_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include "engine/scene/scene_json.h"
 #include "engine/sim/dropped_scene.h"
 #include "engine/sim/scene_census.h"
+#include "engine/sim/world.h"
 
 namespace pushtamp::sim {
 namespace {
@@ -90,6 +92,38 @@ TEST(AuthorsScene, BulletsDefaultDepenetrationFlingsOverlappingCubesOutOfTheBin)
     }
   }
   EXPECT_GT(farthest_m, 0.25);
+}
+
+// the largest move of any cube over 2 s of physics in a fresh world built from the scene
+double LargestMoveInAFreshWorld_m(const scene::Scene& s) {
+  World world(s, nullptr);
+  world.Step(480);
+  scene::Scene after = s;
+  world.ReadBack(after);
+  double moved_m = 0.0;
+  for (size_t i = 0; i < s.blocks.size(); ++i) moved_m = std::max(moved_m, (after.blocks[i].p_WB - s.blocks[i].p_WB).norm());
+  return moved_m;
+}
+
+// 5 cubes seed 7 settled with block_4 on block_0, its centre beyond block_0's edge, pressed against
+// block_2: it stood in the world that settled it and fell (58 mm) in every world built from the
+// poses, so every plan on it failed. the restart settles it again in a fresh world: what the scene
+// holds stays where it is when loaded
+TEST(AuthorsScene, AScenesCubesStayWhereTheyAreInAFreshWorld) {
+  const scene::Scene s = GenerateAuthors(5, 7, AuthorsConfig());
+  ASSERT_TRUE(s.provenance.physics_left);
+  EXPECT_GE(s.provenance.physics_left->restarts, 1);
+  EXPECT_LT(LargestMoveInAFreshWorld_m(s), 0.001);
+  scene::GeneratorConfig no_restart = AuthorsConfig();
+  no_restart.authors.restart_settles = 0;
+  const scene::Scene held_by_history = GenerateAuthors(5, 7, no_restart);
+  EXPECT_EQ(held_by_history.provenance.physics_left->restarts, 0);
+  EXPECT_GT(LargestMoveInAFreshWorld_m(held_by_history), 0.01);
+  // a scene a restart leaves in place is the scene as settled (the restart's drop not taken)
+  EXPECT_EQ(scene::ToJson(GenerateAuthors(5, 8, AuthorsConfig())).dump(), scene::ToJson(GenerateAuthors(5, 8, no_restart)).dump());
+  // the count round-trips through the file
+  EXPECT_EQ(scene::FromJson(scene::ToJson(s), "s.json").provenance.physics_left->restarts,
+            s.provenance.physics_left->restarts);
 }
 
 TEST(AuthorsScene, ABadCountIsRefused) {

@@ -249,5 +249,32 @@ TEST(BinPicking, TheHandAboveTheFingersMeetsACubeStandingOnAnother) {
   EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, 1, 0.0, 0.0), stacked));
 }
 
+// block_1 on block_2 with its centre 5 mm beyond block_2's edge, pressed against block_0 beside it
+// on block_2 (scene/support.h: block_0 holds it up): no pick of block_0 passes the approach test
+// against block_1 while block_1 is in the bin, so block_1 goes first; without the support test
+// some do (block_1 would fall when block_0 leaves: 5 cubes seed 7, docs/tamp.md)
+TEST(BinPicking, ACubeHeldUpByItsNeighbourGoesBeforeIt) {
+  const double z = 0.075;
+  scene::Box beside = GraspTestCube(0, 0.48, 0.0);
+  beside.p_WB.z() = z;
+  scene::Box overhanging = GraspTestCube(1, 0.53, 0.0);
+  overhanging.p_WB.z() = z;
+  const scene::Scene s = GraspTestScene({beside, overhanging, GraspTestCube(2, 0.50, 0.0)});
+  const auto streams = GraspTestStreams(s, DefaultTampConfig());
+  const std::vector<ValuePtr> grasps = YieldedGrasps(*streams, "block_0");
+  ASSERT_FALSE(grasps.empty());
+  for (const ValuePtr& g : grasps) EXPECT_FALSE(ApproachStreamHolds(*streams, g));
+  TampConfig off = DefaultTampConfig();
+  off.support_test = false;
+  const auto without = GraspTestStreams(s, off);
+  int holding = 0;
+  for (const ValuePtr& g : YieldedGrasps(*without, "block_0")) holding += ApproachStreamHolds(*without, g);
+  EXPECT_GT(holding, 0);
+  // the solve says why
+  bool noted = false;
+  for (const std::string& n : streams->notes()) noted |= n.find("block_1 does not stand on what is under it: held up by block_0") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 }  // namespace
 }  // namespace pushtamp::tamp

@@ -85,5 +85,14 @@ TEST(TampConfig, TheLiftRulesSettingsAreOptionalAndAPeelShorterThanTheGapIsRefus
   EXPECT_DOUBLE_EQ(LoadTampConfig(AssetPath("config/tamp-authors.json")).lift_press_gap_m, 0.0);
 }
 
+TEST(TampConfig, TheSupportTestsSettingsAreOptionalAndTheAuthorsSolverHasNone) {
+  EXPECT_TRUE(DefaultTampConfig().support_test);
+  EXPECT_DOUBLE_EQ(DefaultTampConfig().support_margin_m, 0.002);
+  for (const std::string key : {"support_test", "support_margin_m"}) EXPECT_EQ(TampConfigError(TampJsonWith(key, nullptr)), "") << key;
+  EXPECT_NE(TampConfigError(TampJsonWith("support_margin_m", -0.001)).find("support_margin_m"), std::string::npos);
+  EXPECT_NE(TampConfigError(TampJsonWith("support_test", 1)).find("support_test"), std::string::npos);
+  EXPECT_FALSE(LoadTampConfig(AssetPath("config/tamp-authors.json")).support_test);
+}
+
 }  // namespace
 }  // namespace pushtamp::tamp
