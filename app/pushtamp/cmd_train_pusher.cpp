@@ -1,9 +1,17 @@
 // pushtamp train-pusher: ppo on the push env, the solver's verdict as reward (paper sec. iii-d)
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/pushtamp/cli_output.h"
 #include "app/pushtamp/commands.h"
+#include "engine/common/assets.h"
+#include "engine/common/error.h"
 #include "engine/distributed/group.h"
 #include "engine/pusher/training.h"
 
@@ -57,9 +65,46 @@ void Run(const TrainArgs& a) {
   }
 }
 
+struct PlotArgs {
+  std::vector<std::string> runs;  // LABEL=metrics.csv or metrics.csv
+  std::string config, out, title = "pusher training";
+};
+
+void RunPlot(const PlotArgs& a) {
+  // the rewards that turn a window's return into its invalid pushes: the training config's
+  const std::filesystem::path config = a.config.empty() ? AssetPath("config/pusher.json") : std::filesystem::path(a.config);
+  std::ifstream in(config);
+  if (!in) throw FileError(config.string(), "cannot read the training config");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw FileError(config.string(), std::string("not json: ") + e.what());
+  }
+  const nlohmann::json env = j.value("env", nlohmann::json::object());
+  std::vector<pusher::LabelledMetrics> runs;
+  for (const std::string& r : a.runs) {
+    const size_t eq = r.find('=');
+    runs.push_back(eq == std::string::npos ? pusher::LabelledMetrics{"", r}
+                                           : pusher::LabelledMetrics{r.substr(0, eq), r.substr(eq + 1)});
+  }
+  pusher::PlotPusherRuns(runs, a.out, env.value("invalid_reward", -2.0), env.value("solved_reward", 10.0), a.title);
+  std::printf("%s\n", a.out.c_str());
+}
+
 }  // namespace
 
 void RegisterTrainPusherCommand(CLI::App& app) {
+  auto plot_args = std::make_shared<PlotArgs>();
+  CLI::App* plot = app.add_subcommand("plot-curves", "the fig. 7 learning curves of several training runs in one plot "
+                                                     "(e.g. every seed of scripts/make_pusher_model --seeds)");
+  plot->add_option("runs", plot_args->runs, "metrics.csv files of train-pusher runs, each as LABEL=FILE or FILE (at most 6)")
+      ->required();
+  plot->add_option("--config", plot_args->config, "the runs' training config, for its rewards (default assets/config/pusher.json)");
+  plot->add_option("--title", plot_args->title, "title of the first panel");
+  plot->add_option("--out", plot_args->out, "png to write")->required();
+  plot->callback([plot_args] { RunPlot(*plot_args); });
+
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand("train-pusher", "train the pusher with ppo on the solver's reward (under mpirun: "
                                                      "rollouts on every rank, one update on rank 0)");

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 
@@ -87,34 +88,52 @@ double InvalidPushesPerEpisode(double mean_return, double success_rate, double i
 
 }  // namespace
 
-void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double invalid_reward, double solved_reward,
-                      const std::string& title) {
-  const Csv csv = ReadCsv(metrics_csv);
-  const int step = csv.Column("global_step", metrics_csv.string());
-  const int ret = csv.Column("mean_return", metrics_csv.string());
-  const int success = csv.Column("success_rate", metrics_csv.string());
-  const int window = csv.Column("window_episodes", metrics_csv.string());
-  plot::Series returns{"mean episode return", {}, {}, {}, {}, plot::Colour::kBlue};
-  plot::Series invalid{"invalid pushes per episode", {}, {}, {}, {}, plot::Colour::kRed};
-  plot::Series solvable{"made solvable", {}, {}, {}, {}, plot::Colour::kGreen};
-  for (const std::vector<double>& r : csv.rows) {
-    if (r[static_cast<size_t>(window)] < 1) continue;
-    const double x = r[static_cast<size_t>(step)];
-    returns.x.push_back(x);
-    returns.y.push_back(r[static_cast<size_t>(ret)]);
-    invalid.x.push_back(x);
-    invalid.y.push_back(InvalidPushesPerEpisode(r[static_cast<size_t>(ret)], r[static_cast<size_t>(success)],
-                                                invalid_reward, solved_reward));
-    solvable.x.push_back(x);
-    solvable.y.push_back(r[static_cast<size_t>(success)]);
+void PlotPusherRuns(const std::vector<LabelledMetrics>& runs, const fs::path& png, double invalid_reward,
+                    double solved_reward, const std::string& title) {
+  const plot::Colour colours[] = {plot::Colour::kBlue, plot::Colour::kRed,    plot::Colour::kGreen,
+                                  plot::Colour::kOrange, plot::Colour::kPurple, plot::Colour::kGrey};
+  if (runs.empty() || runs.size() > std::size(colours)) {
+    throw Error("plot-curves: expected 1 to " + std::to_string(std::size(colours)) + " runs, got " + std::to_string(runs.size()));
   }
-  plot::Panel a{title + ": mean episode return", "environment steps", "return (window)", {returns}};
-  plot::Panel b{"invalid pushes per episode", "environment steps", "invalid pushes (window)", {invalid}};
-  plot::Panel c{"made solvable", "environment steps", "fraction of episodes (window)", {solvable}};
-  a.legend = b.legend = c.legend = false;
+  plot::Panel a{title + ": mean episode return", "environment steps", "return (window)", {}};
+  plot::Panel b{"invalid pushes per episode", "environment steps", "invalid pushes (window)", {}};
+  plot::Panel c{"made solvable", "environment steps", "fraction of episodes (window)", {}};
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const fs::path& metrics_csv = runs[k].metrics_csv;
+    const Csv csv = ReadCsv(metrics_csv);
+    const int step = csv.Column("global_step", metrics_csv.string());
+    const int ret = csv.Column("mean_return", metrics_csv.string());
+    const int success = csv.Column("success_rate", metrics_csv.string());
+    const int window = csv.Column("window_episodes", metrics_csv.string());
+    // one legend, on the first panel
+    plot::Series returns{runs[k].label, {}, {}, {}, {}, colours[k]};
+    plot::Series invalid{"", {}, {}, {}, {}, colours[k]};
+    plot::Series solvable{"", {}, {}, {}, {}, colours[k]};
+    for (const std::vector<double>& r : csv.rows) {
+      if (r[static_cast<size_t>(window)] < 1) continue;
+      const double x = r[static_cast<size_t>(step)];
+      returns.x.push_back(x);
+      returns.y.push_back(r[static_cast<size_t>(ret)]);
+      invalid.x.push_back(x);
+      invalid.y.push_back(InvalidPushesPerEpisode(r[static_cast<size_t>(ret)], r[static_cast<size_t>(success)],
+                                                  invalid_reward, solved_reward));
+      solvable.x.push_back(x);
+      solvable.y.push_back(r[static_cast<size_t>(success)]);
+    }
+    a.series.push_back(std::move(returns));
+    b.series.push_back(std::move(invalid));
+    c.series.push_back(std::move(solvable));
+  }
+  a.legend = runs.size() > 1 && !runs.front().label.empty();
+  b.legend = c.legend = false;
   c.y_lo = 0;
   c.y_hi = 1.02;
   plot::SavePng(png, {a, b, c}, 1, 900, 1100);
+}
+
+void PlotPusherCurves(const fs::path& metrics_csv, const fs::path& png, double invalid_reward, double solved_reward,
+                      const std::string& title) {
+  PlotPusherRuns({{"", metrics_csv}}, png, invalid_reward, solved_reward, title);
 }
 
 nlohmann::json TrainPusher(const TrainingOptions& o) {

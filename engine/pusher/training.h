@@ -7,6 +7,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,5 +37,15 @@ nlohmann::json TrainPusher(const TrainingOptions& options);
 // pushes per episode, and the made-solvable rate, against environment steps
 void PlotPusherCurves(const std::filesystem::path& metrics_csv, const std::filesystem::path& png,
                       double invalid_reward, double solved_reward, const std::string& title);
+
+// the same three curves for several runs in one plot (one colour per run, its label in the legend):
+// the training seeds of one recipe side by side (scripts/make_pusher_model --seeds). throws
+// pushtamp::Error naming a file that is missing or lacks a column, or for more than 6 runs
+struct LabelledMetrics {
+  std::string label;
+  std::filesystem::path metrics_csv;
+};
+void PlotPusherRuns(const std::vector<LabelledMetrics>& runs, const std::filesystem::path& png, double invalid_reward,
+                    double solved_reward, const std::string& title);
 
 }  // namespace pushtamp::pusher

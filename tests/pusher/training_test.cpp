@@ -60,6 +60,23 @@ TEST(TrainPusher, ShortRunWritesMetricsCurvesCheckpointAndPolicy) {
   EXPECT_EQ(rows, 2);
 }
 
+// several runs in one plot (make_pusher_model's seeds.png): written for up to six, refused beyond,
+// and a missing metrics file is named
+TEST(TrainPusher, SeveralRunsCurvesGoInOnePlot) {
+  const fs::path dir = Dir("runs");
+  const fs::path metrics = dir / "metrics.csv";
+  std::ofstream(metrics) << "update,global_step,episodes,window_episodes,mean_return,mean_length,success_rate\n"
+                         << "1,100,10,10,-1.0,5.0,0.5\n2,200,20,20,4.0,3.0,0.8\n";
+  const fs::path png = dir / "seeds.png";
+  PlotPusherRuns({{"seed-1", metrics}, {"seed-2", metrics}}, png, -2.0, 10.0, "two seeds");
+  EXPECT_GT(fs::file_size(png), 1000u);
+  EXPECT_THROW(PlotPusherRuns(std::vector<LabelledMetrics>(7, {"s", metrics}), dir / "seven.png", -2.0, 10.0, "t"), Error);
+  const std::string missing = testing_support::ErrorOf(
+      [&] { PlotPusherRuns({{"seed-1", metrics}, {"seed-2", dir / "none.csv"}}, dir / "x.png", -2.0, 10.0, "t"); });
+  EXPECT_NE(missing.find("none.csv"), std::string::npos) << missing;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST(TrainPusher, SnapshotsAreTakenAtEveryMultipleOfTheirInterval) {
   // 2 updates of 10 steps; a snapshot every 10 steps: one after each update, the last = policy.pt
   const fs::path dir = Dir("snapshots");
