@@ -366,6 +366,10 @@ double PhysicalArm::BlockWidthAcrossPads(const std::string& block) const {
     if (b.name == block) box = &b;
   }
   if (!box) throw Error("execute: no cube named '" + block + "'");
+  if (!box->is_box()) {
+    throw Error("execute: block '" + block + "' is a " + scene::ShapeKindName(box->shape.kind) +
+                "; the hand's width across the pads is known for boxes only");
+  }
   // the box turns into line with the pads: its extent along the face axis nearest the closing
   // axis (the tool's y)
   const Eigen::Vector3d y_W = ToolPose().linear().col(1);

@@ -408,6 +408,14 @@ scene::Scene SceneFromCubes(const scene::Scene& like_scene, const std::vector<Cu
 SceneEstimate EstimateScene(const cv::Mat& depth, const render::Camera& camera, const scene::Scene& like_scene,
                             const scene::Box& block, const DepthObservationOptions& observation,
                             const CubeEstimatorConfig& config) {
+  // it fits squares of one cube's edge: a scene of other shapes would come out as cubes
+  if (!block.is_box()) throw Error("cube estimator: the block it fits is a " + std::string(scene::ShapeKindName(block.shape.kind)) + ", it fits cubes only");
+  for (const scene::Box& b : like_scene.blocks) {
+    if (!b.is_box()) {
+      throw Error("cube estimator: block '" + b.name + "' is a " + scene::ShapeKindName(b.shape.kind) +
+                  "; it estimates scenes of cubes only");
+    }
+  }
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   SceneEstimate out;

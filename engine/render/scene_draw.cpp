@@ -1,6 +1,7 @@
 #include "engine/render/scene_draw.h"
 
 #include "engine/common/error.h"
+#include "engine/scene/shape_mesh.h"
 
 namespace pushtamp::render {
 
@@ -33,6 +34,30 @@ DrawItem ShapeDrawItem(Renderer& renderer, const robot::Shape& shape, const Eige
     case robot::Shape::Kind::kMesh:
       // the scale is baked into the cached mesh so normals stay right
       item.mesh = renderer.MeshFromFile(shape.mesh_path, shape.mesh_scale.cast<float>());
+      break;
+  }
+  return item;
+}
+
+DrawItem ObjectDrawItem(Renderer& renderer, const scene::Box& object, const Eigen::Vector4f& rgba,
+                        std::uint32_t body_id) {
+  DrawItem item;
+  item.X_WM = object.X_WB();
+  item.rgba = rgba;
+  item.body_id = body_id;
+  switch (object.shape.kind) {
+    case scene::Shape::Kind::kBox:
+      item.mesh = renderer.unit_box();
+      item.scale_M = object.size_m.cast<float>();
+      break;
+    case scene::Shape::Kind::kCylinder:
+      item.mesh = renderer.unit_cylinder();
+      item.scale_M = Eigen::Vector3d(object.shape.radius_m, object.shape.radius_m, object.shape.length_m).cast<float>();
+      break;
+    case scene::Shape::Kind::kMesh:
+      // every part of the file, as it is (the parts' union is the true shape)
+      if (!object.shape.mesh) throw Error("render: object '" + object.name + "' is a mesh with no mesh read");
+      item.mesh = renderer.MeshFromFile(object.shape.mesh->file);
       break;
   }
   return item;
@@ -74,7 +99,7 @@ SceneDrawList BuildSceneDrawList(Renderer& renderer, const scene::Scene& scene, 
     for (const scene::Box& block : scene.blocks) {
       const std::uint32_t id = add_body(block.name);
       list.block_ids.push_back(id);
-      add_box(block, palette.block, id);
+      list.items.push_back(ObjectDrawItem(renderer, block, palette.block, id));
     }
   }
   if (options.plate && scene.plate.size_m.minCoeff() > 0.0) {

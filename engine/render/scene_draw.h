@@ -51,6 +51,11 @@ struct ScenePalette {
 SceneDrawList BuildSceneDrawList(Renderer& renderer, const scene::Scene& scene,
                                  const SceneDrawOptions& options = {}, const ScenePalette& palette = {});
 
+// the draw item of one scene object in its true shape: a box, a cylinder, or its mesh file
+// (through the renderer's cache); throws pushtamp::Error for a mesh it cannot read
+DrawItem ObjectDrawItem(Renderer& renderer, const scene::Box& object, const Eigen::Vector4f& rgba,
+                        std::uint32_t body_id);
+
 // the draw item of one robot visual shape (mesh handle from the renderer)
 DrawItem ShapeDrawItem(Renderer& renderer, const robot::Shape& shape, const Eigen::Isometry3d& X_WL,
                        std::uint32_t body_id);

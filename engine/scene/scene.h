@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -10,13 +11,33 @@
 
 namespace pushtamp::scene {
 
-// version written to and required from scene json files
-inline constexpr int kSchemaVersion = 1;
+// scene json schema versions: 1 holds boxes only; 2 adds an optional "shape" to a block
+// (docs/objects.md). a scene of boxes only is written as version 1, so every build reads it
+inline constexpr int kSchemaVersion = 2;       // the newest version read
+inline constexpr int kBoxesSchemaVersion = 1;  // written when every object is a box
 
-// a rigid box: a wall, a block (cube) or the plate; its pose is the box centre in world.
-// the pose is kept as position + unit quaternion so json round trips are exact.
+struct ShapeMesh;  // a mesh's convex parts, engine/scene/shape_mesh.h
+
+// what a scene object is shaped like, in its own frame B
+struct Shape {
+  enum class Kind { kBox, kCylinder, kMesh };
+  Kind kind = Kind::kBox;  // a box's size is the object's size_m, centred on B's origin
+  double radius_m = 0.0;   // cylinder: its axis is B's z, centred on B's origin
+  double length_m = 0.0;
+  std::string mesh_file;                  // mesh: the path as the scene file gives it
+  std::shared_ptr<const ShapeMesh> mesh;  // mesh: what was read from it (frame B = the file's frame)
+};
+
+// "box", "cylinder", "mesh"
+const char* ShapeKindName(Shape::Kind kind);
+
+// a rigid object: a wall, a block (a cube, or any shape) or the plate; its pose is frame B in
+// world (a box's or cylinder's centre; a mesh's file frame). the pose is kept as position + unit
+// quaternion so json round trips are exact. the name stays Box: most objects are boxes, and
+// walls and the plate always are
 struct Box {
   std::string name;
+  // a box's size; for another shape its bounding box in B (SetCylinder / SetMesh keep it so)
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
   double mass_kg = 0.0;  // 0 = static
   double friction = 1.0;
@@ -33,7 +54,19 @@ struct Box {
     p_WB = X.translation();
     q_WB = Eigen::Quaterniond(X.rotation()).normalized();
   }
+  Shape shape;  // a box unless set
+  bool is_box() const { return shape.kind == Shape::Kind::kBox; }
 };
+
+// make an object a cylinder (size_m becomes its bounding box: 2r x 2r x length)
+void SetCylinder(Box& object, double radius_m, double length_m);
+// make an object a mesh read from mesh_file (size_m becomes the mesh's bounding box in B)
+void SetMesh(Box& object, const std::string& mesh_file, std::shared_ptr<const ShapeMesh> mesh);
+// the centre of the object's bounding box in B: zero but for a mesh whose file frame is off it
+Eigen::Vector3d BoundsCentre_B(const Box& object);
+// the lowest and highest world z of the object's true shape
+std::pair<double, double> HeightRange_W(const Box& object);
+
 
 // the bin's nominal geometry; the walls themselves are boxes that can move
 struct BinSpec {
@@ -91,7 +124,9 @@ bool FootprintInsideBin(const Box& box, const BinSpec& bin, double tolerance_m);
 // true if the box's footprint lies on the plate
 bool FootprintOnPlate(const Box& box, const Box& plate, double tolerance_m);
 
-// the four footprint corners (x, y) of a box in world
+// the four footprint corners (x, y) of a box in world: its B x-y rectangle (a box upright in
+// world). for another shape: the corners of the world x-y rectangle around its bounding box in
+// B, whatever its pose (a lying cylinder's too)
 std::array<Eigen::Vector2d, 4> FootprintCorners(const Box& box);
 
 }  // namespace pushtamp::scene

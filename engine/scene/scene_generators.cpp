@@ -151,7 +151,7 @@ GeneratorConfig LoadGeneratorConfig(const std::filesystem::path& path) {
   const std::string source = path.string();
   const json j = ParseJsonFile(source);
   const JsonReader root(j, "", source);
-  if (root.Integer("schema_version") != kSchemaVersion) {
+  if (root.Integer("schema_version") != 1) {
     throw FieldError(source, "schema_version", "unknown version");
   }
   GeneratorConfig c;

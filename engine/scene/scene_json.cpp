@@ -6,6 +6,7 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
+#include "engine/scene/shape_mesh.h"
 
 namespace pushtamp::scene {
 
@@ -17,12 +18,45 @@ json PoseToJson(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
   return {{"p_m", {p.x(), p.y(), p.z()}}, {"q_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
+// a box as version 1 writes it; another shape as {"kind": ...} in "shape" (version 2)
 json BoxToJson(const Box& b) {
-  return {{"name", b.name},
-          {"size_m", {b.size_m.x(), b.size_m.y(), b.size_m.z()}},
-          {"mass_kg", b.mass_kg},
-          {"friction", b.friction},
-          {"pose", PoseToJson(b.p_WB, b.q_WB)}};
+  json out = {{"name", b.name}};
+  switch (b.shape.kind) {
+    case Shape::Kind::kBox: out["size_m"] = {b.size_m.x(), b.size_m.y(), b.size_m.z()}; break;
+    case Shape::Kind::kCylinder:
+      out["shape"] = {{"kind", "cylinder"}, {"radius_m", b.shape.radius_m}, {"length_m", b.shape.length_m}};
+      break;
+    case Shape::Kind::kMesh: out["shape"] = {{"kind", "mesh"}, {"file", b.shape.mesh_file}}; break;
+  }
+  out["mass_kg"] = b.mass_kg;
+  out["friction"] = b.friction;
+  out["pose"] = PoseToJson(b.p_WB, b.q_WB);
+  return out;
+}
+
+// the "shape" of a version 2 object: kind box (size_m), cylinder (radius_m, length_m) or mesh (file)
+void ReadShape(const JsonReader& r, Box& b) {
+  const std::string kind = r.String("kind");
+  if (kind == "box") {
+    const Eigen::VectorXd size = r.Numbers("size_m", 3);
+    if ((size.array() <= 0.0).any()) throw FieldError(r.source(), r.Child("size_m"), "every size must be > 0");
+    b.shape = Shape{};
+    b.size_m = size;
+  } else if (kind == "cylinder") {
+    const double radius_m = r.Positive("radius_m");
+    SetCylinder(b, radius_m, r.Positive("length_m"));
+  } else if (kind == "mesh") {
+    const std::string file = r.String("file");
+    std::shared_ptr<const ShapeMesh> mesh;
+    try {
+      mesh = LoadShapeMesh(ResolveMeshFile(file, r.source()));
+    } catch (const Error& e) {
+      throw FieldError(r.source(), r.Child("file"), e.what());
+    }
+    SetMesh(b, file, std::move(mesh));
+  } else {
+    throw FieldError(r.source(), r.Child("kind"), "unknown shape '" + kind + "' (box, cylinder or mesh)");
+  }
 }
 
 void ReadPose(const JsonReader& r, Box& b) {
@@ -37,23 +71,33 @@ void ReadPose(const JsonReader& r, Box& b) {
   b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
 }
 
-Box ReadBox(const JsonReader& r) {
+Box ReadBox(const JsonReader& r, int version) {
   Box b;
   b.name = r.String("name");
-  const Eigen::VectorXd size = r.Numbers("size_m", 3);
-  if ((size.array() <= 0.0).any()) throw FieldError(r.source(), r.Child("size_m"), "every size must be > 0");
-  b.size_m = size;
+  if (r.Has("shape")) {
+    if (version < 2) {
+      throw FieldError(r.source(), r.Child("shape"), "a shape needs schema_version 2 (this file is version 1)");
+    }
+    if (r.Has("size_m")) {
+      throw FieldError(r.source(), r.Child("size_m"), "an object with a shape gives its size in the shape, not here");
+    }
+    ReadShape(r.Object("shape"), b);
+  } else {
+    const Eigen::VectorXd size = r.Numbers("size_m", 3);
+    if ((size.array() <= 0.0).any()) throw FieldError(r.source(), r.Child("size_m"), "every size must be > 0");
+    b.size_m = size;
+  }
   b.mass_kg = r.NonNegative("mass_kg");
   b.friction = r.NonNegative("friction");
   ReadPose(r.Object("pose"), b);
   return b;
 }
 
-std::vector<Box> ReadBoxes(const JsonReader& root, const std::string& key) {
+std::vector<Box> ReadBoxes(const JsonReader& root, const std::string& key, int version) {
   const json& array = root.Array(key);
   std::vector<Box> boxes;
   for (size_t i = 0; i < array.size(); ++i) {
-    boxes.push_back(ReadBox(JsonReader(array[i], key + "[" + std::to_string(i) + "]", root.source())));
+    boxes.push_back(ReadBox(JsonReader(array[i], key + "[" + std::to_string(i) + "]", root.source()), version));
   }
   return boxes;
 }
@@ -111,12 +155,16 @@ PhysicsLeft ReadPhysicsLeft(const JsonReader& r) {
 }  // namespace
 
 json ToJson(const Scene& scene) {
+  // version 1 while every object is a box: such a file reads as it always did, everywhere
+  bool boxes_only = scene.plate.is_box();
+  for (const Box& w : scene.walls) boxes_only = boxes_only && w.is_box();
+  for (const Box& b : scene.blocks) boxes_only = boxes_only && b.is_box();
   json walls = json::array(), blocks = json::array();
   for (const Box& w : scene.walls) walls.push_back(BoxToJson(w));
   for (const Box& b : scene.blocks) blocks.push_back(BoxToJson(b));
   const BinSpec& bin = scene.bin;
   return {
-      {"schema_version", kSchemaVersion},
+      {"schema_version", boxes_only ? kBoxesSchemaVersion : kSchemaVersion},
       {"bin",
        {{"center_xy_m", {bin.center_xy_m.x(), bin.center_xy_m.y()}},
         {"inner_size_m", {bin.inner_size_m.x(), bin.inner_size_m.y()}},
@@ -136,9 +184,11 @@ Scene FromJson(const json& j, const std::string& source, bool check_placement) {
   JsonReader root(j, "", source);
   const json& version = root.Get("schema_version");
   if (!version.is_number_integer()) throw FieldError(source, "schema_version", "expected an integer");
-  if (version.get<int>() != kSchemaVersion) {
+  const int schema = version.get<int>();
+  if (schema < kBoxesSchemaVersion || schema > kSchemaVersion) {
     throw FieldError(source, "schema_version",
-                     "unknown version " + version.dump() + " (this build reads " + std::to_string(kSchemaVersion) + ")");
+                     "unknown version " + version.dump() + " (this build reads " + std::to_string(kBoxesSchemaVersion) +
+                         " to " + std::to_string(kSchemaVersion) + ")");
   }
 
   Scene s;
@@ -151,9 +201,9 @@ Scene FromJson(const json& j, const std::string& source, bool check_placement) {
   s.bin.wall_mass_kg = bin.Positive("wall_mass_kg");
   s.bin.wall_friction = bin.NonNegative("wall_friction");
 
-  s.walls = ReadBoxes(root, "walls");
-  s.blocks = ReadBoxes(root, "blocks");
-  s.plate = ReadBox(root.Object("plate"));
+  s.walls = ReadBoxes(root, "walls", schema);
+  s.blocks = ReadBoxes(root, "blocks", schema);
+  s.plate = ReadBox(root.Object("plate"), schema);
 
   const JsonReader robot = root.Object("robot");
   const Eigen::VectorXd q = robot.Numbers("q_start_rad", 7);
@@ -185,6 +235,21 @@ void Validate(const Scene& s, const std::string& source, bool check_placement) {
   };
   for (size_t i = 0; i < s.walls.size(); ++i) unique(s.walls[i], "walls[" + std::to_string(i) + "]");
   unique(s.plate, "plate");
+  // walls and the plate are boxes; a block's shape must be whole
+  for (size_t i = 0; i < s.walls.size(); ++i) {
+    if (!s.walls[i].is_box()) throw FieldError(source, "walls[" + std::to_string(i) + "].shape", "a wall must be a box");
+  }
+  if (!s.plate.is_box()) throw FieldError(source, "plate.shape", "the plate must be a box");
+  for (size_t i = 0; i < s.blocks.size(); ++i) {
+    const std::string field = "blocks[" + std::to_string(i) + "].shape";
+    const Shape& shape = s.blocks[i].shape;
+    if (shape.kind == Shape::Kind::kCylinder && !(shape.radius_m > 0.0 && shape.length_m > 0.0)) {
+      throw FieldError(source, field, "a cylinder needs radius_m and length_m > 0");
+    }
+    if (shape.kind == Shape::Kind::kMesh && (!shape.mesh || shape.mesh_file.empty())) {
+      throw FieldError(source, field + ".file", "a mesh object needs its file and the mesh read from it");
+    }
+  }
   // a block lies in the bin (a pushed block may touch a wall: 5 mm slack) or on the plate
   constexpr double kSlack_m = 0.005;
   for (size_t i = 0; i < s.blocks.size(); ++i) {
@@ -193,7 +258,9 @@ void Validate(const Scene& s, const std::string& source, bool check_placement) {
     unique(b, field);
     if (!(b.mass_kg > 0.0)) throw FieldError(source, field + ".mass_kg", "a block must have mass > 0");
     if (!check_placement) continue;
-    const double z = b.p_WB.z();
+    // a box by its centre (as version 1 did); another shape by the middle of its height range
+    const auto [bottom_m, top_m] = HeightRange_W(b);
+    const double z = b.is_box() ? b.p_WB.z() : 0.5 * (bottom_m + top_m);
     if (z < 0.0 || z > s.bin.wall_height_m + 2.0 * b.size_m.maxCoeff()) {
       throw FieldError(source, field + ".pose.p_m", "height " + std::to_string(z) + " m is not on the bin floor or plate");
     }

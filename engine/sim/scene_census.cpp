@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 
+#include "engine/common/error.h"
 #include "engine/scene/scene_generators.h"
 #include "engine/sim/world.h"
 
@@ -37,6 +38,8 @@ double TiltFromFlat_rad(const scene::Box& b) {
 
 scene::Box CanonicalCubeFrame(const scene::Box& block) {
   const Eigen::Vector3d& e = block.size_m;
+  // only a cube has these symmetries (a cylinder or mesh with a cube's bounds has not)
+  if (!block.is_box()) return block;
   if (std::abs(e.x() - e.y()) > 1e-12 || std::abs(e.y() - e.z()) > 1e-12) return block;
   // the rotation of the cube's symmetry group that makes the most upright axis the new z
   const Eigen::Matrix3d R = block.q_WB.toRotationMatrix();
@@ -55,6 +58,13 @@ scene::Box CanonicalCubeFrame(const scene::Box& block) {
 }
 
 scene::PhysicsLeft Census(const scene::Scene& s, const CensusTolerances& tol) {
+  // its tilted / resting / leaning tests read a block's corners from its box size
+  for (const scene::Box& b : s.blocks) {
+    if (!b.is_box()) {
+      throw Error("census: block '" + b.name + "' is a " + scene::ShapeKindName(b.shape.kind) +
+                  "; the census knows boxes only");
+    }
+  }
   scene::PhysicsLeft left;
   World world(s, nullptr);
   // every pair of touching bodies, by name, each once

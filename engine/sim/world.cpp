@@ -4,10 +4,53 @@
 #include <map>
 
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+#include <LinearMath/btGeometryUtil.h>
 
 #include "engine/sim/world_impl.h"
 
 namespace pushtamp::sim {
+
+std::unique_ptr<btCollisionShape> World::Impl::HullShape(const scene::ConvexPart& part, const std::string& body) const {
+  btAlignedObjectArray<btVector3> points, planes, shrunk;
+  for (const Eigen::Vector3d& v : part.vertices_B) points.push_back(btVector3(v.x(), v.y(), v.z()));
+  btGeometryUtil::getPlaneEquationsFromVertices(points, planes);
+  const btScalar margin = static_cast<btScalar>(options.collision_margin_m);
+  for (int i = 0; i < planes.size(); ++i) planes[i][3] += margin;
+  btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
+  if (shrunk.size() < 4) {
+    throw Error("sim: object '" + body + "': a convex part of its mesh is thinner than twice the collision margin");
+  }
+  auto hull = std::make_unique<btConvexHullShape>(&shrunk[0].getX(), shrunk.size(), sizeof(btVector3));
+  hull->setMargin(margin);
+  hull->optimizeConvexHull();
+  return hull;
+}
+
+std::unique_ptr<btCollisionShape> World::Impl::ObjectShape(const scene::Box& object,
+                                                           std::vector<std::unique_ptr<btCollisionShape>>& children) const {
+  switch (object.shape.kind) {
+    case scene::Shape::Kind::kBox: return BoxShape(object.size_m);
+    case scene::Shape::Kind::kCylinder: {
+      // btCylinderShape keeps its margin inside the radius and length it is given
+      const double r = object.shape.radius_m, h = object.shape.length_m / 2.0;
+      auto shape = std::make_unique<btCylinderShapeZ>(btVector3(r, r, h));
+      shape->setMargin(options.collision_margin_m);
+      return shape;
+    }
+    case scene::Shape::Kind::kMesh: {
+      if (!object.shape.mesh) throw Error("sim: object '" + object.name + "' is a mesh with no mesh read");
+      const std::vector<scene::ConvexPart>& parts = object.shape.mesh->parts;
+      if (parts.size() == 1) return HullShape(parts[0], object.name);
+      auto compound = std::make_unique<btCompoundShape>();
+      for (const scene::ConvexPart& part : parts) {
+        children.push_back(HullShape(part, object.name));
+        compound->addChildShape(btTransform::getIdentity(), children.back().get());
+      }
+      return compound;
+    }
+  }
+  throw Error("sim: object '" + object.name + "' has an unknown shape");
+}
 
 World::World(const scene::Scene& scene, const robot::KinematicTree* robot, const WorldOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -429,6 +472,16 @@ std::optional<RayHit> World::RayCast(const Eigen::Vector3d& from_W, const Eigen:
   impl_->world->rayTest(from, to, callback);
   if (!callback.hasHit()) return std::nullopt;
   return RayHit{impl_->BodyOf(callback.m_collisionObject).name, FromBullet(callback.m_hitPointWorld)};
+}
+
+int World::ConvexParts(const std::string& name) const {
+  for (const auto& b : impl_->bodies) {
+    if (b->name != name) continue;
+    const btCollisionShape* shape = b->object->getCollisionShape();
+    if (!shape->isCompound()) return shape->isConvex() ? 1 : 0;
+    return static_cast<const btCompoundShape*>(shape)->getNumChildShapes();
+  }
+  throw Error("sim: no body named '" + name + "'");
 }
 
 std::vector<std::string> World::body_names() const {

@@ -73,7 +73,8 @@ struct CollisionFilter {
   double max_distance_m = 0.0;                 // a contact counts when closer than this
 };
 
-// a bullet world built from a scene: floor plane, four movable walls, cubes, a static plate,
+// a bullet world built from a scene: floor plane, four movable walls, blocks (boxes, cylinders,
+// meshes as convex hulls: docs/objects.md), a static plate,
 // and (optionally) the robot's links as kinematic bodies that follow a joint configuration.
 // body names: "floor", the scene's wall/block/plate names, and the robot's link names.
 class World {
@@ -162,6 +163,9 @@ class World {
   std::optional<RayHit> RayCast(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
 
   std::vector<std::string> body_names() const;
+  // how many convex shapes bullet gives a body: 1 for a box, a cylinder or a convex mesh; a
+  // mesh's parts for one of several (a robot link: its primitives); throws for an unknown name
+  int ConvexParts(const std::string& name) const;
 
   // bullet's state, opaque outside world.cpp
   struct Impl;

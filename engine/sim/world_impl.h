@@ -16,6 +16,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include "engine/common/error.h"
+#include "engine/scene/shape_mesh.h"
 #include "engine/sim/world.h"
 
 namespace pushtamp::sim {
@@ -153,8 +154,20 @@ struct World::Impl {
     return shape;
   }
 
+  // a convex part's hull, shrunk by the collision margin so that the margin bullet adds around
+  // it puts the surface back where the mesh has it (as btBoxShape does inside its size)
+  std::unique_ptr<btCollisionShape> HullShape(const scene::ConvexPart& part, const std::string& body) const;
+
+  // a scene object's shape: a box, a cylinder, or a mesh's convex hulls (one part: the hull
+  // itself; several: a compound of them, its children in `children`)
+  std::unique_ptr<btCollisionShape> ObjectShape(const scene::Box& object,
+                                                std::vector<std::unique_ptr<btCollisionShape>>& children) const;
+
   void AddBox(const scene::Box& box, Role role) {
-    Add(box.name, role, BoxShape(box.size_m), box.mass_kg, box.friction, box.X_WB());
+    std::vector<std::unique_ptr<btCollisionShape>> children;
+    std::unique_ptr<btCollisionShape> shape = ObjectShape(box, children);
+    Body& b = Add(box.name, role, std::move(shape), box.mass_kg, box.friction, box.X_WB());
+    for (auto& c : children) b.shapes.push_back(std::move(c));
   }
 
   // a link's collision primitives as one compound, in the frame X_FL * (link frame); the children

@@ -63,6 +63,13 @@ BinPickingStreams::BinPickingStreams(const robot::RobotModel& model, const scene
                                      const TampConfig& config, const motion::MotionConfig& motion)
     : model_(model), scene_(scene), config_(config), motion_(motion),
       ik_(model.tree, model.base_link, model.tool_link) {
+  // the grasp and placement streams know a cube's faces and edge only (issue 29)
+  for (const scene::Box& b : scene.blocks) {
+    if (!b.is_box()) {
+      throw Error("tamp: block '" + b.name + "' is a " + scene::ShapeKindName(b.shape.kind) +
+                  "; the grasp and placement streams handle boxes only");
+    }
+  }
   const double edge = scene.blocks.empty() ? 0.05 : scene.blocks[0].size_m.x();
   finger_m_ = edge / 2.0 + config.finger_margin_m;
   home_ = model.FullPositions(Eigen::Map<const Eigen::VectorXd>(scene.robot.q_rad.data(), 7), finger_m_);

@@ -8,6 +8,8 @@
 #include "engine/common/assets.h"
 #include "engine/common/error.h"
 #include "engine/common/json_reader.h"
+#include "engine/scene/object_set.h"
+#include "engine/scene/shape_mesh.h"
 #include "engine/scene/scene_generators.h"
 #include "tests/support/test_support.h"
 
@@ -139,6 +141,107 @@ TEST(SceneJson, InvalidSceneIsNotSavedAndOldFileSurvives) {
   EXPECT_THROW(SaveScene(bad, p), Error);
   EXPECT_EQ(ReadTextFile(p), before);
   fs::remove(p);
+}
+
+// the sample with block 0 a lying cylinder and block 1 the bowl
+Scene ShapedSample() {
+  Scene s = Sample();
+  SetCylinder(s.blocks[0], 0.02, 0.06);
+  s.blocks[0].q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+  s.blocks[0].p_WB.z() = 0.02;
+  const ObjectSet set = DefaultObjectSet();
+  const ObjectSpec& bowl = set.Find("bowl");
+  const Eigen::Vector3d p = s.blocks[1].p_WB;
+  s.blocks[1] = MakeObject(bowl, s.blocks[1].name, Eigen::Isometry3d(Eigen::Translation3d(p.x(), p.y(), 0.015)));
+  return s;
+}
+
+TEST(SceneJson, ABoxesOnlySceneIsWrittenAsVersion1AndOneWithShapesAsVersion2) {
+  EXPECT_EQ(ToJson(Sample())["schema_version"], 1);
+  EXPECT_FALSE(ToJson(Sample())["blocks"][0].contains("shape"));
+  const json j = ToJson(ShapedSample());
+  EXPECT_EQ(j["schema_version"], 2);
+  EXPECT_EQ(j["blocks"][0]["shape"], json::parse(R"({"kind": "cylinder", "radius_m": 0.02, "length_m": 0.06})"));
+  EXPECT_EQ(j["blocks"][1]["shape"], json::parse(R"({"kind": "mesh", "file": "objects/bowl.obj"})"));
+  EXPECT_FALSE(j["blocks"][0].contains("size_m"));
+  EXPECT_EQ(j["blocks"][2]["size_m"], json::parse("[0.05, 0.05, 0.05]"));  // boxes as version 1 writes them
+}
+
+TEST(SceneJson, ShapesRoundTripExactlyThroughAFile) {
+  const fs::path a = ::pushtamp::testing_support::TestTempDir() / "pushtamp_shapes_a.json";
+  const fs::path b = ::pushtamp::testing_support::TestTempDir() / "pushtamp_shapes_b.json";
+  SaveScene(ShapedSample(), a);
+  const Scene back = LoadScene(a);
+  ASSERT_EQ(back.blocks[0].shape.kind, Shape::Kind::kCylinder);
+  EXPECT_EQ(back.blocks[0].shape.radius_m, 0.02);
+  EXPECT_EQ(back.blocks[0].shape.length_m, 0.06);
+  EXPECT_EQ(back.blocks[0].size_m, Eigen::Vector3d(0.04, 0.04, 0.06));
+  ASSERT_EQ(back.blocks[1].shape.kind, Shape::Kind::kMesh);
+  ASSERT_TRUE(back.blocks[1].shape.mesh);
+  EXPECT_EQ(back.blocks[1].shape.mesh->parts.size(), 17u);
+  EXPECT_TRUE(back.blocks[2].is_box());
+  SaveScene(back, b);
+  EXPECT_EQ(ReadTextFile(a), ReadTextFile(b));
+}
+
+TEST(SceneJson, AMeshBesideTheSceneFileIsFoundThere) {
+  const fs::path dir = ::pushtamp::testing_support::TestTempDir() / "scene_with_mesh";
+  fs::create_directories(dir);
+  fs::copy_file(AssetPath("objects/wedge.obj"), dir / "my_wedge.obj", fs::copy_options::overwrite_existing);
+  json j = ToJson(ShapedSample());
+  j["blocks"][1]["shape"]["file"] = "my_wedge.obj";
+  std::ofstream(dir / "s.json") << j.dump(2);
+  const Scene s = LoadScene(dir / "s.json");
+  ASSERT_TRUE(s.blocks[1].shape.mesh);
+  EXPECT_EQ(s.blocks[1].shape.mesh->file, dir / "my_wedge.obj");
+  EXPECT_EQ(s.blocks[1].shape.mesh_file, "my_wedge.obj");
+}
+
+TEST(SceneJson, BadShapeFieldsAreNamed) {
+  const json good = ToJson(ShapedSample());
+  EXPECT_EQ(ErrorOf(good), "");
+  json j = good;
+  j["blocks"][0]["shape"]["kind"] = "sphere";
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'blocks[0].shape.kind': unknown shape 'sphere' (box, cylinder or mesh)");
+  j = good;
+  j["blocks"][0]["shape"].erase("radius_m");
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'blocks[0].shape.radius_m': missing");
+  j = good;
+  j["blocks"][0]["shape"]["length_m"] = -0.01;
+  EXPECT_NE(ErrorOf(j).find("s.json: field 'blocks[0].shape.length_m': "), std::string::npos) << ErrorOf(j);
+  j = good;
+  j["blocks"][0]["size_m"] = {0.04, 0.04, 0.06};
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'blocks[0].size_m': an object with a shape gives its size in the shape, not here");
+  j = good;
+  j["blocks"][1]["shape"]["file"] = "objects/no_such.obj";
+  EXPECT_EQ(ErrorOf(j).rfind("s.json: field 'blocks[1].shape.file': mesh file 'objects/no_such.obj' not found", 0), 0u)
+      << ErrorOf(j);
+  j = good;
+  j["schema_version"] = 1;
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'blocks[0].shape': a shape needs schema_version 2 (this file is version 1)");
+  j = good;
+  j["walls"][0]["shape"] = {{"kind", "cylinder"}, {"radius_m", 0.02}, {"length_m", 0.05}};
+  j["walls"][0].erase("size_m");
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'walls[0].shape': a wall must be a box");
+  j = good;
+  j["blocks"][0]["shape"] = "cylinder";
+  EXPECT_EQ(ErrorOf(j), "s.json: field 'blocks[0].shape': expected an object");
+}
+
+TEST(SceneJson, AMalformedMeshFileIsNamedWithItsField) {
+  const fs::path bad = ::pushtamp::testing_support::TestTempDir() / "malformed.obj";
+  std::ofstream(bad) << "v 0 0 0\nv 1 0 0\nf 1 2 9\n";
+  json j = ToJson(ShapedSample());
+  j["blocks"][1]["shape"]["file"] = bad.string();
+  EXPECT_EQ(ErrorOf(j).rfind("s.json: field 'blocks[1].shape.file': " + bad.string() + ": ", 0), 0u) << ErrorOf(j);
+}
+
+TEST(SceneJson, AShapeIsPlacedByItsTrueHeight) {
+  // a lying cylinder's centre is at its radius: on the floor; sunk below it, it is not
+  Scene s = ShapedSample();
+  EXPECT_NO_THROW(Validate(s, "s.json"));
+  s.blocks[0].p_WB.z() = -0.03;
+  EXPECT_NE(ErrorOf(ToJson(s)).find("field 'blocks[0].pose.p_m': height"), std::string::npos) << ErrorOf(ToJson(s));
 }
 
 }  // namespace
