@@ -11,15 +11,19 @@
 namespace pushtamp::sim {
 
 std::unique_ptr<btCollisionShape> World::Impl::HullShape(const scene::ConvexPart& part, const std::string& body) const {
+  // btGeometryUtil's tolerances are absolute (faces of 1e-2 square units, 1e-2 units off a plane):
+  // made for shapes a metre across, so it works in millimetres here
+  constexpr btScalar kUnitsPerMetre = 1000;
   btAlignedObjectArray<btVector3> points, planes, shrunk;
-  for (const Eigen::Vector3d& v : part.vertices_B) points.push_back(btVector3(v.x(), v.y(), v.z()));
+  for (const Eigen::Vector3d& v : part.vertices_B) points.push_back(kUnitsPerMetre * btVector3(v.x(), v.y(), v.z()));
   btGeometryUtil::getPlaneEquationsFromVertices(points, planes);
   const btScalar margin = static_cast<btScalar>(options.collision_margin_m);
-  for (int i = 0; i < planes.size(); ++i) planes[i][3] += margin;
+  for (int i = 0; i < planes.size(); ++i) planes[i][3] += margin * kUnitsPerMetre;
   btGeometryUtil::getVerticesFromPlaneEquations(planes, shrunk);
   if (shrunk.size() < 4) {
     throw Error("sim: object '" + body + "': a convex part of its mesh is thinner than twice the collision margin");
   }
+  for (int i = 0; i < shrunk.size(); ++i) shrunk[i] /= kUnitsPerMetre;
   auto hull = std::make_unique<btConvexHullShape>(&shrunk[0].getX(), shrunk.size(), sizeof(btVector3));
   hull->setMargin(margin);
   hull->optimizeConvexHull();

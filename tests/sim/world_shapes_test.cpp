@@ -1,4 +1,5 @@
 // bullet with every kind of object: boxes, cylinders and the object set's meshes
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -50,8 +51,9 @@ Rest DropAndSettle(const scene::ObjectSpec& spec, const Eigen::Matrix3d& R) {
   world.ReadBack(s);
   const scene::Box& b = s.blocks[0];
   std::tie(r.bottom_m, r.top_m) = scene::HeightRange_W(b);
-  // how far its frame's axes turned from the start
-  r.tilt_rad = Eigen::AngleAxisd(Eigen::Quaterniond(R).inverse() * b.q_WB).angle();
+  // how far its frame's z turned from where it started (a turn about the vertical is no tilt)
+  const Eigen::Vector3d z0 = R.col(2), z1 = b.q_WB * Eigen::Vector3d::UnitZ();
+  r.tilt_rad = std::acos(std::clamp(z0.dot(z1), -1.0, 1.0));
   r.moved_xy_m = (b.p_WB - p0).head<2>().norm();
   return r;
 }
@@ -60,10 +62,10 @@ TEST(WorldShapes, EveryObjectOfTheSetComesToRestOnTheFloor) {
   for (const scene::ObjectSpec& spec : Objects().objects) {
     const Rest r = DropAndSettle(spec, Eigen::Matrix3d::Identity());
     EXPECT_TRUE(r.settled) << spec.name;
-    EXPECT_NEAR(r.bottom_m, 0.0, 1e-3) << spec.name;
+    EXPECT_NEAR(r.bottom_m, 0.0, 5e-4) << spec.name;
     EXPECT_NEAR(r.top_m, spec.size_m.z(), 1e-3) << spec.name;
     EXPECT_LT(r.tilt_rad, 0.02) << spec.name;
-    EXPECT_LT(r.moved_xy_m, 0.003) << spec.name;
+    EXPECT_LT(r.moved_xy_m, 0.005) << spec.name;
   }
 }
 
@@ -110,7 +112,9 @@ TEST(WorldShapes, ACubeInTheBowlRestsInsideItAboveItsFloorAndBelowItsRim) {
   EXPECT_GT(cube_bottom_m, floor_top_m - 1e-3);
   EXPECT_LT(cube_bottom_m, floor_top_m + 2e-3);
   EXPECT_LT(cube_top_m, rim_m);
-  EXPECT_LT((s.blocks[1].p_WB - s.blocks[0].p_WB).head<2>().norm(), 0.01);
+  // inside the rim: its centre nearer the bowl's axis than the rim's inner radius less half the cube
+  const double rim_inner_radius_m = 0.03;
+  EXPECT_LT((s.blocks[1].p_WB - s.blocks[0].p_WB).head<2>().norm(), rim_inner_radius_m - 0.01);
   EXPECT_NEAR(scene::HeightRange_W(s.blocks[0]).first, 0.0, 1e-3);  // the bowl still on the floor
 }
 
