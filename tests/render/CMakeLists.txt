@@ -2,6 +2,7 @@
 find_package(glfw3 REQUIRED)
 pushtamp_add_test(test_render
   SOURCES camera_test.cpp mesh_test.cpp egl_context_test.cpp renderer_test.cpp golden_test.cpp cli_test.cpp glfw_window_test.cpp
+    scene_draw_test.cpp
   LIBS pushtamp_render pushtamp_perception pushtamp_sim glfw opencv_imgcodecs)
 # the cli test runs the built tool (built first; its absence fails the test)
 if(TARGET pushtamp)
