@@ -3,6 +3,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "engine/common/error.h"
 #include "tests/tamp/tamp_test_support.h"
 
 namespace pushtamp::tamp {
@@ -247,6 +248,19 @@ TEST(BinPicking, TheHandAboveTheFingersMeetsACubeStandingOnAnother) {
   }
   // the hand turned a quarter (its length along x) misses it
   EXPECT_TRUE(streams->GraspClears(0, X_WB, *FindTopGrasp(*streams, 1, 0.0, 0.0), stacked));
+}
+
+TEST(BinPicking, TheStreamsRefuseABlockThatIsNotABox) {
+  // the grasp and placement streams know a cube's faces only (issue 29): a cylinder is refused,
+  // not grasped as the cube of its bounding box
+  scene::Scene s = GraspTestScene({GraspTestCube(0, 0.45, 0.0), GraspTestCube(1, 0.55, 0.0)});
+  scene::SetCylinder(s.blocks[1], 0.025, 0.05);
+  try {
+    GraspTestStreams(s, DefaultTampConfig());
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "tamp: block 'block_1' is a cylinder; the grasp and placement streams handle boxes only");
+  }
 }
 
 }  // namespace
