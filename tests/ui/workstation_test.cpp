@@ -212,7 +212,9 @@ void ExpectTheExecutedPhysicsPlays(Rig& r) {
   st.StepPlan(mid - st.plan.step);
   r.Frame();
   ASSERT_EQ(st.plan.step, mid);
-  const scene::Box* held = st.DisplayedScene().FindBlock(cube);
+  // kept: a pointer into the temporary DisplayedScene() would dangle
+  const scene::Scene displayed = st.DisplayedScene();
+  const scene::Box* held = displayed.FindBlock(cube);
   ASSERT_NE(held, nullptr);
   EXPECT_LT((held->p_WB - run.frames[mid].X_WB[body].translation()).norm(), 1e-9);
   EXPECT_GT(held->p_WB.z(), held->size_m.z() / 2.0 + 0.02);
