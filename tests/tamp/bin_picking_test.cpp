@@ -3,6 +3,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "engine/common/error.h"
 #include "tests/tamp/tamp_test_support.h"
 
 namespace pushtamp::tamp {
@@ -274,6 +275,19 @@ TEST(BinPicking, ACubeHeldUpByItsNeighbourGoesBeforeIt) {
   bool noted = false;
   for (const std::string& n : streams->notes()) noted |= n.find("block_1 does not stand on what is under it: held up by block_0") != std::string::npos;
   EXPECT_TRUE(noted);
+}
+
+TEST(BinPicking, TheStreamsRefuseABlockThatIsNotABox) {
+  // the grasp and placement streams know a cube's faces only (issue 29): a cylinder is refused,
+  // not grasped as the cube of its bounding box
+  scene::Scene s = GraspTestScene({GraspTestCube(0, 0.45, 0.0), GraspTestCube(1, 0.55, 0.0)});
+  scene::SetCylinder(s.blocks[1], 0.025, 0.05);
+  try {
+    GraspTestStreams(s, DefaultTampConfig());
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "tamp: block 'block_1' is a cylinder; the grasp and placement streams handle boxes only");
+  }
 }
 
 }  // namespace
