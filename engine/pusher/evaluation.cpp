@@ -94,11 +94,9 @@ nlohmann::json EvaluatePusher(const EvaluationOptions& o, std::vector<EpisodeRec
           trial.unplaceable = e.what();
         }
         PushEpisode episode(oracle, *pusher, o.max_pushes, seed);
-        if (!start) {
-          // nothing to run
-        } else if (episode.initialize(*start) == StepStatus::SOLVED) {
+        if (start && episode.initialize(*start) == StepStatus::SOLVED) {
           trial.skipped = true;
-        } else {
+        } else if (start) {
           episode.run();
           trial.record.made_solvable = episode.status() == StepStatus::SOLVED;
           trial.record.pushes = static_cast<int>(episode.pushes().size());

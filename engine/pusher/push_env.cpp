@@ -60,12 +60,9 @@ PushEnv::PushEnv(std::shared_ptr<const PushEnvShared> shared)
     : shared_(std::move(shared)), solver_(*shared_->model, *shared_->files, shared_->tamp, shared_->motion) {
   oracle_ = std::make_unique<PushOracle>(shared_->model, shared_->push, shared_->motion, shared_->observation, solver_,
                                          shared_->config.reward);
-  // until the first reset: the first dataset scene, or the empty bin (a generator may not be able
-  // to make every seed's scene)
-  scene::Scene empty;
-  empty.walls = scene::MakeWalls(empty.bin);
-  empty.plate = scene::MakeDefaultPlate();
-  set_scene(!shared_->scenes.empty() ? shared_->scenes.front().scene : empty);
+  // until the first reset: the first dataset scene, or the first generator's empty bin (a generator
+  // may not be able to make every seed's scene)
+  set_scene(!shared_->scenes.empty() ? shared_->scenes.front().scene : scene::EmptyScene(shared_->source_generators.front()));
 }
 
 PushEnv::~PushEnv() = default;
